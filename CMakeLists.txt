@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+project(lightfieldmapping VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(LFM_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
+option(LFM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(LFM_FUZZ "Build libFuzzer harnesses (needs clang)" OFF)
+option(LFM_BUILD_TESTS "Build the GoogleTest suites" ON)
+
+# Every project target links this for its warning policy; third-party code is not affected.
+add_library(lfm_warnings INTERFACE)
+target_compile_options(lfm_warnings INTERFACE -Wall -Wextra -Wshadow $<$<BOOL:${LFM_WERROR}>:-Werror>)
+
+if(LFM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(draco CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(lfmformat)
+add_subdirectory(shaders)
+add_subdirectory(renderer)
+add_subdirectory(offline)
+add_subdirectory(app)
+
+if(LFM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,2 @@
+# lfmview (window, input, overlay, --benchmark) arrives with the viewer issue; it will link
+# renderer and lfmformat only.

@@ -1,0 +1,15 @@
+# The .lfm container. Depends on Draco and the standard library only: no Vulkan, no image I/O.
+add_library(lfmformat STATIC
+  atomic_file.cpp
+  byte_cursor.cpp
+  crc32.cpp
+  chunk_codecs.cpp
+  geometry_codec.cpp
+  model.cpp
+  reader.cpp
+  status.cpp
+  validate.cpp
+  writer.cpp
+)
+target_include_directories(lfmformat PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(lfmformat PUBLIC lfm_warnings PRIVATE draco::draco)

@@ -1,0 +1,136 @@
+#include "lfmformat/geometry_codec.h"
+
+#include <draco/compression/decode.h>
+#include <draco/compression/encode.h>
+#include <draco/mesh/mesh.h>
+
+#include <cmath>
+#include <memory>
+
+#include "lfmformat/layout.h"
+
+namespace lfm {
+namespace {
+
+std::unique_ptr<draco::Mesh> toDracoMesh(const Geometry& g) {
+  auto mesh = std::make_unique<draco::Mesh>();
+  const uint32_t vertex_count = g.vertexCount();
+  mesh->set_num_points(vertex_count);
+  draco::GeometryAttribute position;
+  position.Init(draco::GeometryAttribute::POSITION, nullptr, 3, draco::DT_FLOAT32, false, sizeof(float) * 3, 0);
+  // Identity mapping: one value per point, so Draco has nothing to deduplicate or reorder.
+  const int id = mesh->AddAttribute(position, true, vertex_count);
+  draco::PointAttribute* attribute = mesh->attribute(id);
+  for (uint32_t v = 0; v < vertex_count; ++v)
+    attribute->SetAttributeValue(draco::AttributeValueIndex(v), &g.positions[size_t(v) * 3]);
+  mesh->SetNumFaces(g.triangleCount());
+  for (uint32_t t = 0; t < g.triangleCount(); ++t) {
+    draco::Mesh::Face face;
+    for (int c = 0; c < 3; ++c) face[c] = draco::PointIndex(g.indices[size_t(t) * 3 + c]);
+    mesh->SetFace(draco::FaceIndex(t), face);
+  }
+  return mesh;
+}
+
+// Copies Draco's decoded mesh into g after checking it against the chunk header's counts.
+Status fromDracoMesh(const draco::Mesh& mesh, ByteReader& in, uint32_t vertex_count, uint32_t triangle_count,
+                     Geometry* g) {
+  if (mesh.num_points() != vertex_count)
+    return in.error("draco", "decoded " + std::to_string(mesh.num_points()) + " vertices, header says " +
+                                 std::to_string(vertex_count));
+  if (mesh.num_faces() != triangle_count)
+    return in.error("draco", "decoded " + std::to_string(mesh.num_faces()) + " triangles, header says " +
+                                 std::to_string(triangle_count));
+  const draco::PointAttribute* position = mesh.GetNamedAttribute(draco::GeometryAttribute::POSITION);
+  if (!position || position->num_components() != 3 || position->data_type() != draco::DT_FLOAT32)
+    return in.error("draco", "expected a POSITION attribute of 3 float32 components");
+  if (!position->is_mapping_identity() && position->indices_map_size() < vertex_count)
+    return in.error("draco", "POSITION map covers fewer points than the mesh has");
+  g->positions.resize(size_t(vertex_count) * 3);
+  for (uint32_t v = 0; v < vertex_count; ++v) {
+    std::array<float, 3> p;
+    draco::AttributeValueIndex value = position->mapped_index(draco::PointIndex(v));
+    if (value.value() >= position->size() || !position->GetValue<float, 3>(value, &p))
+      return in.error("draco", "vertex " + std::to_string(v) + " maps outside the POSITION values");
+    for (int c = 0; c < 3; ++c) {
+      if (!std::isfinite(p[c])) return in.error("draco", "vertex " + std::to_string(v) + " is not finite");
+      g->positions[size_t(v) * 3 + c] = p[c];
+    }
+  }
+  g->indices.resize(size_t(triangle_count) * 3);
+  for (uint32_t t = 0; t < triangle_count; ++t) {
+    const draco::Mesh::Face& face = mesh.face(draco::FaceIndex(t));
+    for (int c = 0; c < 3; ++c) {
+      uint32_t index = face[c].value();
+      if (index >= vertex_count)
+        return in.error("draco", "triangle " + std::to_string(t) + " corner " + std::to_string(c) + " index " +
+                                     std::to_string(index) + " is not below vertex_count " +
+                                     std::to_string(vertex_count));
+      g->indices[size_t(t) * 3 + c] = index;
+    }
+  }
+  return Status::ok();
+}
+
+}  // namespace
+
+Status encodeGeometry(const Geometry& g, ByteWriter& out) {
+  std::unique_ptr<draco::Mesh> mesh = toDracoMesh(g);
+  draco::Encoder encoder;
+  encoder.SetEncodingMethod(draco::MESH_SEQUENTIAL_ENCODING);
+  if (g.position_quantization_bits > 0)
+    encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, int(g.position_quantization_bits));
+  draco::EncoderBuffer buffer;
+  draco::Status status = encoder.EncodeMeshToBuffer(*mesh, &buffer);
+  if (!status.ok()) return {StatusCode::Internal, std::string("GEOM: Draco encoding failed: ") + status.error_msg()};
+  out.u32(g.vertexCount());
+  out.u32(g.triangleCount());
+  out.u32(layout::kGeometryEncodingDracoSequential);
+  out.u32(g.position_quantization_bits);
+  out.u64(buffer.size());
+  out.zeros(8);
+  out.bytes({reinterpret_cast<const uint8_t*>(buffer.data()), buffer.size()});
+  return Status::ok();
+}
+
+Status decodeGeometry(ByteReader& in, const ChunkDecodeContext& ctx, Geometry* out) {
+  uint32_t vertex_count = 0, triangle_count = 0, encoding = 0, bits = 0;
+  uint64_t draco_size = 0;
+  LFM_RETURN_IF_ERROR(in.readU32("vertex_count", &vertex_count));
+  if (vertex_count < 1 || vertex_count > layout::kMaxVertices)
+    return in.error("vertex_count", std::to_string(vertex_count) + ", expected 1 … " +
+                                        std::to_string(layout::kMaxVertices));
+  LFM_RETURN_IF_ERROR(in.readU32("triangle_count", &triangle_count));
+  if (triangle_count < 1 || triangle_count > layout::kMaxTriangles)
+    return in.error("triangle_count", std::to_string(triangle_count) + ", expected 1 … " +
+                                          std::to_string(layout::kMaxTriangles));
+  LFM_RETURN_IF_ERROR(in.readU32("encoding", &encoding));
+  if (encoding != layout::kGeometryEncodingDracoSequential)
+    return in.error("encoding", std::to_string(encoding) + ", expected 1 (Draco, sequential)");
+  LFM_RETURN_IF_ERROR(in.readU32("position_quantization_bits", &bits));
+  if (bits > layout::kMaxQuantizationBits)
+    return in.error("position_quantization_bits", std::to_string(bits) + ", expected 0 … 30");
+  LFM_RETURN_IF_ERROR(in.readU64("draco_size", &draco_size));
+  LFM_RETURN_IF_ERROR(in.readReservedU32("reserved", ctx.newer_minor));
+  LFM_RETURN_IF_ERROR(in.readReservedU32("reserved", ctx.newer_minor));
+  if (draco_size != in.remaining() && !(ctx.newer_minor && draco_size < in.remaining()))
+    return in.error("draco_size", std::to_string(draco_size) + ", expected the " +
+                                      std::to_string(in.remaining()) + " bytes left in the chunk");
+  std::span<const uint8_t> stream;
+  uint64_t stream_offset = in.fileOffset();
+  LFM_RETURN_IF_ERROR(in.readBytes("draco", draco_size, &stream));
+
+  draco::DecoderBuffer buffer;
+  buffer.Init(reinterpret_cast<const char*>(stream.data()), stream.size());
+  draco::Decoder decoder;
+  auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
+  if (!decoded.ok())
+    return invalidData("GEOM at offset " + std::to_string(stream_offset) + ": draco: " +
+                       decoded.status().error_msg_string());
+  std::unique_ptr<draco::Mesh> mesh = std::move(decoded).value();
+  if (!mesh) return invalidData("GEOM at offset " + std::to_string(stream_offset) + ": draco: no mesh");
+  out->position_quantization_bits = bits;
+  return fromDracoMesh(*mesh, in, vertex_count, triangle_count, out);
+}
+
+}  // namespace lfm

@@ -1,0 +1,29 @@
+# GLSL sources compiled to SPIR-V by glslang at build time, into the build tree only (SPIR-V is
+# never committed). Each shader becomes a header defining `const uint32_t <name>_<stage>[]`,
+# included as "shaders/<name>_<stage>.h" by targets that link lfm_shaders.
+find_package(glslang CONFIG REQUIRED)
+
+set(LFM_SHADER_SOURCES
+  placeholder.comp
+)
+
+set(generated_dir ${CMAKE_BINARY_DIR}/generated/shaders)
+file(MAKE_DIRECTORY ${generated_dir})
+set(outputs)
+foreach(source IN LISTS LFM_SHADER_SOURCES)
+  string(REPLACE "." "_" symbol ${source})
+  set(output ${generated_dir}/${symbol}.h)
+  add_custom_command(
+    OUTPUT ${output}
+    COMMAND glslang::glslangValidator -V --target-env vulkan1.3 --vn ${symbol} -o ${output}
+            ${CMAKE_CURRENT_SOURCE_DIR}/${source}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${source}
+    COMMENT "glslang: ${source} -> SPIR-V"
+    VERBATIM)
+  list(APPEND outputs ${output})
+endforeach()
+
+add_custom_target(lfm_shaders_spirv DEPENDS ${outputs})
+add_library(lfm_shaders INTERFACE)
+target_include_directories(lfm_shaders INTERFACE ${CMAKE_BINARY_DIR}/generated)
+add_dependencies(lfm_shaders lfm_shaders_spirv)

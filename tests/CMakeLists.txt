@@ -1,0 +1,44 @@
+find_package(GTest REQUIRED)
+find_package(ZLIB REQUIRED)  # reference CRC-32 for crc32_test
+include(GoogleTest)
+
+# Test suites mirror modules. Label "cpu" marks suites that need no Vulkan device; CI runs
+# those under ASan/UBSan as well.
+function(lfm_add_test_suite name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} lfm_warnings GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+lfm_add_test_suite(lfmformat_tests
+  SOURCES
+    lfmformat/atomic_file_test.cpp
+    lfmformat/byte_cursor_test.cpp
+    lfmformat/crc32_test.cpp
+    lfmformat/geometry_codec_test.cpp
+    lfmformat/hostile_input_test.cpp
+    lfmformat/round_trip_test.cpp
+    lfmformat/validate_test.cpp
+    lfmformat/versioning_test.cpp
+    lfmformat/lfm_test_files.cpp
+  LIBS lfmformat offline ZLIB::ZLIB
+  LABELS cpu)
+
+lfm_add_test_suite(renderer_tests
+  SOURCES renderer/shader_library_test.cpp
+  LIBS renderer
+  LABELS cpu)
+
+lfm_add_test_suite(offline_tests
+  SOURCES offline/lfminfo_test.cpp
+  LIBS offline nlohmann_json::nlohmann_json
+  LABELS cpu)
+target_compile_definitions(offline_tests PRIVATE
+  LFMINFO_PATH="$<TARGET_FILE:lfminfo>" LFMSAMPLE_PATH="$<TARGET_FILE:lfmsample>")
+add_dependencies(offline_tests lfminfo lfmsample)
+
+if(LFM_FUZZ)
+  add_subdirectory(fuzz)
+endif()
