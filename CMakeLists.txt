@@ -23,6 +23,11 @@ if(LFM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+if(LFM_FUZZ)
+  # Coverage instrumentation for our code; the harness itself links -fsanitize=fuzzer.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 find_package(draco CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(Threads REQUIRED)

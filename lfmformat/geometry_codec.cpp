@@ -1,9 +1,13 @@
 #include "lfmformat/geometry_codec.h"
 
+#include <draco/attributes/attribute_quantization_transform.h>
 #include <draco/compression/decode.h>
+#include <draco/core/quantization_utils.h>
 #include <draco/compression/encode.h>
 #include <draco/mesh/mesh.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 
@@ -32,30 +36,74 @@ std::unique_ptr<draco::Mesh> toDracoMesh(const Geometry& g) {
   return mesh;
 }
 
+// Reads one decoded position. Positions are decoded with the quantisation transform skipped,
+// so that the stream's real bit depth can be checked against the chunk header; quantised
+// values are then mapped back to floats the way Draco's own decoder does.
+struct PositionDecoder {
+  const draco::PointAttribute* attribute = nullptr;
+  draco::AttributeQuantizationTransform quantization;
+  draco::Dequantizer dequantizer;
+  bool quantized = false;
+
+  bool read(draco::AttributeValueIndex value, float out[3]) const {
+    if (!quantized) {
+      std::array<float, 3> p;
+      if (!attribute->GetValue<float, 3>(value, &p)) return false;
+      std::copy(p.begin(), p.end(), out);
+      return true;
+    }
+    std::array<int32_t, 3> q;
+    if (!attribute->GetValue<int32_t, 3>(value, &q)) return false;
+    for (int c = 0; c < 3; ++c) out[c] = dequantizer.DequantizeFloat(q[c]) + quantization.min_value(c);
+    return true;
+  }
+};
+
+Status preparePositions(const draco::Mesh& mesh, ByteReader& in, uint32_t header_bits, PositionDecoder* pd) {
+  pd->attribute = mesh.GetNamedAttribute(draco::GeometryAttribute::POSITION);
+  const draco::PointAttribute* a = pd->attribute;
+  if (!a || a->num_components() != 3) return in.error("draco", "expected a POSITION attribute of 3 components");
+  uint32_t stream_bits = 0;
+  if (a->data_type() == draco::DT_FLOAT32) {
+    pd->quantized = false;
+  } else if ((a->data_type() == draco::DT_INT32 || a->data_type() == draco::DT_UINT32) &&
+             pd->quantization.InitFromAttribute(*a) && pd->quantization.min_values().size() == 3 &&
+             pd->quantization.quantization_bits() >= 1 && pd->quantization.quantization_bits() <= 30 &&
+             pd->dequantizer.Init(pd->quantization.range(), (1 << pd->quantization.quantization_bits()) - 1)) {
+    pd->quantized = true;
+    stream_bits = uint32_t(pd->quantization.quantization_bits());
+  } else {
+    return in.error("draco", "POSITION is neither float32 nor quantised float32");
+  }
+  if (stream_bits != header_bits)
+    return in.error("position_quantization_bits", std::to_string(header_bits) + ", but the Draco stream has " +
+                                                     std::to_string(stream_bits) + " (0 = lossless)");
+  return Status::ok();
+}
+
 // Copies Draco's decoded mesh into g after checking it against the chunk header's counts.
 Status fromDracoMesh(const draco::Mesh& mesh, ByteReader& in, uint32_t vertex_count, uint32_t triangle_count,
-                     Geometry* g) {
+                     uint32_t bits, Geometry* g) {
   if (mesh.num_points() != vertex_count)
     return in.error("draco", "decoded " + std::to_string(mesh.num_points()) + " vertices, header says " +
                                  std::to_string(vertex_count));
   if (mesh.num_faces() != triangle_count)
     return in.error("draco", "decoded " + std::to_string(mesh.num_faces()) + " triangles, header says " +
                                  std::to_string(triangle_count));
-  const draco::PointAttribute* position = mesh.GetNamedAttribute(draco::GeometryAttribute::POSITION);
-  if (!position || position->num_components() != 3 || position->data_type() != draco::DT_FLOAT32)
-    return in.error("draco", "expected a POSITION attribute of 3 float32 components");
+  PositionDecoder positions;
+  LFM_RETURN_IF_ERROR(preparePositions(mesh, in, bits, &positions));
+  const draco::PointAttribute* position = positions.attribute;
   if (!position->is_mapping_identity() && position->indices_map_size() < vertex_count)
     return in.error("draco", "POSITION map covers fewer points than the mesh has");
+  g->position_quantization_bits = bits;
   g->positions.resize(size_t(vertex_count) * 3);
   for (uint32_t v = 0; v < vertex_count; ++v) {
-    std::array<float, 3> p;
+    float* p = &g->positions[size_t(v) * 3];
     draco::AttributeValueIndex value = position->mapped_index(draco::PointIndex(v));
-    if (value.value() >= position->size() || !position->GetValue<float, 3>(value, &p))
+    if (value.value() >= position->size() || !positions.read(value, p))
       return in.error("draco", "vertex " + std::to_string(v) + " maps outside the POSITION values");
-    for (int c = 0; c < 3; ++c) {
+    for (int c = 0; c < 3; ++c)
       if (!std::isfinite(p[c])) return in.error("draco", "vertex " + std::to_string(v) + " is not finite");
-      g->positions[size_t(v) * 3 + c] = p[c];
-    }
   }
   g->indices.resize(size_t(triangle_count) * 3);
   for (uint32_t t = 0; t < triangle_count; ++t) {
@@ -123,14 +171,14 @@ Status decodeGeometry(ByteReader& in, const ChunkDecodeContext& ctx, Geometry* o
   draco::DecoderBuffer buffer;
   buffer.Init(reinterpret_cast<const char*>(stream.data()), stream.size());
   draco::Decoder decoder;
+  decoder.SetSkipAttributeTransform(draco::GeometryAttribute::POSITION);
   auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
   if (!decoded.ok())
     return invalidData("GEOM at offset " + std::to_string(stream_offset) + ": draco: " +
                        decoded.status().error_msg_string());
   std::unique_ptr<draco::Mesh> mesh = std::move(decoded).value();
   if (!mesh) return invalidData("GEOM at offset " + std::to_string(stream_offset) + ": draco: no mesh");
-  out->position_quantization_bits = bits;
-  return fromDracoMesh(*mesh, in, vertex_count, triangle_count, out);
+  return fromDracoMesh(*mesh, in, vertex_count, triangle_count, bits, out);
 }
 
 }  // namespace lfm

@@ -52,7 +52,7 @@ TEST(GeometryCodec, LosslessRoundTripKeepsVertexAndTriangleOrder) {
   EXPECT_EQ(back, g);
 }
 
-TEST(GeometryCodec, QuantisedPositionsStayWithinHalfAStep) {
+TEST(GeometryCodec, QuantisedPositionsStayWithinOneStep) {
   Geometry g = awkwardMesh();
   g.position_quantization_bits = 11;
   lfm::Status status;
@@ -60,10 +60,13 @@ TEST(GeometryCodec, QuantisedPositionsStayWithinHalfAStep) {
   ASSERT_TRUE(status.isOk()) << status.toString();
   EXPECT_EQ(back.indices, g.indices);
   ASSERT_EQ(back.positions.size(), g.positions.size());
-  // Draco quantises over the largest bounding-box side (here 1.5) into 2^11 - 1 steps.
-  const float half_step = 1.5f / float((1 << 11) - 1) / 2;
+  // Draco quantises over the largest bounding-box side (here 1.5) into 2^11 - 1 steps. Rounding
+  // alone would give half a step; Draco 1.5.5 is measured to be off by up to one whole step
+  // (0.000733 here), so one step is the bound, and validate.cpp's segment-bounds slack
+  // (1.5 steps) rests on it.
+  const float step = 1.5f / float((1 << 11) - 1);
   for (size_t i = 0; i < g.positions.size(); ++i)
-    EXPECT_NEAR(back.positions[i], g.positions[i], half_step * 1.01f) << "coordinate " << i;
+    EXPECT_NEAR(back.positions[i], g.positions[i], step * 1.001f) << "coordinate " << i;
 }
 
 TEST(GeometryCodec, HeaderCountsMustMatchDraco) {
@@ -95,6 +98,30 @@ TEST(GeometryCodec, RejectsGarbageStreamAndBadHeaderFields) {
   lfm::Status status;
   decode(garbage, &status);
   EXPECT_FALSE(status.isOk());
+}
+
+}  // namespace
+
+namespace {
+
+// The header's bit depth is a claim about the stream; a stream that disagrees is rejected, so
+// that a re-written file keeps the precision the original had.
+TEST(GeometryCodec, HeaderQuantisationMustMatchTheStream) {
+  Geometry lossless = awkwardMesh();
+  Geometry quantised = awkwardMesh();
+  quantised.position_quantization_bits = 12;
+  struct Case {
+    Geometry* g;
+    uint32_t claimed;
+  } cases[] = {{&lossless, 8}, {&quantised, 0}, {&quantised, 11}};
+  for (const Case& c : cases) {
+    std::vector<uint8_t> body = encode(*c.g);
+    lfm::storeU32(&body[12], c.claimed);
+    lfm::Status status;
+    decode(body, &status);
+    ASSERT_FALSE(status.isOk()) << "claimed " << c.claimed;
+    EXPECT_NE(status.message().find("but the Draco stream has"), std::string::npos) << status.message();
+  }
 }
 
 }  // namespace

@@ -107,7 +107,7 @@ TEST(HostileInput, EveryBitFlipIsDetected) {
 TEST(HostileInput, CorruptionMessagesNameChunkAndOffset) {
   std::vector<uint8_t> file = lfm::test::bytesOf(lfm::makeSampleLfm());
   const lfm::test::RawChunk terms = lfm::test::rawChunk(file, kTagTerms);
-  file[terms.offset + 20] ^= 0x40;
+  file[terms.offset + 28] ^= 0x40;  // the first record's reserved field
   lfm::Result<lfm::LfmFile> r = lfm::readLfm(file);
   ASSERT_FALSE(r.isOk());
   EXPECT_NE(r.status().message().find("TERM at offset " + std::to_string(terms.offset)), std::string::npos)

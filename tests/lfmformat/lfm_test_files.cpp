@@ -25,8 +25,10 @@ std::vector<RawChunk> rawChunks(const std::vector<uint8_t>& file) {
   std::vector<RawChunk> chunks;
   const uint32_t count = loadU32(&file[layout::kOffChunkCount]);
   const uint64_t dir = loadU64(&file[layout::kOffDirectoryOffset]);
+  // Mutated files may claim anything: list only the entries that lie inside the file.
   for (uint32_t i = 0; i < count; ++i) {
     const uint64_t e = dir + uint64_t(i) * layout::kEntrySize;
+    if (dir > file.size() || e + layout::kEntrySize > file.size()) break;
     chunks.push_back({loadU32(&file[e + layout::kEntOffType]), e, loadU64(&file[e + layout::kEntOffOffset]),
                       loadU64(&file[e + layout::kEntOffSize])});
   }
@@ -44,11 +46,12 @@ const RawChunk& rawChunk(const std::vector<uint8_t>& file, uint32_t type) {
 
 void resealChecksums(std::vector<uint8_t>& file) {
   for (const RawChunk& c : rawChunks(file))
-    if (c.offset + c.size <= file.size())
+    if (c.offset <= file.size() && c.size <= file.size() - c.offset)
       storeU32(&file[c.entry_offset + layout::kEntOffCrc], crc32({file.data() + c.offset, c.size}));
   const uint32_t count = loadU32(&file[layout::kOffChunkCount]);
   const uint64_t dir = loadU64(&file[layout::kOffDirectoryOffset]);
-  storeU32(&file[layout::kOffDirectoryCrc], crc32({file.data() + dir, uint64_t(count) * layout::kEntrySize}));
+  if (dir <= file.size() && uint64_t(count) * layout::kEntrySize <= file.size() - dir)
+    storeU32(&file[layout::kOffDirectoryCrc], crc32({file.data() + dir, uint64_t(count) * layout::kEntrySize}));
   storeU32(&file[layout::kOffHeaderCrc], crc32({file.data(), layout::kOffHeaderCrc}));
 }
 

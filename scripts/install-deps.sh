@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package the project needs to build, test and run. Idempotent: it
+# only calls apt-get when something is missing. The list below is the one place it lives.
+set -euo pipefail
+
+packages=(
+  # build
+  build-essential cmake ninja-build pkg-config git
+  # container (lfmformat) and tools
+  libdraco-dev nlohmann-json3-dev zlib1g-dev
+  # shaders and Vulkan (renderer, app, tests on lavapipe)
+  glslang-tools glslang-dev spirv-tools libvulkan-dev vulkan-validationlayers mesa-vulkan-drivers
+  libglfw3-dev libglm-dev xvfb
+  # converter (offline)
+  libtinygltf-dev libopenimageio-dev libembree-dev libmeshoptimizer-dev libeigen3-dev libsquish-dev libstb-dev
+  # tests and fuzzing
+  libgtest-dev clang-14 libclang-rt-14-dev libfuzzer-14-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]} == 0)); then
+  exit 0
+fi
+if [[ $(id -u) -ne 0 ]]; then
+  sudo_cmd=(sudo)
+else
+  sudo_cmd=()
+fi
+echo "install-deps: installing ${missing[*]}" >&2
+"${sudo_cmd[@]}" apt-get update -q
+DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
