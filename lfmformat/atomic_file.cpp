@@ -29,9 +29,7 @@ struct AtomicWrite {
 
 static size_t pieceCount(size_t byte_count) { return (byte_count + kMaxPieceBytes - 1) / kMaxPieceBytes; }
 
-int atomicWriteStepCount(size_t byte_count) {
-  return static_cast<int>(pieceCount(byte_count)) + kStepsBesidesWrites;
-}
+int atomicWriteStepCount(size_t byte_count) { return static_cast<int>(pieceCount(byte_count)) + kStepsBesidesWrites; }
 
 static std::string folderOf(const std::string& path) {
   const size_t slash = path.find_last_of('/');
@@ -39,9 +37,7 @@ static std::string folderOf(const std::string& path) {
   return slash == 0 ? "/" : path.substr(0, slash);
 }
 
-static bool isFaultStep(const AtomicWrite& w) {
-  return w.fault != nullptr && w.fault->fail_at_step == w.step;
-}
+static bool isFaultStep(const AtomicWrite& w) { return w.fault != nullptr && w.fault->fail_at_step == w.step; }
 
 // A crash must skip all cleanup (no destructors, no unlink), like a power cut would.
 static void fireFault(const AtomicWrite& w) {
@@ -105,8 +101,8 @@ static Status writePieces(AtomicWrite& w, std::span<const uint8_t> bytes) {
   for (size_t i = 0; i < count; ++i) {
     const size_t offset = i * kMaxPieceBytes;
     const auto piece = bytes.subspan(offset, std::min(kMaxPieceBytes, bytes.size() - offset));
-    const std::string what = "write piece " + std::to_string(i + 1) + " of " + std::to_string(count) +
-                             " to '" + w.temp_path + "'";
+    const std::string what =
+        "write piece " + std::to_string(i + 1) + " of " + std::to_string(count) + " to '" + w.temp_path + "'";
     if (isFaultStep(w)) {
       (void)writeAll(w.fd, piece.first(piece.size() / 2));  // leave a torn temp file behind
       fireFault(w);
@@ -118,8 +114,7 @@ static Status writePieces(AtomicWrite& w, std::span<const uint8_t> bytes) {
   return Status::ok();
 }
 
-Status writeFileAtomically(const std::string& path, std::span<const uint8_t> bytes,
-                           const WriteFaultInjection* fault) {
+Status writeFileAtomically(const std::string& path, std::span<const uint8_t> bytes, const WriteFaultInjection* fault) {
   if (path.empty() || path.back() == '/') {
     return invalidArgument("cannot write '" + path + "': the path does not name a file");
   }

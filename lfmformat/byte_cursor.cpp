@@ -11,14 +11,13 @@ bool checkedMul(uint64_t a, uint64_t b, uint64_t* out) { return !__builtin_mul_o
 bool checkedAdd(uint64_t a, uint64_t b, uint64_t* out) { return !__builtin_add_overflow(a, b, out); }
 
 Status ByteReader::error(std::string_view field, const std::string& what) const {
-  return invalidData(context_ + " at offset " + std::to_string(fileOffset()) + ": " + std::string(field) + ": " +
-                     what);
+  return invalidData(context_ + " at offset " + std::to_string(fileOffset()) + ": " + std::string(field) + ": " + what);
 }
 
 Status ByteReader::need(std::string_view field, uint64_t size) const {
   if (size > remaining())
-    return error(field, "needs " + std::to_string(size) + " bytes, only " + std::to_string(remaining()) +
-                            " left in " + context_);
+    return error(field, "needs " + std::to_string(size) + " bytes, only " + std::to_string(remaining()) + " left in " +
+                            context_);
   return Status::ok();
 }
 
@@ -68,8 +67,8 @@ Status ByteReader::skip(std::string_view field, uint64_t size) {
 
 Status ByteReader::seek(std::string_view field, uint64_t position) {
   if (position > bytes_.size())
-    return error(field, "position " + std::to_string(position) + " is past the end (" +
-                            std::to_string(bytes_.size()) + " bytes)");
+    return error(field, "position " + std::to_string(position) + " is past the end (" + std::to_string(bytes_.size()) +
+                            " bytes)");
   position_ = position;
   return Status::ok();
 }

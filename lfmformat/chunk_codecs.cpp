@@ -60,8 +60,8 @@ Status readEnum(ByteReader& in, const char* field, uint32_t first, uint32_t coun
 Status readRange(ByteReader& in, const char* field, uint32_t lo, uint32_t hi, uint32_t* out) {
   LFM_RETURN_IF_ERROR(in.readU32(field, out));
   if (*out < lo || *out > hi)
-    return in.error(field, "is " + std::to_string(*out) + ", expected " + std::to_string(lo) + " … " +
-                               std::to_string(hi));
+    return in.error(field,
+                    "is " + std::to_string(*out) + ", expected " + std::to_string(lo) + " … " + std::to_string(hi));
   return Status::ok();
 }
 
@@ -186,8 +186,7 @@ Status decodeTerms(ByteReader& in, const ChunkDecodeContext& ctx, std::vector<Te
     LFM_RETURN_IF_ERROR(readEnum(in, "view_parameterisation", 0, 2, &t.view_parameterisation));
     LFM_RETURN_IF_ERROR(readEnum(in, "view_projection", 0, 3, &t.view_projection));
     LFM_RETURN_IF_ERROR(readRange(in, "view_resolution", 1, layout::kMaxMapResolution, &t.view_resolution));
-    LFM_RETURN_IF_ERROR(
-        readRange(in, "surface_resolution", 1, layout::kMaxMapResolution, &t.surface_resolution));
+    LFM_RETURN_IF_ERROR(readRange(in, "surface_resolution", 1, layout::kMaxMapResolution, &t.surface_resolution));
     LFM_RETURN_IF_ERROR(in.readReservedU32("reserved", ctx.newer_minor));
     LFM_RETURN_IF_ERROR(readScaleBias(in, "surface scale/bias", &t.surface));
     LFM_RETURN_IF_ERROR(readScaleBias(in, "view scale/bias", &t.view));

@@ -7,10 +7,10 @@ namespace lfm {
 
 enum ExitCode : int {
   kExitOk = 0,
-  kExitInternal = 1,   // a bug or an unexpected library failure
-  kExitUsage = 2,      // bad command-line arguments
-  kExitBadInput = 3,   // an input file is invalid, corrupt or unsupported
-  kExitIoError = 4,    // a file could not be read or written (an existing output is left untouched)
+  kExitInternal = 1,  // a bug or an unexpected library failure
+  kExitUsage = 2,     // bad command-line arguments
+  kExitBadInput = 3,  // an input file is invalid, corrupt or unsupported
+  kExitIoError = 4,   // a file could not be read or written (an existing output is left untouched)
 };
 
 inline int exitCodeFor(const Status& status) {

@@ -2,8 +2,8 @@
 
 #include <draco/attributes/attribute_quantization_transform.h>
 #include <draco/compression/decode.h>
-#include <draco/core/quantization_utils.h>
 #include <draco/compression/encode.h>
+#include <draco/core/quantization_utils.h>
 #include <draco/mesh/mesh.h>
 
 #include <algorithm>
@@ -77,7 +77,7 @@ Status preparePositions(const draco::Mesh& mesh, ByteReader& in, uint32_t header
   }
   if (stream_bits != header_bits)
     return in.error("position_quantization_bits", std::to_string(header_bits) + ", but the Draco stream has " +
-                                                     std::to_string(stream_bits) + " (0 = lossless)");
+                                                      std::to_string(stream_bits) + " (0 = lossless)");
   return Status::ok();
 }
 
@@ -146,12 +146,12 @@ Status decodeGeometry(ByteReader& in, const ChunkDecodeContext& ctx, Geometry* o
   uint64_t draco_size = 0;
   LFM_RETURN_IF_ERROR(in.readU32("vertex_count", &vertex_count));
   if (vertex_count < 1 || vertex_count > layout::kMaxVertices)
-    return in.error("vertex_count", std::to_string(vertex_count) + ", expected 1 … " +
-                                        std::to_string(layout::kMaxVertices));
+    return in.error("vertex_count",
+                    std::to_string(vertex_count) + ", expected 1 … " + std::to_string(layout::kMaxVertices));
   LFM_RETURN_IF_ERROR(in.readU32("triangle_count", &triangle_count));
   if (triangle_count < 1 || triangle_count > layout::kMaxTriangles)
-    return in.error("triangle_count", std::to_string(triangle_count) + ", expected 1 … " +
-                                          std::to_string(layout::kMaxTriangles));
+    return in.error("triangle_count",
+                    std::to_string(triangle_count) + ", expected 1 … " + std::to_string(layout::kMaxTriangles));
   LFM_RETURN_IF_ERROR(in.readU32("encoding", &encoding));
   if (encoding != layout::kGeometryEncodingDracoSequential)
     return in.error("encoding", std::to_string(encoding) + ", expected 1 (Draco, sequential)");
@@ -162,8 +162,8 @@ Status decodeGeometry(ByteReader& in, const ChunkDecodeContext& ctx, Geometry* o
   LFM_RETURN_IF_ERROR(in.readReservedU32("reserved", ctx.newer_minor));
   LFM_RETURN_IF_ERROR(in.readReservedU32("reserved", ctx.newer_minor));
   if (draco_size != in.remaining() && !(ctx.newer_minor && draco_size < in.remaining()))
-    return in.error("draco_size", std::to_string(draco_size) + ", expected the " +
-                                      std::to_string(in.remaining()) + " bytes left in the chunk");
+    return in.error("draco_size", std::to_string(draco_size) + ", expected the " + std::to_string(in.remaining()) +
+                                      " bytes left in the chunk");
   std::span<const uint8_t> stream;
   uint64_t stream_offset = in.fileOffset();
   LFM_RETURN_IF_ERROR(in.readBytes("draco", draco_size, &stream));
@@ -174,8 +174,8 @@ Status decodeGeometry(ByteReader& in, const ChunkDecodeContext& ctx, Geometry* o
   decoder.SetSkipAttributeTransform(draco::GeometryAttribute::POSITION);
   auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
   if (!decoded.ok())
-    return invalidData("GEOM at offset " + std::to_string(stream_offset) + ": draco: " +
-                       decoded.status().error_msg_string());
+    return invalidData("GEOM at offset " + std::to_string(stream_offset) +
+                       ": draco: " + decoded.status().error_msg_string());
   std::unique_ptr<draco::Mesh> mesh = std::move(decoded).value();
   if (!mesh) return invalidData("GEOM at offset " + std::to_string(stream_offset) + ": draco: no mesh");
   return fromDracoMesh(*mesh, in, vertex_count, triangle_count, bits, out);

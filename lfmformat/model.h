@@ -16,8 +16,8 @@ struct Vec3 {
 };
 
 struct Geometry {
-  std::vector<float> positions;     // #V × 3, world space
-  std::vector<uint32_t> indices;    // #T × 3, counter-clockwise from the front, each < #V
+  std::vector<float> positions;             // #V × 3, world space
+  std::vector<uint32_t> indices;            // #T × 3, counter-clockwise from the front, each < #V
   uint32_t position_quantization_bits = 0;  // 0 = lossless; else Draco quantisation (lossy)
 
   uint32_t vertexCount() const { return static_cast<uint32_t>(positions.size() / 3); }
@@ -54,8 +54,8 @@ struct TermRecord {
   TermMethod method = TermMethod::Pca;
   ViewParameterisation view_parameterisation = ViewParameterisation::VertexFrame;
   ViewProjection view_projection = ViewProjection::OrthographicXY;
-  uint32_t view_resolution = 32;     // view maps are N × N
-  uint32_t surface_resolution = 8;   // texels along a triangle edge
+  uint32_t view_resolution = 32;    // view maps are N × N
+  uint32_t surface_resolution = 8;  // texels along a triangle edge
   ScaleBias surface;
   ScaleBias view;
   bool operator==(const TermRecord&) const = default;
@@ -70,8 +70,8 @@ struct Atlas {
   uint32_t width = 0, height = 0;
   uint32_t tile_width = 0, tile_height = 0;
   uint32_t tile_count = 0;
-  uint32_t gutter = 0;                 // padding texels on each side of a tile
-  std::vector<uint8_t> texels;         // exactly texelBytes(format, width, height)
+  uint32_t gutter = 0;                     // padding texels on each side of a tile
+  std::vector<uint8_t> texels;             // exactly texelBytes(format, width, height)
   std::vector<ScaleBias> tile_scale_bias;  // empty (use the term's) or tile_count entries
 
   uint32_t tileColumns() const { return tile_width ? width / tile_width : 0; }
@@ -88,15 +88,15 @@ struct TileRef {
 };
 
 struct LfmFile {
-  std::string metadata_json;              // META: UTF-8 JSON object text
-  Geometry geometry;                      // GEOM
-  std::vector<VertexFrame> frames;        // FRAM: #V
-  std::vector<Segment> segments;          // SEGM
-  std::vector<TermRecord> terms;          // TERM: K
-  std::vector<Atlas> atlases;             // ATLS, in atlas-id order
-  std::vector<TileRef> diffuse;           // DIFF: #T
-  std::vector<TileRef> surface_refs;      // SREF: K × #T × 3, [term][triangle][corner]
-  std::vector<TileRef> view_refs;         // VREF: K × #V, [term][vertex]
+  std::string metadata_json;          // META: UTF-8 JSON object text
+  Geometry geometry;                  // GEOM
+  std::vector<VertexFrame> frames;    // FRAM: #V
+  std::vector<Segment> segments;      // SEGM
+  std::vector<TermRecord> terms;      // TERM: K
+  std::vector<Atlas> atlases;         // ATLS, in atlas-id order
+  std::vector<TileRef> diffuse;       // DIFF: #T
+  std::vector<TileRef> surface_refs;  // SREF: K × #T × 3, [term][triangle][corner]
+  std::vector<TileRef> view_refs;     // VREF: K × #V, [term][vertex]
 
   const TileRef& surfaceRef(uint32_t term, uint32_t triangle, uint32_t corner) const {
     return surface_refs[(static_cast<size_t>(term) * geometry.triangleCount() + triangle) * 3 + corner];

@@ -17,8 +17,8 @@ namespace {
 
 Status headerError(const std::string& what) { return invalidData("header: " + what); }
 
-Status checkHeader(std::span<const uint8_t> file, const ReadOptions& options, FileDirectory* dir,
-                   uint32_t* entry_size, uint64_t* directory_offset, uint32_t* directory_crc) {
+Status checkHeader(std::span<const uint8_t> file, const ReadOptions& options, FileDirectory* dir, uint32_t* entry_size,
+                   uint64_t* directory_offset, uint32_t* directory_crc) {
   if (file.size() < layout::kHeaderSize)
     return headerError("file is " + std::to_string(file.size()) + " bytes, shorter than the 64-byte header");
   if (std::memcmp(file.data(), layout::kMagic.data(), layout::kMagic.size()) != 0)
@@ -114,8 +114,7 @@ struct Decoded {
   std::set<uint32_t> seen;
 };
 
-Status decodeChunk(const ChunkEntry& e, std::span<const uint8_t> payload, const ChunkDecodeContext& ctx,
-                   Decoded* d) {
+Status decodeChunk(const ChunkEntry& e, std::span<const uint8_t> payload, const ChunkDecodeContext& ctx, Decoded* d) {
   ByteReader in(payload, e.offset, e.typeName());
   LfmFile& f = d->file;
   if (e.type != layout::kTagAtlas && !d->seen.insert(e.type).second)

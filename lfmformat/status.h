@@ -44,7 +44,7 @@ inline Status ioError(std::string message) { return {StatusCode::IoError, std::m
 template <typename T>
 class [[nodiscard]] Result {
  public:
-  Result(T value) : value_(std::move(value)) {}  // NOLINT: implicit by design, like StatusOr
+  Result(T value) : value_(std::move(value)) {}          // NOLINT: implicit by design, like StatusOr
   Result(Status status) : status_(std::move(status)) {}  // NOLINT; status must not be ok
 
   bool isOk() const { return value_.has_value(); }
@@ -63,9 +63,9 @@ class [[nodiscard]] Result {
 #define LFM_CONCAT_INNER(a, b) a##b
 #define LFM_CONCAT(a, b) LFM_CONCAT_INNER(a, b)
 
-#define LFM_RETURN_IF_ERROR(expr)              \
-  do {                                         \
-    ::lfm::Status lfm_status_ = (expr);        \
+#define LFM_RETURN_IF_ERROR(expr)                \
+  do {                                           \
+    ::lfm::Status lfm_status_ = (expr);          \
     if (!lfm_status_.isOk()) return lfm_status_; \
   } while (false)
 

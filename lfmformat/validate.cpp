@@ -63,8 +63,8 @@ Status validateFrames(const LfmFile& f, const Place& place) {
     ok = ok && std::fabs(dot(fr.tangent, fr.bitangent)) <= tol && std::fabs(dot(fr.tangent, fr.normal)) <= tol &&
          std::fabs(dot(fr.bitangent, fr.normal)) <= tol && dot(cross(fr.tangent, fr.bitangent), fr.normal) > 0;
     if (!ok)
-      return invalidData(place.at("FRAM", base, layout::kTableHeaderSize + v * 36) + ": vertex " +
-                         std::to_string(v) + ": frame is not a right-handed orthonormal basis (tolerance 1e-3)");
+      return invalidData(place.at("FRAM", base, layout::kTableHeaderSize + v * 36) + ": vertex " + std::to_string(v) +
+                         ": frame is not a right-handed orthonormal basis (tolerance 1e-3)");
   }
   return Status::ok();
 }
@@ -138,9 +138,9 @@ Status validateTerms(const LfmFile& f, const Place& place) {
     return invalidData(place.at("TERM", place.offsets.terms, 0) + ": more than 64 terms");
   for (size_t k = 0; k < f.terms.size(); ++k) {
     const TermRecord& t = f.terms[k];
-    const std::string where = place.at("TERM", place.offsets.terms, layout::kTableHeaderSize +
-                                                                        k * layout::kTermRecordSize) +
-                              ": term " + std::to_string(k + 1);
+    const std::string where =
+        place.at("TERM", place.offsets.terms, layout::kTableHeaderSize + k * layout::kTermRecordSize) + ": term " +
+        std::to_string(k + 1);
     if (uint32_t(t.method) > 1 || uint32_t(t.view_parameterisation) > 1 || uint32_t(t.view_projection) > 2)
       return invalidData(where + ": method, view_parameterisation or view_projection out of range");
     if (t.view_resolution < 1 || t.view_resolution > layout::kMaxMapResolution || t.surface_resolution < 1 ||
@@ -184,8 +184,8 @@ Status validateAtlas(const Atlas& a, size_t index, const Place& place) {
       uint16_t h;
       std::memcpy(&h, &a.texels[i], 2);
       if (!isFiniteHalf(h))
-        return invalidData(place.at("ATLS", base, layout::kAtlasHeaderSize + i) + ": atlas " +
-                           std::to_string(index) + ": texel value is NaN or infinite");
+        return invalidData(place.at("ATLS", base, layout::kAtlasHeaderSize + i) + ": atlas " + std::to_string(index) +
+                           ": texel value is NaN or infinite");
     }
   }
   return Status::ok();
@@ -209,8 +209,8 @@ Status validateRefs(const LfmFile& f, const std::vector<TileRef>& refs, uint64_t
     if (a.usage != usage)
       return invalidData(where + ": atlas " + std::to_string(r.atlas) + " holds the wrong kind of map");
     if (r.tile >= a.tile_count)
-      return invalidData(where + ": tile " + std::to_string(r.tile) + " is not below atlas " +
-                         std::to_string(r.atlas) + "'s tile_count " + std::to_string(a.tile_count));
+      return invalidData(where + ": tile " + std::to_string(r.tile) + " is not below atlas " + std::to_string(r.atlas) +
+                         "'s tile_count " + std::to_string(a.tile_count));
   }
   return Status::ok();
 }
@@ -225,10 +225,9 @@ Status validateModel(const LfmFile& f, const ChunkOffsets& offsets) {
   for (size_t i = 0; i < f.atlases.size(); ++i) LFM_RETURN_IF_ERROR(validateAtlas(f.atlases[i], i, place));
   const uint64_t terms = f.terms.size(), triangles = f.geometry.triangleCount();
   if (!f.diffuse.empty())
-    LFM_RETURN_IF_ERROR(
-        validateRefs(f, f.diffuse, triangles, AtlasUsage::Diffuse, "DIFF", offsets.diffuse, place));
-  LFM_RETURN_IF_ERROR(validateRefs(f, f.surface_refs, terms * triangles * 3, AtlasUsage::Surface, "SREF",
-                                   offsets.surface_refs, place));
+    LFM_RETURN_IF_ERROR(validateRefs(f, f.diffuse, triangles, AtlasUsage::Diffuse, "DIFF", offsets.diffuse, place));
+  LFM_RETURN_IF_ERROR(
+      validateRefs(f, f.surface_refs, terms * triangles * 3, AtlasUsage::Surface, "SREF", offsets.surface_refs, place));
   LFM_RETURN_IF_ERROR(validateRefs(f, f.view_refs, terms * f.geometry.vertexCount(), AtlasUsage::View, "VREF",
                                    offsets.view_refs, place));
   return validateSegments(f, place);

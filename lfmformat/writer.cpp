@@ -33,12 +33,12 @@ Status encodeChunks(const LfmFile& f, std::vector<PendingChunk>* chunks) {
   ByteWriter geometry;
   LFM_RETURN_IF_ERROR(encodeGeometry(f.geometry, geometry));
   chunks->push_back({layout::kTagGeometry, true, std::move(geometry.buffer())});
-  if (!f.frames.empty())
-    addChunk(*chunks, layout::kTagFrames, true, [&](ByteWriter& w) { encodeFrames(f.frames, w); });
+  if (!f.frames.empty()) addChunk(*chunks, layout::kTagFrames, true, [&](ByteWriter& w) { encodeFrames(f.frames, w); });
   if (!f.segments.empty())
     addChunk(*chunks, layout::kTagSegments, true, [&](ByteWriter& w) { encodeSegments(f.segments, w); });
   if (!f.diffuse.empty())
-    addChunk(*chunks, layout::kTagDiffuse, true, [&](ByteWriter& w) { encodeTileRefTable(triangles, 0, f.diffuse, w); });
+    addChunk(*chunks, layout::kTagDiffuse, true,
+             [&](ByteWriter& w) { encodeTileRefTable(triangles, 0, f.diffuse, w); });
   if (!f.terms.empty()) {
     addChunk(*chunks, layout::kTagTerms, true, [&](ByteWriter& w) { encodeTerms(f.terms, w); });
     addChunk(*chunks, layout::kTagSurfaceRefs, true,
@@ -51,7 +51,9 @@ Status encodeChunks(const LfmFile& f, std::vector<PendingChunk>* chunks) {
   return Status::ok();
 }
 
-uint64_t alignUp(uint64_t v) { return (v + layout::kChunkAlignment - 1) / layout::kChunkAlignment * layout::kChunkAlignment; }
+uint64_t alignUp(uint64_t v) {
+  return (v + layout::kChunkAlignment - 1) / layout::kChunkAlignment * layout::kChunkAlignment;
+}
 
 }  // namespace
 
@@ -89,8 +91,7 @@ Result<std::vector<uint8_t>> serializeLfm(const LfmFile& file, const WriteOption
   storeU32(&out[layout::kOffChunkCount], uint32_t(chunks.size()));
   storeU64(&out[layout::kOffDirectoryOffset], directory_offset);
   storeU64(&out[layout::kOffFileSize], end);
-  storeU32(&out[layout::kOffDirectoryCrc],
-           crc32({out.data() + directory_offset, chunks.size() * layout::kEntrySize}));
+  storeU32(&out[layout::kOffDirectoryCrc], crc32({out.data() + directory_offset, chunks.size() * layout::kEntrySize}));
   storeU32(&out[layout::kOffHeaderCrc], crc32({out.data(), layout::kOffHeaderCrc}));
   return out;
 }

@@ -32,9 +32,12 @@ json chunkTable(const FileDirectory& dir) {
 json modelSummary(const LfmFile& f) {
   uint64_t texel_bytes = 0;
   for (const Atlas& a : f.atlases) texel_bytes += a.texels.size();
-  return {{"vertices", f.geometry.vertexCount()}, {"triangles", f.geometry.triangleCount()},
-          {"terms", f.terms.size()},              {"segments", f.segments.size()},
-          {"atlases", f.atlases.size()},          {"atlas_texel_bytes", texel_bytes},
+  return {{"vertices", f.geometry.vertexCount()},
+          {"triangles", f.geometry.triangleCount()},
+          {"terms", f.terms.size()},
+          {"segments", f.segments.size()},
+          {"atlases", f.atlases.size()},
+          {"atlas_texel_bytes", texel_bytes},
           {"has_diffuse", !f.diffuse.empty()}};
 }
 
@@ -80,8 +83,10 @@ int runLfmInfo(const std::string& path, const InfoOptions& options, std::ostream
   json summary;
   if (options.validate && failure.isOk()) {
     Result<LfmFile> model = readLfm(bytes.value());
-    if (model.isOk()) summary = modelSummary(model.value());
-    else failure = model.status();
+    if (model.isOk())
+      summary = modelSummary(model.value());
+    else
+      failure = model.status();
   }
   if (options.json) {
     json report = {{"file", path},
@@ -91,8 +96,10 @@ int runLfmInfo(const std::string& path, const InfoOptions& options, std::ostream
                    {"metadata", meta}};
     if (options.validate) {
       report["valid"] = failure.isOk();
-      if (failure.isOk()) report["summary"] = summary;
-      else report["error"] = failure.message();
+      if (failure.isOk())
+        report["summary"] = summary;
+      else
+        report["error"] = failure.message();
     }
     out << report.dump(2) << "\n";
   } else {

@@ -75,8 +75,8 @@ mode_t permissionsOf(const fs::path& path) {
 // The contract is "old or new, never a mix"; this implementation also promises which one: the old bytes
 // until the rename step has succeeded. Byte-compares rather than EXPECT_EQ on vectors, so a failure does
 // not print megabytes.
-void expectOldOrNew(const fs::path& path, const std::vector<uint8_t>& old_bytes,
-                    const std::vector<uint8_t>& new_bytes, int step, int rename_step) {
+void expectOldOrNew(const fs::path& path, const std::vector<uint8_t>& old_bytes, const std::vector<uint8_t>& new_bytes,
+                    int step, int rename_step) {
   const std::vector<uint8_t> actual = readFile(path);
   EXPECT_TRUE(actual == old_bytes || actual == new_bytes)
       << "step " << step << ": target has " << actual.size() << " bytes, a mix of old (" << old_bytes.size()

@@ -39,9 +39,9 @@ Geometry awkwardMesh() {
     g.positions.insert(g.positions.end(), {g.positions[i * 3], g.positions[i * 3 + 1], g.positions[i * 3 + 2]});
   for (int t = 0; t < 80; ++t)
     g.indices.insert(g.indices.end(), {uint32_t(rng() % 59), uint32_t(rng() % 59), uint32_t(rng() % 59)});
-  g.indices.insert(g.indices.end(), {4, 4, 4});     // fully degenerate
-  g.indices.insert(g.indices.end(), {1, 51, 2});    // 51 duplicates 1's position
-  return g;  // vertex 59 is never referenced
+  g.indices.insert(g.indices.end(), {4, 4, 4});   // fully degenerate
+  g.indices.insert(g.indices.end(), {1, 51, 2});  // 51 duplicates 1's position
+  return g;                                       // vertex 59 is never referenced
 }
 
 TEST(GeometryCodec, LosslessRoundTripKeepsVertexAndTriangleOrder) {

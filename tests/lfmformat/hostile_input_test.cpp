@@ -136,7 +136,9 @@ std::vector<Field> sizeFields(const std::vector<uint8_t>& file) {
   for (const lfm::test::RawChunk& c : lfm::test::rawChunks(file)) {
     fields.push_back({"entry offset", c.entry_offset + L::kEntOffOffset, true});
     fields.push_back({"entry size", c.entry_offset + L::kEntOffSize, true});
-    auto body = [&](const char* name, uint64_t at, bool wide = false) { fields.push_back({name, c.offset + at, wide}); };
+    auto body = [&](const char* name, uint64_t at, bool wide = false) {
+      fields.push_back({name, c.offset + at, wide});
+    };
     switch (c.type) {
       case kTagGeometry: body("vertex_count", 0), body("triangle_count", 4), body("draco_size", 16, true); break;
       case kTagFrames: body("frames vertex_count", 0); break;
@@ -168,10 +170,14 @@ TEST(HostileInput, HostileSizesAreRejectedBeforeAllocating) {
       std::vector<uint8_t> bad = file;
       uint64_t original = field.is_u64 ? lfm::loadU64(&bad[field.offset]) : lfm::loadU32(&bad[field.offset]);
       if (value == original) continue;
-      if (field.is_u64) lfm::test::patchU64(bad, field.offset, value);
-      else lfm::test::patchU32(bad, field.offset, uint32_t(value));
-      if (field.offset < lfm::layout::kHeaderSize) lfm::test::resealHeader(bad);
-      else lfm::test::resealChecksums(bad);
+      if (field.is_u64)
+        lfm::test::patchU64(bad, field.offset, value);
+      else
+        lfm::test::patchU32(bad, field.offset, uint32_t(value));
+      if (field.offset < lfm::layout::kHeaderSize)
+        lfm::test::resealHeader(bad);
+      else
+        lfm::test::resealChecksums(bad);
       const AllocationReport r = readTracked(bad);
       EXPECT_FALSE(r.ok) << field.name << " = " << value;
       // The honest file's own reading is the yardstick: a hostile count may not make the reader

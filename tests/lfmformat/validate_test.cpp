@@ -57,8 +57,7 @@ TEST(Validate, TermsAndAtlases) {
   expectRejected([](LfmFile& f) { f.atlases[0].gutter = 2; }, "gutter 2");
   expectRejected([](LfmFile& f) { f.atlases[0].texels.pop_back(); }, "texel bytes, expected 1024");
   expectRejected([](LfmFile& f) { f.atlases[1].tile_scale_bias.pop_back(); }, "0 or tile_count");
-  expectRejected([](LfmFile& f) { f.atlases[2].texels[10] = 0x00, f.atlases[2].texels[11] = 0x7C; },
-                 "NaN or infinite");
+  expectRejected([](LfmFile& f) { f.atlases[2].texels[10] = 0x00, f.atlases[2].texels[11] = 0x7C; }, "NaN or infinite");
 }
 
 TEST(Validate, TileReferences) {
