@@ -60,7 +60,9 @@ inline constexpr uint32_t kGeometryHeaderSize = 32;
 inline constexpr uint32_t kGeometryEncodingDracoSequential = 1;
 inline constexpr uint32_t kMaxVertices = 1u << 26;
 inline constexpr uint32_t kMaxTriangles = 1u << 26;
-inline constexpr uint32_t kMaxQuantizationBits = 30;
+// Finer grids than this are below float32 resolution for typical coordinates, and re-quantising
+// decoded positions would then drift them by an ulp on every re-save.
+inline constexpr uint32_t kMaxQuantizationBits = 20;
 inline constexpr uint32_t kFrameFloats = 9;
 inline constexpr uint32_t kSegmentRecordSize = 40;
 inline constexpr uint32_t kTermRecordSize = 72;

@@ -85,7 +85,7 @@ TEST(GeometryCodec, RejectsGarbageStreamAndBadHeaderFields) {
   std::vector<uint8_t> body = encode(awkwardMesh());
   struct Case {
     uint32_t offset, value;
-  } cases[] = {{0, 0}, {4, 0}, {8, 2}, {12, 31}, {24, 1}};
+  } cases[] = {{0, 0}, {4, 0}, {8, 2}, {12, 21}, {24, 1}};
   for (const Case& c : cases) {
     std::vector<uint8_t> bad = body;
     lfm::storeU32(&bad[c.offset], c.value);

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <random>
 
 #include "lfm_test_files.h"
 #include "lfmformat/layout.h"
@@ -113,6 +114,28 @@ TEST(Writer, RefusesAnInvalidModel) {
   ASSERT_FALSE(bytes.isOk());
   EXPECT_NE(bytes.status().message().find("SREF"), std::string::npos) << bytes.status().message();
   EXPECT_NE(bytes.status().message().find("tile 999"), std::string::npos) << bytes.status().message();
+}
+
+}  // namespace
+
+namespace {
+
+// Quantised geometry is lossy once; after that, read → write → read must be the identity, or
+// every re-save of a file would drift its vertices. Checked at every allowed bit depth on a mesh
+// with irregular coordinates off the origin.
+TEST(RoundTrip, QuantisedGeometryIsStableAfterTheFirstWrite) {
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<float> coordinate(-0.7f, 2.3f);
+  LfmFile model = lfm::test::minimalLfm();
+  for (float& p : model.geometry.positions) p = coordinate(rng);
+  for (uint32_t bits = 1; bits <= lfm::layout::kMaxQuantizationBits; ++bits) {
+    model.geometry.position_quantization_bits = bits;
+    lfm::Result<LfmFile> first = lfm::readLfm(lfm::test::bytesOf(model));
+    ASSERT_TRUE(first.isOk()) << bits << ": " << first.status().toString();
+    lfm::Result<LfmFile> second = lfm::readLfm(lfm::test::bytesOf(first.value()));
+    ASSERT_TRUE(second.isOk()) << bits << ": " << second.status().toString();
+    EXPECT_TRUE(second.value() == first.value()) << bits << " bits";
+  }
 }
 
 }  // namespace
