@@ -122,6 +122,19 @@ Status fromDracoMesh(const draco::Mesh& mesh, ByteReader& in, uint32_t vertex_co
 
 }  // namespace
 
+// Largest distance a decoded vertex may lie from the one encoded: none when lossless, else the
+// 1.5 quantisation steps that validate.cpp allows for segment bounds.
+static float allowedPositionError(const Geometry& g) {
+  if (g.position_quantization_bits == 0) return 0;
+  float lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  for (size_t i = 0; i < g.positions.size(); ++i) {
+    lo[i % 3] = std::min(lo[i % 3], g.positions[i]);
+    hi[i % 3] = std::max(hi[i % 3], g.positions[i]);
+  }
+  const float extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+  return 1.5f * extent / float((1u << g.position_quantization_bits) - 1);
+}
+
 Status encodeGeometry(const Geometry& g, ByteWriter& out) {
   std::unique_ptr<draco::Mesh> mesh = toDracoMesh(g);
   draco::Encoder encoder;
@@ -131,13 +144,29 @@ Status encodeGeometry(const Geometry& g, ByteWriter& out) {
   draco::EncoderBuffer buffer;
   draco::Status status = encoder.EncodeMeshToBuffer(*mesh, &buffer);
   if (!status.ok()) return {StatusCode::Internal, std::string("GEOM: Draco encoding failed: ") + status.error_msg()};
-  out.u32(g.vertexCount());
-  out.u32(g.triangleCount());
-  out.u32(layout::kGeometryEncodingDracoSequential);
-  out.u32(g.position_quantization_bits);
-  out.u64(buffer.size());
-  out.zeros(8);
-  out.bytes({reinterpret_cast<const uint8_t*>(buffer.data()), buffer.size()});
+  ByteWriter body;
+  body.u32(g.vertexCount());
+  body.u32(g.triangleCount());
+  body.u32(layout::kGeometryEncodingDracoSequential);
+  body.u32(g.position_quantization_bits);
+  body.u64(buffer.size());
+  body.zeros(8);
+  body.bytes({reinterpret_cast<const uint8_t*>(buffer.data()), buffer.size()});
+
+  // Draco's quantiser breaks down on extreme coordinates (ranges near the float minimum), so the
+  // writer decodes what it wrote rather than trust it: a file never holds other positions than
+  // the ones it was given, within the stated precision.
+  Geometry decoded;
+  ByteReader check(body.buffer(), 0, "GEOM");
+  LFM_RETURN_IF_ERROR(decodeGeometry(check, {}, &decoded));
+  const float allowed = allowedPositionError(g);
+  for (size_t i = 0; i < g.positions.size(); ++i)
+    if (!(std::fabs(decoded.positions[i] - g.positions[i]) <= allowed))
+      return {StatusCode::Unsupported, "GEOM: Draco cannot store vertex " + std::to_string(i / 3) + " at " +
+                                           std::to_string(g.position_quantization_bits) +
+                                           "-bit precision; write positions lossless (0 bits) instead"};
+  if (decoded.indices != g.indices) return {StatusCode::Internal, "GEOM: Draco changed the triangle order"};
+  out.bytes(body.buffer());
   return Status::ok();
 }
 

@@ -9,6 +9,7 @@ function(lfm_add_test_suite name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} lfm_warnings GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE LFM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -23,6 +24,8 @@ lfm_add_test_suite(lfmformat_tests
     lfmformat/validate_test.cpp
     lfmformat/versioning_test.cpp
     lfmformat/lfm_test_files.cpp
+    fuzz/fuzz_lfm_reader.cpp
+    fuzz/fuzz_regressions_test.cpp
   LIBS lfmformat offline ZLIB::ZLIB
   LABELS cpu)
 

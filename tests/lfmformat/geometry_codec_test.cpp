@@ -6,6 +6,7 @@
 #include <random>
 
 #include "lfmformat/layout.h"
+#include "lfmformat/reader.h"
 
 namespace {
 
@@ -122,6 +123,34 @@ TEST(GeometryCodec, HeaderQuantisationMustMatchTheStream) {
     ASSERT_FALSE(status.isOk()) << "claimed " << c.claimed;
     EXPECT_NE(status.message().find("but the Draco stream has"), std::string::npos) << status.message();
   }
+}
+
+}  // namespace
+
+namespace {
+
+// Found by the fuzzer (tests/fuzz/regressions/quantised_tiny_range.bin): a quantised stream with
+// positions near 1e-37, which Draco re-encodes 10^4 times off. The reader may accept the file;
+// the writer must notice that it cannot store those positions and refuse.
+TEST(GeometryCodec, WriterRefusesQuantisationDracoCannotHonour) {
+  lfm::Result<std::vector<uint8_t>> input =
+      lfm::readFileBytes(std::string(LFM_TEST_DATA_DIR) + "/fuzz/regressions/quantised_tiny_range.bin");
+  ASSERT_TRUE(input.isOk()) << input.status().toString();
+  lfm::ReadOptions options;
+  options.verify_checksums = (input.value()[0] & 1) == 0;  // the harness's mode byte
+  lfm::Result<lfm::LfmFile> model = lfm::readLfm(std::span<const uint8_t>(input.value()).subspan(1), options);
+  ASSERT_TRUE(model.isOk()) << model.status().toString();
+  Geometry g = model.value().geometry;
+  ASSERT_GT(g.position_quantization_bits, 0u);
+  ByteWriter w;
+  lfm::Status status = lfm::encodeGeometry(g, w);
+  ASSERT_FALSE(status.isOk());
+  EXPECT_EQ(status.code(), lfm::StatusCode::Unsupported);
+  EXPECT_NE(status.message().find("lossless"), std::string::npos) << status.message();
+  g.position_quantization_bits = 0;  // lossless keeps even these exactly
+  lfm::Status lossless;
+  EXPECT_EQ(decode(encode(g), &lossless), g);
+  EXPECT_TRUE(lossless.isOk());
 }
 
 }  // namespace

@@ -26,18 +26,30 @@ std::atomic<size_t> g_total{0};
 // GCC 12 flags free() in a replaced operator delete as a mismatch; that pairing is the point.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t n) {
+static void* trackedAllocate(std::size_t n) {
   if (g_tracking.load(std::memory_order_relaxed)) {
     g_total += n;
     size_t previous = g_largest.load();
     while (n > previous && !g_largest.compare_exchange_weak(previous, n)) {
     }
   }
-  if (void* p = std::malloc(n ? n : 1)) return p;
+  return std::malloc(n ? n : 1);
+}
+// Every plain and array form is replaced, so that no allocation comes from a sanitizer's own
+// operator new and is then released here with free() (ASan reports that mismatch).
+void* operator new(std::size_t n) {
+  if (void* p = trackedAllocate(n)) return p;
   throw std::bad_alloc();
 }
+void* operator new[](std::size_t n) { return operator new(n); }
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept { return trackedAllocate(n); }
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { return trackedAllocate(n); }
 void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
 #pragma GCC diagnostic pop
 
 namespace {
