@@ -30,6 +30,19 @@ endif()
 
 find_package(draco CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
+find_package(TinyGLTF CONFIG REQUIRED)
+find_package(OpenImageIO CONFIG REQUIRED)
+# Debian 12's OpenImageIO config lists /usr/include/opencv4 although nothing we use needs OpenCV;
+# drop include folders that do not exist rather than install OpenCV's headers.
+get_target_property(oiio_includes OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
+set(oiio_existing_includes)
+foreach(dir IN LISTS oiio_includes)
+  if(EXISTS "${dir}")
+    list(APPEND oiio_existing_includes "${dir}")
+  endif()
+endforeach()
+set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${oiio_existing_includes}")
+find_package(embree 3 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(lfmformat)

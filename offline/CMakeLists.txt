@@ -1,14 +1,35 @@
-
-# Conversion stages (later issues) and the built-in sample model.
+# Conversion stages and command-line tools. Capture inputs: mesh_*, cameras_*, image;
+# ground-truth capture generator: synth_*, camera_layouts; the built-in sample .lfm.
 add_library(offline STATIC
+  camera.cpp
+  camera_layouts.cpp
+  cameras_colmap.cpp
+  cameras_nerf.cpp
+  image.cpp
   lfminfo_report.cpp
+  mesh_cleanup.cpp
+  mesh_gltf.cpp
+  mesh_loader.cpp
+  mesh_obj.cpp
+  mesh_ply.cpp
   sample_lfm.cpp
+  synth_dataset.cpp
+  synth_environment.cpp
+  synth_materials.cpp
+  synth_raytracer.cpp
+  synth_scenes.cpp
 )
 target_include_directories(offline PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(offline PUBLIC lfmformat lfm_warnings PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(offline
+  PUBLIC lfmformat lfm_warnings
+  PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO embree draco::draco
+          Threads::Threads)
 
 add_executable(lfminfo lfminfo_main.cpp)
 target_link_libraries(lfminfo PRIVATE offline lfm_warnings)
 
 add_executable(lfmsample lfmsample_main.cpp)
 target_link_libraries(lfmsample PRIVATE offline lfm_warnings)
+
+add_executable(lfmsynth lfmsynth_main.cpp)
+target_link_libraries(lfmsynth PRIVATE offline lfm_warnings)

@@ -11,8 +11,8 @@ packages=(
   # shaders and Vulkan (renderer, app, tests on lavapipe)
   glslang-tools glslang-dev spirv-tools libvulkan-dev vulkan-validationlayers mesa-vulkan-drivers
   libglfw3-dev libglm-dev xvfb
-  # converter (offline)
-  libtinygltf-dev libopenimageio-dev libembree-dev libmeshoptimizer-dev libeigen3-dev libsquish-dev libstb-dev
+  # converter (offline); openimageio-tools because OpenImageIO's CMake config checks its tools exist
+  libtinygltf-dev libopenimageio-dev openimageio-tools libembree-dev libmeshoptimizer-dev libeigen3-dev libsquish-dev libstb-dev
   # tests and fuzzing
   libgtest-dev clang-14 libclang-rt-14-dev libfuzzer-14-dev
 )

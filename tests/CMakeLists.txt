@@ -35,12 +35,25 @@ lfm_add_test_suite(renderer_tests
   LABELS cpu)
 
 lfm_add_test_suite(offline_tests
-  SOURCES offline/lfminfo_test.cpp
-  LIBS offline nlohmann_json::nlohmann_json
+  SOURCES
+    offline/camera_layouts_test.cpp
+    offline/camera_test.cpp
+    offline/cameras_colmap_test.cpp
+    offline/cameras_nerf_test.cpp
+    offline/image_test.cpp
+    offline/lfminfo_test.cpp
+    offline/mesh_cleanup_test.cpp
+    offline/mesh_gltf_test.cpp
+    offline/mesh_loader_test.cpp
+    offline/synth_dataset_test.cpp
+    offline/synth_materials_test.cpp
+    offline/synth_raytracer_test.cpp
+  LIBS offline nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO
   LABELS cpu)
 target_compile_definitions(offline_tests PRIVATE
-  LFMINFO_PATH="$<TARGET_FILE:lfminfo>" LFMSAMPLE_PATH="$<TARGET_FILE:lfmsample>")
-add_dependencies(offline_tests lfminfo lfmsample)
+  LFMINFO_PATH="$<TARGET_FILE:lfminfo>" LFMSAMPLE_PATH="$<TARGET_FILE:lfmsample>"
+  LFMSYNTH_PATH="$<TARGET_FILE:lfmsynth>")
+add_dependencies(offline_tests lfminfo lfmsample lfmsynth)
 
 if(LFM_FUZZ)
   add_subdirectory(fuzz)

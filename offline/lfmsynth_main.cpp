@@ -1,0 +1,2 @@
+// lfmsynth: placeholder until the generator lands.
+int main() { return 1; }

@@ -1,0 +1,1 @@
+// Filled in by the capture-inputs work (issue 3).

@@ -1,0 +1,1 @@
+// Tests arrive with the capture-inputs work (issue 3).
