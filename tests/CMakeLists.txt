@@ -58,3 +58,7 @@ add_dependencies(offline_tests lfminfo lfmsample lfmsynth)
 if(LFM_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# Hand-run benchmark of the container code (not a test).
+add_executable(lfm_io_bench bench/lfm_io_bench.cpp)
+target_link_libraries(lfm_io_bench PRIVATE lfmformat lfm_warnings)
