@@ -107,19 +107,48 @@ Status readEntries(std::span<const uint8_t> file, const ReadOptions& options, ui
   return checkZeros(file, previous_end, file.size(), "after the last chunk");
 }
 
+// The counts a DIFF, SREF or VREF header declares, checked against GEOM and TERM once all
+// chunks are in (a product check alone would let (2 terms, 8 triangles) pass as (8, 2)).
+struct DeclaredCounts {
+  uint32_t first = 0, second = 0;
+};
+
 // Decoded chunks and where they were, gathered before the cross-chunk checks.
 struct Decoded {
   LfmFile file;
   ChunkOffsets offsets;
   std::set<uint32_t> seen;
+  DeclaredCounts diffuse, surface_refs, view_refs;
 };
+
+Status expectCount(const char* chunk, uint64_t offset, const char* field, uint32_t declared, uint64_t expected) {
+  if (declared == expected) return Status::ok();
+  return invalidData(std::string(chunk) + " at offset " + std::to_string(offset) + ": " + field + " " +
+                     std::to_string(declared) + ", expected " + std::to_string(expected));
+}
+
+Status checkDeclaredCounts(const Decoded& d) {
+  const LfmFile& f = d.file;
+  const ChunkOffsets& o = d.offsets;
+  const uint32_t triangles = f.geometry.triangleCount(), vertices = f.geometry.vertexCount();
+  if (d.seen.count(layout::kTagDiffuse))
+    LFM_RETURN_IF_ERROR(expectCount("DIFF", o.diffuse, "triangle_count", d.diffuse.first, triangles));
+  if (d.seen.count(layout::kTagSurfaceRefs)) {
+    LFM_RETURN_IF_ERROR(expectCount("SREF", o.surface_refs, "term_count", d.surface_refs.first, f.terms.size()));
+    LFM_RETURN_IF_ERROR(expectCount("SREF", o.surface_refs + 4, "triangle_count", d.surface_refs.second, triangles));
+  }
+  if (d.seen.count(layout::kTagViewRefs)) {
+    LFM_RETURN_IF_ERROR(expectCount("VREF", o.view_refs, "term_count", d.view_refs.first, f.terms.size()));
+    LFM_RETURN_IF_ERROR(expectCount("VREF", o.view_refs + 4, "vertex_count", d.view_refs.second, vertices));
+  }
+  return Status::ok();
+}
 
 Status decodeChunk(const ChunkEntry& e, std::span<const uint8_t> payload, const ChunkDecodeContext& ctx, Decoded* d) {
   ByteReader in(payload, e.offset, e.typeName());
   LfmFile& f = d->file;
   if (e.type != layout::kTagAtlas && !d->seen.insert(e.type).second)
     return in.error("type", "chunk " + e.typeName() + " appears twice; expected at most once");
-  uint32_t first = 0, second = 0;
   switch (e.type) {
     case layout::kTagMeta: return decodeMeta(in, ctx, &f.metadata_json);
     case layout::kTagGeometry: d->offsets.geometry = e.offset; return decodeGeometry(in, ctx, &f.geometry);
@@ -132,13 +161,16 @@ Status decodeChunk(const ChunkEntry& e, std::span<const uint8_t> payload, const 
       return decodeAtlas(in, ctx, &f.atlases.back());
     case layout::kTagDiffuse:
       d->offsets.diffuse = e.offset;
-      return decodeTileRefTable(in, ctx, {"triangle_count", nullptr, 1}, &first, &second, &f.diffuse);
+      return decodeTileRefTable(in, ctx, {"triangle_count", nullptr, 1}, &d->diffuse.first, &d->diffuse.second,
+                                &f.diffuse);
     case layout::kTagSurfaceRefs:
       d->offsets.surface_refs = e.offset;
-      return decodeTileRefTable(in, ctx, {"term_count", "triangle_count", 3}, &first, &second, &f.surface_refs);
+      return decodeTileRefTable(in, ctx, {"term_count", "triangle_count", 3}, &d->surface_refs.first,
+                                &d->surface_refs.second, &f.surface_refs);
     case layout::kTagViewRefs:
       d->offsets.view_refs = e.offset;
-      return decodeTileRefTable(in, ctx, {"term_count", "vertex_count", 1}, &first, &second, &f.view_refs);
+      return decodeTileRefTable(in, ctx, {"term_count", "vertex_count", 1}, &d->view_refs.first, &d->view_refs.second,
+                                &f.view_refs);
     default:
       if (e.required())
         return {StatusCode::Unsupported, "chunk " + e.typeName() + " at offset " + std::to_string(e.offset) +
@@ -186,6 +218,7 @@ Result<LfmFile> readLfm(std::span<const uint8_t> file, const ReadOptions& option
     LFM_RETURN_IF_ERROR(decodeChunk(e, payload, ctx, &d));
   }
   if (!d.seen.count(layout::kTagGeometry)) return invalidData("file has no GEOM chunk; every .lfm needs geometry");
+  LFM_RETURN_IF_ERROR(checkDeclaredCounts(d));
   LFM_RETURN_IF_ERROR(validateModel(d.file, d.offsets));
   return std::move(d.file);
 }

@@ -131,6 +131,24 @@ TEST(HostileInput, CorruptionMessagesNameChunkAndOffset) {
       << r.status().message();
 }
 
+// Table headers whose counts multiply to the right size but name the wrong shape are caught.
+TEST(HostileInput, TableCountsMustMatchGeometryAndTerms) {
+  const std::vector<uint8_t> file = lfm::test::bytesOf(lfm::makeSampleLfm());
+  struct Case {
+    uint32_t type, first, second;
+  } cases[] = {{kTagSurfaceRefs, 8, 2}, {kTagViewRefs, 6, 2}, {kTagViewRefs, 1, 12}};
+  for (const Case& c : cases) {
+    std::vector<uint8_t> bad = file;
+    const lfm::test::RawChunk chunk = lfm::test::rawChunk(bad, c.type);
+    lfm::test::patchU32(bad, chunk.offset, c.first);
+    lfm::test::patchU32(bad, chunk.offset + 4, c.second);
+    lfm::test::resealChecksums(bad);
+    lfm::Result<lfm::LfmFile> r = lfm::readLfm(bad);
+    ASSERT_FALSE(r.isOk()) << c.first << " x " << c.second;
+    EXPECT_NE(r.status().message().find("expected"), std::string::npos) << r.status().message();
+  }
+}
+
 struct Field {
   const char* name;
   uint64_t offset;
