@@ -20,6 +20,9 @@ add_library(offline STATIC
   synth_scenes.cpp
 )
 target_include_directories(offline PUBLIC ${PROJECT_SOURCE_DIR})
+# Order matters: Debian's libdraco.so.7 exports its own copy of tinygltf (117 symbols), so
+# TinyGLTF must come before draco on every link line or tinygltf calls bind to Draco's copy
+# (which crashes on corrupt .glb files). tests: MeshGltf.TinygltfSymbolsComeFromLibtinygltf.
 target_link_libraries(offline
   PUBLIC lfmformat lfm_warnings
   PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO embree draco::draco

@@ -10,11 +10,17 @@
 // - Pixel coordinates: (0, 0) is the top-left corner of the top-left pixel, so the centre of
 //   pixel (i, j) is (i + 0.5, j + 0.5). A camera-space point (x, y, z), z > 0, projects to
 //   u = fx · x / z + cx, v = fy · y / z + cy (before distortion).
-// - Distortion: OpenCV radial-tangential k1, k2, p1, p2 applied to normalised coordinates.
+// - Distortion: OpenCV radial-tangential k1, k2, p1, p2 applied to normalised coordinates
+//   (x', y') = (x / z, y / z), with r² = x'² + y'²:
+//     x'' = x' (1 + k1 r² + k2 r⁴) + 2 p1 x' y' + p2 (r² + 2 x'²)
+//     y'' = y' (1 + k1 r² + k2 r⁴) + p1 (r² + 2 y'²) + 2 p2 x' y'
+//   and then u = fx · x'' + cx, v = fy · y'' + cy.
 
 #include <array>
 #include <cstdint>
 #include <string>
+
+#include "lfmformat/status.h"
 
 namespace lfm {
 
@@ -30,14 +36,43 @@ struct CameraIntrinsics {
 struct Camera {
   CameraIntrinsics intrinsics;
   std::array<double, 9> rotation{1, 0, 0, 0, 1, 0, 0, 0, 1};  // world_from_camera, row-major
-  std::array<double, 3> position{0, 0, 0};                   // world space
+  std::array<double, 3> position{0, 0, 0};                    // world space
 };
 
-// Pixel coordinates of a world point, or false when it is behind the camera (z <= 0).
-// Distortion, if any, is applied.
+// Largest |R·Rᵀ − I| entry that checkRotation accepts. Loaders read 4×4 matrices
+// printed with 6–17 digits; 1e-4 accepts every such print of a rotation and rejects any scale
+// or shear that would move a pixel noticeably (1e-4 · 1000 px focal = 0.1 px).
+constexpr double kRotationTolerance = 1e-4;
+
+// Ok when rotation (row-major 3×3) is a proper rotation within kRotationTolerance: finite
+// entries, orthonormal rows, determinant +1 (a reflection, det −1, is rejected). The error
+// message starts with where ("transforms.json: frames[3].transform_matrix") and says which
+// property failed and by how much.
+Status checkRotation(const std::array<double, 9>& rotation, const std::string& where);
+
+// The proper rotation nearest to a near-rotation (one checkRotation accepts), by polar
+// decomposition. Loaders store this so that the convention's "rotation is a rotation" holds
+// to double precision, not only to the tolerance of the file.
+std::array<double, 9> nearestRotation(const std::array<double, 9>& rotation);
+
+// Ok when intrinsics are usable: width and height > 0, fx and fy finite and > 0, cx, cy and the
+// distortion coefficients finite. The message starts with where.
+Status checkIntrinsics(const CameraIntrinsics& intrinsics, const std::string& where);
+
+// Camera-space coordinates (OpenCV axes) of a world point: rotationᵀ · (world − position).
+std::array<double, 3> cameraFromWorld(const Camera& camera, const std::array<double, 3>& world);
+
+// Applies the radial-tangential distortion above to normalised coordinates (x', y').
+void distortNormalised(const CameraIntrinsics& intrinsics, double x, double y, double* xd, double* yd);
+
+// Pixel coordinates of a world point, or false when it is behind the camera (z <= 0) or the
+// result is not finite. Distortion, if any, is applied.
 bool projectToPixel(const Camera& camera, const std::array<double, 3>& world, double* u, double* v);
 
-// Unit world-space direction of the ray through pixel coordinates (u, v) (no distortion).
+// Unit world-space direction of the ray through pixel coordinates (u, v): the inverse of
+// projectToPixel. Distortion, if any, is inverted by Newton iterations, exact to ~1e-12 in
+// normalised units wherever the distortion is invertible (monotonic), i.e. inside the image
+// for any calibrated lens; without distortion it is the closed form.
 std::array<double, 3> pixelRayDirection(const Camera& camera, double u, double v);
 
 }  // namespace lfm
