@@ -9,6 +9,7 @@ add_library(offline STATIC
   lfminfo_report.cpp
   mesh_cleanup.cpp
   mesh_gltf.cpp
+  mesh_gltf_write.cpp
   mesh_loader.cpp
   mesh_obj.cpp
   mesh_ply.cpp
