@@ -186,7 +186,8 @@ Status decodeGeometry(ByteReader& in, const ChunkDecodeContext& ctx, Geometry* o
     return in.error("encoding", std::to_string(encoding) + ", expected 1 (Draco, sequential)");
   LFM_RETURN_IF_ERROR(in.readU32("position_quantization_bits", &bits));
   if (bits > layout::kMaxQuantizationBits)
-    return in.error("position_quantization_bits", std::to_string(bits) + ", expected 0 … " + std::to_string(layout::kMaxQuantizationBits));
+    return in.error("position_quantization_bits",
+                    std::to_string(bits) + ", expected 0 … " + std::to_string(layout::kMaxQuantizationBits));
   LFM_RETURN_IF_ERROR(in.readU64("draco_size", &draco_size));
   LFM_RETURN_IF_ERROR(in.readReservedU32("reserved", ctx.newer_minor));
   LFM_RETURN_IF_ERROR(in.readReservedU32("reserved", ctx.newer_minor));

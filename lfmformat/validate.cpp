@@ -33,7 +33,8 @@ Status validateGeometry(const Geometry& g, const Place& place) {
     return invalidData(place.at("GEOM", base, 0) + ": vertex_count " + std::to_string(g.vertexCount()) +
                        " and triangle_count " + std::to_string(g.triangleCount()) + ", expected 1 … 2^26 each");
   if (g.position_quantization_bits > layout::kMaxQuantizationBits)
-    return invalidData(place.at("GEOM", base, 12) + ": position_quantization_bits above " + std::to_string(layout::kMaxQuantizationBits));
+    return invalidData(place.at("GEOM", base, 12) + ": position_quantization_bits above " +
+                       std::to_string(layout::kMaxQuantizationBits));
   for (size_t i = 0; i < g.positions.size(); ++i)
     if (!std::isfinite(g.positions[i]))
       return invalidData(place.at("GEOM", base, 0) + ": vertex " + std::to_string(i / 3) + " is not finite");

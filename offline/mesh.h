@@ -18,10 +18,10 @@ struct MeshMaterial {
 };
 
 struct TriangleMesh {
-  std::vector<float> positions;       // #V × 3
-  std::vector<float> normals;         // #V × 3, unit length (computed when the file has none)
-  std::vector<float> texcoords;       // #V × 2, or empty
-  std::vector<uint32_t> indices;      // #T × 3, counter-clockwise seen from the front
+  std::vector<float> positions;                // #V × 3
+  std::vector<float> normals;                  // #V × 3, unit length (computed when the file has none)
+  std::vector<float> texcoords;                // #V × 2, or empty
+  std::vector<uint32_t> indices;               // #T × 3, counter-clockwise seen from the front
   std::vector<uint32_t> material_of_triangle;  // #T, or empty (all material 0)
   std::vector<MeshMaterial> materials;         // may be empty (one default material)
 
