@@ -122,19 +122,6 @@ Status fromDracoMesh(const draco::Mesh& mesh, ByteReader& in, uint32_t vertex_co
 
 }  // namespace
 
-// Largest distance a decoded vertex may lie from the one encoded: none when lossless, else the
-// 1.5 quantisation steps that validate.cpp allows for segment bounds.
-static float allowedPositionError(const Geometry& g) {
-  if (g.position_quantization_bits == 0) return 0;
-  float lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-  for (size_t i = 0; i < g.positions.size(); ++i) {
-    lo[i % 3] = std::min(lo[i % 3], g.positions[i]);
-    hi[i % 3] = std::max(hi[i % 3], g.positions[i]);
-  }
-  const float extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
-  return 1.5f * extent / float((1u << g.position_quantization_bits) - 1);
-}
-
 Status encodeGeometry(const Geometry& g, ByteWriter& out) {
   std::unique_ptr<draco::Mesh> mesh = toDracoMesh(g);
   draco::Encoder encoder;
@@ -159,7 +146,7 @@ Status encodeGeometry(const Geometry& g, ByteWriter& out) {
   Geometry decoded;
   ByteReader check(body.buffer(), 0, "GEOM");
   LFM_RETURN_IF_ERROR(decodeGeometry(check, {}, &decoded));
-  const float allowed = allowedPositionError(g);
+  const float allowed = positionTolerance(g);
   for (size_t i = 0; i < g.positions.size(); ++i)
     if (!(std::fabs(decoded.positions[i] - g.positions[i]) <= allowed))
       return {StatusCode::Unsupported, "GEOM: Draco cannot store vertex " + std::to_string(i / 3) + " at " +

@@ -107,6 +107,13 @@ struct LfmFile {
   bool operator==(const LfmFile&) const = default;
 };
 
+// Largest side of the positions' axis-aligned bounding box (0 for an empty mesh).
+float positionExtent(const Geometry& geometry);
+
+// How far a decoded vertex may lie from the one written: 0 when lossless, else 1.5 Draco
+// quantisation steps (Draco is measured to be off by up to one step; geometry_codec_test).
+float positionTolerance(const Geometry& geometry);
+
 // Bytes of texel data for an atlas of this format and size (BC1: 8 per 4×4 block).
 uint64_t texelBytes(TexelFormat format, uint32_t width, uint32_t height);
 

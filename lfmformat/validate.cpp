@@ -75,15 +75,7 @@ Status validateSegments(const LfmFile& f, const Place& place) {
   const Geometry& g = f.geometry;
   // Bounds must contain the decoded vertices; Draco quantisation moves them by up to one step
   // (measured in geometry_codec_test), so the slack is one and a half.
-  float lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-  for (size_t i = 0; i < g.positions.size(); ++i) {
-    lo[i % 3] = std::min(lo[i % 3], g.positions[i]);
-    hi[i % 3] = std::max(hi[i % 3], g.positions[i]);
-  }
-  float extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 0.0f});
-  float slack = extent * 1e-5f;
-  if (g.position_quantization_bits > 0)
-    slack = std::max(slack, 1.5f * extent / float((1u << std::min(g.position_quantization_bits, 24u)) - 1));
+  const float slack = std::max(positionExtent(g) * 1e-5f, positionTolerance(g));
 
   uint64_t next = 0;
   for (size_t s = 0; s < f.segments.size(); ++s) {
