@@ -43,6 +43,8 @@ foreach(dir IN LISTS oiio_includes)
 endforeach()
 set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${oiio_existing_includes}")
 find_package(embree 3 CONFIG REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CGAL CONFIG REQUIRED)  # header-only: 2D Delaunay triangulation for view interpolation
 find_package(Threads REQUIRED)
 
 add_subdirectory(lfmformat)

@@ -1,5 +1,20 @@
 # Conversion stages and command-line tools. Capture inputs: mesh_*, cameras_*, image;
 # ground-truth capture generator: synth_*, camera_layouts; the built-in sample .lfm.
+# Factorisation of vertex light fields (Eigen only, so its tests build fast).
+add_library(lfm_factor STATIC
+  factor_nmf.cpp
+  factor_pca.cpp
+  light_field.cpp
+  map_precision.cpp
+  randomized_svd.cpp
+)
+target_include_directories(lfm_factor PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(lfm_factor PUBLIC Eigen3::Eigen lfm_warnings)
+
+# View interpolation onto the view-map grid (CGAL's 2D Delaunay triangulation).
+add_library(lfm_view_interp STATIC view_interpolation.cpp)
+target_link_libraries(lfm_view_interp PUBLIC lfm_factor PRIVATE CGAL::CGAL lfm_warnings)
+
 add_library(offline STATIC
   camera.cpp
   camera_layouts.cpp
@@ -7,12 +22,15 @@ add_library(offline STATIC
   cameras_nerf.cpp
   image.cpp
   lfminfo_report.cpp
+  map_atlas.cpp
   mesh_cleanup.cpp
   mesh_gltf.cpp
   mesh_gltf_write.cpp
   mesh_loader.cpp
   mesh_obj.cpp
   mesh_ply.cpp
+  reference_decoder.cpp
+  reference_render.cpp
   sample_lfm.cpp
   synth_dataset.cpp
   synth_environment.cpp
@@ -25,7 +43,7 @@ target_include_directories(offline PUBLIC ${PROJECT_SOURCE_DIR})
 # TinyGLTF must come before draco on every link line or tinygltf calls bind to Draco's copy
 # (which crashes on corrupt .glb files). tests: MeshGltf.TinygltfSymbolsComeFromLibtinygltf.
 target_link_libraries(offline
-  PUBLIC lfmformat lfm_warnings
+  PUBLIC lfmformat lfm_factor lfm_view_interp lfm_warnings
   PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO embree draco::draco
           Threads::Threads)
 

@@ -12,7 +12,7 @@ packages=(
   glslang-tools glslang-dev spirv-tools libvulkan-dev vulkan-validationlayers mesa-vulkan-drivers
   libglfw3-dev libglm-dev xvfb
   # converter (offline); openimageio-tools because OpenImageIO's CMake config checks its tools exist
-  libtinygltf-dev libopenimageio-dev openimageio-tools libembree-dev libmeshoptimizer-dev libeigen3-dev libsquish-dev libstb-dev
+  libtinygltf-dev libopenimageio-dev openimageio-tools libembree-dev libmeshoptimizer-dev libeigen3-dev libcgal-dev libsquish-dev libstb-dev
   # tests and fuzzing
   libgtest-dev clang-14 libclang-rt-14-dev libfuzzer-14-dev
 )

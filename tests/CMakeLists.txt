@@ -55,6 +55,27 @@ target_compile_definitions(offline_tests PRIVATE
   LFMSYNTH_PATH="$<TARGET_FILE:lfmsynth>")
 add_dependencies(offline_tests lfminfo lfmsample lfmsynth)
 
+lfm_add_test_suite(factor_tests
+  SOURCES
+    offline/factor_nmf_test.cpp
+    offline/factor_pca_test.cpp
+    offline/randomized_svd_test.cpp
+  LIBS lfm_factor
+  LABELS cpu)
+
+lfm_add_test_suite(view_interp_tests
+  SOURCES offline/view_interpolation_test.cpp
+  LIBS lfm_view_interp
+  LABELS cpu)
+
+lfm_add_test_suite(maps_tests
+  SOURCES
+    offline/map_atlas_test.cpp
+    offline/reference_decoder_test.cpp
+    offline/reference_render_test.cpp
+  LIBS offline
+  LABELS cpu)
+
 if(LFM_FUZZ)
   add_subdirectory(fuzz)
 endif()

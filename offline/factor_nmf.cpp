@@ -1,0 +1,1 @@
+#include "offline/factor_nmf.h"

@@ -1,0 +1,1 @@
+#include "offline/map_atlas.h"

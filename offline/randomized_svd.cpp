@@ -1,0 +1,1 @@
+#include "offline/randomized_svd.h"

@@ -1,0 +1,1 @@
+#include "offline/reference_decoder.h"

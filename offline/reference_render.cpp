@@ -1,0 +1,1 @@
+#include "offline/reference_render.h"

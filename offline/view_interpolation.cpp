@@ -1,0 +1,1 @@
+#include "offline/view_interpolation.h"

@@ -1,0 +1,3 @@
+#include "offline/factor_nmf.h"
+
+#include <gtest/gtest.h>

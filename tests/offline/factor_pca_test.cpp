@@ -1,0 +1,3 @@
+#include "offline/factor_pca.h"
+
+#include <gtest/gtest.h>

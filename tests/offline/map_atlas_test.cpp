@@ -1,0 +1,3 @@
+#include "offline/map_atlas.h"
+
+#include <gtest/gtest.h>

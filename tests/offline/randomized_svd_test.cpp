@@ -1,0 +1,3 @@
+#include "offline/randomized_svd.h"
+
+#include <gtest/gtest.h>

@@ -1,0 +1,3 @@
+#include "offline/reference_decoder.h"
+
+#include <gtest/gtest.h>

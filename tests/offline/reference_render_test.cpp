@@ -1,0 +1,3 @@
+#include "offline/reference_render.h"
+
+#include <gtest/gtest.h>

@@ -1,0 +1,3 @@
+#include "offline/view_interpolation.h"
+
+#include <gtest/gtest.h>
