@@ -20,6 +20,10 @@ add_library(offline STATIC
   camera_layouts.cpp
   cameras_colmap.cpp
   cameras_nerf.cpp
+  capture_views.cpp
+  conversion_mesh.cpp
+  convert.cpp
+  convert_report.cpp
   image.cpp
   lfminfo_report.cpp
   map_atlas.cpp
@@ -29,14 +33,17 @@ add_library(offline STATIC
   mesh_loader.cpp
   mesh_obj.cpp
   mesh_ply.cpp
+  progress.cpp
   reference_decoder.cpp
   reference_render.cpp
+  resample.cpp
   sample_lfm.cpp
   synth_dataset.cpp
   synth_environment.cpp
   synth_materials.cpp
   synth_raytracer.cpp
   synth_scenes.cpp
+  visibility.cpp
 )
 target_include_directories(offline PUBLIC ${PROJECT_SOURCE_DIR})
 # Order matters: Debian's libdraco.so.7 exports its own copy of tinygltf (117 symbols), so
@@ -52,6 +59,9 @@ target_link_libraries(lfminfo PRIVATE offline lfm_warnings)
 
 add_executable(lfmsample lfmsample_main.cpp)
 target_link_libraries(lfmsample PRIVATE offline lfm_warnings)
+
+add_executable(lfmconvert lfmconvert_main.cpp)
+target_link_libraries(lfmconvert PRIVATE offline nlohmann_json::nlohmann_json lfm_warnings)
 
 add_executable(lfmsynth lfmsynth_main.cpp)
 target_link_libraries(lfmsynth PRIVATE offline lfm_warnings)

@@ -1,0 +1,118 @@
+#include "offline/convert_report.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace lfm {
+namespace {
+
+double ratio(uint64_t numerator, uint64_t denominator) {
+  return denominator ? double(numerator) / double(denominator) : 0.0;
+}
+
+nlohmann::json errorJson(const ErrorPoint& point) {
+  nlohmann::json j = {{"rms", point.rms}};
+  // JSON has no infinity: an exact fit (rms 0) has no finite PSNR.
+  j["psnr_db"] = std::isfinite(point.psnr_db) ? nlohmann::json(point.psnr_db) : nlohmann::json(nullptr);
+  if (point.terms >= 0) j["terms"] = point.terms;
+  return j;
+}
+
+std::string mib(uint64_t bytes) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f MiB", double(bytes) / (1024.0 * 1024.0));
+  return text;
+}
+
+}  // namespace
+
+nlohmann::json convertReportJson(const ConvertReport& r, const ConvertTotals& totals) {
+  nlohmann::json j;
+  nlohmann::json stages = nlohmann::json::array();
+  for (const StageReport& s : r.stages) {
+    stages.push_back({{"name", s.name}, {"seconds", s.seconds}, {"peak_rss_bytes", s.peak_rss_bytes}});
+  }
+  j["stages"] = stages;
+  j["total_seconds"] = totals.total_seconds;
+  j["cpu_seconds"] = {{"resample", r.resample_cpu_seconds},
+                      {"factorise", r.factor_cpu_seconds},
+                      {"baseline_randomized_svd", r.baseline_svd_cpu_seconds}};
+  j["mesh"] = {{"vertices", r.vertices},
+               {"triangles", r.triangles},
+               {"vertices_welded", r.vertices_welded},
+               {"triangles_dropped", r.triangles_dropped},
+               {"surface_resolution", r.surface_resolution},
+               {"surface_resolution_auto", r.surface_resolution_auto},
+               {"median_projected_edge_px", r.median_projected_edge_px},
+               {"view_resolution", r.view_resolution}};
+  j["visibility"] = {{"views", r.views},
+                     {"vertices_without_views", r.vertices_without_views},
+                     {"vertices_under_three_views", r.vertices_under_three_views},
+                     {"mean_views_per_vertex", r.mean_views_per_vertex},
+                     {"view_sets",
+                      {{"empty", r.view_set_kinds[0]},
+                       {"single", r.view_set_kinds[1]},
+                       {"collinear", r.view_set_kinds[2]},
+                       {"delaunay", r.view_set_kinds[3]}}},
+                     {"non_finite_pixels_masked", r.load.non_finite_pixels},
+                     {"images_with_non_finite_pixels", r.load.images_with_non_finite}};
+  j["sizes"] = {{"input_image_bytes", r.input_image_bytes},
+                {"input_foreground_bytes", r.input_foreground_bytes},
+                {"resampled_bytes", r.resampled_bytes},
+                {"vertex_matrix_bytes", r.vertex_matrix_bytes},
+                {"map_bytes", r.map_bytes},
+                {"lfm_file_bytes", totals.lfm_file_bytes},
+                {"ratio_resampled_to_maps", ratio(r.resampled_bytes, r.map_bytes)},
+                {"ratio_images_to_maps", ratio(r.input_image_bytes, r.map_bytes)},
+                {"ratio_foreground_to_maps", ratio(r.input_foreground_bytes, r.map_bytes)},
+                {"ratio_resampled_to_file", ratio(r.resampled_bytes, totals.lfm_file_bytes)},
+                {"ratio_images_to_file", ratio(r.input_image_bytes, totals.lfm_file_bytes)}};
+  nlohmann::json curve = nlohmann::json::array();
+  for (const ErrorPoint& p : r.error_curve) curve.push_back(errorJson(p));
+  j["errors"] = {{"convention", "RMS over all vertex light-field matrices, linear radiance; PSNR peak 1"},
+                 {"every_vertex_k_terms", curve},
+                 {"selected_term_counts", errorJson(r.selected)}};
+  j["term_histogram"] = r.term_histogram;
+  return j;
+}
+
+std::string convertReportTable(const ConvertReport& r, const ConvertTotals& totals) {
+  std::string out;
+  char line[256];
+  auto add = [&](const char* format, auto... values) {
+    std::snprintf(line, sizeof line, format, values...);
+    out += line;
+  };
+  add("mesh: %u vertices, %u triangles; surface resolution %d%s (median longest projected edge %.1f px), view grid %dx%d\n",
+      r.vertices, r.triangles, r.surface_resolution, r.surface_resolution_auto ? " (auto)" : "",
+      r.median_projected_edge_px, r.view_resolution, r.view_resolution);
+  add("views: %u; %.1f usable per vertex; %u vertices with none (rendered black), %u with fewer than 3\n", r.views,
+      r.mean_views_per_vertex, r.vertices_without_views, r.vertices_under_three_views);
+  if (r.load.non_finite_pixels) {
+    add("warning: %llu non-finite pixels in %u images were masked out\n",
+        (unsigned long long)r.load.non_finite_pixels, r.load.images_with_non_finite);
+  }
+  out += "\nstage                      wall s   peak RSS\n";
+  for (const StageReport& s : r.stages) add("%-24s %8.2f   %s\n", s.name.c_str(), s.seconds, mib(s.peak_rss_bytes).c_str());
+  add("%-24s %8.2f\n", "total", totals.total_seconds);
+  add("cpu s: resample %.2f, factorise %.2f", r.resample_cpu_seconds, r.factor_cpu_seconds);
+  if (r.baseline_svd_cpu_seconds > 0) {
+    add(", randomised SVD baseline %.2f (factorise / baseline = %.2f)", r.baseline_svd_cpu_seconds,
+        r.factor_cpu_seconds / r.baseline_svd_cpu_seconds);
+  }
+  out += "\n\nterms  matrix RMS   PSNR dB   (every vertex with k terms)\n";
+  for (const ErrorPoint& p : r.error_curve) add("%5d  %10.6f  %8.2f\n", p.terms, p.rms, p.psnr_db);
+  add("chosen %10.6f  %8.2f   per-vertex term counts:", r.selected.rms, r.selected.psnr_db);
+  for (size_t k = 0; k < r.term_histogram.size(); ++k) add(" %zu:%u", k, r.term_histogram[k]);
+  out += "\n\nsizes (3 bytes per RGB sample)\n";
+  add("input images        %s  (foreground %s)\n", mib(r.input_image_bytes).c_str(), mib(r.input_foreground_bytes).c_str());
+  add("resampled           %s  (vertex matrices %s)\n", mib(r.resampled_bytes).c_str(), mib(r.vertex_matrix_bytes).c_str());
+  add("light-field maps    %s  = %.1f:1 of resampled, %.1f:1 of images\n", mib(r.map_bytes).c_str(),
+      ratio(r.resampled_bytes, r.map_bytes), ratio(r.input_image_bytes, r.map_bytes));
+  add(".lfm file           %s  = %.1f:1 of resampled, %.1f:1 of images (uncompressed RGBA16F atlases)\n",
+      mib(totals.lfm_file_bytes).c_str(), ratio(r.resampled_bytes, totals.lfm_file_bytes),
+      ratio(r.input_image_bytes, totals.lfm_file_bytes));
+  return out;
+}
+
+}  // namespace lfm

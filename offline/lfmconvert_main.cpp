@@ -1,0 +1,221 @@
+// lfmconvert: mesh + calibrated photographs → .lfm light-field maps.
+
+#include <charconv>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <string>
+
+#include "lfmformat/atomic_file.h"
+#include "lfmformat/exit_codes.h"
+#include "lfmformat/writer.h"
+#include "offline/cameras_colmap.h"
+#include "offline/cameras_nerf.h"
+#include "offline/capture_views.h"
+#include "offline/convert.h"
+#include "offline/convert_report.h"
+#include "offline/mesh_loader.h"
+#include "offline/progress.h"
+
+namespace {
+
+const char* kUsage =
+    "usage: lfmconvert --mesh MESH --cameras transforms.json --out scene.lfm [options]\n"
+    "       lfmconvert --mesh MESH --colmap sparse/0 --images images/ --out scene.lfm [options]\n"
+    "\n"
+    "Resamples the photographs onto the mesh (vertex light fields), factorises them into light-field\n"
+    "maps (PCA or NMF) and writes a renderable .lfm (uncompressed RGBA16F atlases). Prints a summary\n"
+    "table on stdout; progress goes to stderr.\n"
+    "\n"
+    "  --mesh PATH             .glb/.gltf/.obj/.ply, same world frame as the cameras         (required)\n"
+    "  --cameras PATH          NeRF transforms.json (images relative to it)\n"
+    "  --colmap DIR            COLMAP text model folder (cameras.txt, images.txt) ...\n"
+    "  --images DIR            ... and the folder its image names are relative to\n"
+    "  --out PATH              the .lfm to write (replaced atomically)                       (required)\n"
+    "  --terms K               most terms a vertex may get, 0-64                             [3]\n"
+    "  --method pca|nmf        factorisation                                                 [pca]\n"
+    "  --max-error E           per-vertex RMS target over its light-field matrix, linear     [0.002]\n"
+    "                          radiance (0.002 = 54 dB); a vertex gets the fewest terms that\n"
+    "                          reach it, so matte regions pay for none. 0 = always K terms\n"
+    "  --min-term-gain G       a term must remove this fraction of the vertex's remaining   [0.05]\n"
+    "                          error energy, else it is fitting noise and is not added\n"
+    "  --surface-resolution S  nodes along a triangle edge, 2-4094; auto = about one pixel   [auto]\n"
+    "                          apart in the view that sees a median triangle largest (2-16)\n"
+    "  --view-resolution N     view maps are N x N over the XY map, 2-4096                   [32]\n"
+    "  --report PATH           write the JSON report (stages, sizes, errors per term count)\n"
+    "  --baseline-svd          also time a randomised truncated SVD of every matrix (report)\n"
+    "  --threads N             worker threads, 0 = all cores                                 [0]\n"
+    "  --seed S                seed of the factorisations' start vectors                     [1]\n"
+    "  --quiet                 no progress on stderr\n"
+    "  --help                  this text\n"
+    "\n"
+    "Exit codes: 0 ok, 1 internal error, 2 bad arguments, 3 invalid input data, 4 I/O error.\n";
+
+bool parseUnsigned(const std::string& text, uint64_t max, uint64_t* out) {
+  const char* end = text.data() + text.size();
+  auto [ptr, ec] = std::from_chars(text.data(), end, *out);
+  return ec == std::errc() && ptr == end && !text.empty() && *out <= max;
+}
+
+bool parseDouble(const std::string& text, double* out) {
+  const char* end = text.data() + text.size();
+  auto [ptr, ec] = std::from_chars(text.data(), end, *out);
+  return ec == std::errc() && ptr == end && !text.empty() && std::isfinite(*out);
+}
+
+struct Arguments {
+  lfm::ConvertOptions options;
+  std::string mesh, cameras, colmap, images, out, report;
+  bool quiet = false;
+  bool help = false;
+};
+
+std::string parseArguments(int argc, char** argv, Arguments* args) {
+  lfm::ConvertOptions& o = args->options;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--help" || arg == "-h") {
+      args->help = true;
+      return "";
+    }
+    if (arg == "--quiet") {
+      args->quiet = true;
+      continue;
+    }
+    if (arg == "--baseline-svd") {
+      o.baseline_svd = true;
+      continue;
+    }
+    if (i + 1 >= argc) return "option '" + arg + "' needs a value (or is unknown)";
+    const std::string value = argv[++i];
+    uint64_t n = 0;
+    double x = 0;
+    if (arg == "--mesh")
+      args->mesh = value;
+    else if (arg == "--cameras")
+      args->cameras = value;
+    else if (arg == "--colmap")
+      args->colmap = value;
+    else if (arg == "--images")
+      args->images = value;
+    else if (arg == "--out")
+      args->out = value;
+    else if (arg == "--report")
+      args->report = value;
+    else if (arg == "--terms" && parseUnsigned(value, 64, &n))
+      o.max_terms = int(n);
+    else if (arg == "--method" && (value == "pca" || value == "nmf"))
+      o.method = value == "pca" ? lfm::TermMethod::Pca : lfm::TermMethod::Nmf;
+    else if (arg == "--max-error" && parseDouble(value, &x) && x >= 0)
+      o.max_error = x;
+    else if (arg == "--min-term-gain" && parseDouble(value, &x) && x >= 0 && x < 1)
+      o.min_term_gain = x;
+    else if (arg == "--surface-resolution" && value == "auto")
+      o.surface_resolution = 0;
+    else if (arg == "--surface-resolution" && parseUnsigned(value, 4094, &n) && n >= 2)
+      o.surface_resolution = int(n);
+    else if (arg == "--view-resolution" && parseUnsigned(value, 4096, &n) && n >= 2)
+      o.view_resolution = int(n);
+    else if (arg == "--threads" && parseUnsigned(value, 1024, &n))
+      o.threads = unsigned(n);
+    else if (arg == "--seed" && parseUnsigned(value, UINT64_MAX, &n))
+      o.seed = n;
+    else
+      return "bad value '" + value + "' for '" + arg + "', or unknown option";
+  }
+  if (args->mesh.empty()) return "--mesh is required";
+  if (args->out.empty()) return "--out is required";
+  if (args->cameras.empty() == args->colmap.empty()) return "give exactly one of --cameras or --colmap";
+  if (!args->colmap.empty() && args->images.empty()) return "--colmap needs --images";
+  if (!args->cameras.empty() && !args->images.empty()) return "--images goes with --colmap, not --cameras";
+  return "";
+}
+
+int fail(const lfm::Status& status) {
+  std::cerr << "lfmconvert: " << status.toString() << "\n";
+  return lfm::exitCodeFor(status);
+}
+
+std::string settingsJson(const Arguments& args) {
+  const lfm::ConvertOptions& o = args.options;
+  nlohmann::json j = {{"method", o.method == lfm::TermMethod::Pca ? "pca" : "nmf"},
+                      {"terms", o.max_terms},
+                      {"max_error", o.max_error},
+                      {"min_term_gain", o.min_term_gain},
+                      {"surface_resolution", o.surface_resolution == 0 ? nlohmann::json("auto")
+                                                                       : nlohmann::json(o.surface_resolution)},
+                      {"view_resolution", o.view_resolution},
+                      {"map_precision", "float16"},
+                      {"seed", o.seed}};
+  return j.dump();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const auto start = std::chrono::steady_clock::now();
+  Arguments args;
+  const std::string error = parseArguments(argc, argv, &args);
+  if (args.help) {
+    std::cout << kUsage;
+    return lfm::kExitOk;
+  }
+  if (!error.empty()) {
+    std::cerr << "lfmconvert: " << error << "\n" << kUsage;
+    return lfm::kExitUsage;
+  }
+  lfm::ProgressPrinter printer("lfmconvert", args.quiet);
+  args.options.progress = [&](const std::string& stage, size_t done, size_t total) {
+    printer.update(stage, done, total);
+  };
+
+  lfm::Result<lfm::TriangleMesh> mesh = lfm::loadMesh(args.mesh);
+  if (!mesh.isOk()) return fail(mesh.status());
+  lfm::Result<std::vector<lfm::CaptureFrame>> frames =
+      args.cameras.empty() ? lfm::loadColmapText(args.colmap, args.images) : lfm::loadNerfTransforms(args.cameras);
+  if (!frames.isOk()) return fail(frames.status());
+  if (frames.value().empty()) return fail(lfm::invalidData("the camera file lists no frames"));
+
+  lfm::ConvertReport report;
+  const auto load_start = std::chrono::steady_clock::now();
+  lfm::Result<std::vector<lfm::CaptureView>> views = lfm::loadCaptureViews(
+      frames.value(), args.options.threads, &report.load,
+      [&](size_t done, size_t total) { printer.update("load images", done, total); });
+  if (!views.isOk()) return fail(views.status());
+  if (report.load.non_finite_pixels) {
+    printer.message("warning: masked " + std::to_string(report.load.non_finite_pixels) + " NaN/infinite pixels in " +
+                    std::to_string(report.load.images_with_non_finite) + " images");
+  }
+  const double load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start).count();
+
+  lfm::Result<lfm::LfmFile> file = lfm::convertCapture(mesh.value(), views.value(), args.options, &report);
+  if (!file.isOk()) return fail(file.status());
+  report.stages.insert(report.stages.begin(), {"load images", load_seconds, 0});
+  views = lfm::Result<std::vector<lfm::CaptureView>>(std::vector<lfm::CaptureView>{});  // free the images
+
+  const auto write_start = std::chrono::steady_clock::now();
+  lfm::ConvertTotals totals;
+  nlohmann::json metadata = {
+      {"provenance",
+       {{"tool", "lfmconvert"}, {"mesh", args.mesh}, {"cameras", args.cameras.empty() ? args.colmap : args.cameras}}},
+      {"settings", nlohmann::json::parse(settingsJson(args))}};
+  metadata["stats"] = lfm::convertReportJson(report, totals);
+  file.value().metadata_json = metadata.dump();
+  if (lfm::Status written = lfm::writeLfmFile(args.out, file.value()); !written.isOk()) return fail(written);
+  std::error_code ec;
+  totals.lfm_file_bytes = std::filesystem::file_size(args.out, ec);
+  report.stages.push_back({"write .lfm", std::chrono::duration<double>(std::chrono::steady_clock::now() - write_start).count(),
+                           lfm::peakRssBytes()});
+  totals.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  if (!args.report.empty()) {
+    const std::string text = lfm::convertReportJson(report, totals).dump(2) + "\n";
+    if (lfm::Status written = lfm::writeFileAtomically(args.report, std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
+        !written.isOk()) {
+      return fail(written);
+    }
+  }
+  std::cout << lfm::convertReportTable(report, totals) << "wrote " << args.out << "\n";
+  return lfm::kExitOk;
+}
