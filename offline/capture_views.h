@@ -12,9 +12,9 @@
 namespace lfm {
 
 struct CaptureLoadStats {
-  uint64_t pixels = 0;                  // all pixels of all images
-  uint64_t foreground_pixels = 0;       // alpha > 0.5
-  uint64_t non_finite_pixels = 0;       // NaN or infinite colour: masked out (made background)
+  uint64_t pixels = 0;             // all pixels of all images
+  uint64_t foreground_pixels = 0;  // alpha > 0.5
+  uint64_t non_finite_pixels = 0;  // NaN or infinite colour: masked out (made background)
   uint32_t images_with_non_finite = 0;
 };
 

@@ -17,13 +17,13 @@ struct RingCorner {
 };
 
 struct ConversionMesh {
-  Geometry geometry;                       // welded positions and triangles, in input order
-  std::vector<VertexFrame> frames;         // per vertex
-  std::vector<float> face_normals;         // #T × 3, unit, (0, 0, 0) for a zero-area triangle
-  std::vector<uint32_t> ring_offsets;      // #V + 1: ring of vertex v = ring[ring_offsets[v] … ring_offsets[v+1])
+  Geometry geometry;                   // welded positions and triangles, in input order
+  std::vector<VertexFrame> frames;     // per vertex
+  std::vector<float> face_normals;     // #T × 3, unit, (0, 0, 0) for a zero-area triangle
+  std::vector<uint32_t> ring_offsets;  // #V + 1: ring of vertex v = ring[ring_offsets[v] … ring_offsets[v+1])
   std::vector<RingCorner> ring;
-  uint32_t vertices_welded = 0;            // input vertices merged into another at the same position
-  uint32_t triangles_dropped = 0;          // triangles that welding collapsed (two corners at one vertex)
+  uint32_t vertices_welded = 0;    // input vertices merged into another at the same position
+  uint32_t triangles_dropped = 0;  // triangles that welding collapsed (two corners at one vertex)
 
   uint32_t vertexCount() const { return geometry.vertexCount(); }
   uint32_t triangleCount() const { return geometry.triangleCount(); }

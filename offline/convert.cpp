@@ -28,9 +28,9 @@ double secondsSince(Clock::time_point start) { return std::chrono::duration<doub
 struct VertexResult {
   int rows = 0;
   int terms = 0;
-  std::vector<float> base;  // rows × 3
-  std::vector<float> u;     // terms × rows × 3
-  std::vector<float> v;     // terms × N² × 3
+  std::vector<float> base;     // rows × 3
+  std::vector<float> u;        // terms × rows × 3
+  std::vector<float> v;        // terms × N² × 3
   std::vector<double> energy;  // error energy with 0 … K terms (all channels), PCA: every k; NMF: every k tried
   double entries = 0;          // 3 × rows × N²
   bool seen = false;
@@ -220,7 +220,8 @@ LightFieldMaps assembleMaps(const ConversionMesh& mesh, const std::vector<Vertex
         const VertexResult& r = results[mesh.geometry.indices[size_t(t) * 3 + c]];
         if (k >= r.terms) continue;
         const size_t row0 = size_t(ring_position[size_t(t) * 3 + c]) * nodes;
-        maps.surface_map[(size_t(k) * triangles + t) * 3 + c] = int32_t(maps.surface_texels.size() / (size_t(nodes) * 3));
+        maps.surface_map[(size_t(k) * triangles + t) * 3 + c] =
+            int32_t(maps.surface_texels.size() / (size_t(nodes) * 3));
         const float* src = &r.u[(size_t(k) * r.rows + row0) * 3];
         maps.surface_texels.insert(maps.surface_texels.end(), src, src + size_t(nodes) * 3);
       }
@@ -267,8 +268,8 @@ int autoSurfaceResolution(const ConversionMesh& mesh, const std::vector<CaptureV
       for (int c = 0; c < 3 && inside; ++c) {
         const float* q = p + size_t(tri[c]) * 3;
         const std::array<double, 3> world{q[0], q[1], q[2]};
-        inside = projectToPixel(view.camera, world, &uv[c][0], &uv[c][1]) && uv[c][0] >= 0 &&
-                 uv[c][1] >= 0 && uv[c][0] <= view.camera.intrinsics.width && uv[c][1] <= view.camera.intrinsics.height;
+        inside = projectToPixel(view.camera, world, &uv[c][0], &uv[c][1]) && uv[c][0] >= 0 && uv[c][1] >= 0 &&
+                 uv[c][0] <= view.camera.intrinsics.width && uv[c][1] <= view.camera.intrinsics.height;
         for (int k = 0; k < 3; ++k) facing += n[k] * (view.camera.position[k] - q[k]);
       }
       if (!inside || !(facing > 0)) continue;
@@ -325,7 +326,8 @@ Result<LfmFile> convertCapture(const TriangleMesh& input_mesh, const std::vector
   for (const CaptureView& view : views) {
     const uint64_t pixels = uint64_t(view.image.width) * view.image.height;
     rep.input_image_bytes += 3 * pixels;
-    for (size_t p = 3; p < view.image.rgba.size(); p += 4) rep.input_foreground_bytes += 3 * (view.image.rgba[p] > 0.5f);
+    for (size_t p = 3; p < view.image.rgba.size(); p += 4)
+      rep.input_foreground_bytes += 3 * (view.image.rgba[p] > 0.5f);
   }
   rep.view_resolution = options.view_resolution;
   int s = options.surface_resolution;
@@ -345,8 +347,9 @@ Result<LfmFile> convertCapture(const TriangleMesh& input_mesh, const std::vector
   visibility_options.surface_resolution = s;
   visibility_options.threads = options.threads;
   LFM_ASSIGN_OR_RETURN(TriangleVisibility visibility,
-                       computeTriangleVisibility(mesh, views, visibility_options,
-                                                 [&](size_t done, size_t total) { progress("visibility", done, total); }));
+                       computeTriangleVisibility(mesh, views, visibility_options, [&](size_t done, size_t total) {
+                         progress("visibility", done, total);
+                       }));
   rep.stages.push_back({"visibility", secondsSince(stage_start), peakRssBytes()});
 
   // 3–5. Resampling and factorisation, vertex by vertex.
@@ -403,7 +406,8 @@ Result<LfmFile> convertCapture(const TriangleMesh& input_mesh, const std::vector
   const LightFieldMaps maps = assembleMaps(mesh, results, options, s);
   results.clear();
   results.shrink_to_fit();
-  rep.map_bytes = uint64_t(3) * (maps.diffuse.size() / 3 + maps.surface_texels.size() / 3 + maps.view_texels.size() / 3);
+  rep.map_bytes =
+      uint64_t(3) * (maps.diffuse.size() / 3 + maps.surface_texels.size() / 3 + maps.view_texels.size() / 3);
   LFM_ASSIGN_OR_RETURN(LfmFile file, packLightFieldMaps(mesh.geometry, mesh.frames, maps));
   rep.stages.push_back({"atlas packing", secondsSince(stage_start), peakRssBytes()});
   return file;

@@ -38,7 +38,7 @@ struct ConvertOptions {
 
 struct StageReport {
   std::string name;
-  double seconds = 0;         // wall clock
+  double seconds = 0;           // wall clock
   uint64_t peak_rss_bytes = 0;  // process peak resident memory at the end of the stage
 };
 
@@ -58,8 +58,8 @@ struct ConvertReport {
   int view_resolution = 0;
   // Visibility.
   uint32_t views = 0;
-  uint32_t vertices_without_views = 0;    // maps of these vertices are zero (they render black)
-  uint32_t vertices_under_three_views = 0;  // 1 or 2 usable views (includes none: no)
+  uint32_t vertices_without_views = 0;       // maps of these vertices are zero (they render black)
+  uint32_t vertices_under_three_views = 0;   // 1 or 2 usable views (includes none: no)
   std::array<uint32_t, 4> view_set_kinds{};  // by ViewSetKind
   double mean_views_per_vertex = 0;
   CaptureLoadStats load;

@@ -26,17 +26,19 @@ std::string mib(uint64_t bytes) {
 
 }  // namespace
 
-nlohmann::json convertReportJson(const ConvertReport& r, const ConvertTotals& totals) {
+nlohmann::json convertReportJson(const ConvertReport& r, const ConvertTotals& totals, bool timings) {
   nlohmann::json j;
-  nlohmann::json stages = nlohmann::json::array();
-  for (const StageReport& s : r.stages) {
-    stages.push_back({{"name", s.name}, {"seconds", s.seconds}, {"peak_rss_bytes", s.peak_rss_bytes}});
+  if (timings) {
+    nlohmann::json stages = nlohmann::json::array();
+    for (const StageReport& s : r.stages) {
+      stages.push_back({{"name", s.name}, {"seconds", s.seconds}, {"peak_rss_bytes", s.peak_rss_bytes}});
+    }
+    j["stages"] = stages;
+    j["total_seconds"] = totals.total_seconds;
+    j["cpu_seconds"] = {{"resample", r.resample_cpu_seconds},
+                        {"factorise", r.factor_cpu_seconds},
+                        {"baseline_randomized_svd", r.baseline_svd_cpu_seconds}};
   }
-  j["stages"] = stages;
-  j["total_seconds"] = totals.total_seconds;
-  j["cpu_seconds"] = {{"resample", r.resample_cpu_seconds},
-                      {"factorise", r.factor_cpu_seconds},
-                      {"baseline_randomized_svd", r.baseline_svd_cpu_seconds}};
   j["mesh"] = {{"vertices", r.vertices},
                {"triangles", r.triangles},
                {"vertices_welded", r.vertices_welded},
@@ -61,12 +63,14 @@ nlohmann::json convertReportJson(const ConvertReport& r, const ConvertTotals& to
                 {"resampled_bytes", r.resampled_bytes},
                 {"vertex_matrix_bytes", r.vertex_matrix_bytes},
                 {"map_bytes", r.map_bytes},
-                {"lfm_file_bytes", totals.lfm_file_bytes},
                 {"ratio_resampled_to_maps", ratio(r.resampled_bytes, r.map_bytes)},
                 {"ratio_images_to_maps", ratio(r.input_image_bytes, r.map_bytes)},
-                {"ratio_foreground_to_maps", ratio(r.input_foreground_bytes, r.map_bytes)},
-                {"ratio_resampled_to_file", ratio(r.resampled_bytes, totals.lfm_file_bytes)},
-                {"ratio_images_to_file", ratio(r.input_image_bytes, totals.lfm_file_bytes)}};
+                {"ratio_foreground_to_maps", ratio(r.input_foreground_bytes, r.map_bytes)}};
+  if (timings) {
+    j["sizes"]["lfm_file_bytes"] = totals.lfm_file_bytes;
+    j["sizes"]["ratio_resampled_to_file"] = ratio(r.resampled_bytes, totals.lfm_file_bytes);
+    j["sizes"]["ratio_images_to_file"] = ratio(r.input_image_bytes, totals.lfm_file_bytes);
+  }
   nlohmann::json curve = nlohmann::json::array();
   for (const ErrorPoint& p : r.error_curve) curve.push_back(errorJson(p));
   j["errors"] = {{"convention", "RMS over all vertex light-field matrices, linear radiance; PSNR peak 1"},
@@ -83,17 +87,19 @@ std::string convertReportTable(const ConvertReport& r, const ConvertTotals& tota
     std::snprintf(line, sizeof line, format, values...);
     out += line;
   };
-  add("mesh: %u vertices, %u triangles; surface resolution %d%s (median longest projected edge %.1f px), view grid %dx%d\n",
+  add("mesh: %u vertices, %u triangles; surface resolution %d%s (median longest projected edge %.1f px), view grid "
+      "%dx%d\n",
       r.vertices, r.triangles, r.surface_resolution, r.surface_resolution_auto ? " (auto)" : "",
       r.median_projected_edge_px, r.view_resolution, r.view_resolution);
   add("views: %u; %.1f usable per vertex; %u vertices with none (rendered black), %u with fewer than 3\n", r.views,
       r.mean_views_per_vertex, r.vertices_without_views, r.vertices_under_three_views);
   if (r.load.non_finite_pixels) {
-    add("warning: %llu non-finite pixels in %u images were masked out\n",
-        (unsigned long long)r.load.non_finite_pixels, r.load.images_with_non_finite);
+    add("warning: %llu non-finite pixels in %u images were masked out\n", (unsigned long long)r.load.non_finite_pixels,
+        r.load.images_with_non_finite);
   }
   out += "\nstage                      wall s   peak RSS\n";
-  for (const StageReport& s : r.stages) add("%-24s %8.2f   %s\n", s.name.c_str(), s.seconds, mib(s.peak_rss_bytes).c_str());
+  for (const StageReport& s : r.stages)
+    add("%-24s %8.2f   %s\n", s.name.c_str(), s.seconds, mib(s.peak_rss_bytes).c_str());
   add("%-24s %8.2f\n", "total", totals.total_seconds);
   add("cpu s: resample %.2f, factorise %.2f", r.resample_cpu_seconds, r.factor_cpu_seconds);
   if (r.baseline_svd_cpu_seconds > 0) {
@@ -105,8 +111,10 @@ std::string convertReportTable(const ConvertReport& r, const ConvertTotals& tota
   add("chosen %10.6f  %8.2f   per-vertex term counts:", r.selected.rms, r.selected.psnr_db);
   for (size_t k = 0; k < r.term_histogram.size(); ++k) add(" %zu:%u", k, r.term_histogram[k]);
   out += "\n\nsizes (3 bytes per RGB sample)\n";
-  add("input images        %s  (foreground %s)\n", mib(r.input_image_bytes).c_str(), mib(r.input_foreground_bytes).c_str());
-  add("resampled           %s  (vertex matrices %s)\n", mib(r.resampled_bytes).c_str(), mib(r.vertex_matrix_bytes).c_str());
+  add("input images        %s  (foreground %s)\n", mib(r.input_image_bytes).c_str(),
+      mib(r.input_foreground_bytes).c_str());
+  add("resampled           %s  (vertex matrices %s)\n", mib(r.resampled_bytes).c_str(),
+      mib(r.vertex_matrix_bytes).c_str());
   add("light-field maps    %s  = %.1f:1 of resampled, %.1f:1 of images\n", mib(r.map_bytes).c_str(),
       ratio(r.resampled_bytes, r.map_bytes), ratio(r.input_image_bytes, r.map_bytes));
   add(".lfm file           %s  = %.1f:1 of resampled, %.1f:1 of images (uncompressed RGBA16F atlases)\n",

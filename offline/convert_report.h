@@ -16,7 +16,9 @@ struct ConvertTotals {
   double total_seconds = 0;
 };
 
-nlohmann::json convertReportJson(const ConvertReport& report, const ConvertTotals& totals);
+// With timings false, only what the inputs and settings determine (no times, memory or file
+// size): what goes into the .lfm's META, so the file is the same bytes at any thread count.
+nlohmann::json convertReportJson(const ConvertReport& report, const ConvertTotals& totals, bool timings = true);
 std::string convertReportTable(const ConvertReport& report, const ConvertTotals& totals);
 
 }  // namespace lfm

@@ -139,15 +139,15 @@ int fail(const lfm::Status& status) {
 
 std::string settingsJson(const Arguments& args) {
   const lfm::ConvertOptions& o = args.options;
-  nlohmann::json j = {{"method", o.method == lfm::TermMethod::Pca ? "pca" : "nmf"},
-                      {"terms", o.max_terms},
-                      {"max_error", o.max_error},
-                      {"min_term_gain", o.min_term_gain},
-                      {"surface_resolution", o.surface_resolution == 0 ? nlohmann::json("auto")
-                                                                       : nlohmann::json(o.surface_resolution)},
-                      {"view_resolution", o.view_resolution},
-                      {"map_precision", "float16"},
-                      {"seed", o.seed}};
+  nlohmann::json j = {
+      {"method", o.method == lfm::TermMethod::Pca ? "pca" : "nmf"},
+      {"terms", o.max_terms},
+      {"max_error", o.max_error},
+      {"min_term_gain", o.min_term_gain},
+      {"surface_resolution", o.surface_resolution == 0 ? nlohmann::json("auto") : nlohmann::json(o.surface_resolution)},
+      {"view_resolution", o.view_resolution},
+      {"map_precision", "float16"},
+      {"seed", o.seed}};
   return j.dump();
 }
 
@@ -179,9 +179,9 @@ int main(int argc, char** argv) {
 
   lfm::ConvertReport report;
   const auto load_start = std::chrono::steady_clock::now();
-  lfm::Result<std::vector<lfm::CaptureView>> views = lfm::loadCaptureViews(
-      frames.value(), args.options.threads, &report.load,
-      [&](size_t done, size_t total) { printer.update("load images", done, total); });
+  lfm::Result<std::vector<lfm::CaptureView>> views =
+      lfm::loadCaptureViews(frames.value(), args.options.threads, &report.load,
+                            [&](size_t done, size_t total) { printer.update("load images", done, total); });
   if (!views.isOk()) return fail(views.status());
   if (report.load.non_finite_pixels) {
     printer.message("warning: masked " + std::to_string(report.load.non_finite_pixels) + " NaN/infinite pixels in " +
@@ -200,18 +200,20 @@ int main(int argc, char** argv) {
       {"provenance",
        {{"tool", "lfmconvert"}, {"mesh", args.mesh}, {"cameras", args.cameras.empty() ? args.colmap : args.cameras}}},
       {"settings", nlohmann::json::parse(settingsJson(args))}};
-  metadata["stats"] = lfm::convertReportJson(report, totals);
+  metadata["stats"] = lfm::convertReportJson(report, totals, /*timings=*/false);
   file.value().metadata_json = metadata.dump();
   if (lfm::Status written = lfm::writeLfmFile(args.out, file.value()); !written.isOk()) return fail(written);
   std::error_code ec;
   totals.lfm_file_bytes = std::filesystem::file_size(args.out, ec);
-  report.stages.push_back({"write .lfm", std::chrono::duration<double>(std::chrono::steady_clock::now() - write_start).count(),
+  report.stages.push_back({"write .lfm",
+                           std::chrono::duration<double>(std::chrono::steady_clock::now() - write_start).count(),
                            lfm::peakRssBytes()});
   totals.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   if (!args.report.empty()) {
     const std::string text = lfm::convertReportJson(report, totals).dump(2) + "\n";
-    if (lfm::Status written = lfm::writeFileAtomically(args.report, std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
+    if (lfm::Status written = lfm::writeFileAtomically(
+            args.report, std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
         !written.isOk()) {
       return fail(written);
     }

@@ -23,6 +23,7 @@ const char* kUsage =
     "  --test-views N      novel test views, none coinciding with a training view     [8]\n"
     "  --size WxH          image size in pixels                                       [128x128]\n"
     "  --spp N             samples per pixel (a square such as 16 gives an n x n grid) [16]\n"
+    "  --segments N        built-in scenes: facets around the axis (chess ~154 tris each) [64]\n"
     "  --layout L          hemisphere | sphere | ring (30 degrees elevation)          [hemisphere]\n"
     "  --seed S            random seed; the same seed gives the same images           [1]\n"
     "  --threads N         render threads, 0 = all cores                              [0]\n"
@@ -99,6 +100,8 @@ std::string parseArguments(int argc, char** argv, Arguments* args) {
       o.samples_per_pixel = uint32_t(n);
     else if (arg == "--seed" && parseUnsigned(value, UINT64_MAX, &n))
       o.seed = n;
+    else if (arg == "--segments" && parseUnsigned(value, 4096, &n) && n >= 3)
+      o.detail.segments = uint32_t(n);
     else if (arg == "--threads" && parseUnsigned(value, 1024, &n))
       o.threads = uint32_t(n);
     else if (arg == "--size" && parseSize(value, &o.width, &o.height))

@@ -64,10 +64,10 @@ enum class MapPrecision { Float32, Float16 };
 // One colour channel of one vertex: F ≈ base · 1ᵀ + Σ_k u_k v_kᵀ. base is the PCA mean or the
 // NMF minimum (the diffuse layer, view-independent); u_k (M) are surface maps, v_k (N²) view maps.
 struct ChannelFactors {
-  Eigen::VectorXf base;             // M
-  std::vector<Eigen::VectorXf> u;   // K_c × M
-  std::vector<Eigen::VectorXf> v;   // K_c × N²
-  std::vector<double> error_energy; // ‖F − approximation with k terms‖²_F for k = 0 … K_c
+  Eigen::VectorXf base;              // M
+  std::vector<Eigen::VectorXf> u;    // K_c × M
+  std::vector<Eigen::VectorXf> v;    // K_c × N²
+  std::vector<double> error_energy;  // ‖F − approximation with k terms‖²_F for k = 0 … K_c
 };
 
 // ---- All maps of an object ----------------------------------------------------------------
@@ -81,18 +81,16 @@ struct LightFieldMaps {
   int term_count = 0;          // K: the most terms any vertex has
   MapPrecision precision = MapPrecision::Float16;
 
-  std::vector<float> diffuse;             // #T × surfaceNodeCount(S) × RGB: corner bases pre-summed
-  std::vector<int32_t> surface_map;       // K × #T × 3 corners → surface map id or -1
-  std::vector<float> surface_texels;      // per surface map: surfaceNodeCount(S) × RGB
-  std::vector<int32_t> view_map;          // K × #V → view map id or -1
-  std::vector<float> view_texels;         // per view map: N × N × RGB (row-major, see ViewInterpolation)
+  std::vector<float> diffuse;         // #T × surfaceNodeCount(S) × RGB: corner bases pre-summed
+  std::vector<int32_t> surface_map;   // K × #T × 3 corners → surface map id or -1
+  std::vector<float> surface_texels;  // per surface map: surfaceNodeCount(S) × RGB
+  std::vector<int32_t> view_map;      // K × #V → view map id or -1
+  std::vector<float> view_texels;     // per view map: N × N × RGB (row-major, see ViewInterpolation)
 
   int surfaceMapId(int term, int triangle, int corner, int triangle_count) const {
     return surface_map[(size_t(term) * triangle_count + triangle) * 3 + corner];
   }
-  int viewMapId(int term, int vertex, int vertex_count) const {
-    return view_map[size_t(term) * vertex_count + vertex];
-  }
+  int viewMapId(int term, int vertex, int vertex_count) const { return view_map[size_t(term) * vertex_count + vertex]; }
 };
 
 }  // namespace lfm

@@ -22,7 +22,8 @@ ResampledVertex resampleVertex(const ConversionMesh& mesh, uint32_t vertex, std:
     for (uint32_t r = ring_begin; r < ring_end; ++r) {
       const RingCorner& corner = mesh.ring[r];
       const uint32_t* tri = &mesh.geometry.indices[size_t(corner.triangle) * 3];
-      const float* p[3] = {positions + size_t(tri[0]) * 3, positions + size_t(tri[1]) * 3, positions + size_t(tri[2]) * 3};
+      const float* p[3] = {positions + size_t(tri[0]) * 3, positions + size_t(tri[1]) * 3,
+                           positions + size_t(tri[2]) * 3};
       const int row0 = int(r - ring_begin) * nodes;
       for (int j = 0; j < s; ++j) {
         for (int i = 0; i + j < s; ++i) {

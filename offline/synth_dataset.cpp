@@ -133,7 +133,7 @@ Result<SynthDatasetReport> writeSynthDatasetForScene(const std::string& out_dir,
 Result<SynthDatasetReport> writeSynthDataset(const std::string& out_dir, const SynthDatasetOptions& options,
                                              std::ostream* progress) {
   LFM_RETURN_IF_ERROR(checkOptions(options));
-  LFM_ASSIGN_OR_RETURN(SynthScene scene, makeNamedScene(options.scene));
+  LFM_ASSIGN_OR_RETURN(SynthScene scene, makeNamedScene(options.scene, options.detail));
   return writeSynthDatasetForScene(out_dir, scene, options, progress);
 }
 

@@ -15,6 +15,7 @@
 #include "lfmformat/status.h"
 #include "offline/camera_layouts.h"
 #include "offline/synth_raytracer.h"
+#include "offline/synth_scenes.h"
 
 namespace lfm {
 
@@ -25,6 +26,7 @@ struct SynthDatasetOptions {
   uint32_t width = 128, height = 128;
   uint32_t samples_per_pixel = 16;  // 4 × 4 jittered
   uint64_t seed = 1;
+  SceneDetail detail;                              // tessellation of the built-in scenes (ignored for mesh files)
   CameraLayout layout = CameraLayout::Hemisphere;  // test views are drawn from the same region
   double fov_y_degrees = 40.0;
   uint32_t threads = 0;         // 0 = all cores

@@ -261,10 +261,10 @@ Result<SynthScene> makeSceneFromMeshFile(const std::string& path) {
   return finishScene(std::move(scene));
 }
 
-Result<SynthScene> makeNamedScene(const std::string& name_or_path) {
-  if (name_or_path == "chess") return makeChessScene();
-  if (name_or_path == "sphere") return makeSphereScene();
-  if (name_or_path == "torus") return makeTorusScene();
+Result<SynthScene> makeNamedScene(const std::string& name_or_path, const SceneDetail& detail) {
+  if (name_or_path == "chess") return makeChessScene(detail);
+  if (name_or_path == "sphere") return makeSphereScene(detail);
+  if (name_or_path == "torus") return makeTorusScene(detail);
   return makeSceneFromMeshFile(name_or_path);
 }
 

@@ -31,7 +31,7 @@ SynthScene makeTorusScene(const SceneDetail& detail = {});
 // name the file.
 Result<SynthScene> makeSceneFromMeshFile(const std::string& path);
 // "chess", "sphere", "torus", or a mesh path; unknown names that are not files fail.
-Result<SynthScene> makeNamedScene(const std::string& name_or_path);
+Result<SynthScene> makeNamedScene(const std::string& name_or_path, const SceneDetail& detail = {});
 
 // Sky (scaled to half strength) + one soft area key light + one point fill light, placed
 // around the bounding sphere; the default lighting of every built-in scene.

@@ -92,7 +92,8 @@ bool triangleSeenWhole(RTCScene scene, const ConversionMesh& mesh, const Capture
   for (int j = 0; j < s; ++j) {
     for (int i = 0; i + j < s; ++i) {
       double u, v;
-      if (!projectToPixel(view.camera, pointAt(p0, p1, p2, double(i) / (s - 1), double(j) / (s - 1)), &u, &v)) return false;
+      if (!projectToPixel(view.camera, pointAt(p0, p1, p2, double(i) / (s - 1), double(j) / (s - 1)), &u, &v))
+        return false;
       if (!footprintInForeground(view.image, u, v)) return false;
     }
   }

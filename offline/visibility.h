@@ -31,13 +31,14 @@ class TriangleVisibility {
  public:
   TriangleVisibility() = default;
   TriangleVisibility(uint32_t view_count, uint32_t triangle_count)
-      : triangle_count_(triangle_count), words_((triangle_count + 63) / 64),
-        bits_(size_t(view_count) * words_, 0) {}
+      : triangle_count_(triangle_count), words_((triangle_count + 63) / 64), bits_(size_t(view_count) * words_, 0) {}
 
   bool visible(uint32_t view, uint32_t triangle) const {
     return (bits_[size_t(view) * words_ + triangle / 64] >> (triangle % 64)) & 1;
   }
-  void set(uint32_t view, uint32_t triangle) { bits_[size_t(view) * words_ + triangle / 64] |= 1ull << (triangle % 64); }
+  void set(uint32_t view, uint32_t triangle) {
+    bits_[size_t(view) * words_ + triangle / 64] |= 1ull << (triangle % 64);
+  }
   uint32_t viewCount() const { return words_ ? uint32_t(bits_.size() / words_) : 0; }
 
  private:

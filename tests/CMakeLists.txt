@@ -76,6 +76,19 @@ lfm_add_test_suite(maps_tests
   LIBS offline
   LABELS cpu)
 
+lfm_add_test_suite(convert_tests
+  SOURCES
+    offline/conversion_mesh_test.cpp
+    offline/convert_test.cpp
+    offline/lfmconvert_cli_test.cpp
+    offline/resample_test.cpp
+    offline/visibility_test.cpp
+  LIBS offline nlohmann_json::nlohmann_json
+  LABELS cpu)
+target_compile_definitions(convert_tests PRIVATE
+  LFMCONVERT_PATH="$<TARGET_FILE:lfmconvert>" LFMSYNTH_PATH="$<TARGET_FILE:lfmsynth>")
+add_dependencies(convert_tests lfmconvert lfmsynth)
+
 if(LFM_FUZZ)
   add_subdirectory(fuzz)
 endif()

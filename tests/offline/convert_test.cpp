@@ -1,0 +1,254 @@
+#include "offline/convert.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <random>
+
+#include "capture_test_files.h"
+#include "convert_test_scenes.h"
+#include "lfmformat/validate.h"
+#include "lfmformat/writer.h"
+#include "offline/cameras_nerf.h"
+#include "offline/mesh_loader.h"
+#include "offline/reference_decoder.h"
+#include "offline/reference_render.h"
+#include "offline/synth_dataset.h"
+#include "offline/synth_scenes.h"
+
+namespace lfm {
+namespace {
+
+namespace fs = std::filesystem;
+using convert_testing::cameraAt;
+using convert_testing::constantView;
+using convert_testing::planeGrid;
+
+// A small glossy capture, rendered once per test binary: the sphere whose roughness runs from
+// mirror to matte, 48 training views and 4 test views at 64², 4 samples per pixel.
+struct SmallCapture {
+  TriangleMesh mesh;
+  std::vector<CaptureView> train, test;
+};
+
+const SmallCapture& smallCapture() {
+  static const SmallCapture capture = [] {
+    SmallCapture c;
+    const fs::path dir = fs::path(::testing::TempDir()) / ("lfm_convert_capture_" + std::to_string(::getpid()));
+    SceneDetail detail;
+    detail.segments = 24;
+    detail.rings = 12;
+    SynthDatasetOptions options;
+    options.train_views = 48;
+    options.test_views = 4;
+    options.width = options.height = 64;
+    options.samples_per_pixel = 4;
+    options.quiet = true;
+    Result<SynthDatasetReport> written = writeSynthDatasetForScene(dir.string(), makeSphereScene(detail), options);
+    EXPECT_TRUE(written.isOk()) << written.status().toString();
+    Result<TriangleMesh> mesh = loadMesh((dir / "mesh.glb").string());
+    EXPECT_TRUE(mesh.isOk()) << mesh.status().toString();
+    c.mesh = mesh.value();
+    for (const char* split : {"train", "test"}) {
+      Result<std::vector<CaptureFrame>> frames =
+          loadNerfTransforms((dir / (std::string("transforms_") + split + ".json")).string());
+      EXPECT_TRUE(frames.isOk()) << frames.status().toString();
+      Result<std::vector<CaptureView>> views = loadCaptureViews(frames.value(), 0, nullptr);
+      EXPECT_TRUE(views.isOk()) << views.status().toString();
+      (std::string(split) == "train" ? c.train : c.test) = views.value();
+    }
+    fs::remove_all(dir);
+    return c;
+  }();
+  return capture;
+}
+
+// PSNR over the reference's foreground pixels (alpha > 0.5), on sRGB-encoded values clamped to
+// [0, 1] (the 8-bit images a viewer shows), peak 1. Foreground the render misses counts as error.
+double foregroundPsnr(const Image& rendered, const Image& reference) {
+  double sum = 0;
+  size_t count = 0;
+  for (size_t p = 0; p < reference.rgba.size(); p += 4) {
+    if (!(reference.rgba[p + 3] > 0.5f)) continue;
+    for (int c = 0; c < 3; ++c) {
+      const double a = linearToSrgb(std::clamp(rendered.rgba[p + c], 0.0f, 1.0f));
+      const double b = linearToSrgb(std::clamp(reference.rgba[p + c], 0.0f, 1.0f));
+      sum += (a - b) * (a - b);
+    }
+    ++count;
+  }
+  return 10 * std::log10(1.0 / (sum / (3.0 * count)));
+}
+
+double meanTestPsnr(const ReferenceDecoder& decoder, const std::vector<CaptureView>& test, uint32_t terms) {
+  double total = 0;
+  for (const CaptureView& view : test) {
+    Result<Image> image = renderReferenceView(decoder, view.camera, terms);
+    EXPECT_TRUE(image.isOk()) << image.status().toString();
+    total += foregroundPsnr(image.value(), view.image);
+  }
+  return total / double(test.size());
+}
+
+ConvertOptions allTerms(int terms, TermMethod method = TermMethod::Pca) {
+  ConvertOptions options;
+  options.method = method;
+  options.max_terms = terms;
+  options.max_error = 0;
+  options.min_term_gain = 0;
+  options.threads = 2;
+  return options;
+}
+
+TEST(Convert, ConstantLightFieldDecodesToItsColourEverywhere) {
+  // Every photograph is one colour: the light field is that colour at every point and direction,
+  // so the diffuse layer (three hat-weighted corner means summed) must give it back exactly and no
+  // term is needed.
+  const std::array<float, 3> colour = {0.2f, 0.45f, 0.7f};
+  std::vector<CaptureView> views;
+  for (int i = 0; i < 9; ++i) {
+    views.push_back(constantView(cameraAt({-1.5 + 1.5 * (i % 3), -1.5 + 1.5 * (i / 3), 6}, 96), colour));
+  }
+  ConvertOptions options;
+  options.surface_resolution = 4;
+  options.view_resolution = 8;
+  ConvertReport report;
+  Result<LfmFile> file = convertCapture(planeGrid(3), views, options, &report);
+  ASSERT_TRUE(file.isOk()) << file.status().toString();
+  EXPECT_EQ(report.term_histogram[0], report.vertices);
+  EXPECT_TRUE(validateModel(file.value()).isOk());
+  Result<ReferenceDecoder> decoder = ReferenceDecoder::create(file.value());
+  ASSERT_TRUE(decoder.isOk()) << decoder.status().toString();
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> unit(0, 1);
+  for (int i = 0; i < 200; ++i) {
+    float b1 = unit(rng), b2 = unit(rng);
+    if (b1 + b2 > 1) b1 = 1 - b1, b2 = 1 - b2;
+    const uint32_t t = uint32_t(rng() % file.value().geometry.triangleCount());
+    const Rgb rgb = decoder.value().evaluate(t, b1, b2, Vec3{unit(rng), unit(rng), 5}, 3);
+    // Three float16 corner values, summed and rounded to float16 again: ≤ 4 half-ulps of 0.7.
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(rgb[c], colour[c], 4 * 0.7 / 2048) << "triangle " << t;
+  }
+}
+
+TEST(Convert, PcaErrorFallsWithTermsAndTestViewsDoNotGetWorse) {
+  const SmallCapture& capture = smallCapture();
+  ConvertReport report;
+  Result<LfmFile> file = convertCapture(capture.mesh, capture.train, allTerms(3), &report);
+  ASSERT_TRUE(file.isOk()) << file.status().toString();
+  ASSERT_EQ(report.error_curve.size(), 4u);
+  for (size_t k = 1; k < report.error_curve.size(); ++k) {
+    EXPECT_LE(report.error_curve[k].rms, report.error_curve[k - 1].rms) << "k = " << k;
+  }
+  // A glossy object: the first term must matter (more than 1 dB over the diffuse layer).
+  EXPECT_GT(report.error_curve[1].psnr_db, report.error_curve[0].psnr_db + 1.0);
+  EXPECT_EQ(report.vertices_without_views, 0u);
+
+  Result<ReferenceDecoder> decoder = ReferenceDecoder::create(file.value());
+  ASSERT_TRUE(decoder.isOk()) << decoder.status().toString();
+  const double psnr0 = meanTestPsnr(decoder.value(), capture.test, 0);
+  const double psnr3 = meanTestPsnr(decoder.value(), capture.test, 3);
+  std::printf("test views: PSNR %.2f dB diffuse only, %.2f dB with 3 terms; matrix PSNR %.2f → %.2f dB\n", psnr0,
+              psnr3, report.error_curve[0].psnr_db, report.error_curve[3].psnr_db);
+  // Novel views also carry resampling error, so they need not improve as much as the matrices,
+  // but adding terms must not make them worse (0.1 dB: float noise of four 64² images).
+  EXPECT_GE(psnr3, psnr0 - 0.1);
+  EXPECT_GT(psnr3, 25.0);
+}
+
+TEST(Convert, SameBytesAtOneAndTwoThreads) {
+  const SmallCapture& capture = smallCapture();
+  ConvertOptions options = allTerms(2);
+  options.threads = 1;
+  Result<LfmFile> one = convertCapture(capture.mesh, capture.train, options, nullptr);
+  options.threads = 2;
+  Result<LfmFile> two = convertCapture(capture.mesh, capture.train, options, nullptr);
+  ASSERT_TRUE(one.isOk() && two.isOk());
+  Result<std::vector<uint8_t>> a = serializeLfm(one.value());
+  Result<std::vector<uint8_t>> b = serializeLfm(two.value());
+  ASSERT_TRUE(a.isOk() && b.isOk());
+  EXPECT_TRUE(a.value() == b.value());
+}
+
+TEST(Convert, ErrorTargetGivesMatteVerticesFewerTerms) {
+  const SmallCapture& capture = smallCapture();
+  ConvertOptions options;
+  options.max_terms = 3;
+  options.threads = 2;
+  options.max_error = 0.004;
+  ConvertReport report;
+  Result<LfmFile> file = convertCapture(capture.mesh, capture.train, options, &report);
+  ASSERT_TRUE(file.isOk()) << file.status().toString();
+  // The sphere's matte south half needs no term, its mirror-like north half does.
+  EXPECT_GT(report.term_histogram[0], 0u);
+  EXPECT_GT(report.term_histogram[1] + report.term_histogram[2] + report.term_histogram[3], 0u);
+  EXPECT_TRUE(validateModel(file.value()).isOk());
+}
+
+TEST(Convert, NmfGivesNonNegativeMapsAndLowerErrorThanDiffuseOnly) {
+  const SmallCapture& capture = smallCapture();
+  ConvertReport report;
+  Result<LfmFile> file = convertCapture(capture.mesh, capture.train, allTerms(2, TermMethod::Nmf), &report);
+  ASSERT_TRUE(file.isOk()) << file.status().toString();
+  EXPECT_LT(report.error_curve[2].rms, report.error_curve[0].rms);
+  Result<ReferenceDecoder> decoder = ReferenceDecoder::create(file.value());
+  ASSERT_TRUE(decoder.isOk()) << decoder.status().toString();
+  // NMF terms are sums of non-negative products: each one's contribution is ≥ 0.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> unit(0, 1);
+  for (int i = 0; i < 300; ++i) {
+    float b1 = unit(rng), b2 = unit(rng);
+    if (b1 + b2 > 1) b1 = 1 - b1, b2 = 1 - b2;
+    const uint32_t t = uint32_t(rng() % file.value().geometry.triangleCount());
+    const Rgb term = decoder.value().evaluateTerm(t, b1, b2, Vec3{4 * unit(rng) - 2, 4 * unit(rng) - 2, 5}, 0);
+    for (float value : term) EXPECT_GE(value, 0.0f);
+  }
+}
+
+TEST(Convert, VerticesWithoutViewsAreCountedAndGetNoMaps) {
+  // Half of every image is background: the vertices there are never seen.
+  std::vector<CaptureView> views;
+  for (int i = 0; i < 6; ++i) {
+    CaptureView view = constantView(cameraAt({-0.5 + 0.2 * i, 0.3, 6}, 96), {0.5f, 0.5f, 0.5f});
+    for (uint32_t y = 0; y < view.image.height; ++y) {
+      for (uint32_t x = 0; x < view.image.width / 2; ++x) view.image.pixel(x, y)[3] = 0;
+    }
+    views.push_back(view);
+  }
+  ConvertOptions options = allTerms(1);
+  options.surface_resolution = 3;
+  options.view_resolution = 8;
+  ConvertReport report;
+  Result<LfmFile> file = convertCapture(planeGrid(6), views, options, &report);
+  ASSERT_TRUE(file.isOk()) << file.status().toString();
+  EXPECT_GT(report.vertices_without_views, 0u);
+  EXPECT_LT(report.vertices_without_views, report.vertices);
+  EXPECT_GE(report.vertices_under_three_views, report.vertices_without_views);
+  EXPECT_TRUE(validateModel(file.value()).isOk());
+}
+
+TEST(Convert, NonFinitePixelsAreMaskedNotFitted) {
+  Image image;
+  image.width = 2, image.height = 2;
+  image.rgba = {1, 1, 1, 1, NAN, 0, 0, 1, 0, INFINITY, 0, 1, 0.5f, 0.5f, 0.5f, 1};
+  EXPECT_EQ(maskNonFinitePixels(&image), 2u);
+  EXPECT_EQ(image.pixel(1, 0)[3], 0.0f);
+  EXPECT_EQ(image.pixel(0, 1)[3], 0.0f);
+  EXPECT_EQ(image.pixel(1, 1)[3], 1.0f);
+}
+
+TEST(Convert, RejectsBadOptions) {
+  std::vector<CaptureView> views = {constantView(cameraAt({0, 0, 6}), {1, 1, 1})};
+  ConvertOptions options;
+  options.max_terms = 65;
+  EXPECT_EQ(convertCapture(planeGrid(1), views, options, nullptr).status().code(), StatusCode::InvalidArgument);
+  options = {};
+  options.view_resolution = 1;
+  EXPECT_EQ(convertCapture(planeGrid(1), views, options, nullptr).status().code(), StatusCode::InvalidArgument);
+  options = {};
+  EXPECT_EQ(convertCapture(planeGrid(1), {}, options, nullptr).status().code(), StatusCode::InvalidArgument);
+}
+
+}  // namespace
+}  // namespace lfm
