@@ -19,17 +19,29 @@ enum class ViewSetKind {
 };
 
 struct ViewInterpolationOptions {
-  int grid_resolution = 32;           // N
-  float duplicate_distance = 1e-5f;   // points closer than this are one direction (weights split equally)
+  int grid_resolution = 32;  // N ≥ 2
+  // Points at most this far apart (XY-map units) are one direction. Each cluster is represented
+  // by its lowest view index, which takes the whole weight: a column has three slots, too few to
+  // split a triangle's weights over duplicated corners. 0 still merges exact duplicates.
+  float duplicate_distance = 1e-5f;
 };
 
-// points: (d·x, d·y) of each visible view in the vertex frame, inside the unit disk (up to
-// rounding). Grid points inside the hull get barycentric weights of their Delaunay triangle;
-// grid points outside get the weights of the nearest point of the hull boundary (so the field
-// is continuous and never extrapolates beyond the data). Every column's weights are ≥ 0 and sum
-// to 1 (except Empty). Deterministic.
-ViewInterpolation interpolateViews(std::span<const Eigen::Vector2f> points,
-                                   const ViewInterpolationOptions& options, ViewSetKind* kind = nullptr);
+// points: (d·x, d·y) of each visible view in the vertex frame, inside the unit disk up to
+// rounding (|p| slightly above 1 is fine); the caller guarantees they are finite (asserted in
+// debug builds). Returns view_count = points.size(), grid_resolution = N and N × N columns.
+//   0 points: Empty, every weight 0.
+//   1 distinct direction: Single, weight 1 on it everywhere.
+//   distinct directions on one line (exact predicate): Collinear, each node projected onto the
+//     line and interpolated between its two neighbours there, the end view beyond either end.
+//   otherwise: Delaunay. Nodes inside the hull get the barycentric weights of their Delaunay
+//     triangle; nodes outside get the weights of the nearest point of the hull boundary (so the
+//     field is continuous and never extrapolates beyond the data).
+// Every column's weights are ≥ 0 and sum to 1 (except Empty); used slots come first, sorted by
+// view index, unused slots are view 0 / weight 0. Cocircular sets take CGAL's symbolically
+// perturbed triangulation, which does not depend on the input order. Deterministic: equal
+// inputs give equal bytes.
+ViewInterpolation interpolateViews(std::span<const Eigen::Vector2f> points, const ViewInterpolationOptions& options,
+                                   ViewSetKind* kind = nullptr);
 
 // XY-map coordinates of a unit direction d in a frame (Eq. 5.2 without the texture scale).
 inline Eigen::Vector2f xyMap(const Eigen::Vector3f& d, const Eigen::Vector3f& x, const Eigen::Vector3f& y) {
