@@ -29,10 +29,8 @@ lfm_add_test_suite(lfmformat_tests
   LIBS lfmformat offline ZLIB::ZLIB
   LABELS cpu)
 
-lfm_add_test_suite(renderer_tests
-  SOURCES renderer/shader_library_test.cpp
-  LIBS renderer
-  LABELS cpu)
+# The renderer's suites (Vulkan on lavapipe) live in their own list.
+include(renderer/tests.cmake)
 
 lfm_add_test_suite(offline_tests
   SOURCES
