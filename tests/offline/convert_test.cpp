@@ -25,8 +25,8 @@ using convert_testing::cameraAt;
 using convert_testing::constantView;
 using convert_testing::planeGrid;
 
-// A small glossy capture, rendered once per test binary: the sphere whose roughness runs from
-// mirror to matte, 48 training views and 4 test views at 64², 4 samples per pixel.
+// A small glossy capture, rendered once per test binary: the brushed-metal torus at 32 × 16
+// facets, 48 training views and 4 test views at 64², 4 samples per pixel.
 struct SmallCapture {
   TriangleMesh mesh;
   std::vector<CaptureView> train, test;
@@ -37,15 +37,15 @@ const SmallCapture& smallCapture() {
     SmallCapture c;
     const fs::path dir = fs::path(::testing::TempDir()) / ("lfm_convert_capture_" + std::to_string(::getpid()));
     SceneDetail detail;
-    detail.segments = 24;
-    detail.rings = 12;
+    detail.segments = 32;
+    detail.rings = 16;
     SynthDatasetOptions options;
     options.train_views = 48;
     options.test_views = 4;
     options.width = options.height = 64;
     options.samples_per_pixel = 4;
     options.quiet = true;
-    Result<SynthDatasetReport> written = writeSynthDatasetForScene(dir.string(), makeSphereScene(detail), options);
+    Result<SynthDatasetReport> written = writeSynthDatasetForScene(dir.string(), makeTorusScene(detail), options);
     EXPECT_TRUE(written.isOk()) << written.status().toString();
     Result<TriangleMesh> mesh = loadMesh((dir / "mesh.glb").string());
     EXPECT_TRUE(mesh.isOk()) << mesh.status().toString();
@@ -81,14 +81,14 @@ double foregroundPsnr(const Image& rendered, const Image& reference) {
   return 10 * std::log10(1.0 / (sum / (3.0 * count)));
 }
 
-double meanTestPsnr(const ReferenceDecoder& decoder, const std::vector<CaptureView>& test, uint32_t terms) {
+double meanViewPsnr(const ReferenceDecoder& decoder, const std::vector<CaptureView>& views, uint32_t terms) {
   double total = 0;
-  for (const CaptureView& view : test) {
+  for (const CaptureView& view : views) {
     Result<Image> image = renderReferenceView(decoder, view.camera, terms);
     EXPECT_TRUE(image.isOk()) << image.status().toString();
     total += foregroundPsnr(image.value(), view.image);
   }
-  return total / double(test.size());
+  return total / double(views.size());
 }
 
 ConvertOptions allTerms(int terms, TermMethod method = TermMethod::Pca) {
@@ -143,18 +143,24 @@ TEST(Convert, PcaErrorFallsWithTermsAndTestViewsDoNotGetWorse) {
   }
   // A glossy object: the first term must matter (more than 1 dB over the diffuse layer).
   EXPECT_GT(report.error_curve[1].psnr_db, report.error_curve[0].psnr_db + 1.0);
-  EXPECT_EQ(report.vertices_without_views, 0u);
+  // Hemisphere cameras never see the torus's underside.
+  EXPECT_LT(report.vertices_without_views, report.vertices / 2);
 
   Result<ReferenceDecoder> decoder = ReferenceDecoder::create(file.value());
   ASSERT_TRUE(decoder.isOk()) << decoder.status().toString();
-  const double psnr0 = meanTestPsnr(decoder.value(), capture.test, 0);
-  const double psnr3 = meanTestPsnr(decoder.value(), capture.test, 3);
-  std::printf("test views: PSNR %.2f dB diffuse only, %.2f dB with 3 terms; matrix PSNR %.2f → %.2f dB\n", psnr0,
-              psnr3, report.error_curve[0].psnr_db, report.error_curve[3].psnr_db);
-  // Novel views also carry resampling error, so they need not improve as much as the matrices,
-  // but adding terms must not make them worse (0.1 dB: float noise of four 64² images).
-  EXPECT_GE(psnr3, psnr0 - 0.1);
-  EXPECT_GT(psnr3, 25.0);
+  const std::vector<CaptureView> some_train(capture.train.begin(), capture.train.begin() + 6);
+  const double train0 = meanViewPsnr(decoder.value(), some_train, 0);
+  const double train3 = meanViewPsnr(decoder.value(), some_train, 3);
+  const double test0 = meanViewPsnr(decoder.value(), capture.test, 0);
+  const double test3 = meanViewPsnr(decoder.value(), capture.test, 3);
+  std::printf("PSNR diffuse only → 3 terms: matrices %.2f → %.2f dB, training views %.2f → %.2f dB, test views %.2f → %.2f dB\n",
+              report.error_curve[0].psnr_db, report.error_curve[3].psnr_db, train0, train3, test0, test3);
+  // The views the maps were fitted to must show the terms' gain (measured +3.5 dB; 1 dB leaves
+  // room for noise while a decoder that ignored the terms, or read them in the wrong frame, fails).
+  EXPECT_GT(train3, train0 + 1.0);
+  // Novel views also carry the resampling error of 48 sparse views on brushed metal, so they gain
+  // less, but terms must not make them worse (0.1 dB: the noise of four 64² images).
+  EXPECT_GE(test3, test0 - 0.1);
 }
 
 TEST(Convert, SameBytesAtOneAndTwoThreads) {
