@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <random>
 
 #include "capture_test_files.h"
@@ -242,6 +243,74 @@ TEST(Convert, NonFinitePixelsAreMaskedNotFitted) {
   EXPECT_EQ(image.pixel(1, 0)[3], 0.0f);
   EXPECT_EQ(image.pixel(0, 1)[3], 0.0f);
   EXPECT_EQ(image.pixel(1, 1)[3], 1.0f);
+}
+
+TEST(Convert, NonFiniteExrPixelsAreMaskedWhenLoading) {
+  const fs::path folder = testing_files::freshTempFolder();
+  Image image;
+  image.width = 4, image.height = 3;
+  image.rgba.assign(4 * 3 * 4, 0.5f);
+  for (size_t p = 3; p < image.rgba.size(); p += 4) image.rgba[p] = 1.0f;
+  image.pixel(2, 1)[1] = NAN;
+  image.pixel(0, 2)[0] = INFINITY;
+  ASSERT_TRUE(writeExr((folder / "v.exr").string(), image).isOk());
+  CaptureFrame frame;
+  frame.camera = cameraAt({0, 0, 6}, 4);
+  frame.camera.intrinsics.height = 3;
+  frame.image_path = (folder / "v.exr").string();
+  CaptureLoadStats stats;
+  Result<std::vector<CaptureView>> views = loadCaptureViews({frame}, 1, &stats);
+  ASSERT_TRUE(views.isOk()) << views.status().toString();
+  EXPECT_EQ(stats.non_finite_pixels, 2u);
+  EXPECT_EQ(stats.images_with_non_finite, 1u);
+  EXPECT_EQ(stats.foreground_pixels, 10u);
+  EXPECT_EQ(views.value()[0].image.pixel(2, 1)[3], 0.0f);
+}
+
+TEST(Convert, NoSeamsAcrossSharedEdgesOfAConvertedMesh) {
+  // Vertex-centred partitioning (§4.1): both triangles of an edge decode the same light field on
+  // it. Checked at the midpoint and quarter points of every shared edge, from several eyes.
+  const SmallCapture& capture = smallCapture();
+  Result<LfmFile> file = convertCapture(capture.mesh, capture.train, allTerms(3), nullptr);
+  ASSERT_TRUE(file.isOk()) << file.status().toString();
+  Result<ReferenceDecoder> decoder = ReferenceDecoder::create(file.value());
+  ASSERT_TRUE(decoder.isOk());
+  const Geometry& g = file.value().geometry;
+  // Barycentric coordinates (b1, b2) of the point at fraction f from corner a to corner b.
+  auto along = [](int a, int b, float f) {
+    float w[3] = {0, 0, 0};
+    w[a] = 1 - f, w[b] = f;
+    return std::array<float, 2>{w[1], w[2]};
+  };
+  std::map<std::pair<uint32_t, uint32_t>, std::pair<uint32_t, int>> first_side;  // edge → (triangle, corner)
+  double worst = 0;
+  int edges = 0;
+  const Vec3 eyes[3] = {{3, 0.5f, 2}, {-1, 3, 2.5f}, {0.2f, -0.4f, 4}};
+  for (uint32_t t = 0; t < g.triangleCount(); ++t) {
+    for (int c = 0; c < 3; ++c) {
+      const uint32_t a = g.indices[t * 3 + c], b = g.indices[t * 3 + (c + 1) % 3];
+      auto [it, inserted] = first_side.emplace(std::minmax(a, b), std::make_pair(t, c));
+      if (inserted) continue;
+      const auto [t0, c0] = it->second;
+      const bool same_direction = g.indices[t0 * 3 + c0] == a;
+      ++edges;
+      for (float f : {0.25f, 0.5f, 0.75f}) {
+        const auto p1 = along(c, (c + 1) % 3, f);
+        const auto p0 = along(c0, (c0 + 1) % 3, same_direction ? f : 1 - f);
+        for (const Vec3& eye : eyes) {
+          const Rgb x = decoder.value().evaluate(t, p1[0], p1[1], eye, 3);
+          const Rgb y = decoder.value().evaluate(t0, p0[0], p0[1], eye, 3);
+          for (int k = 0; k < 3; ++k) worst = std::max(worst, double(std::abs(x[k] - y[k])));
+        }
+      }
+    }
+  }
+  std::printf("%d shared edges, largest difference across them %.2e\n", edges, worst);
+  EXPECT_GT(edges, 500);
+  // Both sides read float16 texels of the same samples; what differs is float rounding in the
+  // filter and the view-map coordinates, about one float16 ulp of radiance ~1 (2⁻¹⁰; measured
+  // 1e-4). A seam from independent fits would be of the order of the terms' error, ~1e-2.
+  EXPECT_LT(worst, 1.0 / 1024);
 }
 
 TEST(Convert, RejectsBadOptions) {
