@@ -28,11 +28,12 @@ double secondsSince(Clock::time_point start) { return std::chrono::duration<doub
 struct VertexResult {
   int rows = 0;
   int terms = 0;
-  std::vector<float> base;     // rows × 3
-  std::vector<float> u;        // terms × rows × 3
-  std::vector<float> v;        // terms × N² × 3
-  std::vector<double> energy;  // error energy with 0 … K terms (all channels), PCA: every k; NMF: every k tried
-  double entries = 0;          // 3 × rows × N²
+  std::vector<float> base;           // rows × 3
+  std::vector<float> u;              // terms × rows × 3
+  std::vector<float> v;              // terms × N² × 3
+  std::vector<double> energy;        // error energy with 0 … K terms, all channels
+  std::vector<double> other_energy;  // the same for the other method (compare_methods)
+  double entries = 0;                // 3 × rows × N²
   bool seen = false;
 };
 
@@ -119,6 +120,23 @@ struct CpuAccumulator {
   double seconds() const { return 1e-9 * double(nanoseconds.load()); }
 };
 
+// Error energies with 0 … K terms; for NMF each k is its own factorisation.
+std::vector<double> energyCurve(const VertexLightField& field, uint32_t vertex, ConvertOptions options,
+                                TermMethod method, std::vector<ChannelSet>* sets) {
+  options.method = method;
+  std::vector<double> energy;
+  if (method == TermMethod::Pca) {
+    sets->push_back(factorVertex(field, options.max_terms, vertex, options));
+    for (int k = 0; k <= options.max_terms; ++k) energy.push_back(channelEnergy(sets->back(), k));
+  } else {
+    // The base layer (row minimum) is the same for every K.
+    for (int k = 1; k <= std::max(1, options.max_terms); ++k) sets->push_back(factorVertex(field, k, vertex, options));
+    energy.push_back(channelEnergy((*sets)[0], 0));
+    for (int k = 1; k <= options.max_terms; ++k) energy.push_back(channelEnergy((*sets)[k - 1], k));
+  }
+  return energy;
+}
+
 // Resamples and factorises one vertex.
 VertexResult processVertex(const ConversionMesh& mesh, const std::vector<CaptureView>& views,
                            const TriangleVisibility& visibility, uint32_t vertex, const ConvertOptions& options,
@@ -147,22 +165,19 @@ VertexResult processVertex(const ConversionMesh& mesh, const std::vector<Capture
   result.seen = true;
   result.entries = 3.0 * result.rows * grid;
   const int max_terms = options.max_terms;
-  if (options.method == TermMethod::Pca) {
-    // PCA is progressive: one K-term factorisation gives every k.
-    ChannelSet set = factorVertex(resampled.field, max_terms, vertex, options);
-    for (int k = 0; k <= max_terms; ++k) result.energy.push_back(channelEnergy(set, k));
-    storeFactors(set, chooseTermCount(result.energy, result.entries, options), grid, &result);
-  } else {
-    // NMF is not: each term count is its own factorisation (the base layer is the same in all).
-    std::vector<ChannelSet> sets;
-    for (int k = 1; k <= std::max(1, max_terms); ++k) sets.push_back(factorVertex(resampled.field, k, vertex, options));
-    result.energy.push_back(channelEnergy(sets[0], 0));
-    for (int k = 1; k <= max_terms; ++k) result.energy.push_back(channelEnergy(sets[k - 1], k));
-    const int chosen = chooseTermCount(result.energy, result.entries, options);
-    storeFactors(sets[std::max(0, chosen - 1)], chosen, grid, &result);
-  }
+  std::vector<ChannelSet> sets;
+  result.energy = energyCurve(resampled.field, vertex, options, options.method, &sets);
+  const int chosen = chooseTermCount(result.energy, result.entries, options);
+  // PCA is progressive: its one K-term set serves every k. NMF has one set per k ≥ 1.
+  const ChannelSet& kept = options.method == TermMethod::Pca ? sets[0] : sets[std::max(0, chosen - 1)];
+  storeFactors(kept, chosen, grid, &result);
   now = threadCpuSeconds();
   factor_cpu->add(now - start);
+  if (options.compare_methods) {
+    std::vector<ChannelSet> other_sets;
+    const TermMethod other = options.method == TermMethod::Pca ? TermMethod::Nmf : TermMethod::Pca;
+    result.other_energy = energyCurve(resampled.field, vertex, options, other, &other_sets);
+  }
 
   if (options.baseline_svd) {
     start = threadCpuSeconds();
@@ -379,7 +394,7 @@ Result<LfmFile> convertCapture(const TriangleMesh& input_mesh, const std::vector
   const int grid = options.view_resolution * options.view_resolution;
   const int nodes = surfaceNodeCount(s);
   double total_views = 0;
-  std::vector<double> energy(options.max_terms + 1, 0.0);
+  std::vector<double> energy(options.max_terms + 1, 0.0), other_energy(options.max_terms + 1, 0.0);
   double entries = 0, selected_energy = 0;
   rep.term_histogram.assign(options.max_terms + 1, 0);
   for (uint32_t v = 0; v < vertex_count; ++v) {
@@ -393,11 +408,15 @@ Result<LfmFile> convertCapture(const TriangleMesh& input_mesh, const std::vector
     entries += r.entries;
     rep.vertex_matrix_bytes += uint64_t(3) * r.rows * grid;
     // NMF energies exist for every k too (one factorisation per k).
-    for (int k = 0; k <= options.max_terms; ++k) energy[k] += r.energy[std::min<size_t>(k, r.energy.size() - 1)];
+    for (int k = 0; k <= options.max_terms; ++k) energy[k] += r.energy[k];
+    for (size_t k = 0; k < r.other_energy.size(); ++k) other_energy[k] += r.other_energy[k];
     selected_energy += r.energy[r.terms];
   }
   rep.mean_views_per_vertex = vertex_count ? total_views / vertex_count : 0;
-  for (int k = 0; k <= options.max_terms; ++k) rep.error_curve.push_back(errorPoint(k, energy[k], entries));
+  for (int k = 0; k <= options.max_terms; ++k) {
+    rep.error_curve.push_back(errorPoint(k, energy[k], entries));
+    if (options.compare_methods) rep.other_method_error_curve.push_back(errorPoint(k, other_energy[k], entries));
+  }
   rep.selected = errorPoint(-1, selected_energy, entries);
   rep.resampled_bytes = uint64_t(3) * mesh.triangleCount() * nodes * grid;
 

@@ -31,7 +31,8 @@ struct ConvertOptions {
   MapPrecision precision = MapPrecision::Float16;
   unsigned threads = 0;  // 0 = all cores
   uint64_t seed = 1;
-  bool baseline_svd = false;  // also time a randomised truncated SVD of every dense matrix
+  bool baseline_svd = false;     // also time a randomised truncated SVD of every dense matrix
+  bool compare_methods = false;  // also factorise with the other method, for its error curve only
   // progress(stage, done, total): called as work completes, from one thread at a time.
   std::function<void(const std::string&, size_t, size_t)> progress;
 };
@@ -72,6 +73,7 @@ struct ConvertReport {
   // Errors over all vertex light-field matrices (Fig. 4.4): every vertex with k terms, k = 0 … K,
   // and with the per-vertex term counts chosen.
   std::vector<ErrorPoint> error_curve;
+  std::vector<ErrorPoint> other_method_error_curve;  // with compare_methods: the other method's
   ErrorPoint selected;
   std::vector<uint32_t> term_histogram;  // vertices with 0 … K terms
   // CPU seconds summed over threads.

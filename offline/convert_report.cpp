@@ -76,6 +76,11 @@ nlohmann::json convertReportJson(const ConvertReport& r, const ConvertTotals& to
   j["errors"] = {{"convention", "RMS over all vertex light-field matrices, linear radiance; PSNR peak 1"},
                  {"every_vertex_k_terms", curve},
                  {"selected_term_counts", errorJson(r.selected)}};
+  if (!r.other_method_error_curve.empty()) {
+    nlohmann::json other = nlohmann::json::array();
+    for (const ErrorPoint& p : r.other_method_error_curve) other.push_back(errorJson(p));
+    j["errors"]["other_method_every_vertex_k_terms"] = other;
+  }
   j["term_histogram"] = r.term_histogram;
   return j;
 }
@@ -106,8 +111,15 @@ std::string convertReportTable(const ConvertReport& r, const ConvertTotals& tota
     add(", randomised SVD baseline %.2f (factorise / baseline = %.2f)", r.baseline_svd_cpu_seconds,
         r.factor_cpu_seconds / r.baseline_svd_cpu_seconds);
   }
-  out += "\n\nterms  matrix RMS   PSNR dB   (every vertex with k terms)\n";
-  for (const ErrorPoint& p : r.error_curve) add("%5d  %10.6f  %8.2f\n", p.terms, p.rms, p.psnr_db);
+  const bool other = !r.other_method_error_curve.empty();
+  out += other ? "\n\nterms  matrix RMS   PSNR dB   other method: RMS   PSNR dB   (every vertex with k terms)\n"
+               : "\n\nterms  matrix RMS   PSNR dB   (every vertex with k terms)\n";
+  for (size_t k = 0; k < r.error_curve.size(); ++k) {
+    const ErrorPoint& p = r.error_curve[k];
+    add("%5d  %10.6f  %8.2f", p.terms, p.rms, p.psnr_db);
+    if (other) add("   %17.6f  %8.2f", r.other_method_error_curve[k].rms, r.other_method_error_curve[k].psnr_db);
+    out += "\n";
+  }
   add("chosen %10.6f  %8.2f   per-vertex term counts:", r.selected.rms, r.selected.psnr_db);
   for (size_t k = 0; k < r.term_histogram.size(); ++k) add(" %zu:%u", k, r.term_histogram[k]);
   out += "\n\nsizes (3 bytes per RGB sample)\n";

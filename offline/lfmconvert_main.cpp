@@ -45,6 +45,7 @@ const char* kUsage =
     "  --view-resolution N     view maps are N x N over the XY map, 2-4096                   [32]\n"
     "  --report PATH           write the JSON report (stages, sizes, errors per term count)\n"
     "  --baseline-svd          also time a randomised truncated SVD of every matrix (report)\n"
+    "  --compare-methods       also factorise with the other method, for its error curve\n"
     "  --threads N             worker threads, 0 = all cores                                 [0]\n"
     "  --seed S                seed of the factorisations' start vectors                     [1]\n"
     "  --quiet                 no progress on stderr\n"
@@ -85,6 +86,10 @@ std::string parseArguments(int argc, char** argv, Arguments* args) {
     }
     if (arg == "--baseline-svd") {
       o.baseline_svd = true;
+      continue;
+    }
+    if (arg == "--compare-methods") {
+      o.compare_methods = true;
       continue;
     }
     if (i + 1 >= argc) return "option '" + arg + "' needs a value (or is unknown)";

@@ -154,8 +154,10 @@ TEST(Convert, PcaErrorFallsWithTermsAndTestViewsDoNotGetWorse) {
   const double train3 = meanViewPsnr(decoder.value(), some_train, 3);
   const double test0 = meanViewPsnr(decoder.value(), capture.test, 0);
   const double test3 = meanViewPsnr(decoder.value(), capture.test, 3);
-  std::printf("PSNR diffuse only → 3 terms: matrices %.2f → %.2f dB, training views %.2f → %.2f dB, test views %.2f → %.2f dB\n",
-              report.error_curve[0].psnr_db, report.error_curve[3].psnr_db, train0, train3, test0, test3);
+  std::printf(
+      "PSNR diffuse only → 3 terms: matrices %.2f → %.2f dB, training views %.2f → %.2f dB, test views %.2f → %.2f "
+      "dB\n",
+      report.error_curve[0].psnr_db, report.error_curve[3].psnr_db, train0, train3, test0, test3);
   // The views the maps were fitted to must show the terms' gain (measured +3.5 dB; 1 dB leaves
   // room for noise while a decoder that ignored the terms, or read them in the wrong frame, fails).
   EXPECT_GT(train3, train0 + 1.0);
@@ -196,9 +198,17 @@ TEST(Convert, ErrorTargetGivesMatteVerticesFewerTerms) {
 TEST(Convert, NmfGivesNonNegativeMapsAndLowerErrorThanDiffuseOnly) {
   const SmallCapture& capture = smallCapture();
   ConvertReport report;
-  Result<LfmFile> file = convertCapture(capture.mesh, capture.train, allTerms(2, TermMethod::Nmf), &report);
+  ConvertOptions options = allTerms(2, TermMethod::Nmf);
+  options.compare_methods = true;
+  Result<LfmFile> file = convertCapture(capture.mesh, capture.train, options, &report);
   ASSERT_TRUE(file.isOk()) << file.status().toString();
   EXPECT_LT(report.error_curve[2].rms, report.error_curve[0].rms);
+  // PCA's K-term error is the optimum for rank-K residuals of the mean-subtracted matrix; NMF
+  // adds a non-negativity constraint, so it cannot beat PCA by more than float16 rounding.
+  ASSERT_EQ(report.other_method_error_curve.size(), 3u);
+  for (int k = 1; k <= 2; ++k) {
+    EXPECT_LE(report.other_method_error_curve[k].rms, report.error_curve[k].rms * 1.001) << "k = " << k;
+  }
   Result<ReferenceDecoder> decoder = ReferenceDecoder::create(file.value());
   ASSERT_TRUE(decoder.isOk()) << decoder.status().toString();
   // NMF terms are sums of non-negative products: each one's contribution is ≥ 0.

@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
+#include <iterator>
 
 #include <nlohmann/json.hpp>
 
@@ -31,19 +31,21 @@ CliRun run(const std::string& arguments) {
   CliRun r;
   const int status = std::system(command.c_str());
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream out(folder / "out"), err(folder / "err");
-  std::stringstream text;
-  text << out.rdbuf() << err.rdbuf();
-  r.out = text.str();
+  // Read each file whole: streaming an empty rdbuf() would set failbit and drop the rest.
+  for (const char* name : {"out", "err"}) {
+    std::ifstream in(folder / name);
+    r.out += std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
   return r;
 }
 
 TEST(LfmconvertCli, HelpListsEveryOptionWithItsDefault) {
   const CliRun r = run("--help");
   EXPECT_EQ(r.exit_code, 0);
-  for (const char* option : {"--mesh", "--cameras", "--colmap", "--images", "--out", "--terms", "--method",
-                             "--max-error", "--min-term-gain", "--surface-resolution", "--view-resolution", "--report",
-                             "--baseline-svd", "--threads", "--seed", "--quiet", "--help", "Exit codes"}) {
+  for (const char* option :
+       {"--mesh", "--cameras", "--colmap", "--images", "--out", "--terms", "--method", "--max-error", "--min-term-gain",
+        "--surface-resolution", "--view-resolution", "--report", "--baseline-svd", "--compare-methods", "--threads",
+        "--seed", "--quiet", "--help", "Exit codes"}) {
     EXPECT_NE(r.out.find(option), std::string::npos) << option;
   }
 }
@@ -71,8 +73,8 @@ TEST(LfmconvertCli, ConvertsAGeneratedCaptureAndWritesTheReport) {
   ASSERT_EQ(std::system(synth.c_str()), 0);
   const fs::path lfm = folder / "torus.lfm", report = folder / "report.json";
   const CliRun r = run("--mesh " + (folder / "cap/mesh.glb").string() + " --cameras " +
-                    (folder / "cap/transforms_train.json").string() + " --out " + lfm.string() + " --report " +
-                    report.string() + " --terms 2 --quiet");
+                       (folder / "cap/transforms_train.json").string() + " --out " + lfm.string() + " --report " +
+                       report.string() + " --terms 2 --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   EXPECT_NE(r.out.find("PSNR"), std::string::npos);
   Result<LfmFile> file = readLfmFile(lfm.string());
