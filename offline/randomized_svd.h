@@ -14,7 +14,7 @@ struct TruncatedSvd {
   Eigen::MatrixXf v;         // N × k, orthonormal columns
 };
 
-TruncatedSvd randomizedSvd(const Eigen::MatrixXf& matrix, int rank, int oversample = 5,
-                           int power_iterations = 2, uint64_t seed = 1);
+TruncatedSvd randomizedSvd(const Eigen::MatrixXf& matrix, int rank, int oversample = 5, int power_iterations = 2,
+                           uint64_t seed = 1);
 
 }  // namespace lfm
