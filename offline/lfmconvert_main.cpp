@@ -193,10 +193,11 @@ int main(int argc, char** argv) {
                     std::to_string(report.load.images_with_non_finite) + " images");
   }
   const double load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start).count();
+  const uint64_t load_peak_rss = lfm::peakRssBytes();
 
   lfm::Result<lfm::LfmFile> file = lfm::convertCapture(mesh.value(), views.value(), args.options, &report);
   if (!file.isOk()) return fail(file.status());
-  report.stages.insert(report.stages.begin(), {"load images", load_seconds, 0});
+  report.stages.insert(report.stages.begin(), {"load images", load_seconds, load_peak_rss});
   views = lfm::Result<std::vector<lfm::CaptureView>>(std::vector<lfm::CaptureView>{});  // free the images
 
   const auto write_start = std::chrono::steady_clock::now();
