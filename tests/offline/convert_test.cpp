@@ -15,6 +15,7 @@
 #include "offline/mesh_loader.h"
 #include "offline/reference_decoder.h"
 #include "offline/reference_render.h"
+#include "offline/resample.h"
 #include "offline/synth_dataset.h"
 #include "offline/synth_scenes.h"
 
@@ -164,6 +165,77 @@ TEST(Convert, PcaErrorFallsWithTermsAndTestViewsDoNotGetWorse) {
   // Novel views also carry the resampling error of 48 sparse views on brushed metal, so they gain
   // less, but terms must not make them worse (0.1 dB: the noise of four 64² images).
   EXPECT_GE(test3, test0 - 0.1);
+}
+
+TEST(Convert, DecoderReproducesTheResampledLightFieldWithinTheReportedError) {
+  // At a ring triangle's corner node, every other corner's hat is 0, so the decoded radiance in a
+  // direction whose XY point is a view-grid node of that vertex is exactly one entry of the
+  // vertex's approximated matrix. Compare it with the resampled F there.
+  const SmallCapture& capture = smallCapture();
+  const ConvertOptions options = allTerms(3);
+  ConvertReport report;
+  Result<LfmFile> file = convertCapture(capture.mesh, capture.train, options, &report);
+  ASSERT_TRUE(file.isOk()) << file.status().toString();
+  Result<ReferenceDecoder> decoder = ReferenceDecoder::create(file.value());
+  ASSERT_TRUE(decoder.isOk());
+  const ConversionMesh mesh = prepareConversionMesh(capture.mesh);
+  ASSERT_EQ(mesh.geometry, file.value().geometry);
+  VisibilityOptions visibility_options;
+  visibility_options.surface_resolution = report.surface_resolution;
+  Result<TriangleVisibility> visibility = computeTriangleVisibility(mesh, capture.train, visibility_options);
+  ASSERT_TRUE(visibility.isOk());
+  ResampleOptions resample_options;
+  resample_options.surface_resolution = report.surface_resolution;
+  resample_options.view_resolution = options.view_resolution;
+  const int s = report.surface_resolution, n = options.view_resolution;
+  double energy[2] = {0, 0};  // diffuse only, all terms
+  size_t count = 0;
+  for (uint32_t v = 0; v < mesh.vertexCount(); v += 7) {
+    std::vector<uint32_t> views = usableViews(mesh, visibility.value(), v);
+    if (views.size() < 3) continue;
+    const ResampledVertex r = resampleVertex(mesh, v, capture.train, views, resample_options);
+    std::array<Eigen::MatrixXf, 3> dense;
+    for (int c = 0; c < 3; ++c) dense[c] = denseMatrix(r.field.samples[c], r.field.interpolation);
+    const VertexFrame& f = mesh.frames[v];
+    const float* p = &mesh.geometry.positions[size_t(v) * 3];
+    for (uint32_t k = mesh.ring_offsets[v]; k < mesh.ring_offsets[v + 1]; ++k) {
+      const RingCorner& corner = mesh.ring[k];
+      const float b1 = corner.corner == 1 ? 1.0f : 0.0f, b2 = corner.corner == 2 ? 1.0f : 0.0f;
+      const int node = surfaceNodeIndex(corner.corner == 1 ? s - 1 : 0, corner.corner == 2 ? s - 1 : 0, s);
+      const int row = int(k - mesh.ring_offsets[v]) * surfaceNodeCount(s) + node;
+      for (int b = 0; b < n; b += 3) {
+        for (int a = 0; a < n; a += 3) {
+          const float x = -1.0f + 2.0f * a / (n - 1), y = -1.0f + 2.0f * b / (n - 1);
+          if (x * x + y * y > 0.8f) continue;  // directions well above the horizon only
+          const float z = std::sqrt(1 - x * x - y * y);
+          const Vec3 d = {x * f.tangent.x + y * f.bitangent.x + z * f.normal.x,
+                          x * f.tangent.y + y * f.bitangent.y + z * f.normal.y,
+                          x * f.tangent.z + y * f.bitangent.z + z * f.normal.z};
+          const Vec3 eye = {p[0] + 10 * d.x, p[1] + 10 * d.y, p[2] + 10 * d.z};
+          const Rgb decoded[2] = {decoder.value().evaluate(corner.triangle, b1, b2, eye, 0),
+                                  decoder.value().evaluate(corner.triangle, b1, b2, eye, 3)};
+          for (int i = 0; i < 2; ++i) {
+            for (int c = 0; c < 3; ++c) {
+              const double e = decoded[i][c] - dense[c](row, b * n + a);
+              energy[i] += e * e;
+            }
+          }
+          count += 3;
+        }
+      }
+    }
+  }
+  ASSERT_GT(count, 1000u);
+  const double rms0 = std::sqrt(energy[0] / count), rms3 = std::sqrt(energy[1] / count);
+  std::printf(
+      "decoded vs resampled at corner nodes: RMS %.5f diffuse only, %.5f with 3 terms; reported "
+      "matrix RMS %.5f and %.5f\n",
+      rms0, rms3, report.error_curve[0].rms, report.error_curve[3].rms);
+  // Corner rows carry the full radiance (hat 1) where the reported RMS averages over rows whose
+  // hat weights shrink towards 0, so their error is larger, about 1.5 to 3 times; terms must
+  // remove most of it.
+  EXPECT_LT(rms3, 3.0 * report.error_curve[3].rms);
+  EXPECT_LT(rms3, 0.6 * rms0);
 }
 
 TEST(Convert, SameBytesAtOneAndTwoThreads) {
