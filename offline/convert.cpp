@@ -252,6 +252,79 @@ LightFieldMaps assembleMaps(const ConversionMesh& mesh, const std::vector<Vertex
   return maps;
 }
 
+// Radiance at a seen vertex: its base layer at a corner node of its ring, where its hat is 1.
+std::array<float, 3> radianceAtVertex(const ConversionMesh& mesh, const VertexResult& r, uint32_t v, int s) {
+  const RingCorner& corner = mesh.ring[mesh.ring_offsets[v]];
+  const int node = surfaceNodeIndex(corner.corner == 1 ? s - 1 : 0, corner.corner == 2 ? s - 1 : 0, s);
+  return {r.base[size_t(node) * 3], r.base[size_t(node) * 3 + 1], r.base[size_t(node) * 3 + 2]};
+}
+
+// Vertices no view saw get a diffuse layer of the mean radiance of their already-known
+// neighbours, spreading outwards breadth first from the seen ones, so an unseen patch (the
+// underside of an object standing on a table) shows its surroundings' colour instead of black
+// holes whose darkening would also bleed into the seen triangles around them. Returns how many
+// vertices were filled; unseen components with no seen vertex stay black.
+uint32_t fillUnseenVertices(const ConversionMesh& mesh, int s, std::vector<VertexResult>* results) {
+  const uint32_t vertex_count = mesh.vertexCount();
+  std::vector<std::array<float, 3>> colour(vertex_count);
+  std::vector<char> known(vertex_count, 0);
+  std::vector<uint32_t> frontier;
+  for (uint32_t v = 0; v < vertex_count; ++v) {
+    if (!(*results)[v].seen) continue;
+    colour[v] = radianceAtVertex(mesh, (*results)[v], v, s);
+    known[v] = 1;
+    frontier.push_back(v);
+  }
+  auto forEachNeighbour = [&](uint32_t v, auto&& fn) {
+    for (uint32_t r = mesh.ring_offsets[v]; r < mesh.ring_offsets[v + 1]; ++r) {
+      const uint32_t* tri = &mesh.geometry.indices[size_t(mesh.ring[r].triangle) * 3];
+      for (int k = 0; k < 3; ++k) {
+        if (tri[k] != v) fn(tri[k]);
+      }
+    }
+  };
+  uint32_t filled = 0;
+  const int nodes = surfaceNodeCount(s);
+  while (!frontier.empty()) {
+    // The next layer: unknown vertices next to known ones, in vertex order (deterministic).
+    std::vector<uint32_t> layer;
+    for (uint32_t v : frontier)
+      forEachNeighbour(v, [&](uint32_t u) {
+        if (!known[u]) layer.push_back(u);
+      });
+    std::sort(layer.begin(), layer.end());
+    layer.erase(std::unique(layer.begin(), layer.end()), layer.end());
+    for (uint32_t v : layer) {
+      std::array<double, 3> sum{0, 0, 0};
+      int count = 0;
+      forEachNeighbour(v, [&](uint32_t u) {
+        if (known[u] != 1) return;
+        for (int c = 0; c < 3; ++c) sum[c] += colour[u][c];
+        ++count;
+      });
+      for (int c = 0; c < 3; ++c) colour[v][c] = float(sum[c] / count);
+    }
+    for (uint32_t v : layer) {
+      known[v] = 1;
+      VertexResult& r = (*results)[v];
+      for (uint32_t ring = mesh.ring_offsets[v]; ring < mesh.ring_offsets[v + 1]; ++ring) {
+        const uint32_t corner = mesh.ring[ring].corner;
+        const size_t row0 = size_t(ring - mesh.ring_offsets[v]) * nodes;
+        for (int j = 0; j < s; ++j) {
+          for (int i = 0; i + j < s; ++i) {
+            const double bary[3] = {1.0 - double(i + j) / (s - 1), double(i) / (s - 1), double(j) / (s - 1)};
+            const size_t row = row0 + surfaceNodeIndex(i, j, s);
+            for (int c = 0; c < 3; ++c) r.base[row * 3 + c] = float(bary[corner] * colour[v][c]);
+          }
+        }
+      }
+      ++filled;
+    }
+    frontier = std::move(layer);
+  }
+  return filled;
+}
+
 ErrorPoint errorPoint(int terms, double energy, double entries) {
   ErrorPoint point;
   point.terms = terms;
@@ -422,6 +495,7 @@ Result<LfmFile> convertCapture(const TriangleMesh& input_mesh, const std::vector
 
   // 6. Maps → atlases → the .lfm model.
   stage_start = Clock::now();
+  rep.vertices_filled = fillUnseenVertices(mesh, s, &results);
   const LightFieldMaps maps = assembleMaps(mesh, results, options, s);
   results.clear();
   results.shrink_to_fit();

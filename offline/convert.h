@@ -59,8 +59,9 @@ struct ConvertReport {
   int view_resolution = 0;
   // Visibility.
   uint32_t views = 0;
-  uint32_t vertices_without_views = 0;       // maps of these vertices are zero (they render black)
-  uint32_t vertices_under_three_views = 0;   // 1 or 2 usable views (includes none: no)
+  uint32_t vertices_without_views = 0;       // no usable view: no terms, diffuse filled from neighbours
+  uint32_t vertices_filled = 0;              // of those, how many got their neighbours' colour
+  uint32_t vertices_under_three_views = 0;   // 0, 1 or 2 usable views
   std::array<uint32_t, 4> view_set_kinds{};  // by ViewSetKind
   double mean_views_per_vertex = 0;
   CaptureLoadStats load;

@@ -49,6 +49,7 @@ nlohmann::json convertReportJson(const ConvertReport& r, const ConvertTotals& to
                {"view_resolution", r.view_resolution}};
   j["visibility"] = {{"views", r.views},
                      {"vertices_without_views", r.vertices_without_views},
+                     {"vertices_filled_from_neighbours", r.vertices_filled},
                      {"vertices_under_three_views", r.vertices_under_three_views},
                      {"mean_views_per_vertex", r.mean_views_per_vertex},
                      {"view_sets",
@@ -96,8 +97,9 @@ std::string convertReportTable(const ConvertReport& r, const ConvertTotals& tota
       "%dx%d\n",
       r.vertices, r.triangles, r.surface_resolution, r.surface_resolution_auto ? " (auto)" : "",
       r.median_projected_edge_px, r.view_resolution, r.view_resolution);
-  add("views: %u; %.1f usable per vertex; %u vertices with none (rendered black), %u with fewer than 3\n", r.views,
-      r.mean_views_per_vertex, r.vertices_without_views, r.vertices_under_three_views);
+  add("views: %u; %.1f usable per vertex; %u vertices with none (%u given their neighbours' colour, the rest "
+      "black), %u with fewer than 3\n",
+      r.views, r.mean_views_per_vertex, r.vertices_without_views, r.vertices_filled, r.vertices_under_three_views);
   if (r.load.non_finite_pixels) {
     add("warning: %llu non-finite pixels in %u images were masked out\n", (unsigned long long)r.load.non_finite_pixels,
         r.load.images_with_non_finite);

@@ -295,7 +295,7 @@ TEST(Convert, NmfGivesNonNegativeMapsAndLowerErrorThanDiffuseOnly) {
   }
 }
 
-TEST(Convert, VerticesWithoutViewsAreCountedAndGetNoMaps) {
+TEST(Convert, VerticesWithoutViewsAreCountedAndTakeTheirNeighboursColour) {
   // Half of every image is background: the vertices there are never seen.
   std::vector<CaptureView> views;
   for (int i = 0; i < 6; ++i) {
@@ -314,7 +314,16 @@ TEST(Convert, VerticesWithoutViewsAreCountedAndGetNoMaps) {
   EXPECT_GT(report.vertices_without_views, 0u);
   EXPECT_LT(report.vertices_without_views, report.vertices);
   EXPECT_GE(report.vertices_under_three_views, report.vertices_without_views);
+  EXPECT_EQ(report.vertices_filled, report.vertices_without_views);  // one connected plane
   EXPECT_TRUE(validateModel(file.value()).isOk());
+  // The unseen half takes the seen half's grey instead of black: every point of the plane decodes
+  // to it (float16 rounding of hat-weighted sums: a few ulps of 0.5).
+  Result<ReferenceDecoder> decoder = ReferenceDecoder::create(file.value());
+  ASSERT_TRUE(decoder.isOk());
+  for (uint32_t t = 0; t < file.value().geometry.triangleCount(); ++t) {
+    const Rgb rgb = decoder.value().evaluate(t, 0.3f, 0.3f, Vec3{0, 0, 6}, 1);
+    for (float value : rgb) EXPECT_NEAR(value, 0.5f, 2e-3f) << "triangle " << t;
+  }
 }
 
 TEST(Convert, NonFinitePixelsAreMaskedNotFitted) {
