@@ -16,15 +16,15 @@ namespace {
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
-// Added to both sides of each multiplicative ratio, relative to the largest denominator: it keeps
-// 0/0 (rows or columns of F' that are zero) at a ratio of 1 instead of NaN, and adding it to the
-// numerator too keeps each update a majorise–minimise step, so the objective still cannot grow.
-constexpr double kRelativeEpsilon = 1e-12;
 // F' below this fraction of ‖F‖² is rounding, not signal (F's float entries alone carry up to
 // 2⁻⁴⁸ ≈ 3.6e-15 ‖F‖², and float weight sums differ from 1 by a few ulp): no terms for it.
 constexpr double kNegligibleEnergy = 1e-13;
-// Multiplicative updates per half step between the expensive products (see the loop).
-constexpr int kInnerUpdates = 5;
+// Gillis and Glineur's accelerated HALS: a half step repeats its cheap pass while the F' product
+// it reuses is worth more than the passes (at most 1 + α·ρ passes, ρ = product cost / pass cost)
+// and stops once a pass moves the factor by less than kSweepDecay of what the first one did.
+constexpr double kSweepAlpha = 0.5;
+constexpr double kSweepDecay = 0.1;
+constexpr int kMaxSweeps = 20;
 
 thread_local std::vector<double> objective_history;
 
@@ -172,46 +172,100 @@ double objective(double field_energy, const MatrixXd& ftu_t, const MatrixXd& u, 
   return std::max(field_energy - 2.0 * cross + model, 0.0);
 }
 
-// X ← X ∘ (max(N, 0) + ε) / (D + ε), Lee and Seung's update with the safe ε.
-void multiplicativeUpdate(MatrixXd& x, const MatrixXd& numerator, const MatrixXd& denominator) {
-  const double epsilon = std::max(kRelativeEpsilon * denominator.maxCoeff(), std::numeric_limits<double>::min());
-  x.array() *= (numerator.array().max(0.0) + epsilon) / (denominator.array() + epsilon);
-}
+// A Gram diagonal ‖x_k‖² at or below this is a zero column (or one whose square underflows):
+// HALS cannot divide by it, and its term carries nothing.
+bool deadColumn(double squared_norm) { return !(squared_norm > std::numeric_limits<double>::min()); }
 
-// U's update: the denominator is U·(VᵀV).
-void updateSurface(MatrixXd& u, const MatrixXd& fv, const MatrixXd& vtv, MatrixXd& denominator) {
-  denominator.resize(u.rows(), u.cols());
-  for (Eigen::Index j = 0; j < u.cols(); ++j) {
-    denominator.col(j) = vtv(0, j) * u.col(0);
-    for (Eigen::Index l = 1; l < u.cols(); ++l) denominator.col(j) += vtv(l, j) * u.col(l);
-  }
-  multiplicativeUpdate(u, fv, denominator);
-}
-
-// V's update, on Vᵀ: the denominator is (UᵀU)·Vᵀ.
-void updateView(MatrixXd& v_t, const MatrixXd& ftu_t, const MatrixXd& utu, MatrixXd& denominator) {
-  const Eigen::Index terms = v_t.rows();
-  denominator.resize(terms, v_t.cols());
-  for (Eigen::Index n = 0; n < v_t.cols(); ++n) {
-    const double* v = v_t.data() + n * terms;
-    double* d = denominator.data() + n * terms;
-    for (Eigen::Index j = 0; j < terms; ++j) {
-      double sum = 0;
-      for (Eigen::Index l = 0; l < terms; ++l) sum += utu(j, l) * v[l];
-      d[j] = sum;
+// One HALS pass over U's columns in turn, each the exact minimiser of the objective in u_k ≥ 0
+// with the others fixed: u_k ← max(0, (P_k − Σ_{l≠k} u_l Q_lk) / Q_kk), P = F'V, Q = VᵀV (the
+// same as u_k + (P_k − U Q_k)/Q_kk, without its cancellation). Row i of the new u_k needs only
+// row i of the other columns, so running rows outside and columns inside gives the same result
+// with contiguous access. Floor 0, not ε: an additive step can lift an entry off 0 again, and
+// deadColumn terms are re-seeded between half steps. Returns ‖ΔU‖².
+double sweepSurface(MatrixXd& u, const MatrixXd& fv, const MatrixXd& vtv) {
+  const Eigen::Index terms = u.cols();
+  double change = 0;
+  for (Eigen::Index i = 0; i < u.rows(); ++i) {
+    for (Eigen::Index k = 0; k < terms; ++k) {
+      if (deadColumn(vtv(k, k))) continue;  // v_k = 0: u_k does not enter the objective
+      double sum = fv(i, k);
+      for (Eigen::Index l = 0; l < terms; ++l) {
+        if (l != k) sum -= u(i, l) * vtv(l, k);
+      }
+      const double updated = std::max(sum / vtv(k, k), 0.0);
+      change += (updated - u(i, k)) * (updated - u(i, k));
+      u(i, k) = updated;
     }
   }
-  multiplicativeUpdate(v_t, ftu_t, denominator);
+  return change;
+}
+
+// The same pass over V's columns, on Vᵀ (K × N²) with R = (F'ᵀU)ᵀ and S = UᵀU.
+double sweepView(MatrixXd& v_t, const MatrixXd& ftu_t, const MatrixXd& utu) {
+  const Eigen::Index terms = v_t.rows();
+  double change = 0;
+  for (Eigen::Index n = 0; n < v_t.cols(); ++n) {
+    double* v = v_t.data() + n * terms;
+    const double* r = ftu_t.data() + n * terms;
+    for (Eigen::Index k = 0; k < terms; ++k) {
+      if (deadColumn(utu(k, k))) continue;
+      double sum = r[k];
+      for (Eigen::Index l = 0; l < terms; ++l) {
+        if (l != k) sum -= utu(k, l) * v[l];
+      }
+      const double updated = std::max(sum / utu(k, k), 0.0);
+      change += (updated - v[k]) * (updated - v[k]);
+      v[k] = updated;
+    }
+  }
+  return change;
+}
+
+// Passes of one half step: each lowers the objective or keeps it, so stopping early is only a
+// matter of cost (see kSweepAlpha).
+template <typename Sweep>
+void repeatSweeps(int limit, const Sweep& sweep) {
+  const double first = sweep();
+  for (int pass = 1; pass < limit; ++pass) {
+    if (!(sweep() > kSweepDecay * kSweepDecay * first)) break;
+  }
+}
+
+// 1 + α·ρ passes, ρ = product cost / pass cost (multiply–adds), capped at kMaxSweeps.
+int sweepLimit(double product_cost, double sweep_cost) {
+  return std::clamp(1 + int(kSweepAlpha * product_cost / sweep_cost), 1, kMaxSweeps);
+}
+
+// A term whose u_k is 0 is zero whatever v_k is, and HALS cannot update v_k from it (it divides
+// by ‖u_k‖²), so the pair could stay stuck at 0. Re-seed u_k and zero v_k: the term stays 0, so
+// the objective is unchanged, and the next half step gives v_k its optimum for the new u_k (0
+// again only if no non-negative term along it helps; then another direction is tried).
+void reviveSurfaceTerms(MatrixXd& u, MatrixXd& v_t, double scale, uint64_t& state) {
+  for (Eigen::Index k = 0; k < u.cols(); ++k) {
+    if (!deadColumn(u.col(k).squaredNorm())) continue;
+    u.col(k) = seededPositive(int(u.rows()), 1, scale, state);
+    v_t.row(k).setZero();
+  }
+}
+
+// The same for a term whose v_k is 0.
+void reviveViewTerms(MatrixXd& u, MatrixXd& v_t, double scale, uint64_t& state) {
+  for (Eigen::Index k = 0; k < v_t.rows(); ++k) {
+    if (!deadColumn(v_t.row(k).squaredNorm())) continue;
+    v_t.row(k) = seededPositive(1, int(v_t.cols()), scale, state);
+    u.col(k).setZero();
+  }
 }
 
 // The scale ambiguity u vᵀ = (c u)(vᵀ/c): equal largest entries keep both factors in range, and
-// it is what Algorithm 4.1's α split does for PCA (the updates themselves are scale-invariant).
+// it is what Algorithm 4.1's α split does for PCA (HALS itself is scale-invariant). √ of each
+// maximum rather than of their ratio, which could overflow for a near-zero column.
 void balance(MatrixXd& u, MatrixXd& v_t) {
   const VectorXd max_v = v_t.rowwise().maxCoeff();
   for (Eigen::Index k = 0; k < u.cols(); ++k) {
     const double max_u = u.col(k).maxCoeff();
     if (!(max_u > 0 && max_v[k] > 0)) continue;
-    const double c = std::sqrt(max_v[k] / max_u);
+    const double c = std::sqrt(max_v[k]) / std::sqrt(max_u);
     u.col(k) *= c;
     v_t.row(k) /= c;
   }
@@ -248,33 +302,40 @@ struct NmfFactors {
   MatrixXd v_t;  // Vᵀ, K × N²
 };
 
-// Alternating updates (U, then V from the new U): Lee and Seung's guarantee that the objective
-// never increases holds for each half step; Algorithm 4.2's simultaneous form has none.
-// F'V and F'ᵀU cost M·V·K each while an update given them costs (M + N²)·K², so each half step
-// repeats the cheap update (Gillis and Glineur's accelerated MU); every repeat is again a
-// majorise–minimise step, so the objective still cannot grow. Appends to objective_history.
-NmfFactors multiplicativeUpdates(const ShiftedField& field, double field_energy, int terms,
-                                 const NmfOptions& options) {
+// HALS (Cichocki and Phan; Gillis and Glineur's accelerated form), alternating U, then V from
+// the new U. Each outer iteration forms P = F'V, Q = VᵀV, then F'ᵀU, UᵀU once (M·V·K each, the
+// same products as multiplicative updates) and runs a few exact column-wise minimisations from
+// them, so the objective never increases and it converges in tens of iterations instead of
+// hundreds. Appends to objective_history.
+NmfFactors hierarchicalAls(const ShiftedField& field, double field_energy, int terms, const NmfOptions& options) {
   const Eigen::Index rows = field.samples.rows();
+  const Eigen::Index views = field.samples.cols();
   const Eigen::Index grid = field.sum_error.size();
-  // Start with U Vᵀ ≈ the RMS of F' everywhere: the right scale, so the first updates are steps
-  // rather than rescalings.
+  // Start with U Vᵀ ≈ the RMS of F' everywhere: the right scale, so the first passes are steps
+  // rather than rescalings. Dead terms are re-seeded at the same scale.
   const double rms = std::sqrt(field_energy / (double(rows) * double(grid)));
+  const double scale = std::sqrt(rms / terms);
   uint64_t state = options.seed;
   NmfFactors f;
-  f.u = seededPositive(int(rows), terms, std::sqrt(rms / terms), state);
-  f.v_t = seededPositive(terms, int(grid), std::sqrt(rms / terms), state);
+  f.u = seededPositive(int(rows), terms, scale, state);
+  f.v_t = seededPositive(terms, int(grid), scale, state);
+  // fieldTimes / fieldTransposeTimes: 3 N² K through W, M·V·K through I', M·K + N²·K for the base.
+  const double product_cost = double(terms) * (3.0 * double(grid) + double(rows) * double(views) + double(rows + grid));
+  const int surface_sweeps = sweepLimit(product_cost, double(rows) * terms * terms);
+  const int view_sweeps = sweepLimit(product_cost, double(grid) * terms * terms);
   double previous = std::numeric_limits<double>::infinity();
-  MatrixXd views_buffer, fv, ftu_t, denominator;
+  MatrixXd views_buffer, fv, ftu_t;
   for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
     fieldTimes(field, f.v_t, views_buffer, fv);
     const MatrixXd vtv = smallGramOfRows(f.v_t);
-    for (int repeat = 0; repeat < kInnerUpdates; ++repeat) updateSurface(f.u, fv, vtv, denominator);
+    repeatSweeps(surface_sweeps, [&] { return sweepSurface(f.u, fv, vtv); });
+    reviveSurfaceTerms(f.u, f.v_t, scale, state);
     fieldTransposeTimes(field, f.u, views_buffer, ftu_t);
     const MatrixXd utu = smallGram(f.u);
-    for (int repeat = 0; repeat < kInnerUpdates; ++repeat) updateView(f.v_t, ftu_t, utu, denominator);
+    repeatSweeps(view_sweeps, [&] { return sweepView(f.v_t, ftu_t, utu); });
     const double current = objective(field_energy, ftu_t, f.u, f.v_t);
     objective_history.push_back(current);
+    reviveViewTerms(f.u, f.v_t, scale, state);
     balance(f.u, f.v_t);
     if (current == 0.0) break;
     if (options.tolerance > 0 && previous - current < options.tolerance * previous) break;
@@ -341,7 +402,7 @@ ChannelFactors factorNmf(const Eigen::MatrixXf& samples, const ViewInterpolation
   const int terms = std::max(options.terms, 0);
   if (field_energy <= kNegligibleEnergy * total_energy || terms == 0) return result;
 
-  NmfFactors factors = multiplicativeUpdates(field, field_energy, terms, options);
+  NmfFactors factors = hierarchicalAls(field, field_energy, terms, options);
   balance(factors.u, factors.v_t);
   storeTerms(factors, options.precision, result);
   result.error_energy[1] = storedError(field, field_energy, result);

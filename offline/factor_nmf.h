@@ -17,11 +17,15 @@ struct NmfOptions {
 
 // F = I · W (never formed). The base is F's row minimum over the grid views, rounded down to
 // `precision` (the largest stored value ≤ the minimum), so F' = F − base · 1ᵀ ≥ 0 holds for the
-// stored base. Then K non-negative terms by Lee and Seung's multiplicative updates, alternating
-// U and V (each half step repeated a few times while its expensive product with F' is reused),
-// products through F' = (I − base·1ᵀ)·W; a safe ε in both parts of each ratio (0/0 stays 1), a
-// strictly positive seeded start scaled to F''s RMS, and max|u_k| = max|v_k| rebalanced every
-// iteration. Ends when the objective's relative decrease in one iteration is < tolerance
+// stored base. Then K non-negative terms by HALS (hierarchical alternating least squares,
+// Cichocki and Phan, with Gillis and Glineur's repeated inner passes), alternating U and V: each
+// outer iteration forms F'V, VᵀV, F'ᵀU and UᵀU once, products through F' = (I − base·1ᵀ)·W (the
+// same cost as a multiplicative-update iteration), then updates one column at a time by its
+// exact non-negative least-squares minimiser, so the objective never increases and it converges
+// in far fewer iterations than Lee and Seung's multiplicative updates. Floor 0 (an additive step
+// can leave 0 again); a term whose u_k or v_k becomes all zero is re-seeded without changing the
+// objective. Strictly positive seeded start scaled to F''s RMS; max|u_k| = max|v_k| rebalanced
+// every iteration. Ends when the objective's relative decrease in one iteration is < tolerance
 // (tolerance ≤ 0: run all max_iterations) or it reaches 0. Terms are ordered by energy
 // (‖u‖·‖v‖, largest first), u and v rounded to `precision`; terms whose energy or rounded
 // factors are zero are dropped, and F' below 1e-13 ‖F‖² (constant or zero input) gets no terms.

@@ -250,6 +250,23 @@ TEST(FactorNmf, SameSeedGivesBitIdenticalFactors) {
   EXPECT_EQ(history, lastNmfObjectiveHistory());
 }
 
+TEST(FactorNmf, LowRankMatrixFitsInTenTimesFewerIterations) {
+  // F = (A Bᵀ)·W with A, B non-negative rank 2: F − base·1ᵀ has rank ≤ 3 and is non-negative, so
+  // three terms can fit it. Measured on this matrix: multiplicative updates left 4.4e-5 of ‖F'‖²
+  // after 500 iterations (1.4e-4 after 50); HALS's exact column minimisations leave 4.0e-5 after
+  // 50. The bound sits between, so the test fails if convergence falls back to MU's pace.
+  std::mt19937 rng(40);
+  const int views = 40;
+  const MatrixXf samples = randomMatrix(80, 2, rng, 0.1f, 1.0f) * randomMatrix(2, views, rng, 0.1f, 1.0f);
+  const ViewInterpolation w = randomViews(views, 16, rng);
+  NmfOptions o = options(3);
+  o.max_iterations = 50;
+  o.tolerance = 0;
+  const ChannelFactors f = factorNmf(samples, w, o);
+  ASSERT_EQ(f.u.size(), 3u);
+  EXPECT_LT(f.error_energy[1], 5e-5 * f.error_energy[0]);
+}
+
 TEST(FactorNmf, EmptyInputsGiveValidFactors) {
   std::mt19937 rng(39);
   const ChannelFactors f = factorNmf(MatrixXf(0, 10), randomViews(10, 8, rng), options(3));
