@@ -7,51 +7,18 @@
 #include <random>
 #include <vector>
 
+#include "factor_test_matrices.h"
+
 namespace lfm {
 namespace {
+
+using factor_testing::exactField;
+using factor_testing::randomMatrix;
+using factor_testing::randomViews;
 
 using Eigen::MatrixXd;
 using Eigen::MatrixXf;
 using Eigen::VectorXd;
-
-// Each grid column mixes three random views (distinct where V ≥ 3) with random convex weights.
-ViewInterpolation randomViews(int views, int grid_resolution, std::mt19937& rng) {
-  ViewInterpolation w;
-  w.grid_resolution = grid_resolution;
-  w.view_count = views;
-  w.columns.resize(size_t(grid_resolution) * grid_resolution);
-  std::uniform_int_distribution<int> pick(0, views - 1);
-  std::uniform_real_distribution<float> unit(0.05f, 1.0f);
-  for (ViewWeights& c : w.columns) {
-    for (int k = 0; k < 3; ++k) {
-      int view = pick(rng);
-      while (views >= 3 && ((k > 0 && view == c.view[0]) || (k > 1 && view == c.view[1]))) view = pick(rng);
-      c.view[k] = view;
-      c.weight[k] = unit(rng);
-    }
-    const float sum = c.weight[0] + c.weight[1] + c.weight[2];
-    for (float& weight : c.weight) weight /= sum;
-  }
-  return w;
-}
-
-// F = I·W in double from the float inputs.
-MatrixXd exactField(const MatrixXf& samples, const ViewInterpolation& w) {
-  MatrixXd f = MatrixXd::Zero(samples.rows(), Eigen::Index(w.columns.size()));
-  for (size_t n = 0; n < w.columns.size(); ++n) {
-    for (int k = 0; k < 3; ++k) {
-      f.col(Eigen::Index(n)) += double(w.columns[n].weight[k]) * samples.col(w.columns[n].view[k]).cast<double>();
-    }
-  }
-  return f;
-}
-
-MatrixXf randomMatrix(int rows, int cols, std::mt19937& rng, float lo = 0.0f, float hi = 1.0f) {
-  std::uniform_real_distribution<float> unit(lo, hi);
-  MatrixXf m(rows, cols);
-  for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = unit(rng);
-  return m;
-}
 
 // ‖F − base·1ᵀ − Σ u_k v_kᵀ‖² with the stored factors, densely in double.
 double denseError(const MatrixXd& field, const ChannelFactors& f) {
@@ -97,7 +64,7 @@ TEST(FactorNmf, ObjectiveNeverIncreases) {
   for (size_t i = 1; i < history.size(); ++i) {
     EXPECT_LE(history[i], history[i - 1] * (1 + 1e-6)) << "iteration " << i;
   }
-  EXPECT_LT(history.back(), 0.9 * history.front());  // and it did descend
+  EXPECT_LT(history.back(), 0.9 * history.front());                       // and it did descend
   EXPECT_NEAR(f.error_energy[1], history.back(), 1e-3 * history.back());  // Float32 rounding only
 }
 
@@ -111,10 +78,11 @@ TEST(FactorNmf, StaysFiniteAndNonNegativeOverTenThousandIterations) {
   MatrixXf holes = rank_one;  // whole rows and views at the minimum: F' has zero rows and columns
   holes.row(3).setZero();
   holes.col(5).setZero();
-  const std::vector<std::pair<const char*, MatrixXf>> blocks = {
-      {"zero", MatrixXf::Zero(rows, views)}, {"constant", MatrixXf::Constant(rows, views, 2.5f)},
-      {"rank one", rank_one},                {"spiky", spiky},
-      {"zero rows and columns", holes}};
+  const std::vector<std::pair<const char*, MatrixXf>> blocks = {{"zero", MatrixXf::Zero(rows, views)},
+                                                                {"constant", MatrixXf::Constant(rows, views, 2.5f)},
+                                                                {"rank one", rank_one},
+                                                                {"spiky", spiky},
+                                                                {"zero rows and columns", holes}};
   for (const auto& [name, samples] : blocks) {
     for (MapPrecision precision : {MapPrecision::Float32, MapPrecision::Float16}) {
       NmfOptions o = options(3, precision);
@@ -210,7 +178,7 @@ TEST(FactorNmf, BaseRoundsDownToTheNextStoredValue) {
   EXPECT_EQ(f.base[0], 2.0f - 0x1.0p-10f);  // nearest would be 2.0 > 1.9999: one step below, across the binade
   EXPECT_EQ(f.base[1], 2.0f);               // nearest is already ≤ the minimum
   EXPECT_EQ(f.base[2], 0.0f);
-  EXPECT_EQ(f.base[3], -0x1.0p-24f);        // below −0: the smallest negative subnormal
+  EXPECT_EQ(f.base[3], -0x1.0p-24f);  // below −0: the smallest negative subnormal
 }
 
 TEST(FactorNmf, TermsAreOrderedByEnergyAndBalanced) {

@@ -9,8 +9,14 @@
 #include <random>
 #include <vector>
 
+#include "factor_test_matrices.h"
+
 namespace lfm {
 namespace {
+
+using factor_testing::exactField;
+using factor_testing::randomMatrix;
+using factor_testing::randomViews;
 
 using Eigen::MatrixXd;
 using Eigen::MatrixXf;
@@ -37,40 +43,6 @@ ViewInterpolation identityViews(int grid_resolution) {
   return w;
 }
 
-// Each grid column mixes three random views (distinct where V ≥ 3) with random convex weights,
-// like the Delaunay interpolation does; the float weights sum to 1 only within a few ulp.
-ViewInterpolation randomViews(int views, int grid_resolution, std::mt19937& rng) {
-  ViewInterpolation w;
-  w.grid_resolution = grid_resolution;
-  w.view_count = views;
-  w.columns.resize(size_t(grid_resolution) * grid_resolution);
-  std::uniform_int_distribution<int> pick(0, views - 1);
-  std::uniform_real_distribution<float> unit(0.05f, 1.0f);
-  for (ViewWeights& c : w.columns) {
-    for (int k = 0; k < 3; ++k) {
-      int view = pick(rng);
-      while (views >= 3 && ((k > 0 && view == c.view[0]) || (k > 1 && view == c.view[1]))) view = pick(rng);
-      c.view[k] = view;
-      c.weight[k] = unit(rng);
-    }
-    const float sum = c.weight[0] + c.weight[1] + c.weight[2];
-    for (float& weight : c.weight) weight /= sum;
-  }
-  return w;
-}
-
-// F = I·W in double from the float inputs: the exact matrix the factorisation sees.
-MatrixXd exactField(const MatrixXf& samples, const ViewInterpolation& w) {
-  MatrixXd f = MatrixXd::Zero(samples.rows(), Eigen::Index(w.columns.size()));
-  for (size_t n = 0; n < w.columns.size(); ++n) {
-    for (int k = 0; k < 3; ++k) {
-      f.col(Eigen::Index(n)) += double(w.columns[n].weight[k]) * samples.col(w.columns[n].view[k]).cast<double>();
-    }
-  }
-  return f;
-}
-
-// Σ_{i > k} σ_i² of F minus its mean column: the best any k terms on top of the mean can do.
 double optimalError(const MatrixXd& field, int k) {
   const MatrixXd centered = field.colwise() - field.rowwise().mean();
   const VectorXd s = Eigen::BDCSVD<MatrixXd>(centered).singularValues();
@@ -109,13 +81,6 @@ MatrixXf withSpectrum(int rows, int views, const std::vector<double>& sigma, dou
   return i.cast<float>();
 }
 
-MatrixXf randomMatrix(int rows, int cols, std::mt19937& rng, float lo = 0.0f, float hi = 1.0f) {
-  std::uniform_real_distribution<float> unit(lo, hi);
-  MatrixXf m(rows, cols);
-  for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = unit(rng);
-  return m;
-}
-
 PcaOptions options(int terms, MapPrecision precision = MapPrecision::Float32) {
   PcaOptions o;
   o.max_terms = terms;
@@ -130,8 +95,7 @@ void expectOptimal(const MatrixXf& samples, const ViewInterpolation& w, int term
   ASSERT_EQ(f.error_energy.size(), f.u.size() + 1) << what;
   for (size_t k = 0; k < f.error_energy.size(); ++k) {
     const double optimal = optimalError(field, int(k));
-    EXPECT_NEAR(f.error_energy[k], optimal, kOptimalTolerance * optimal + kNoiseFloor * scale)
-        << what << ", k = " << k;
+    EXPECT_NEAR(f.error_energy[k], optimal, kOptimalTolerance * optimal + kNoiseFloor * scale) << what << ", k = " << k;
   }
 }
 
