@@ -1,5 +1,22 @@
-# Vulkan rendering of a loaded .lfm (no window code). For now it only exposes the SPIR-V the
-# build compiles; the Vulkan passes arrive with the renderer issue.
-add_library(renderer STATIC shader_library.cpp)
+# Vulkan rendering of a loaded .lfm (no window code): offscreen frames for tests and tools, and
+# later a swapchain image the viewer hands in.
+find_package(Vulkan REQUIRED)
+
+add_library(renderer STATIC
+  atlas_textures.cpp
+  bc1_decode.cpp
+  device.cpp
+  frame_commands.cpp
+  frame_targets.cpp
+  gpu_memory.cpp
+  gpu_scene.cpp
+  instance.cpp
+  pipelines.cpp
+  render_status.cpp
+  renderer.cpp
+  scene_tables.cpp
+  shader_library.cpp
+  view_camera.cpp
+)
 target_include_directories(renderer PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(renderer PUBLIC lfmformat lfm_warnings PRIVATE lfm_shaders)
+target_link_libraries(renderer PUBLIC lfmformat lfm_shaders Vulkan::Vulkan lfm_warnings)

@@ -1,11 +1,24 @@
 #include "renderer/shader_library.h"
 
-#include <cstdint>
-
-#include "shaders/placeholder_comp.h"
+#include "shaders/lfm_diffuse_frag.h"
+#include "shaders/lfm_fused_frag.h"
+#include "shaders/lfm_resolve_frag.h"
+#include "shaders/lfm_resolve_vert.h"
+#include "shaders/lfm_term_frag.h"
+#include "shaders/lfm_triangle_vert.h"
 
 namespace lfm::renderer {
 
-std::span<const uint32_t> placeholderComputeSpirv() { return placeholder_comp; }
+std::span<const uint32_t> shaderSpirv(ShaderId id) {
+  switch (id) {
+    case ShaderId::TriangleVertex: return lfm_triangle_vert;
+    case ShaderId::DiffuseFragment: return lfm_diffuse_frag;
+    case ShaderId::TermFragment: return lfm_term_frag;
+    case ShaderId::FusedFragment: return lfm_fused_frag;
+    case ShaderId::ResolveVertex: return lfm_resolve_vert;
+    case ShaderId::ResolveFragment: return lfm_resolve_frag;
+  }
+  return {};
+}
 
 }  // namespace lfm::renderer

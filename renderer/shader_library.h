@@ -7,7 +7,19 @@
 
 namespace lfm::renderer {
 
-// Words of the placeholder compute shader (shaders/placeholder.comp).
-std::span<const uint32_t> placeholderComputeSpirv();
+enum class ShaderId {
+  TriangleVertex,   // lfm_triangle.vert: every scene pass
+  DiffuseFragment,  // lfm_diffuse.frag
+  TermFragment,     // lfm_term.frag: multi-pass mode, one term and atlas pair per draw
+  FusedFragment,    // lfm_fused.frag: every term in one pass
+  ResolveVertex,    // lfm_resolve.vert
+  ResolveFragment,  // lfm_resolve.frag
+};
+inline constexpr ShaderId kAllShaders[] = {ShaderId::TriangleVertex, ShaderId::DiffuseFragment,
+                                           ShaderId::TermFragment,   ShaderId::FusedFragment,
+                                           ShaderId::ResolveVertex,  ShaderId::ResolveFragment};
+
+// The module's words (never empty).
+std::span<const uint32_t> shaderSpirv(ShaderId id);
 
 }  // namespace lfm::renderer

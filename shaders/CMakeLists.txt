@@ -4,7 +4,20 @@
 find_package(glslang CONFIG REQUIRED)
 
 set(LFM_SHADER_SOURCES
-  placeholder.comp
+  lfm_triangle.vert
+  lfm_diffuse.frag
+  lfm_term.frag
+  lfm_fused.frag
+  lfm_resolve.vert
+  lfm_resolve.frag
+)
+# Included by the sources above; any change recompiles every shader.
+set(LFM_SHADER_INCLUDES
+  ${CMAKE_CURRENT_SOURCE_DIR}/lfm_layout.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/lfm_scene.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/lfm_term.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/lfm_pair_atlases.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/lfm_all_atlases.glsl
 )
 
 set(generated_dir ${CMAKE_BINARY_DIR}/generated/shaders)
@@ -15,9 +28,9 @@ foreach(source IN LISTS LFM_SHADER_SOURCES)
   set(output ${generated_dir}/${symbol}.h)
   add_custom_command(
     OUTPUT ${output}
-    COMMAND glslang::glslangValidator -V --target-env vulkan1.3 --vn ${symbol} -o ${output}
-            ${CMAKE_CURRENT_SOURCE_DIR}/${source}
-    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${source}
+    COMMAND glslang::glslangValidator -V --target-env vulkan1.3 -I${CMAKE_CURRENT_SOURCE_DIR}
+            --vn ${symbol} -o ${output} ${CMAKE_CURRENT_SOURCE_DIR}/${source}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${source} ${LFM_SHADER_INCLUDES}
     COMMENT "glslang: ${source} -> SPIR-V"
     VERBATIM)
   list(APPEND outputs ${output})
@@ -25,5 +38,6 @@ endforeach()
 
 add_custom_target(lfm_shaders_spirv DEPENDS ${outputs})
 add_library(lfm_shaders INTERFACE)
-target_include_directories(lfm_shaders INTERFACE ${CMAKE_BINARY_DIR}/generated)
+# The C++ side includes the shared layout header as "shaders/lfm_layout.h".
+target_include_directories(lfm_shaders INTERFACE ${CMAKE_BINARY_DIR}/generated ${PROJECT_SOURCE_DIR})
 add_dependencies(lfm_shaders lfm_shaders_spirv)

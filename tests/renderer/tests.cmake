@@ -1,4 +1,28 @@
+# The renderer's suites. renderer_tests needs no Vulkan device (label cpu, also run under ASan);
+# renderer_vulkan_tests renders on a device (lavapipe in CI) with the validation layer on, and
+# is labelled vulkan because lavapipe under ASan is too slow for the cpu run.
 lfm_add_test_suite(renderer_tests
-  SOURCES renderer/shader_library_test.cpp
-  LIBS renderer
+  SOURCES
+    renderer/bc1_decode_test.cpp
+    renderer/render_test_scenes.cpp
+    renderer/scene_tables_test.cpp
+    renderer/shader_library_test.cpp
+    renderer/view_camera_test.cpp
+  LIBS renderer offline
   LABELS cpu)
+
+lfm_add_test_suite(renderer_vulkan_tests
+  SOURCES
+    renderer/converted_scene_test.cpp
+    renderer/frame_test.cpp
+    renderer/render_compare.cpp
+    renderer/render_test_scenes.cpp
+    renderer/renderer_test.cpp
+    renderer/vulkan_test_env.cpp
+  LIBS renderer offline
+  LABELS vulkan)
+
+# Hand-run frame timing (not a test): renderer_bench [device name].
+add_executable(renderer_bench renderer/renderer_bench.cpp renderer/render_test_scenes.cpp)
+target_link_libraries(renderer_bench PRIVATE renderer offline lfm_warnings)
+target_include_directories(renderer_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,193 @@
+#include "renderer/device.h"
+
+#include "renderer/gpu_layout.h"
+
+#include <string>
+
+namespace lfm::renderer {
+
+namespace {
+
+const char* deviceTypeName(VkPhysicalDeviceType type) {
+  switch (type) {
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return "discrete GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return "integrated GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return "virtual GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_CPU: return "CPU";
+    default: return "other";
+  }
+}
+
+std::vector<VkPhysicalDevice> physicalDevices(VkInstance instance) {
+  uint32_t count = 0;
+  if (vkEnumeratePhysicalDevices(instance, &count, nullptr) != VK_SUCCESS) return {};
+  std::vector<VkPhysicalDevice> devices(count);
+  if (vkEnumeratePhysicalDevices(instance, &count, devices.data()) != VK_SUCCESS) return {};
+  devices.resize(count);
+  return devices;
+}
+
+// The first queue family with graphics (which implies transfer), or −1.
+int graphicsQueueFamily(VkPhysicalDevice device) {
+  uint32_t count = 0;
+  vkGetPhysicalDeviceQueueFamilyProperties(device, &count, nullptr);
+  std::vector<VkQueueFamilyProperties> families(count);
+  vkGetPhysicalDeviceQueueFamilyProperties(device, &count, families.data());
+  for (uint32_t i = 0; i < count; ++i)
+    if (families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) return int(i);
+  return -1;
+}
+
+bool usable(VkPhysicalDevice device) {
+  VkPhysicalDeviceProperties p;
+  vkGetPhysicalDeviceProperties(device, &p);
+  return p.apiVersion >= VK_API_VERSION_1_3 && graphicsQueueFamily(device) >= 0;
+}
+
+RenderStatus noDevice(VkInstance instance, const std::string& why) {
+  std::string message = why + "; devices:";
+  const std::vector<std::string> lines = describePhysicalDevices(instance);
+  if (lines.empty()) message += " none (is a Vulkan driver installed? Debian: mesa-vulkan-drivers)";
+  for (const std::string& line : lines) message += "\n  " + line;
+  return {RenderErrorCode::NoDevice, message};
+}
+
+RenderResult<VkPhysicalDevice> choosePhysicalDevice(VkInstance instance, const DeviceOptions& options) {
+  const std::vector<VkPhysicalDevice> devices = physicalDevices(instance);
+  if (options.index >= 0) {
+    if (size_t(options.index) >= devices.size())
+      return noDevice(instance, "device index " + std::to_string(options.index) + " does not exist");
+    VkPhysicalDeviceProperties p;
+    vkGetPhysicalDeviceProperties(devices[size_t(options.index)], &p);
+    if (!options.name.empty() && std::string(p.deviceName).find(options.name) == std::string::npos)
+      return noDevice(instance, "device " + std::to_string(options.index) + " is \"" + p.deviceName +
+                                    "\", not \"" + options.name + "\"");
+    if (!usable(devices[size_t(options.index)]))
+      return noDevice(instance, "device " + std::to_string(options.index) + " lacks Vulkan 1.3 or a graphics queue");
+    return devices[size_t(options.index)];
+  }
+  VkPhysicalDevice best = VK_NULL_HANDLE;
+  int best_rank = -1;
+  for (VkPhysicalDevice device : devices) {
+    VkPhysicalDeviceProperties p;
+    vkGetPhysicalDeviceProperties(device, &p);
+    if (!options.name.empty() && std::string(p.deviceName).find(options.name) == std::string::npos) continue;
+    if (!usable(device)) continue;
+    if (deviceTypeRank(p.deviceType) > best_rank) best = device, best_rank = deviceTypeRank(p.deviceType);
+  }
+  if (best == VK_NULL_HANDLE)
+    return noDevice(instance, options.name.empty() ? "no device with Vulkan 1.3 and a graphics queue"
+                                                   : "no usable device named like \"" + options.name + "\"");
+  return best;
+}
+
+RenderStatus missing(VkPhysicalDevice device, const std::string& what) {
+  VkPhysicalDeviceProperties p;
+  vkGetPhysicalDeviceProperties(device, &p);
+  return {RenderErrorCode::MissingFeature, std::string("device \"") + p.deviceName + "\" lacks " + what};
+}
+
+RenderStatus checkFormat(VkPhysicalDevice device, VkFormat format, VkFormatFeatureFlags needed, const char* what) {
+  VkFormatProperties props;
+  vkGetPhysicalDeviceFormatProperties(device, format, &props);
+  if ((props.optimalTilingFeatures & needed) != needed) return missing(device, what);
+  return RenderStatus::ok();
+}
+
+RenderStatus checkFormats(VkPhysicalDevice device) {
+  LFM_RENDER_RETURN_IF_ERROR(checkFormat(
+      device, VK_FORMAT_R16G16B16A16_SFLOAT,
+      VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT |
+          VK_FORMAT_FEATURE_TRANSFER_SRC_BIT | VK_FORMAT_FEATURE_TRANSFER_DST_BIT,
+      "blending into and linear sampling of R16G16B16A16_SFLOAT (the accumulation attachment and float atlases)"));
+  LFM_RENDER_RETURN_IF_ERROR(checkFormat(device, VK_FORMAT_R8G8B8A8_SRGB,
+                                         VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT,
+                                         "R8G8B8A8_SRGB as colour attachment (the output image)"));
+  LFM_RENDER_RETURN_IF_ERROR(checkFormat(device, VK_FORMAT_R8G8B8A8_UNORM,
+                                         VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT,
+                                         "linear sampling of R8G8B8A8_UNORM (8-bit atlases)"));
+  return checkFormat(device, VK_FORMAT_D32_SFLOAT, VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                     "D32_SFLOAT as depth attachment");
+}
+
+}  // namespace
+
+int deviceTypeRank(VkPhysicalDeviceType type) {
+  switch (type) {
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return 4;
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return 3;
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return 2;
+    case VK_PHYSICAL_DEVICE_TYPE_CPU: return 1;
+    default: return 0;
+  }
+}
+
+std::vector<std::string> describePhysicalDevices(VkInstance instance) {
+  std::vector<std::string> lines;
+  const std::vector<VkPhysicalDevice> devices = physicalDevices(instance);
+  for (size_t i = 0; i < devices.size(); ++i) {
+    VkPhysicalDeviceProperties p;
+    vkGetPhysicalDeviceProperties(devices[i], &p);
+    lines.push_back(std::to_string(i) + ": " + p.deviceName + " (" + deviceTypeName(p.deviceType) + ", Vulkan " +
+                    std::to_string(VK_API_VERSION_MAJOR(p.apiVersion)) + "." +
+                    std::to_string(VK_API_VERSION_MINOR(p.apiVersion)) + ")");
+  }
+  return lines;
+}
+
+RenderResult<Device> createDevice(VkInstance instance, const DeviceOptions& options) {
+  LFM_RENDER_ASSIGN_OR_RETURN(VkPhysicalDevice physical, choosePhysicalDevice(instance, options));
+
+  VkPhysicalDeviceVulkan13Features have13{};
+  have13.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES;
+  VkPhysicalDeviceFeatures2 have{};
+  have.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2;
+  have.pNext = &have13;
+  vkGetPhysicalDeviceFeatures2(physical, &have);
+  if (!have13.dynamicRendering) return missing(physical, "the Vulkan 1.3 feature dynamicRendering");
+  if (!have13.synchronization2) return missing(physical, "the Vulkan 1.3 feature synchronization2");
+  LFM_RENDER_RETURN_IF_ERROR(checkFormats(physical));
+
+  Device out;
+  out.physical = physical;
+  vkGetPhysicalDeviceProperties(physical, &out.properties);
+  vkGetPhysicalDeviceMemoryProperties(physical, &out.memory);
+  out.queue_family = uint32_t(graphicsQueueFamily(physical));
+
+  VkFormatProperties bc1;
+  vkGetPhysicalDeviceFormatProperties(physical, VK_FORMAT_BC1_RGB_UNORM_BLOCK, &bc1);
+  out.capabilities.bc1_sampling = have.features.textureCompressionBC &&
+                                  (bc1.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT);
+  out.capabilities.fused_mode = out.properties.limits.maxPerStageDescriptorSamplers >= LFM_FUSED_MAX_ATLASES;
+
+  VkPhysicalDeviceVulkan13Features want13{};
+  want13.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES;
+  want13.dynamicRendering = VK_TRUE;
+  want13.synchronization2 = VK_TRUE;
+  VkPhysicalDeviceFeatures2 want{};
+  want.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2;
+  want.pNext = &want13;
+  want.features.textureCompressionBC = out.capabilities.bc1_sampling;
+
+  const float priority = 1.0f;
+  VkDeviceQueueCreateInfo queue{};
+  queue.sType = VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO;
+  queue.queueFamilyIndex = out.queue_family;
+  queue.queueCount = 1;
+  queue.pQueuePriorities = &priority;
+  VkDeviceCreateInfo info{};
+  info.sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO;
+  info.pNext = &want;
+  info.queueCreateInfoCount = 1;
+  info.pQueueCreateInfos = &queue;
+  LFM_VK_RETURN_IF_ERROR(vkCreateDevice(physical, &info, nullptr, &out.device));
+  vkGetDeviceQueue(out.device, out.queue_family, 0, &out.queue);
+  return out;
+}
+
+void destroyDevice(Device* device) {
+  if (device->device != VK_NULL_HANDLE) vkDestroyDevice(device->device, nullptr);
+  device->device = VK_NULL_HANDLE;
+}
+
+}  // namespace lfm::renderer

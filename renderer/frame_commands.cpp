@@ -1,0 +1,199 @@
+#include "renderer/frame_commands.h"
+
+#include "renderer/gpu_layout.h"
+
+namespace lfm::renderer {
+
+namespace {
+
+constexpr VkShaderStageFlags kPushStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+
+void setViewport(VkCommandBuffer commands, uint32_t width, uint32_t height) {
+  const VkViewport viewport{0, 0, float(width), float(height), 0, 1};
+  const VkRect2D scissor{{0, 0}, {width, height}};
+  vkCmdSetViewport(commands, 0, 1, &viewport);
+  vkCmdSetScissor(commands, 0, 1, &scissor);
+}
+
+void drawSegment(VkCommandBuffer commands, const DrawSegment& segment) {
+  vkCmdDraw(commands, segment.triangle_count * 3, 1, segment.first_triangle * 3, 0);
+}
+
+void bindAtlases(VkCommandBuffer commands, const Pipelines& pipelines, const GpuScene& scene, AtlasPair pair) {
+  const VkDescriptorSet set = pairSet(scene, pair);
+  vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.pair_layout, LFM_SET_ATLASES, 1, &set,
+                          0, nullptr);
+}
+
+void push(VkCommandBuffer commands, VkPipelineLayout layout, const gpu::GpuPush& values) {
+  vkCmdPushConstants(commands, layout, kPushStages, 0, sizeof(values), &values);
+}
+
+// The whole frame in one draw per segment, every atlas bound.
+uint32_t recordFusedPass(VkCommandBuffer commands, const Pipelines& pipelines, const GpuScene& scene,
+                         const FramePlan& plan) {
+  gpu::GpuPush values = plan.push;
+  values.term_count = plan.term_count;
+  values.min_term_count = 0;
+  values.diffuse_atlas = LFM_ANY_ATLAS;
+  const VkDescriptorSet sets[2] = {scene.scene_set, scene.all_atlases_set};
+  vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.fused_layout, 0, 2, sets, 0, nullptr);
+  vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.fused);
+  push(commands, pipelines.fused_layout, values);
+  for (uint32_t s : plan.segment_order) drawSegment(commands, scene.tables.segments[s]);
+  return uint32_t(plan.segment_order.size());
+}
+
+// Per segment, one draw per diffuse atlas; triangles without a diffuse map (black) go with the
+// first. The depth written here is what the term passes meet with EQUAL.
+uint32_t recordDiffusePass(VkCommandBuffer commands, const Pipelines& pipelines, const GpuScene& scene,
+                           const FramePlan& plan) {
+  uint32_t draws = 0;
+  gpu::GpuPush values = plan.push;
+  values.min_term_count = 0;
+  vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.diffuse);
+  for (uint32_t s : plan.segment_order) {
+    std::vector<uint32_t> atlases = scene.tables.diffuse_atlases[s];
+    if (atlases.empty()) atlases.push_back(LFM_NO_ATLAS);
+    for (size_t i = 0; i < atlases.size(); ++i) {
+      values.diffuse_atlas = atlases[i];
+      values.draw_unmapped = i == 0 ? 1u : 0u;
+      bindAtlases(commands, pipelines, scene, {atlases[i], atlases[i]});
+      push(commands, pipelines.pair_layout, values);
+      drawSegment(commands, scene.tables.segments[s]);
+      ++draws;
+    }
+  }
+  return draws;
+}
+
+// Algorithm 5.3's texture-centric traversal: per term, per segment front to back, per atlas pair.
+uint32_t recordTermPasses(VkCommandBuffer commands, const Pipelines& pipelines, const GpuScene& scene,
+                          const FramePlan& plan) {
+  uint32_t draws = 0;
+  gpu::GpuPush values = plan.push;
+  values.diffuse_atlas = LFM_ANY_ATLAS;
+  vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.term);
+  for (uint32_t k = 0; k < plan.term_count; ++k) {
+    values.term = k;
+    values.min_term_count = k + 1;  // triangles without term k are not rasterised
+    for (uint32_t s : plan.segment_order) {
+      const DrawSegment& segment = scene.tables.segments[s];
+      if (segment.term_count <= k) continue;
+      for (const AtlasPair& pair : scene.tables.atlas_pairs[k][s]) {
+        values.surface_atlas = pair.surface_atlas;
+        values.view_atlas = pair.view_atlas;
+        bindAtlases(commands, pipelines, scene, pair);
+        push(commands, pipelines.pair_layout, values);
+        drawSegment(commands, segment);
+        ++draws;
+      }
+    }
+  }
+  return draws;
+}
+
+uint32_t recordScenePasses(VkCommandBuffer commands, const Pipelines& pipelines, const GpuScene& scene,
+                           const FramePlan& plan) {
+  if (plan.mode == RenderMode::Fused) return recordFusedPass(commands, pipelines, scene, plan);
+  vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.pair_layout, LFM_SET_SCENE, 1,
+                          &scene.scene_set, 0, nullptr);
+  return recordDiffusePass(commands, pipelines, scene, plan) + recordTermPasses(commands, pipelines, scene, plan);
+}
+
+VkRenderingAttachmentInfo colourAttachment(VkImageView view, VkAttachmentLoadOp load) {
+  VkRenderingAttachmentInfo a{};
+  a.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO;
+  a.imageView = view;
+  a.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  a.loadOp = load;
+  a.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  a.clearValue.color = {{0, 0, 0, 0}};
+  return a;
+}
+
+void copyToBuffer(VkCommandBuffer commands, const Image& image, const Buffer& buffer) {
+  VkBufferImageCopy region{};
+  region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  region.imageExtent = {image.width, image.height, 1};
+  vkCmdCopyImageToBuffer(commands, image.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer.buffer, 1, &region);
+}
+
+void recordReadback(VkCommandBuffer commands, const FrameTargets& t) {
+  transitionImage(commands, t.accumulation.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                  VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                  VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+  transitionImage(commands, t.output.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                  VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                  VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+  copyToBuffer(commands, t.accumulation, t.accumulation_readback);
+  copyToBuffer(commands, t.output, t.output_readback);
+  VkMemoryBarrier2 host{};
+  host.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER_2;
+  host.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+  host.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+  host.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
+  host.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
+  VkDependencyInfo dependency{};
+  dependency.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO;
+  dependency.memoryBarrierCount = 1;
+  dependency.pMemoryBarriers = &host;
+  vkCmdPipelineBarrier2(commands, &dependency);
+}
+
+}  // namespace
+
+uint32_t recordFrame(VkCommandBuffer commands, const Pipelines& pipelines, const GpuScene& scene,
+                     const FrameTargets& t, const FramePlan& plan) {
+  transitionImage(commands, t.accumulation.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                  VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_NONE,
+                  VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                  VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+  transitionImage(commands, t.depth.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                  VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_NONE,
+                  VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                  VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+  const VkRenderingAttachmentInfo accumulation = colourAttachment(t.accumulation.view, VK_ATTACHMENT_LOAD_OP_CLEAR);
+  VkRenderingAttachmentInfo depth{};
+  depth.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO;
+  depth.imageView = t.depth.view;
+  depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+  depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  depth.clearValue.depthStencil = {1.0f, 0};
+  VkRenderingInfo rendering{};
+  rendering.sType = VK_STRUCTURE_TYPE_RENDERING_INFO;
+  rendering.renderArea = {{0, 0}, {t.width, t.height}};
+  rendering.layerCount = 1;
+  rendering.colorAttachmentCount = 1;
+  rendering.pColorAttachments = &accumulation;
+  rendering.pDepthAttachment = &depth;
+  vkCmdBeginRendering(commands, &rendering);
+  setViewport(commands, t.width, t.height);
+  const uint32_t draws = recordScenePasses(commands, pipelines, scene, plan);
+  vkCmdEndRendering(commands);
+
+  transitionImage(commands, t.accumulation.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                  VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                  VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                  VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+  transitionImage(commands, t.output.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                  VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_NONE,
+                  VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+  const VkRenderingAttachmentInfo output = colourAttachment(t.output.view, VK_ATTACHMENT_LOAD_OP_DONT_CARE);
+  rendering.pColorAttachments = &output;
+  rendering.pDepthAttachment = nullptr;
+  vkCmdBeginRendering(commands, &rendering);
+  setViewport(commands, t.width, t.height);
+  vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.resolve);
+  vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.resolve_layout, 0, 1, &t.resolve_set,
+                          0, nullptr);
+  vkCmdPushConstants(commands, pipelines.resolve_layout, kPushStages, 0, sizeof(plan.push), &plan.push);
+  vkCmdDraw(commands, 3, 1, 0, 0);
+  vkCmdEndRendering(commands);
+
+  if (plan.readback) recordReadback(commands, t);
+  return draws + 1;
+}
+
+}  // namespace lfm::renderer

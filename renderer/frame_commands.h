@@ -1,0 +1,35 @@
+#pragma once
+// Records one frame (issue 6): (1) diffuse pass, depth LESS_OR_EQUAL with write; (2) per term k,
+// per segment in the given order, per atlas pair of that segment and term: additive (ONE, ONE)
+// into the RGBA16F accumulation, depth EQUAL, no write; (3) resolve: × exposure → sRGB output;
+// then, optionally, copies of the accumulation and output into the readback buffers.
+// The fused mode replaces (1) and (2) by one pass that sums every term.
+
+#include <cstdint>
+#include <vector>
+
+#include "renderer/frame_targets.h"
+#include "renderer/gpu_scene.h"
+
+namespace lfm::renderer {
+
+enum class RenderMode {
+  MultiPass,  // texture-centric term passes (the default, and the design's)
+  Fused,      // every term in one pass, all atlases bound (DeviceCapabilities::fused_mode)
+};
+
+struct FramePlan {
+  RenderMode mode = RenderMode::MultiPass;
+  uint32_t term_count = 0;              // terms drawn, ≤ the scene's K
+  std::vector<uint32_t> segment_order;  // a permutation of the scene's segments
+  gpu::GpuPush push{};                  // clip_from_world, eye, exposure, counts filled in
+  bool readback = true;
+};
+
+// Records into `commands` (begun by the caller). Layouts: every target starts UNDEFINED (its
+// previous contents are discarded) and ends in TRANSFER_SRC (readback) or SHADER_READ_ONLY
+// (accumulation) / COLOR_ATTACHMENT (output) without it. Returns the number of draws recorded.
+uint32_t recordFrame(VkCommandBuffer commands, const Pipelines& pipelines, const GpuScene& scene,
+                     const FrameTargets& targets, const FramePlan& plan);
+
+}  // namespace lfm::renderer

@@ -1,0 +1,147 @@
+#include "renderer/gpu_scene.h"
+
+#include <algorithm>
+
+namespace lfm::renderer {
+
+namespace {
+
+// Storage buffers cannot be empty (a file without terms has no SREF/VREF), so an empty table
+// uploads one unused element.
+template <typename T>
+RenderResult<Buffer> uploadTable(const Device& device, const CommandContext& commands, const std::vector<T>& table,
+                                 uint64_t timeout_ns) {
+  const T unused{};
+  const void* bytes = table.empty() ? static_cast<const void*>(&unused) : table.data();
+  const VkDeviceSize size = sizeof(T) * std::max<size_t>(table.size(), 1);
+  return uploadBuffer(device, commands, bytes, size, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, timeout_ns);
+}
+
+RenderResult<VkDescriptorSet> allocateSet(const Device& device, VkDescriptorPool pool, VkDescriptorSetLayout layout) {
+  VkDescriptorSetAllocateInfo alloc{};
+  alloc.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO;
+  alloc.descriptorPool = pool;
+  alloc.descriptorSetCount = 1;
+  alloc.pSetLayouts = &layout;
+  VkDescriptorSet set = VK_NULL_HANDLE;
+  LFM_VK_RETURN_IF_ERROR(vkAllocateDescriptorSets(device.device, &alloc, &set));
+  return set;
+}
+
+VkWriteDescriptorSet imageWrite(VkDescriptorSet set, uint32_t binding, uint32_t count,
+                                const VkDescriptorImageInfo* images) {
+  VkWriteDescriptorSet write{};
+  write.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+  write.dstSet = set;
+  write.dstBinding = binding;
+  write.descriptorCount = count;
+  write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+  write.pImageInfo = images;
+  return write;
+}
+
+VkDescriptorImageInfo atlasImage(const AtlasTextures& textures, uint32_t atlas) {
+  const Image& image = atlas < textures.atlases.size() ? textures.atlases[atlas] : textures.placeholder;
+  return {textures.sampler, image.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+}
+
+RenderStatus writeSceneSet(const Device& device, GpuScene* scene) {
+  const Buffer* buffers[5] = {&scene->vertices, &scene->triangles, &scene->diffuse_refs, &scene->surface_refs,
+                              &scene->view_refs};
+  VkDescriptorBufferInfo infos[5];
+  VkWriteDescriptorSet writes[5];
+  for (uint32_t b = 0; b < 5; ++b) {
+    infos[b] = {buffers[b]->buffer, 0, VK_WHOLE_SIZE};
+    writes[b] = {};
+    writes[b].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+    writes[b].dstSet = scene->scene_set;
+    writes[b].dstBinding = b;
+    writes[b].descriptorCount = 1;
+    writes[b].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    writes[b].pBufferInfo = &infos[b];
+  }
+  vkUpdateDescriptorSets(device.device, 5, writes, 0, nullptr);
+  return RenderStatus::ok();
+}
+
+RenderStatus createDescriptors(const Device& device, const Pipelines& pipelines, GpuScene* scene) {
+  scene->pairs = boundAtlasPairs(scene->tables);
+  const bool fused = scene->textures.atlases.size() <= LFM_FUSED_MAX_ATLASES && pipelines.fused != VK_NULL_HANDLE;
+  const VkDescriptorPoolSize sizes[] = {
+      {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 5},
+      {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, uint32_t(2 * scene->pairs.size() + LFM_FUSED_MAX_ATLASES)}};
+  VkDescriptorPoolCreateInfo pool{};
+  pool.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
+  pool.maxSets = uint32_t(scene->pairs.size() + 2);
+  pool.poolSizeCount = 2;
+  pool.pPoolSizes = sizes;
+  LFM_VK_RETURN_IF_ERROR(vkCreateDescriptorPool(device.device, &pool, nullptr, &scene->pool));
+  LFM_RENDER_ASSIGN_OR_RETURN(scene->scene_set, allocateSet(device, scene->pool, pipelines.scene_set_layout));
+  LFM_RENDER_RETURN_IF_ERROR(writeSceneSet(device, scene));
+  for (const AtlasPair& pair : scene->pairs) {
+    LFM_RENDER_ASSIGN_OR_RETURN(VkDescriptorSet set, allocateSet(device, scene->pool, pipelines.pair_set_layout));
+    const VkDescriptorImageInfo images[2] = {atlasImage(scene->textures, pair.surface_atlas),
+                                             atlasImage(scene->textures, pair.view_atlas)};
+    const VkWriteDescriptorSet writes[2] = {imageWrite(set, LFM_BINDING_SURFACE_ATLAS, 1, &images[0]),
+                                            imageWrite(set, LFM_BINDING_VIEW_ATLAS, 1, &images[1])};
+    vkUpdateDescriptorSets(device.device, 2, writes, 0, nullptr);
+    scene->pair_sets.push_back(set);
+  }
+  if (fused) {
+    LFM_RENDER_ASSIGN_OR_RETURN(scene->all_atlases_set,
+                                allocateSet(device, scene->pool, pipelines.all_atlases_set_layout));
+    // Slots past the file's atlases hold the placeholder; the shader never reads them.
+    VkDescriptorImageInfo images[LFM_FUSED_MAX_ATLASES];
+    for (uint32_t i = 0; i < LFM_FUSED_MAX_ATLASES; ++i) images[i] = atlasImage(scene->textures, i);
+    const VkWriteDescriptorSet write =
+        imageWrite(scene->all_atlases_set, LFM_BINDING_ALL_ATLASES, LFM_FUSED_MAX_ATLASES, images);
+    vkUpdateDescriptorSets(device.device, 1, &write, 0, nullptr);
+  }
+  return RenderStatus::ok();
+}
+
+}  // namespace
+
+VkDescriptorSet pairSet(const GpuScene& scene, const AtlasPair& pair) {
+  for (size_t i = 0; i < scene.pairs.size(); ++i)
+    if (scene.pairs[i] == pair) return scene.pair_sets[i];
+  return VK_NULL_HANDLE;
+}
+
+namespace {
+
+RenderStatus uploadAll(const Device& device, const CommandContext& commands, const Pipelines& pipelines,
+                       const LfmFile& file, Bc1Upload bc1, uint64_t timeout_ns, GpuScene* scene) {
+  const SceneTables& t = scene->tables;
+  LFM_RENDER_ASSIGN_OR_RETURN(scene->vertices, uploadTable(device, commands, t.vertices, timeout_ns));
+  LFM_RENDER_ASSIGN_OR_RETURN(scene->triangles, uploadTable(device, commands, t.triangles, timeout_ns));
+  LFM_RENDER_ASSIGN_OR_RETURN(scene->diffuse_refs, uploadTable(device, commands, t.diffuse_refs, timeout_ns));
+  LFM_RENDER_ASSIGN_OR_RETURN(scene->surface_refs, uploadTable(device, commands, t.surface_refs, timeout_ns));
+  LFM_RENDER_ASSIGN_OR_RETURN(scene->view_refs, uploadTable(device, commands, t.view_refs, timeout_ns));
+  LFM_RENDER_ASSIGN_OR_RETURN(scene->textures, uploadAtlases(device, commands, file.atlases, bc1, timeout_ns));
+  return createDescriptors(device, pipelines, scene);
+}
+
+}  // namespace
+
+RenderResult<GpuScene> uploadScene(const Device& device, const CommandContext& commands, const Pipelines& pipelines,
+                                   const LfmFile& file, Bc1Upload bc1, uint64_t timeout_ns) {
+  GpuScene scene;
+  LFM_RENDER_ASSIGN_OR_RETURN(scene.tables, buildSceneTables(file));
+  const RenderStatus status = uploadAll(device, commands, pipelines, file, bc1, timeout_ns, &scene);
+  if (!status.isOk()) {
+    destroyScene(device, &scene);
+    return status;
+  }
+  return scene;
+}
+
+void destroyScene(const Device& device, GpuScene* scene) {
+  if (scene->pool != VK_NULL_HANDLE) vkDestroyDescriptorPool(device.device, scene->pool, nullptr);
+  destroyAtlasTextures(device, &scene->textures);
+  for (Buffer* b : {&scene->view_refs, &scene->surface_refs, &scene->diffuse_refs, &scene->triangles, &scene->vertices})
+    destroyBuffer(device, b);
+  *scene = GpuScene{};
+}
+
+}  // namespace lfm::renderer

@@ -1,0 +1,31 @@
+#pragma once
+// A loaded .lfm on the device: the storage buffers of SceneTables, the atlases, and the scene
+// descriptor set that binds them (lfm_scene.glsl's set 0).
+
+#include "lfmformat/model.h"
+#include "renderer/atlas_textures.h"
+#include "renderer/pipelines.h"
+#include "renderer/scene_tables.h"
+
+namespace lfm::renderer {
+
+struct GpuScene {
+  SceneTables tables;  // kept for the draw lists and counts
+  Buffer vertices, triangles, diffuse_refs, surface_refs, view_refs;
+  AtlasTextures textures;
+  VkDescriptorPool pool = VK_NULL_HANDLE;  // the sets below are freed with it
+  VkDescriptorSet scene_set = VK_NULL_HANDLE;
+  std::vector<AtlasPair> pairs;          // boundAtlasPairs(tables)
+  std::vector<VkDescriptorSet> pair_sets;  // one per entry of pairs
+  VkDescriptorSet all_atlases_set = VK_NULL_HANDLE;  // null when the file has > LFM_FUSED_MAX_ATLASES
+};
+
+// The set binding `pair` (one of scene.pairs).
+VkDescriptorSet pairSet(const GpuScene& scene, const AtlasPair& pair);
+
+// Errors: buildSceneTables' (InvalidInput), uploadAtlases', and Vulkan failures.
+RenderResult<GpuScene> uploadScene(const Device& device, const CommandContext& commands, const Pipelines& pipelines,
+                                   const LfmFile& file, Bc1Upload bc1, uint64_t timeout_ns);
+void destroyScene(const Device& device, GpuScene* scene);
+
+}  // namespace lfm::renderer

@@ -1,0 +1,138 @@
+#include "renderer/renderer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <string>
+
+#include "renderer/gpu_layout.h"
+
+namespace lfm::renderer {
+
+float halfToFloat(uint16_t bits) {
+  const uint32_t sign = uint32_t(bits >> 15) << 31, exponent = (bits >> 10) & 0x1F, mantissa = bits & 0x3FF;
+  if (exponent == 0) {  // zero or subnormal: mantissa · 2^-24
+    const float value = std::ldexp(float(mantissa), -24);
+    return sign ? -value : value;
+  }
+  uint32_t out = sign;
+  if (exponent == 31) out |= 0x7F800000u | (mantissa << 13);  // infinity, NaN
+  else out |= ((exponent + 112u) << 23) | (mantissa << 13);
+  float value;
+  std::memcpy(&value, &out, sizeof(value));
+  return value;
+}
+
+RenderResult<std::unique_ptr<Renderer>> Renderer::create(const RendererOptions& options) {
+  std::unique_ptr<Renderer> r(new Renderer);
+  r->options_ = options;
+  LFM_RENDER_ASSIGN_OR_RETURN(r->instance_, createInstance(options.instance));
+  LFM_RENDER_ASSIGN_OR_RETURN(r->device_, createDevice(r->instance_.instance, options.device));
+  LFM_RENDER_ASSIGN_OR_RETURN(r->commands_, createCommandContext(r->device_));
+  LFM_RENDER_ASSIGN_OR_RETURN(r->pipelines_, createPipelines(r->device_));
+  return r;
+}
+
+Renderer::~Renderer() {
+  if (device_.device != VK_NULL_HANDLE) vkDeviceWaitIdle(device_.device);  // a lost device returns at once
+  if (targets_) destroyFrameTargets(device_, targets_.get());
+  if (scene_) destroyScene(device_, scene_.get());
+  if (device_.device != VK_NULL_HANDLE) {
+    destroyPipelines(device_, &pipelines_);
+    destroyCommandContext(device_, &commands_);
+  }
+  destroyDevice(&device_);
+  destroyInstance(&instance_);
+}
+
+RenderStatus Renderer::loadScene(const LfmFile& file) {
+  if (scene_) {
+    destroyScene(device_, scene_.get());
+    scene_.reset();
+  }
+  LFM_RENDER_ASSIGN_OR_RETURN(GpuScene scene,
+                              uploadScene(device_, commands_, pipelines_, file, options_.bc1_upload, options_.fence_timeout_ns));
+  scene_ = std::make_unique<GpuScene>(std::move(scene));
+  return RenderStatus::ok();
+}
+
+uint32_t Renderer::sceneTermCount() const { return scene_ ? scene_->tables.term_count : 0; }
+uint32_t Renderer::sceneSegmentCount() const { return scene_ ? uint32_t(scene_->tables.segments.size()) : 0; }
+
+RenderResult<FramePlan> Renderer::plan(const ViewCamera& camera, const FrameSettings& settings) const {
+  if (!scene_) return RenderStatus(RenderErrorCode::InvalidInput, "render: no scene loaded");
+  if (camera.width == 0 || camera.height == 0 || !(camera.fx > 0) || !(camera.fy > 0))
+    return RenderStatus(RenderErrorCode::InvalidInput, "render: the camera needs a size and positive focal lengths");
+  if (settings.mode == RenderMode::Fused && !device_.capabilities.fused_mode)
+    return RenderStatus(RenderErrorCode::MissingFeature,
+                        std::string("render: the fused mode binds ") + std::to_string(LFM_FUSED_MAX_ATLASES) +
+                            " samplers per stage, more than \"" + device_.properties.deviceName + "\" allows");
+  if (settings.mode == RenderMode::Fused && scene_->all_atlases_set == VK_NULL_HANDLE)
+    return RenderStatus(RenderErrorCode::InvalidInput,
+                        "render: the fused mode binds at most " + std::to_string(LFM_FUSED_MAX_ATLASES) +
+                            " atlases; this file has " + std::to_string(scene_->textures.atlases.size()));
+  const SceneTables& tables = scene_->tables;
+  FramePlan plan;
+  plan.mode = settings.mode;
+  plan.term_count = std::min(settings.term_count, tables.term_count);
+  plan.readback = settings.readback;
+
+  std::vector<Vec3> lo, hi;
+  Vec3 all_lo = tables.segments.front().bounds_min, all_hi = tables.segments.front().bounds_max;
+  for (const DrawSegment& s : tables.segments) {
+    lo.push_back(s.bounds_min);
+    hi.push_back(s.bounds_max);
+    all_lo = {std::min(all_lo.x, s.bounds_min.x), std::min(all_lo.y, s.bounds_min.y), std::min(all_lo.z, s.bounds_min.z)};
+    all_hi = {std::max(all_hi.x, s.bounds_max.x), std::max(all_hi.y, s.bounds_max.y), std::max(all_hi.z, s.bounds_max.z)};
+  }
+  if (settings.segment_order.empty()) {
+    plan.segment_order = frontToBack(camera, lo, hi);
+  } else {
+    std::vector<uint32_t> sorted = settings.segment_order;
+    std::sort(sorted.begin(), sorted.end());
+    for (size_t i = 0; i < sorted.size(); ++i)
+      if (sorted.size() != tables.segments.size() || sorted[i] != i)
+        return RenderStatus(RenderErrorCode::InvalidInput, "render: segment_order is not a permutation of the " +
+                                                               std::to_string(tables.segments.size()) + " segments");
+    plan.segment_order = settings.segment_order;
+  }
+  double near_z = 0, far_z = 0;
+  depthRange(camera, all_lo, all_hi, &near_z, &far_z);
+  plan.push.clip_from_world = clipFromWorld(camera, near_z, far_z);
+  plan.push.eye = {float(camera.position[0]), float(camera.position[1]), float(camera.position[2]), 1.0f};
+  plan.push.triangle_count = uint32_t(tables.triangles.size());
+  plan.push.vertex_count = uint32_t(tables.vertices.size());
+  plan.push.exposure = settings.exposure;
+  return plan;
+}
+
+RenderResult<FrameImages> Renderer::render(const ViewCamera& camera, const FrameSettings& settings) {
+  LFM_RENDER_ASSIGN_OR_RETURN(FramePlan frame, plan(camera, settings));
+  if (!targets_ || targets_->width != camera.width || targets_->height != camera.height) {
+    if (targets_) destroyFrameTargets(device_, targets_.get());
+    targets_.reset();
+    LFM_RENDER_ASSIGN_OR_RETURN(FrameTargets targets,
+                                createFrameTargets(device_, pipelines_, camera.width, camera.height));
+    targets_ = std::make_unique<FrameTargets>(targets);
+  }
+  LFM_RENDER_RETURN_IF_ERROR(beginCommands(device_, commands_));
+  FrameImages out;
+  out.width = camera.width;
+  out.height = camera.height;
+  out.draws = recordFrame(commands_.commands, pipelines_, *scene_, *targets_, frame);
+  const auto start = std::chrono::steady_clock::now();
+  LFM_RENDER_RETURN_IF_ERROR(submitAndWait(device_, commands_, options_.fence_timeout_ns));
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!settings.readback) return out;
+
+  const size_t pixels = size_t(out.width) * out.height;
+  out.accumulation.resize(pixels * 4);
+  const auto* half = static_cast<const uint16_t*>(targets_->accumulation_readback.mapped);
+  for (size_t i = 0; i < pixels * 4; ++i) out.accumulation[i] = halfToFloat(half[i]);
+  out.output.resize(pixels * 4);
+  std::memcpy(out.output.data(), targets_->output_readback.mapped, pixels * 4);
+  return out;
+}
+
+}  // namespace lfm::renderer

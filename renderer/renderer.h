@@ -1,0 +1,85 @@
+#pragma once
+// Renders a loaded .lfm offscreen with Vulkan 1.3 (no window code): the owner of the instance,
+// device, pipelines, uploaded scene and frame targets, destroyed in reverse order of creation.
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "lfmformat/model.h"
+#include "renderer/device.h"
+#include "renderer/atlas_textures.h"
+#include "renderer/frame_commands.h"
+#include "renderer/instance.h"
+#include "renderer/render_status.h"
+#include "renderer/view_camera.h"
+
+namespace lfm::renderer {
+
+struct RendererOptions {
+  InstanceOptions instance;
+  DeviceOptions device;
+  uint64_t fence_timeout_ns = 20'000'000'000ull;  // per submission; lavapipe at 4K needs seconds
+  Bc1Upload bc1_upload = Bc1Upload::Auto;          // how loadScene uploads BC1 atlases
+};
+
+struct FrameSettings {
+  RenderMode mode = RenderMode::MultiPass;
+  uint32_t term_count = UINT32_MAX;     // terms drawn: min(this, K), progressive 0 … K
+  float exposure = 1.0f;                // linear multiplier before sRGB encoding
+  std::vector<uint32_t> segment_order;  // empty: front to back from the camera
+  bool readback = true;                 // copy the images back (off for timing)
+};
+
+struct FrameImages {
+  uint32_t width = 0, height = 0;
+  std::vector<float> accumulation;  // width × height × 4: linear RGB + coverage, rows top to bottom
+  std::vector<uint8_t> output;      // width × height × 4: sRGB-encoded RGBA8 after exposure
+  uint32_t draws = 0;               // draw calls recorded (resolve included)
+  double seconds = 0;               // submission to fence signal, wall clock
+};
+
+class Renderer {
+ public:
+  // Creates instance and device and the pipelines. Errors: createInstance's, createDevice's.
+  static RenderResult<std::unique_ptr<Renderer>> create(const RendererOptions& options);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Uploads `file` (replacing any scene loaded before). Errors: InvalidInput for a file the
+  // renderer cannot draw, MissingFeature for BC1 with Bc1Upload::Native on a device without BC1
+  // sampling, Vulkan failures. The file may be dropped afterwards.
+  RenderStatus loadScene(const LfmFile& file);
+
+  // Renders the loaded scene. Errors: InvalidInput (no scene, a camera without positive focal
+  // lengths or size, a segment_order that is not a permutation), MissingFeature (Fused on a
+  // device without fused_mode), DeviceLost, OutOfMemory, Timeout.
+  RenderResult<FrameImages> render(const ViewCamera& camera, const FrameSettings& settings);
+
+  const Device& device() const { return device_; }
+  bool validationEnabled() const { return instance_.validation_enabled; }
+  uint32_t sceneTermCount() const;
+  uint32_t sceneSegmentCount() const;
+  // Replaces RendererOptions::fence_timeout_ns (tests force a Timeout with 0).
+  void setFenceTimeoutForTesting(uint64_t timeout_ns) { options_.fence_timeout_ns = timeout_ns; }
+  // Applies to the next loadScene.
+  void setBc1Upload(Bc1Upload bc1) { options_.bc1_upload = bc1; }
+
+ private:
+  Renderer() = default;
+  RenderResult<FramePlan> plan(const ViewCamera& camera, const FrameSettings& settings) const;
+
+  RendererOptions options_;
+  Instance instance_;
+  Device device_;
+  CommandContext commands_;
+  Pipelines pipelines_;
+  std::unique_ptr<GpuScene> scene_;
+  std::unique_ptr<FrameTargets> targets_;
+};
+
+// IEEE binary16 bits to float (the accumulation readback).
+float halfToFloat(uint16_t bits);
+
+}  // namespace lfm::renderer

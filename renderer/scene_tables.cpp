@@ -1,0 +1,163 @@
+#include "renderer/scene_tables.h"
+
+#include <algorithm>
+#include <string>
+
+#include "lfmformat/validate.h"
+
+namespace lfm::renderer {
+
+namespace {
+
+// The tile's node (0, 0) texel centre and its decoding: the atlas's per-tile scale/bias when it
+// has them, else `fallback` (docs/light-field-maps.md; offline/reference_decoder.h).
+gpu::GpuMapRef mapRef(const LfmFile& file, const TileRef& ref, float node_scale, const ScaleBias& fallback) {
+  gpu::GpuMapRef out;
+  if (ref.isNone()) {
+    out.atlas = LFM_NO_ATLAS;
+    return out;
+  }
+  const Atlas& atlas = file.atlases[ref.atlas];
+  const uint32_t columns = atlas.tileColumns();
+  out.origin.x = float((ref.tile % columns) * atlas.tile_width + atlas.gutter) + 0.5f;
+  out.origin.y = float((ref.tile / columns) * atlas.tile_height + atlas.gutter) + 0.5f;
+  out.atlas = ref.atlas;
+  out.node_scale = node_scale;
+  const ScaleBias& sb = atlas.tile_scale_bias.empty() ? fallback : atlas.tile_scale_bias[ref.tile];
+  out.scale = {sb.scale[0], sb.scale[1], sb.scale[2], 1.0f};
+  out.bias = {sb.bias[0], sb.bias[1], sb.bias[2], 0.0f};
+  return out;
+}
+
+RenderStatus checkTile(const LfmFile& file, const TileRef& ref, uint32_t resolution, const char* table) {
+  if (ref.isNone()) return RenderStatus::ok();
+  const Atlas& a = file.atlases[ref.atlas];
+  const uint64_t needed = uint64_t(resolution) + 2ull * a.gutter;
+  if (a.tile_width >= needed && a.tile_height >= needed) return RenderStatus::ok();
+  return {RenderErrorCode::InvalidInput, std::string(table) + " refers to atlas " + std::to_string(ref.atlas) +
+                                             " whose tiles cannot hold a map of resolution " +
+                                             std::to_string(resolution) + " with its gutter"};
+}
+
+void fillGeometry(const LfmFile& file, SceneTables* out) {
+  const Geometry& g = file.geometry;
+  out->vertices.resize(g.vertexCount());
+  for (uint32_t v = 0; v < g.vertexCount(); ++v) {
+    const float* p = &g.positions[size_t(v) * 3];
+    const VertexFrame& f = file.frames[v];
+    out->vertices[v] = {{p[0], p[1], p[2], 1.0f},
+                        {f.tangent.x, f.tangent.y, f.tangent.z, 0.0f},
+                        {f.bitangent.x, f.bitangent.y, f.bitangent.z, 0.0f}};
+  }
+  out->triangles.resize(g.triangleCount());
+  out->diffuse_refs.resize(g.triangleCount());
+  for (uint32_t t = 0; t < g.triangleCount(); ++t) {
+    out->triangles[t] = {g.indices[size_t(t) * 3], g.indices[size_t(t) * 3 + 1], g.indices[size_t(t) * 3 + 2], 0};
+    const TileRef ref = file.diffuse.empty() ? TileRef{} : file.diffuse[t];
+    // The diffuse tile says its own resolution (S = tile_width − 2g), as the reference decoder.
+    const float nodes = ref.isNone() ? 0.0f
+                                     : float(file.atlases[ref.atlas].tile_width - 2 * file.atlases[ref.atlas].gutter);
+    out->diffuse_refs[t] = mapRef(file, ref, nodes - 1.0f, ScaleBias{});
+  }
+}
+
+RenderStatus fillTerms(const LfmFile& file, SceneTables* out) {
+  const uint32_t triangles = file.geometry.triangleCount(), vertices = file.geometry.vertexCount();
+  out->term_count = uint32_t(file.terms.size());
+  for (uint32_t k = 0; k < out->term_count; ++k) {
+    const TermRecord& term = file.terms[k];
+    const float surface_scale = float(term.surface_resolution) - 1.0f;
+    const float view_scale = (float(term.view_resolution) - 1.0f) * 0.5f;
+    for (uint32_t v = 0; v < vertices; ++v) {
+      LFM_RENDER_RETURN_IF_ERROR(checkTile(file, file.viewRef(k, v), term.view_resolution, "VREF"));
+      out->view_refs.push_back(mapRef(file, file.viewRef(k, v), view_scale, term.view));
+    }
+    for (uint32_t t = 0; t < triangles; ++t)
+      for (uint32_t c = 0; c < 3; ++c) {
+        const TileRef& ref = file.surfaceRef(k, t, c);
+        LFM_RENDER_RETURN_IF_ERROR(checkTile(file, ref, term.surface_resolution, "SREF"));
+        out->surface_refs.push_back(mapRef(file, ref, surface_scale, term.surface));
+        if (!ref.isNone() && !file.viewRef(k, file.geometry.indices[size_t(t) * 3 + c]).isNone())
+          out->triangles[t].term_count = k + 1;
+      }
+  }
+  return RenderStatus::ok();
+}
+
+void fillSegments(const LfmFile& file, SceneTables* out) {
+  if (file.segments.empty()) {
+    DrawSegment all;
+    all.triangle_count = file.geometry.triangleCount();
+    for (const gpu::GpuTriangle& t : out->triangles) all.term_count = std::max(all.term_count, t.term_count);
+    const std::vector<float>& p = file.geometry.positions;
+    if (!p.empty()) {
+      all.bounds_min = all.bounds_max = {p[0], p[1], p[2]};
+      for (size_t i = 0; i < p.size(); i += 3) {
+        all.bounds_min = {std::min(all.bounds_min.x, p[i]), std::min(all.bounds_min.y, p[i + 1]),
+                          std::min(all.bounds_min.z, p[i + 2])};
+        all.bounds_max = {std::max(all.bounds_max.x, p[i]), std::max(all.bounds_max.y, p[i + 1]),
+                          std::max(all.bounds_max.z, p[i + 2])};
+      }
+    }
+    out->segments.push_back(all);
+  } else {
+    for (const Segment& s : file.segments)
+      out->segments.push_back({s.first_triangle, s.triangle_count, s.term_count, s.bounds_min, s.bounds_max});
+  }
+  out->diffuse_atlases.resize(out->segments.size());
+  for (size_t s = 0; s < out->segments.size(); ++s) {
+    const DrawSegment& seg = out->segments[s];
+    std::vector<uint32_t>& atlases = out->diffuse_atlases[s];
+    for (uint32_t t = seg.first_triangle; t < seg.first_triangle + seg.triangle_count; ++t) {
+      const uint32_t atlas = out->diffuse_refs[t].atlas;
+      if (atlas != LFM_NO_ATLAS && std::find(atlases.begin(), atlases.end(), atlas) == atlases.end())
+        atlases.push_back(atlas);
+    }
+  }
+  const uint32_t triangles = file.geometry.triangleCount(), vertices = file.geometry.vertexCount();
+  out->atlas_pairs.assign(out->term_count, std::vector<std::vector<AtlasPair>>(out->segments.size()));
+  for (uint32_t k = 0; k < out->term_count; ++k)
+    for (size_t s = 0; s < out->segments.size(); ++s) {
+      std::vector<AtlasPair>& pairs = out->atlas_pairs[k][s];
+      const DrawSegment& seg = out->segments[s];
+      for (uint32_t t = seg.first_triangle; t < seg.first_triangle + seg.triangle_count; ++t)
+        for (uint32_t c = 0; c < 3; ++c) {
+          const gpu::GpuMapRef& sref = out->surface_refs[(size_t(k) * triangles + t) * 3 + c];
+          const gpu::GpuMapRef& vref = out->view_refs[size_t(k) * vertices + file.geometry.indices[size_t(t) * 3 + c]];
+          if (sref.atlas == LFM_NO_ATLAS || vref.atlas == LFM_NO_ATLAS) continue;
+          const AtlasPair pair{sref.atlas, vref.atlas};
+          if (std::find(pairs.begin(), pairs.end(), pair) == pairs.end()) pairs.push_back(pair);
+        }
+    }
+}
+
+}  // namespace
+
+std::vector<AtlasPair> boundAtlasPairs(const SceneTables& tables) {
+  std::vector<AtlasPair> pairs;
+  auto add = [&](AtlasPair pair) {
+    if (std::find(pairs.begin(), pairs.end(), pair) == pairs.end()) pairs.push_back(pair);
+  };
+  for (const std::vector<uint32_t>& atlases : tables.diffuse_atlases) {
+    if (atlases.empty()) add({LFM_NO_ATLAS, LFM_NO_ATLAS});
+    for (uint32_t atlas : atlases) add({atlas, atlas});
+  }
+  for (const auto& term : tables.atlas_pairs)
+    for (const auto& segment : term)
+      for (const AtlasPair& pair : segment) add(pair);
+  return pairs;
+}
+
+RenderResult<SceneTables> buildSceneTables(const LfmFile& file) {
+  const Status valid = validateModel(file);
+  if (!valid.isOk()) return statusFromLfm(valid);
+  if (file.frames.size() != file.geometry.vertexCount())
+    return RenderStatus(RenderErrorCode::InvalidInput, "the file has no vertex frames (FRAM)");
+  SceneTables out;
+  fillGeometry(file, &out);
+  LFM_RENDER_RETURN_IF_ERROR(fillTerms(file, &out));
+  fillSegments(file, &out);
+  return out;
+}
+
+}  // namespace lfm::renderer

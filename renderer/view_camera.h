@@ -1,0 +1,36 @@
+#pragma once
+// The renderer's pinhole camera, in the project's convention (docs/conventions.md: OpenCV axes,
+// +x right, +y down, +z forward; pixel (0, 0) is the top-left corner), and its clip transform.
+// No lens distortion: a rasteriser cannot bend straight edges.
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "lfmformat/model.h"
+#include "renderer/gpu_layout.h"
+
+namespace lfm::renderer {
+
+struct ViewCamera {
+  uint32_t width = 0, height = 0;                             // pixels
+  double fx = 0, fy = 0, cx = 0, cy = 0;                      // pixels
+  std::array<double, 9> rotation{1, 0, 0, 0, 1, 0, 0, 0, 1};  // world_from_camera, row-major
+  std::array<double, 3> position{0, 0, 0};                    // world space
+};
+
+// Column-major clip_from_world for Vulkan (clip y down, depth 0 at near … 1 at far): the pixel a
+// point lands on is the one projectToPixel gives (pixel centres at + 0.5, viewport = image).
+gpu::mat4 clipFromWorld(const ViewCamera& camera, double near_z, double far_z);
+
+// Near and far planes (camera z) that enclose the box with margin; near is at least
+// far · 1e-4 so that depth keeps its precision when the eye is inside the box.
+void depthRange(const ViewCamera& camera, const Vec3& bounds_min, const Vec3& bounds_max, double* near_z,
+                double* far_z);
+
+// Segment indices ordered front to back: by the distance from the eye to the nearest point of
+// each bounding box (0 inside), ties by index, so the order is deterministic.
+std::vector<uint32_t> frontToBack(const ViewCamera& camera, const std::vector<Vec3>& bounds_min,
+                                  const std::vector<Vec3>& bounds_max);
+
+}  // namespace lfm::renderer

@@ -1,0 +1,250 @@
+#include "renderer/render_test_scenes.h"
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+
+#include "offline/camera_layouts.h"
+#include "offline/light_field.h"
+#include "offline/map_atlas.h"
+
+namespace lfm::render_testing {
+
+namespace {
+
+Vec3 normalize(Vec3 a) {
+  const float l = std::sqrt(a.x * a.x + a.y * a.y + a.z * a.z);
+  return {a.x / l, a.y / l, a.z / l};
+}
+
+// docs/light-field-maps.md's frame construction (Duff et al. 2017).
+VertexFrame duffFrame(Vec3 z) {
+  const float s = std::copysign(1.0f, z.z), a = -1.0f / (s + z.z), b = z.x * z.y * a;
+  return {{1 + s * z.x * z.x * a, s * b, -s * z.x}, {b, s + z.y * z.y * a, -z.y}, z};
+}
+
+float height(float x, float y) { return 0.15f * std::sin(2.0f * x) * std::cos(1.5f * y); }
+
+Vec3 heightNormal(float x, float y) {
+  const float dx = 0.3f * std::cos(2.0f * x) * std::cos(1.5f * y);
+  const float dy = -0.225f * std::sin(2.0f * x) * std::sin(1.5f * y);
+  return normalize({-dx, -dy, 1.0f});
+}
+
+float roundHalf(float v) { return float(Eigen::half(v)); }
+
+}  // namespace
+
+LfmFile makeWavyGrid(const WavyGridOptions& o) {
+  const int n = o.quads, s = o.surface_resolution, nv = o.view_resolution, k_count = o.terms;
+  Geometry g;
+  std::vector<VertexFrame> frames;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      const float x = -1.0f + 2.0f * i / n, y = -1.0f + 2.0f * j / n;
+      g.positions.insert(g.positions.end(), {x, y, height(x, y)});
+      frames.push_back(duffFrame(heightNormal(x, y)));
+    }
+  auto id = [&](int i, int j) { return uint32_t(j * (n + 1) + i); };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      g.indices.insert(g.indices.end(), {id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      g.indices.insert(g.indices.end(), {id(i + 1, j + 1), id(i, j + 1), id(i, j)});  // assorted corner order
+    }
+  const uint32_t triangles = g.triangleCount(), vertices = g.vertexCount();
+
+  LightFieldMaps m;
+  m.surface_resolution = s;
+  m.view_resolution = nv;
+  m.term_count = k_count;
+  auto corner = [&](uint32_t t, int c) { return g.indices[t * 3 + uint32_t(c)]; };
+  auto pointOf = [&](uint32_t t, float b1, float b2, int axis) {
+    const float b[3] = {1 - b1 - b2, b1, b2};
+    float v = 0;
+    for (int c = 0; c < 3; ++c) v += b[c] * g.positions[corner(t, c) * 3 + uint32_t(axis)];
+    return v;
+  };
+  auto nodes = [&](auto value, std::vector<float>* out) {
+    for (int j = 0; j < s; ++j)
+      for (int i = 0; i + j < s; ++i)
+        for (int c = 0; c < 3; ++c) out->push_back(roundHalf(value(float(i) / float(s - 1), float(j) / float(s - 1), c)));
+  };
+  for (uint32_t t = 0; t < triangles; ++t)
+    nodes([&](float b1, float b2, int c) {
+      return 0.35f + 0.15f * std::sin(2.5f * pointOf(t, b1, b2, 0) + float(c)) * std::cos(2.0f * pointOf(t, b1, b2, 1));
+    }, &m.diffuse);
+  for (int k = 0; k < k_count; ++k)
+    for (uint32_t t = 0; t < triangles; ++t)
+      for (int c = 0; c < 3; ++c) {
+        // The last term only on the first half of the triangles: later segments have fewer terms.
+        if (o.partial_terms && k == k_count - 1 && k > 0 && t >= triangles / 2) {
+          m.surface_map.push_back(-1);
+          continue;
+        }
+        m.surface_map.push_back(int32_t(m.surface_texels.size() / (size_t(surfaceNodeCount(s)) * 3)));
+        nodes([&](float b1, float b2, int ch) {
+          const float hat = c == 0 ? 1 - b1 - b2 : (c == 1 ? b1 : b2);
+          const float x = pointOf(t, b1, b2, 0), y = pointOf(t, b1, b2, 1);
+          return hat * (0.5f + 0.3f * std::cos(1.7f * x * float(k + 1) + 0.5f * float(ch)) * std::sin(1.3f * y + float(k)));
+        }, &m.surface_texels);
+      }
+  for (int k = 0; k < k_count; ++k)
+    for (uint32_t v = 0; v < vertices; ++v) {
+      m.view_map.push_back(int32_t(m.view_texels.size() / (size_t(nv) * nv * 3)));
+      for (int b = 0; b < nv; ++b)
+        for (int a = 0; a < nv; ++a)
+          for (int ch = 0; ch < 3; ++ch) {
+            const float X = -1.0f + 2.0f * a / float(nv - 1), Y = -1.0f + 2.0f * b / float(nv - 1);
+            // Signed, as PCA view factors are: the term subtracts light in some directions.
+            m.view_texels.push_back(roundHalf(0.4f * std::sin(2.0f * X + float(k) + 0.3f * float(ch) + 0.1f * float(v % 5)) *
+                                              std::cos(1.5f * Y - 0.5f * float(k))));
+          }
+    }
+  AtlasOptions atlas_options;
+  atlas_options.max_atlas_size = o.max_atlas_size;
+  Result<LfmFile> packed = packLightFieldMaps(g, frames, m, atlas_options);
+  if (!packed.isOk()) return {};
+  LfmFile file = std::move(packed).value();
+
+  // Row bands of triangles as segments, each with its own bounds and term count.
+  file.segments.clear();
+  const uint32_t bands = uint32_t(std::max(o.segments, 1));
+  for (uint32_t b = 0; b < bands; ++b) {
+    Segment seg;
+    seg.first_triangle = triangles * b / bands;
+    seg.triangle_count = triangles * (b + 1) / bands - seg.first_triangle;
+    seg.bounds_min = {1e30f, 1e30f, 1e30f};
+    seg.bounds_max = {-1e30f, -1e30f, -1e30f};
+    for (uint32_t t = seg.first_triangle; t < seg.first_triangle + seg.triangle_count; ++t)
+      for (int c = 0; c < 3; ++c) {
+        const float* p = &file.geometry.positions[corner(t, c) * 3];
+        seg.bounds_min = {std::min(seg.bounds_min.x, p[0]), std::min(seg.bounds_min.y, p[1]), std::min(seg.bounds_min.z, p[2])};
+        seg.bounds_max = {std::max(seg.bounds_max.x, p[0]), std::max(seg.bounds_max.y, p[1]), std::max(seg.bounds_max.z, p[2])};
+        for (uint32_t k = 0; k < file.terms.size(); ++k)
+          if (!file.surfaceRef(k, t, uint32_t(c)).isNone()) seg.term_count = std::max(seg.term_count, k + 1);
+      }
+    file.segments.push_back(seg);
+  }
+  return file;
+}
+
+LfmFile toRgba8Atlases(const LfmFile& file) {
+  LfmFile out = file;
+  for (Atlas& atlas : out.atlases) {
+    const uint32_t columns = atlas.tileColumns();
+    std::vector<uint8_t> texels(size_t(atlas.width) * atlas.height * 4, 0);
+    std::vector<ScaleBias> sbs(atlas.tile_count);
+    auto half = [&](size_t texel, int c) {
+      uint16_t bits;
+      std::memcpy(&bits, &atlas.texels[texel * 8 + size_t(c) * 2], 2);
+      return float(Eigen::numext::bit_cast<Eigen::half>(bits));
+    };
+    for (uint32_t tile = 0; tile < atlas.tile_count; ++tile) {
+      const uint32_t x0 = (tile % columns) * atlas.tile_width, y0 = (tile / columns) * atlas.tile_height;
+      for (int c = 0; c < 3; ++c) {
+        float lo = INFINITY, hi = -INFINITY;
+        for (uint32_t y = y0; y < y0 + atlas.tile_height; ++y)
+          for (uint32_t x = x0; x < x0 + atlas.tile_width; ++x) {
+            lo = std::min(lo, half(size_t(y) * atlas.width + x, c));
+            hi = std::max(hi, half(size_t(y) * atlas.width + x, c));
+          }
+        const float scale = hi > lo ? (hi - lo) / 255.0f : 1.0f;
+        sbs[tile].scale[c] = scale;
+        sbs[tile].bias[c] = lo;
+        for (uint32_t y = y0; y < y0 + atlas.tile_height; ++y)
+          for (uint32_t x = x0; x < x0 + atlas.tile_width; ++x) {
+            const size_t i = size_t(y) * atlas.width + x;
+            texels[i * 4 + size_t(c)] = uint8_t(std::clamp(std::lround((half(i, c) - lo) / scale), 0L, 255L));
+          }
+      }
+      for (uint32_t y = y0; y < y0 + atlas.tile_height; ++y)
+        for (uint32_t x = x0; x < x0 + atlas.tile_width; ++x) texels[(size_t(y) * atlas.width + x) * 4 + 3] = 255;
+    }
+    atlas.format = TexelFormat::Rgba8;
+    atlas.texels = std::move(texels);
+    atlas.tile_scale_bias = std::move(sbs);
+  }
+  return out;
+}
+
+namespace {
+
+uint16_t to565(int r, int g, int b) { return uint16_t(((r >> 3) << 11) | ((g >> 2) << 5) | (b >> 3)); }
+
+std::array<int, 3> from565(uint16_t c) {
+  const int r = (c >> 11) & 31, g = (c >> 5) & 63, b = c & 31;
+  return {(r << 3) | (r >> 2), (g << 2) | (g >> 4), (b << 3) | (b >> 2)};
+}
+
+std::vector<uint8_t> encodeBc1(const std::vector<uint8_t>& rgba, uint32_t width, uint32_t height) {
+  const uint32_t columns = (width + 3) / 4, rows = (height + 3) / 4;
+  std::vector<uint8_t> out;
+  for (uint32_t by = 0; by < rows; ++by)
+    for (uint32_t bx = 0; bx < columns; ++bx) {
+      int lo[3] = {255, 255, 255}, hi[3] = {0, 0, 0};
+      auto texel = [&](uint32_t x, uint32_t y) {
+        return &rgba[(size_t(std::min(y, height - 1)) * width + std::min(x, width - 1)) * 4];
+      };
+      for (uint32_t y = by * 4; y < by * 4 + 4; ++y)
+        for (uint32_t x = bx * 4; x < bx * 4 + 4; ++x)
+          for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], int(texel(x, y)[c])), hi[c] = std::max(hi[c], int(texel(x, y)[c]));
+      uint16_t c0 = to565(hi[0], hi[1], hi[2]), c1 = to565(lo[0], lo[1], lo[2]);
+      if (c0 == c1) c1 = c0 > 0 ? uint16_t(c0 - 1) : c0;  // keep c0 > c1: four-colour mode
+      const std::array<int, 3> a = from565(c0), b = from565(c1);
+      std::array<std::array<int, 3>, 4> palette;
+      for (int c = 0; c < 3; ++c) {
+        palette[0][c] = a[c], palette[1][c] = b[c];
+        palette[2][c] = (2 * a[c] + b[c] + 1) / 3, palette[3][c] = (a[c] + 2 * b[c] + 1) / 3;
+      }
+      uint32_t bits = 0;
+      for (uint32_t y = 0; y < 4; ++y)
+        for (uint32_t x = 0; x < 4; ++x) {
+          const uint8_t* t = texel(bx * 4 + x, by * 4 + y);
+          int best = 0, best_error = 1 << 30;
+          for (int i = 0; i < 4; ++i) {
+            int e = 0;
+            for (int c = 0; c < 3; ++c) e += (palette[size_t(i)][size_t(c)] - t[c]) * (palette[size_t(i)][size_t(c)] - t[c]);
+            if (e < best_error) best = i, best_error = e;
+          }
+          bits |= uint32_t(best) << (2 * (y * 4 + x));
+        }
+      out.insert(out.end(), {uint8_t(c0), uint8_t(c0 >> 8), uint8_t(c1), uint8_t(c1 >> 8), uint8_t(bits),
+                             uint8_t(bits >> 8), uint8_t(bits >> 16), uint8_t(bits >> 24)});
+    }
+  return out;
+}
+
+}  // namespace
+
+LfmFile toBc1Atlases(const LfmFile& file) {
+  LfmFile out = toRgba8Atlases(file);
+  for (Atlas& atlas : out.atlases) {
+    atlas.texels = encodeBc1(atlas.texels, atlas.width, atlas.height);
+    atlas.format = TexelFormat::Bc1Rgb;
+  }
+  return out;
+}
+
+Camera cameraLookingAtOrigin(const std::array<double, 3>& eye, uint32_t size) {
+  CameraRig rig;
+  rig.width = rig.height = size;
+  rig.object_radius = 1.5;
+  return lookAtCamera(rig, eye);
+}
+
+renderer::ViewCamera toViewCamera(const Camera& camera) {
+  renderer::ViewCamera v;
+  v.width = camera.intrinsics.width;
+  v.height = camera.intrinsics.height;
+  v.fx = camera.intrinsics.fx;
+  v.fy = camera.intrinsics.fy;
+  v.cx = camera.intrinsics.cx;
+  v.cy = camera.intrinsics.cy;
+  v.rotation = camera.rotation;
+  v.position = camera.position;
+  return v;
+}
+
+}  // namespace lfm::render_testing

@@ -1,0 +1,117 @@
+#include "renderer/scene_tables.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "renderer/render_test_scenes.h"
+
+namespace lfm::renderer {
+namespace {
+
+using render_testing::makeWavyGrid;
+using render_testing::toRgba8Atlases;
+using render_testing::WavyGridOptions;
+
+// docs/light-field-maps.md: node (0, 0) of a tile is the texel centre tile_x + g + 0.5; surface
+// maps scale b by S − 1, view maps X + 1 by (N − 1) / 2, diffuse maps by tile_width − 2g − 1.
+TEST(SceneTables, MapRefsAddressTheTileNodeGrid) {
+  const LfmFile file = makeWavyGrid();
+  auto tables = buildSceneTables(file);
+  ASSERT_TRUE(tables.isOk()) << tables.status().toString();
+  const SceneTables& t = tables.value();
+  const uint32_t triangles = file.geometry.triangleCount();
+  ASSERT_EQ(t.surface_refs.size(), size_t(file.terms.size()) * triangles * 3);
+  ASSERT_EQ(t.view_refs.size(), size_t(file.terms.size()) * file.geometry.vertexCount());
+  for (uint32_t k = 0; k < file.terms.size(); ++k)
+    for (uint32_t tri = 0; tri < triangles; ++tri)
+      for (uint32_t c = 0; c < 3; ++c) {
+        const TileRef& ref = file.surfaceRef(k, tri, c);
+        const gpu::GpuMapRef& g = t.surface_refs[(size_t(k) * triangles + tri) * 3 + c];
+        if (ref.isNone()) {
+          EXPECT_EQ(g.atlas, LFM_NO_ATLAS);
+          continue;
+        }
+        const Atlas& a = file.atlases[ref.atlas];
+        EXPECT_EQ(g.atlas, ref.atlas);
+        EXPECT_EQ(g.origin.x, float((ref.tile % a.tileColumns()) * a.tile_width + a.gutter) + 0.5f);
+        EXPECT_EQ(g.origin.y, float((ref.tile / a.tileColumns()) * a.tile_height + a.gutter) + 0.5f);
+        EXPECT_EQ(g.node_scale, float(file.terms[k].surface_resolution - 1));
+      }
+  for (uint32_t v = 0; v < file.geometry.vertexCount(); ++v)
+    EXPECT_EQ(t.view_refs[v].node_scale, (float(file.terms[0].view_resolution) - 1.0f) * 0.5f);
+  const Atlas& diffuse = file.atlases[file.diffuse[0].atlas];
+  EXPECT_EQ(t.diffuse_refs[0].node_scale, float(diffuse.tile_width - 2 * diffuse.gutter) - 1.0f);
+}
+
+TEST(SceneTables, PerTileScaleBiasWinsOverTheTerms) {
+  const LfmFile file = toRgba8Atlases(makeWavyGrid());
+  auto tables = buildSceneTables(file);
+  ASSERT_TRUE(tables.isOk()) << tables.status().toString();
+  const TileRef& ref = file.surfaceRef(1, 5, 2);
+  const ScaleBias& sb = file.atlases[ref.atlas].tile_scale_bias[ref.tile];
+  const gpu::GpuMapRef& g = tables.value().surface_refs[(size_t(1) * file.geometry.triangleCount() + 5) * 3 + 2];
+  EXPECT_EQ(g.scale.x, sb.scale[0]);
+  EXPECT_EQ(g.scale.z, sb.scale[2]);
+  EXPECT_EQ(g.bias.y, sb.bias[1]);
+}
+
+// The last term exists on the first half of the triangles only: the others draw two terms, and
+// the segments know it.
+TEST(SceneTables, TriangleAndSegmentTermCounts) {
+  const LfmFile file = makeWavyGrid();
+  auto tables = buildSceneTables(file);
+  ASSERT_TRUE(tables.isOk());
+  const SceneTables& t = tables.value();
+  for (uint32_t tri = 0; tri < t.triangles.size(); ++tri)
+    EXPECT_EQ(t.triangles[tri].term_count, tri < t.triangles.size() / 2 ? 3u : 2u) << tri;
+  ASSERT_EQ(t.segments.size(), 4u);
+  EXPECT_EQ(t.segments[0].term_count, 3u);
+  EXPECT_EQ(t.segments[3].term_count, 2u);
+}
+
+// Every corner with both maps is drawn by exactly one pair of its segment's list.
+TEST(SceneTables, AtlasPairsCoverEveryCornerOnce) {
+  const LfmFile file = makeWavyGrid();
+  auto tables = buildSceneTables(file);
+  ASSERT_TRUE(tables.isOk());
+  const SceneTables& t = tables.value();
+  const uint32_t triangles = file.geometry.triangleCount();
+  size_t pairs = 0;
+  for (uint32_t k = 0; k < t.term_count; ++k)
+    for (size_t s = 0; s < t.segments.size(); ++s) {
+      const std::vector<AtlasPair>& list = t.atlas_pairs[k][s];
+      pairs += list.size();
+      for (uint32_t tri = t.segments[s].first_triangle; tri < t.segments[s].first_triangle + t.segments[s].triangle_count;
+           ++tri)
+        for (uint32_t c = 0; c < 3; ++c) {
+          const uint32_t sa = t.surface_refs[(size_t(k) * triangles + tri) * 3 + c].atlas;
+          const uint32_t va = t.view_refs[size_t(k) * file.geometry.vertexCount() +
+                                          file.geometry.indices[tri * 3 + c]].atlas;
+          if (sa == LFM_NO_ATLAS || va == LFM_NO_ATLAS) continue;
+          EXPECT_EQ(std::count(list.begin(), list.end(), AtlasPair{sa, va}), 1);
+        }
+    }
+  EXPECT_GT(pairs, t.term_count * t.segments.size()) << "the test scene should need several pairs per draw list";
+  const std::vector<AtlasPair> bound = boundAtlasPairs(t);
+  EXPECT_EQ(bound.front(), (AtlasPair{file.diffuse[0].atlas, file.diffuse[0].atlas}));
+}
+
+TEST(SceneTables, RejectsAFileTheValidatorRejects) {
+  LfmFile file = makeWavyGrid();
+  file.frames.pop_back();
+  auto tables = buildSceneTables(file);
+  ASSERT_FALSE(tables.isOk());
+  EXPECT_EQ(tables.status().code(), RenderErrorCode::InvalidInput);
+}
+
+TEST(SceneTables, RejectsTilesTooSmallForTheTermsMaps) {
+  LfmFile file = makeWavyGrid();
+  file.terms[0].surface_resolution += 4;  // the tiles were packed for the old S
+  auto tables = buildSceneTables(file);
+  ASSERT_FALSE(tables.isOk());
+  EXPECT_EQ(tables.status().code(), RenderErrorCode::InvalidInput);
+}
+
+}  // namespace
+}  // namespace lfm::renderer
