@@ -30,8 +30,8 @@ RenderResult<VkFormat> vulkanFormat(const Device& device, const Atlas& atlas, si
 }
 
 // Copies texels from a staging buffer into a fresh image and leaves it ready for sampling.
-RenderStatus uploadImage(const Device& device, const CommandContext& commands, const void* texels,
-                         VkDeviceSize bytes, Image* image, uint64_t timeout_ns) {
+RenderStatus uploadImage(const Device& device, const CommandContext& commands, const void* texels, VkDeviceSize bytes,
+                         Image* image, uint64_t timeout_ns) {
   LFM_RENDER_ASSIGN_OR_RETURN(Buffer staging, createBuffer(device, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true));
   std::memcpy(staging.mapped, texels, bytes);
   RenderStatus status = beginCommands(device, commands);
@@ -56,9 +56,8 @@ RenderStatus uploadImage(const Device& device, const CommandContext& commands, c
 
 RenderResult<Image> uploadAtlas(const Device& device, const CommandContext& commands, VkFormat format, uint32_t width,
                                 uint32_t height, const void* texels, VkDeviceSize bytes, uint64_t timeout_ns) {
-  LFM_RENDER_ASSIGN_OR_RETURN(
-      Image image,
-      createImage(device, width, height, format, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT));
+  LFM_RENDER_ASSIGN_OR_RETURN(Image image, createImage(device, width, height, format,
+                                                       VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT));
   const RenderStatus status = uploadImage(device, commands, texels, bytes, &image, timeout_ns);
   if (!status.isOk()) {
     destroyImage(device, &image);
@@ -98,8 +97,8 @@ RenderResult<AtlasTextures> uploadAtlases(const Device& device, const CommandCon
     if (atlas.format == TexelFormat::Bc1Rgb && format.value() == VK_FORMAT_R8G8B8A8_UNORM)
       decoded = decodeBc1ToRgba8(atlas.texels, atlas.width, atlas.height);
     const std::vector<uint8_t>& texels = decoded.empty() ? atlas.texels : decoded;
-    RenderResult<Image> image = uploadAtlas(device, commands, format.value(), atlas.width, atlas.height,
-                                            texels.data(), texels.size(), timeout_ns);
+    RenderResult<Image> image = uploadAtlas(device, commands, format.value(), atlas.width, atlas.height, texels.data(),
+                                            texels.size(), timeout_ns);
     if (!image.isOk()) return fail(image.status());
     out.atlases.push_back(image.value());
   }

@@ -37,8 +37,8 @@ std::vector<uint8_t> decodeBc1ToRgba8(const std::vector<uint8_t>& blocks, uint32
     for (uint32_t bx = 0; bx < columns; ++bx) {
       const uint8_t* block = &blocks[(size_t(by) * columns + bx) * 8];
       const uint16_t c0 = uint16_t(block[0] | (block[1] << 8)), c1 = uint16_t(block[2] | (block[3] << 8));
-      const uint32_t bits = uint32_t(block[4]) | (uint32_t(block[5]) << 8) | (uint32_t(block[6]) << 16) |
-                            (uint32_t(block[7]) << 24);
+      const uint32_t bits =
+          uint32_t(block[4]) | (uint32_t(block[5]) << 8) | (uint32_t(block[6]) << 16) | (uint32_t(block[7]) << 24);
       const std::array<Rgb8, 4> colours = palette(c0, c1);
       for (uint32_t y = 0; y < 4; ++y)
         for (uint32_t x = 0; x < 4; ++x) {

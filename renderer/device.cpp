@@ -60,8 +60,8 @@ RenderResult<VkPhysicalDevice> choosePhysicalDevice(VkInstance instance, const D
     VkPhysicalDeviceProperties p;
     vkGetPhysicalDeviceProperties(devices[size_t(options.index)], &p);
     if (!options.name.empty() && std::string(p.deviceName).find(options.name) == std::string::npos)
-      return noDevice(instance, "device " + std::to_string(options.index) + " is \"" + p.deviceName +
-                                    "\", not \"" + options.name + "\"");
+      return noDevice(instance, "device " + std::to_string(options.index) + " is \"" + p.deviceName + "\", not \"" +
+                                    options.name + "\"");
     if (!usable(devices[size_t(options.index)]))
       return noDevice(instance, "device " + std::to_string(options.index) + " lacks Vulkan 1.3 or a graphics queue");
     return devices[size_t(options.index)];

@@ -21,8 +21,8 @@ void drawSegment(VkCommandBuffer commands, const DrawSegment& segment) {
 
 void bindAtlases(VkCommandBuffer commands, const Pipelines& pipelines, const GpuScene& scene, AtlasPair pair) {
   const VkDescriptorSet set = pairSet(scene, pair);
-  vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.pair_layout, LFM_SET_ATLASES, 1, &set,
-                          0, nullptr);
+  vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.pair_layout, LFM_SET_ATLASES, 1, &set, 0,
+                          nullptr);
 }
 
 void push(VkCommandBuffer commands, VkPipelineLayout layout, const gpu::GpuPush& values) {
@@ -121,8 +121,8 @@ void copyToBuffer(VkCommandBuffer commands, const Image& image, const Buffer& bu
 
 void recordReadback(VkCommandBuffer commands, const FrameTargets& t) {
   transitionImage(commands, t.accumulation.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                  VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                  VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+                  VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_NONE,
+                  VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
   transitionImage(commands, t.output.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                   VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                   VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
@@ -143,8 +143,8 @@ void recordReadback(VkCommandBuffer commands, const FrameTargets& t) {
 
 }  // namespace
 
-uint32_t recordFrame(VkCommandBuffer commands, const Pipelines& pipelines, const GpuScene& scene,
-                     const FrameTargets& t, const FramePlan& plan) {
+uint32_t recordFrame(VkCommandBuffer commands, const Pipelines& pipelines, const GpuScene& scene, const FrameTargets& t,
+                     const FramePlan& plan) {
   transitionImage(commands, t.accumulation.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                   VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_NONE,
                   VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
@@ -186,8 +186,8 @@ uint32_t recordFrame(VkCommandBuffer commands, const Pipelines& pipelines, const
   vkCmdBeginRendering(commands, &rendering);
   setViewport(commands, t.width, t.height);
   vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.resolve);
-  vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.resolve_layout, 0, 1, &t.resolve_set,
-                          0, nullptr);
+  vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.resolve_layout, 0, 1, &t.resolve_set, 0,
+                          nullptr);
   vkCmdPushConstants(commands, pipelines.resolve_layout, kPushStages, 0, sizeof(plan.push), &plan.push);
   vkCmdDraw(commands, 3, 1, 0, 0);
   vkCmdEndRendering(commands);

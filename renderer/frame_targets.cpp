@@ -10,14 +10,14 @@ namespace {
 
 RenderStatus createAll(const Device& device, const Pipelines& pipelines, FrameTargets* t) {
   LFM_RENDER_ASSIGN_OR_RETURN(
-      t->accumulation, createImage(device, t->width, t->height, kAccumulationFormat,
-                                   VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
-                                       VK_IMAGE_USAGE_TRANSFER_SRC_BIT));
+      t->accumulation,
+      createImage(device, t->width, t->height, kAccumulationFormat,
+                  VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT));
   LFM_RENDER_ASSIGN_OR_RETURN(
       t->depth, createImage(device, t->width, t->height, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT));
-  LFM_RENDER_ASSIGN_OR_RETURN(
-      t->output, createImage(device, t->width, t->height, kOutputFormat,
-                             VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT));
+  LFM_RENDER_ASSIGN_OR_RETURN(t->output,
+                              createImage(device, t->width, t->height, kOutputFormat,
+                                          VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT));
   const VkDeviceSize pixels = VkDeviceSize(t->width) * t->height;
   LFM_RENDER_ASSIGN_OR_RETURN(t->accumulation_readback,
                               createBuffer(device, pixels * 8, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true));

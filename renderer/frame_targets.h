@@ -12,8 +12,8 @@ namespace lfm::renderer {
 struct FrameTargets {
   uint32_t width = 0, height = 0;
   Image accumulation, depth, output;
-  Buffer accumulation_readback;  // width × height × 8 bytes (RGBA16F)
-  Buffer output_readback;        // width × height × 4 bytes (RGBA8, sRGB-encoded)
+  Buffer accumulation_readback;        // width × height × 8 bytes (RGBA16F)
+  Buffer output_readback;              // width × height × 4 bytes (RGBA8, sRGB-encoded)
   VkSampler sampler = VK_NULL_HANDLE;  // nearest; the resolve reads texels with texelFetch
   VkDescriptorPool pool = VK_NULL_HANDLE;
   VkDescriptorSet resolve_set = VK_NULL_HANDLE;

@@ -96,9 +96,9 @@ RenderResult<Image> createImage(const Device& device, uint32_t width, uint32_t h
     view.image = out.image;
     view.viewType = VK_IMAGE_VIEW_TYPE_2D;
     view.format = format;
-    view.subresourceRange = {isDepth(format) ? VkImageAspectFlags(VK_IMAGE_ASPECT_DEPTH_BIT)
-                                             : VkImageAspectFlags(VK_IMAGE_ASPECT_COLOR_BIT),
-                             0, 1, 0, 1};
+    view.subresourceRange = {
+        isDepth(format) ? VkImageAspectFlags(VK_IMAGE_ASPECT_DEPTH_BIT) : VkImageAspectFlags(VK_IMAGE_ASPECT_COLOR_BIT),
+        0, 1, 0, 1};
     result = vkCreateImageView(device.device, &view, nullptr, &out.view);
   }
   if (result != VK_SUCCESS) {
@@ -168,8 +168,8 @@ RenderStatus submitAndWait(const Device& device, const CommandContext& context, 
   LFM_VK_RETURN_IF_ERROR(vkQueueSubmit2(device.queue, 1, &submit, context.fence));
   const VkResult waited = vkWaitForFences(device.device, 1, &context.fence, VK_TRUE, timeout_ns);
   if (waited == VK_TIMEOUT)
-    return {RenderErrorCode::Timeout, "the GPU did not finish a submission within " +
-                                          std::to_string(timeout_ns / 1000000) + " ms"};
+    return {RenderErrorCode::Timeout,
+            "the GPU did not finish a submission within " + std::to_string(timeout_ns / 1000000) + " ms"};
   if (waited != VK_SUCCESS) return statusFromVk(waited, "vkWaitForFences");
   return RenderStatus::ok();
 }

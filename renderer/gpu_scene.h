@@ -15,8 +15,8 @@ struct GpuScene {
   AtlasTextures textures;
   VkDescriptorPool pool = VK_NULL_HANDLE;  // the sets below are freed with it
   VkDescriptorSet scene_set = VK_NULL_HANDLE;
-  std::vector<AtlasPair> pairs;          // boundAtlasPairs(tables)
-  std::vector<VkDescriptorSet> pair_sets;  // one per entry of pairs
+  std::vector<AtlasPair> pairs;                      // boundAtlasPairs(tables)
+  std::vector<VkDescriptorSet> pair_sets;            // one per entry of pairs
   VkDescriptorSet all_atlases_set = VK_NULL_HANDLE;  // null when the file has > LFM_FUSED_MAX_ATLASES
 };
 

@@ -37,7 +37,8 @@ bool layerAvailable(const char* name) {
 VkDebugUtilsMessengerCreateInfoEXT messengerInfo(DebugMessages* messages) {
   VkDebugUtilsMessengerCreateInfoEXT info{};
   info.sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT;
-  info.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+  info.messageSeverity =
+      VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
   info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
                      VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
   info.pfnUserCallback = collectMessage;
@@ -103,8 +104,8 @@ RenderResult<Instance> createInstance(const InstanceOptions& options) {
     auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
         vkGetInstanceProcAddr(out.instance, "vkCreateDebugUtilsMessengerEXT"));
     messenger.pNext = nullptr;
-    const VkResult result = create ? create(out.instance, &messenger, nullptr, &out.messenger)
-                                   : VK_ERROR_EXTENSION_NOT_PRESENT;
+    const VkResult result =
+        create ? create(out.instance, &messenger, nullptr, &out.messenger) : VK_ERROR_EXTENSION_NOT_PRESENT;
     if (result != VK_SUCCESS) {
       destroyInstance(&out);
       return statusFromVk(result, "vkCreateDebugUtilsMessengerEXT");

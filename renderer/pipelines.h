@@ -14,12 +14,12 @@ inline constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 inline constexpr VkFormat kOutputFormat = VK_FORMAT_R8G8B8A8_SRGB;
 
 struct Pipelines {
-  VkDescriptorSetLayout scene_set_layout = VK_NULL_HANDLE;       // lfm_scene.glsl's set 0: the tables
-  VkDescriptorSetLayout pair_set_layout = VK_NULL_HANDLE;        // set 1: surface (or diffuse) + view atlas
-  VkDescriptorSetLayout all_atlases_set_layout = VK_NULL_HANDLE; // set 1 of the fused pass
-  VkDescriptorSetLayout resolve_set_layout = VK_NULL_HANDLE;     // the accumulation image
-  VkPipelineLayout pair_layout = VK_NULL_HANDLE;   // diffuse and term pipelines
-  VkPipelineLayout fused_layout = VK_NULL_HANDLE;  // fused pipeline
+  VkDescriptorSetLayout scene_set_layout = VK_NULL_HANDLE;        // lfm_scene.glsl's set 0: the tables
+  VkDescriptorSetLayout pair_set_layout = VK_NULL_HANDLE;         // set 1: surface (or diffuse) + view atlas
+  VkDescriptorSetLayout all_atlases_set_layout = VK_NULL_HANDLE;  // set 1 of the fused pass
+  VkDescriptorSetLayout resolve_set_layout = VK_NULL_HANDLE;      // the accumulation image
+  VkPipelineLayout pair_layout = VK_NULL_HANDLE;                  // diffuse and term pipelines
+  VkPipelineLayout fused_layout = VK_NULL_HANDLE;                 // fused pipeline
   VkPipelineLayout resolve_layout = VK_NULL_HANDLE;
   VkPipeline diffuse = VK_NULL_HANDLE;  // depth LESS_OR_EQUAL, write; no blending
   VkPipeline term = VK_NULL_HANDLE;     // depth EQUAL, no write; blend ONE + ONE

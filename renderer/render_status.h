@@ -49,8 +49,8 @@ class [[nodiscard]] RenderStatus {
 template <typename T>
 class [[nodiscard]] RenderResult {
  public:
-  RenderResult(T value) : value_(std::move(value)) {}                  // NOLINT: implicit like Result
-  RenderResult(RenderStatus status) : status_(std::move(status)) {}    // NOLINT; status must not be ok
+  RenderResult(T value) : value_(std::move(value)) {}                // NOLINT: implicit like Result
+  RenderResult(RenderStatus status) : status_(std::move(status)) {}  // NOLINT; status must not be ok
 
   bool isOk() const { return value_.has_value(); }
   const RenderStatus& status() const { return status_; }
@@ -73,17 +73,17 @@ RenderStatus statusFromLfm(const Status& status);
 
 }  // namespace lfm::renderer
 
-#define LFM_RENDER_RETURN_IF_ERROR(expr)                     \
-  do {                                                       \
+#define LFM_RENDER_RETURN_IF_ERROR(expr)                       \
+  do {                                                         \
     ::lfm::renderer::RenderStatus lfm_render_status_ = (expr); \
     if (!lfm_render_status_.isOk()) return lfm_render_status_; \
   } while (false)
 
 // Calls a Vulkan function returning VkResult; anything but VK_SUCCESS returns its RenderStatus,
 // naming the call.
-#define LFM_VK_RETURN_IF_ERROR(call)                                                   \
-  do {                                                                                 \
-    const VkResult lfm_vk_result_ = (call);                                            \
+#define LFM_VK_RETURN_IF_ERROR(call)                                                               \
+  do {                                                                                             \
+    const VkResult lfm_vk_result_ = (call);                                                        \
     if (lfm_vk_result_ != VK_SUCCESS) return ::lfm::renderer::statusFromVk(lfm_vk_result_, #call); \
   } while (false)
 

@@ -17,8 +17,10 @@ float halfToFloat(uint16_t bits) {
     return sign ? -value : value;
   }
   uint32_t out = sign;
-  if (exponent == 31) out |= 0x7F800000u | (mantissa << 13);  // infinity, NaN
-  else out |= ((exponent + 112u) << 23) | (mantissa << 13);
+  if (exponent == 31)
+    out |= 0x7F800000u | (mantissa << 13);  // infinity, NaN
+  else
+    out |= ((exponent + 112u) << 23) | (mantissa << 13);
   float value;
   std::memcpy(&value, &out, sizeof(value));
   return value;
@@ -51,8 +53,8 @@ RenderStatus Renderer::loadScene(const LfmFile& file) {
     destroyScene(device_, scene_.get());
     scene_.reset();
   }
-  LFM_RENDER_ASSIGN_OR_RETURN(GpuScene scene,
-                              uploadScene(device_, commands_, pipelines_, file, options_.bc1_upload, options_.fence_timeout_ns));
+  LFM_RENDER_ASSIGN_OR_RETURN(GpuScene scene, uploadScene(device_, commands_, pipelines_, file, options_.bc1_upload,
+                                                          options_.fence_timeout_ns));
   scene_ = std::make_unique<GpuScene>(std::move(scene));
   return RenderStatus::ok();
 }
@@ -83,8 +85,10 @@ RenderResult<FramePlan> Renderer::plan(const ViewCamera& camera, const FrameSett
   for (const DrawSegment& s : tables.segments) {
     lo.push_back(s.bounds_min);
     hi.push_back(s.bounds_max);
-    all_lo = {std::min(all_lo.x, s.bounds_min.x), std::min(all_lo.y, s.bounds_min.y), std::min(all_lo.z, s.bounds_min.z)};
-    all_hi = {std::max(all_hi.x, s.bounds_max.x), std::max(all_hi.y, s.bounds_max.y), std::max(all_hi.z, s.bounds_max.z)};
+    all_lo = {std::min(all_lo.x, s.bounds_min.x), std::min(all_lo.y, s.bounds_min.y),
+              std::min(all_lo.z, s.bounds_min.z)};
+    all_hi = {std::max(all_hi.x, s.bounds_max.x), std::max(all_hi.y, s.bounds_max.y),
+              std::max(all_hi.z, s.bounds_max.z)};
   }
   if (settings.segment_order.empty()) {
     plan.segment_order = frontToBack(camera, lo, hi);

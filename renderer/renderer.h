@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "lfmformat/model.h"
-#include "renderer/device.h"
 #include "renderer/atlas_textures.h"
+#include "renderer/device.h"
 #include "renderer/frame_commands.h"
 #include "renderer/instance.h"
 #include "renderer/render_status.h"
@@ -20,7 +20,7 @@ struct RendererOptions {
   InstanceOptions instance;
   DeviceOptions device;
   uint64_t fence_timeout_ns = 20'000'000'000ull;  // per submission; lavapipe at 4K needs seconds
-  Bc1Upload bc1_upload = Bc1Upload::Auto;          // how loadScene uploads BC1 atlases
+  Bc1Upload bc1_upload = Bc1Upload::Auto;         // how loadScene uploads BC1 atlases
 };
 
 struct FrameSettings {

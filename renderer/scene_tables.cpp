@@ -55,8 +55,8 @@ void fillGeometry(const LfmFile& file, SceneTables* out) {
     out->triangles[t] = {g.indices[size_t(t) * 3], g.indices[size_t(t) * 3 + 1], g.indices[size_t(t) * 3 + 2], 0};
     const TileRef ref = file.diffuse.empty() ? TileRef{} : file.diffuse[t];
     // The diffuse tile says its own resolution (S = tile_width − 2g), as the reference decoder.
-    const float nodes = ref.isNone() ? 0.0f
-                                     : float(file.atlases[ref.atlas].tile_width - 2 * file.atlases[ref.atlas].gutter);
+    const float nodes =
+        ref.isNone() ? 0.0f : float(file.atlases[ref.atlas].tile_width - 2 * file.atlases[ref.atlas].gutter);
     out->diffuse_refs[t] = mapRef(file, ref, nodes - 1.0f, ScaleBias{});
   }
 }

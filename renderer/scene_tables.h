@@ -24,13 +24,13 @@ struct DrawSegment {
 };
 
 struct SceneTables {
-  std::vector<gpu::GpuVertex> vertices;       // #V
-  std::vector<gpu::GpuTriangle> triangles;    // #T
-  std::vector<gpu::GpuMapRef> diffuse_refs;   // #T (LFM_NO_ATLAS: black)
-  std::vector<gpu::GpuMapRef> surface_refs;   // K × #T × 3
-  std::vector<gpu::GpuMapRef> view_refs;      // K × #V
-  uint32_t term_count = 0;                    // K
-  std::vector<DrawSegment> segments;          // SEGM, or one covering every triangle when absent
+  std::vector<gpu::GpuVertex> vertices;      // #V
+  std::vector<gpu::GpuTriangle> triangles;   // #T
+  std::vector<gpu::GpuMapRef> diffuse_refs;  // #T (LFM_NO_ATLAS: black)
+  std::vector<gpu::GpuMapRef> surface_refs;  // K × #T × 3
+  std::vector<gpu::GpuMapRef> view_refs;     // K × #V
+  uint32_t term_count = 0;                   // K
+  std::vector<DrawSegment> segments;         // SEGM, or one covering every triangle when absent
   // [term][segment]: the atlas pairs whose corners the segment's triangles use in that term, in
   // order of first use (texture-centric traversal, Algorithm 5.3: one draw per pair).
   std::vector<std::vector<std::vector<AtlasPair>>> atlas_pairs;

@@ -6,8 +6,8 @@ namespace lfm::renderer {
 namespace {
 
 std::vector<uint8_t> block(uint16_t c0, uint16_t c1, uint32_t indices) {
-  return {uint8_t(c0), uint8_t(c0 >> 8), uint8_t(c1), uint8_t(c1 >> 8),
-          uint8_t(indices), uint8_t(indices >> 8), uint8_t(indices >> 16), uint8_t(indices >> 24)};
+  return {uint8_t(c0),           uint8_t(c0 >> 8),       uint8_t(c1),           uint8_t(c1 >> 8), uint8_t(indices),
+          uint8_t(indices >> 8), uint8_t(indices >> 16), uint8_t(indices >> 24)};
 }
 
 // Red 0xF800 and blue 0x001F: c0 > c1, four colours; indices 0, 1, 2, 3 along the first row.

@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 
 #include "offline/image.h"
@@ -49,8 +49,8 @@ TEST_F(VulkanTest, SegmentOrderDoesNotChangeTheImage) {
   ASSERT_EQ(renderer_->sceneSegmentCount(), 4u);
   for (const auto& eye : {std::array<double, 3>{2.5, 1.0, 3.0}, std::array<double, 3>{-1.0, -3.0, 2.0}}) {
     const FrameImages front_to_back = renderOrFail(*renderer_, eye, {});
-    for (const std::vector<uint32_t>& order : {std::vector<uint32_t>{0, 1, 2, 3}, std::vector<uint32_t>{3, 2, 1, 0},
-                                               std::vector<uint32_t>{2, 0, 3, 1}}) {
+    for (const std::vector<uint32_t>& order :
+         {std::vector<uint32_t>{0, 1, 2, 3}, std::vector<uint32_t>{3, 2, 1, 0}, std::vector<uint32_t>{2, 0, 3, 1}}) {
       FrameSettings settings;
       settings.segment_order = order;
       const FrameImages other = renderOrFail(*renderer_, eye, settings);
@@ -211,10 +211,10 @@ TEST_F(VulkanTest, FenceWaitHasAFiniteTimeout) {
 }
 
 // Native BC1 sampling and decoding to RGBA8 at upload must render alike (the reference decoder
-// does not read BC1, so this is the check of both paths). Both decode the same 5:6:5 endpoints; the device may interpolate the
-// middle palette entries at higher precision than the CPU's rounded 8 bits (half a step, 1/510)
-// and round its own way, and that texel error is scaled by the map's scale and by the view map it
-// multiplies (|values| < 1 here): ≤ 2/255 in linear radiance.
+// does not read BC1, so this is the check of both paths). Both decode the same 5:6:5 endpoints; the device may
+// interpolate the middle palette entries at higher precision than the CPU's rounded 8 bits (half a step, 1/510) and
+// round its own way, and that texel error is scaled by the map's scale and by the view map it multiplies (|values| < 1
+// here): ≤ 2/255 in linear radiance.
 TEST_F(VulkanTest, Bc1NativeAndDecodedUploadsRenderAlike) {
   createRenderer();
   ASSERT_TRUE(renderer_);
@@ -297,9 +297,9 @@ TEST_F(VulkanTest, SmoothSurfaceShowsNoSeamsAcrossTriangleEdges) {
 
 TEST(RenderStatus, ExitCodesAreDistinct) {
   std::vector<int> codes;
-  for (RenderErrorCode code : {RenderErrorCode::Ok, RenderErrorCode::InvalidInput, RenderErrorCode::NoDevice,
-                               RenderErrorCode::MissingFeature, RenderErrorCode::OutOfMemory,
-                               RenderErrorCode::DeviceLost, RenderErrorCode::Timeout, RenderErrorCode::Internal})
+  for (RenderErrorCode code :
+       {RenderErrorCode::Ok, RenderErrorCode::InvalidInput, RenderErrorCode::NoDevice, RenderErrorCode::MissingFeature,
+        RenderErrorCode::OutOfMemory, RenderErrorCode::DeviceLost, RenderErrorCode::Timeout, RenderErrorCode::Internal})
     codes.push_back(renderer::exitCodeFor(code));
   std::vector<int> sorted = codes;
   std::sort(sorted.begin(), sorted.end());

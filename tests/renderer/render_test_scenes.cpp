@@ -69,12 +69,16 @@ LfmFile makeWavyGrid(const WavyGridOptions& o) {
   auto nodes = [&](auto value, std::vector<float>* out) {
     for (int j = 0; j < s; ++j)
       for (int i = 0; i + j < s; ++i)
-        for (int c = 0; c < 3; ++c) out->push_back(roundHalf(value(float(i) / float(s - 1), float(j) / float(s - 1), c)));
+        for (int c = 0; c < 3; ++c)
+          out->push_back(roundHalf(value(float(i) / float(s - 1), float(j) / float(s - 1), c)));
   };
   for (uint32_t t = 0; t < triangles; ++t)
-    nodes([&](float b1, float b2, int c) {
-      return 0.35f + 0.15f * std::sin(2.5f * pointOf(t, b1, b2, 0) + float(c)) * std::cos(2.0f * pointOf(t, b1, b2, 1));
-    }, &m.diffuse);
+    nodes(
+        [&](float b1, float b2, int c) {
+          return 0.35f +
+                 0.15f * std::sin(2.5f * pointOf(t, b1, b2, 0) + float(c)) * std::cos(2.0f * pointOf(t, b1, b2, 1));
+        },
+        &m.diffuse);
   for (int k = 0; k < k_count; ++k)
     for (uint32_t t = 0; t < triangles; ++t)
       for (int c = 0; c < 3; ++c) {
@@ -84,11 +88,14 @@ LfmFile makeWavyGrid(const WavyGridOptions& o) {
           continue;
         }
         m.surface_map.push_back(int32_t(m.surface_texels.size() / (size_t(surfaceNodeCount(s)) * 3)));
-        nodes([&](float b1, float b2, int ch) {
-          const float hat = c == 0 ? 1 - b1 - b2 : (c == 1 ? b1 : b2);
-          const float x = pointOf(t, b1, b2, 0), y = pointOf(t, b1, b2, 1);
-          return hat * (0.5f + 0.3f * std::cos(1.7f * x * float(k + 1) + 0.5f * float(ch)) * std::sin(1.3f * y + float(k)));
-        }, &m.surface_texels);
+        nodes(
+            [&](float b1, float b2, int ch) {
+              const float hat = c == 0 ? 1 - b1 - b2 : (c == 1 ? b1 : b2);
+              const float x = pointOf(t, b1, b2, 0), y = pointOf(t, b1, b2, 1);
+              return hat * (0.5f + 0.3f * std::cos(1.7f * x * float(k + 1) + 0.5f * float(ch)) *
+                                       std::sin(1.3f * y + float(k)));
+            },
+            &m.surface_texels);
       }
   for (int k = 0; k < k_count; ++k)
     for (uint32_t v = 0; v < vertices; ++v) {
@@ -98,8 +105,9 @@ LfmFile makeWavyGrid(const WavyGridOptions& o) {
           for (int ch = 0; ch < 3; ++ch) {
             const float X = -1.0f + 2.0f * a / float(nv - 1), Y = -1.0f + 2.0f * b / float(nv - 1);
             // Signed, as PCA view factors are: the term subtracts light in some directions.
-            m.view_texels.push_back(roundHalf(0.4f * std::sin(2.0f * X + float(k) + 0.3f * float(ch) + 0.1f * float(v % 5)) *
-                                              std::cos(1.5f * Y - 0.5f * float(k))));
+            m.view_texels.push_back(
+                roundHalf(0.4f * std::sin(2.0f * X + float(k) + 0.3f * float(ch) + 0.1f * float(v % 5)) *
+                          std::cos(1.5f * Y - 0.5f * float(k))));
           }
     }
   AtlasOptions atlas_options;
@@ -120,8 +128,10 @@ LfmFile makeWavyGrid(const WavyGridOptions& o) {
     for (uint32_t t = seg.first_triangle; t < seg.first_triangle + seg.triangle_count; ++t)
       for (int c = 0; c < 3; ++c) {
         const float* p = &file.geometry.positions[corner(t, c) * 3];
-        seg.bounds_min = {std::min(seg.bounds_min.x, p[0]), std::min(seg.bounds_min.y, p[1]), std::min(seg.bounds_min.z, p[2])};
-        seg.bounds_max = {std::max(seg.bounds_max.x, p[0]), std::max(seg.bounds_max.y, p[1]), std::max(seg.bounds_max.z, p[2])};
+        seg.bounds_min = {std::min(seg.bounds_min.x, p[0]), std::min(seg.bounds_min.y, p[1]),
+                          std::min(seg.bounds_min.z, p[2])};
+        seg.bounds_max = {std::max(seg.bounds_max.x, p[0]), std::max(seg.bounds_max.y, p[1]),
+                          std::max(seg.bounds_max.z, p[2])};
         for (uint32_t k = 0; k < file.terms.size(); ++k)
           if (!file.surfaceRef(k, t, uint32_t(c)).isNone()) seg.term_count = std::max(seg.term_count, k + 1);
       }
@@ -189,7 +199,8 @@ std::vector<uint8_t> encodeBc1(const std::vector<uint8_t>& rgba, uint32_t width,
       };
       for (uint32_t y = by * 4; y < by * 4 + 4; ++y)
         for (uint32_t x = bx * 4; x < bx * 4 + 4; ++x)
-          for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], int(texel(x, y)[c])), hi[c] = std::max(hi[c], int(texel(x, y)[c]));
+          for (int c = 0; c < 3; ++c)
+            lo[c] = std::min(lo[c], int(texel(x, y)[c])), hi[c] = std::max(hi[c], int(texel(x, y)[c]));
       uint16_t c0 = to565(hi[0], hi[1], hi[2]), c1 = to565(lo[0], lo[1], lo[2]);
       if (c0 == c1) c1 = c0 > 0 ? uint16_t(c0 - 1) : c0;  // keep c0 > c1: four-colour mode
       const std::array<int, 3> a = from565(c0), b = from565(c1);
@@ -205,7 +216,8 @@ std::vector<uint8_t> encodeBc1(const std::vector<uint8_t>& rgba, uint32_t width,
           int best = 0, best_error = 1 << 30;
           for (int i = 0; i < 4; ++i) {
             int e = 0;
-            for (int c = 0; c < 3; ++c) e += (palette[size_t(i)][size_t(c)] - t[c]) * (palette[size_t(i)][size_t(c)] - t[c]);
+            for (int c = 0; c < 3; ++c)
+              e += (palette[size_t(i)][size_t(c)] - t[c]) * (palette[size_t(i)][size_t(c)] - t[c]);
             if (e < best_error) best = i, best_error = e;
           }
           bits |= uint32_t(best) << (2 * (y * 4 + x));

@@ -13,13 +13,13 @@
 namespace lfm::render_testing {
 
 struct WavyGridOptions {
-  int quads = 6;                    // n × n quads over [-1, 1]², two triangles each
-  int surface_resolution = 5;       // S
-  int view_resolution = 8;          // N
-  int terms = 3;                    // K
-  int segments = 4;                 // row bands of triangles
-  uint32_t max_atlas_size = 64;     // small, so that terms span several atlases
-  bool partial_terms = true;        // the last term only on some corners (segments with fewer terms)
+  int quads = 6;                 // n × n quads over [-1, 1]², two triangles each
+  int surface_resolution = 5;    // S
+  int view_resolution = 8;       // N
+  int terms = 3;                 // K
+  int segments = 4;              // row bands of triangles
+  uint32_t max_atlas_size = 64;  // small, so that terms span several atlases
+  bool partial_terms = true;     // the last term only on some corners (segments with fewer terms)
 };
 
 LfmFile makeWavyGrid(const WavyGridOptions& options = {});

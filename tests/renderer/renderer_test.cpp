@@ -48,7 +48,8 @@ void writeFailureImages(const std::string& name, const FrameImages& frame, const
     actual.rgba[i] = frame.accumulation[i];
     diff.rgba[i] = (i % 4 == 3) ? 1.0f : 16.0f * std::abs(frame.accumulation[i] - reference.rgba[i]);
   }
-  const std::pair<const char*, const Image*> images[] = {{"actual", &actual}, {"expected", &reference}, {"diff", &diff}};
+  const std::pair<const char*, const Image*> images[] = {
+      {"actual", &actual}, {"expected", &reference}, {"diff", &diff}};
   for (const auto& [suffix, image] : images) {
     const std::string path = "render_failure_" + name + "_" + suffix + ".png";
     const Status written = writePngSrgb(path, *image);
@@ -69,7 +70,8 @@ TEST_F(VulkanTest, ValidationLayerIsLoadedAndReportsInvalidUsage) {
   if (result == VK_SUCCESS && buffer != VK_NULL_HANDLE) vkDestroyBuffer(renderer_->device().device, buffer, nullptr);
   const std::vector<std::string> messages = messages_.take();
   bool found = false;
-  for (const std::string& m : messages) found = found || m.find("VUID-VkBufferCreateInfo-size-00912") != std::string::npos;
+  for (const std::string& m : messages)
+    found = found || m.find("VUID-VkBufferCreateInfo-size-00912") != std::string::npos;
   EXPECT_TRUE(found) << joinMessages(messages);
 }
 
@@ -85,7 +87,8 @@ TEST_F(VulkanTest, ObjectLeftAliveIsReportedAtDeviceDestruction) {
   renderer_.reset();  // the sampler is never destroyed (the layer frees its tracking with the device)
   const std::vector<std::string> messages = messages_.take();
   bool found = false;
-  for (const std::string& m : messages) found = found || m.find("VUID-vkDestroyDevice-device-00378") != std::string::npos;
+  for (const std::string& m : messages)
+    found = found || m.find("VUID-vkDestroyDevice-device-00378") != std::string::npos;
   EXPECT_TRUE(found) << joinMessages(messages);
 }
 
@@ -158,19 +161,21 @@ void expectMatchesReference(renderer::Renderer& r, const LfmFile& file, RenderMo
       ASSERT_EQ(frame.accumulation.size(), reference.rgba.size());
       const FrameComparison c = compareWithReference(frame, reference);
       if (c.psnr_db < 45.0 || c.max_error_steps > max_steps || c.coverage_mismatch > 0)
-        writeFailureImages(std::string(label) + "_eye" + std::to_string(&eye - kEyes) + "_terms" + std::to_string(terms),
-                           frame, reference);
+        writeFailureImages(
+            std::string(label) + "_eye" + std::to_string(&eye - kEyes) + "_terms" + std::to_string(terms), frame,
+            reference);
       EXPECT_GT(c.interior_pixels, kSize * kSize / 8) << "the object should fill the view";
       EXPECT_EQ(c.coverage_mismatch, 0u);
       EXPECT_GE(c.psnr_db, 45.0) << label << " eye " << eye[0] << "," << eye[1] << "," << eye[2] << " terms " << terms;
-      EXPECT_LE(c.max_error_steps, max_steps) << label << " eye " << eye[0] << "," << eye[1] << "," << eye[2] << " terms " << terms;
+      EXPECT_LE(c.max_error_steps, max_steps)
+          << label << " eye " << eye[0] << "," << eye[1] << "," << eye[2] << " terms " << terms;
       worst_psnr = std::min(worst_psnr, c.psnr_db);
       worst_steps = std::max(worst_steps, c.max_error_steps);
       worst_linear = std::max(worst_linear, c.max_linear_error);
     }
   }
-  std::printf("%s: worst PSNR %.2f dB, worst max error %.2f 8-bit steps, worst linear error %.2e\n", label,
-              worst_psnr, worst_steps, worst_linear);
+  std::printf("%s: worst PSNR %.2f dB, worst max error %.2f 8-bit steps, worst linear error %.2e\n", label, worst_psnr,
+              worst_steps, worst_linear);
 }
 
 TEST_F(VulkanTest, MultiPassMatchesReferenceDecoderFloat16Atlases) {

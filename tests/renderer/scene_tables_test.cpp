@@ -82,12 +82,12 @@ TEST(SceneTables, AtlasPairsCoverEveryCornerOnce) {
     for (size_t s = 0; s < t.segments.size(); ++s) {
       const std::vector<AtlasPair>& list = t.atlas_pairs[k][s];
       pairs += list.size();
-      for (uint32_t tri = t.segments[s].first_triangle; tri < t.segments[s].first_triangle + t.segments[s].triangle_count;
-           ++tri)
+      for (uint32_t tri = t.segments[s].first_triangle;
+           tri < t.segments[s].first_triangle + t.segments[s].triangle_count; ++tri)
         for (uint32_t c = 0; c < 3; ++c) {
           const uint32_t sa = t.surface_refs[(size_t(k) * triangles + tri) * 3 + c].atlas;
-          const uint32_t va = t.view_refs[size_t(k) * file.geometry.vertexCount() +
-                                          file.geometry.indices[tri * 3 + c]].atlas;
+          const uint32_t va =
+              t.view_refs[size_t(k) * file.geometry.vertexCount() + file.geometry.indices[tri * 3 + c]].atlas;
           if (sa == LFM_NO_ATLAS || va == LFM_NO_ATLAS) continue;
           EXPECT_EQ(std::count(list.begin(), list.end(), AtlasPair{sa, va}), 1);
         }
