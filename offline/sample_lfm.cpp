@@ -61,6 +61,10 @@ LfmFile makeSampleLfm() {
   f.segments = {{0, 4, 2, {-1, -1, 0}, {1, 1, 1}}, {4, 4, 1, {-1, -1, -1}, {1, 1, 0}}};
 
   TermRecord pca;
+  // Resolutions that fill the 8-texel tiles below with their 1-texel gutters, so that a renderer
+  // can sample the file as docs/light-field-maps.md says.
+  pca.view_resolution = 6;
+  pca.surface_resolution = 6;
   pca.surface = {{2, 2, 2}, {-1, -1, -1}};  // signed maps stored in [0, 1]
   pca.view = {{1.5f, 1.5f, 1.5f}, {-0.75f, -0.75f, -0.75f}};
   f.terms = {pca, pca};
