@@ -1,6 +1,7 @@
 # The .lfm container. Depends on Draco and the standard library only: no Vulkan, no image I/O.
 add_library(lfmformat STATIC
   atomic_file.cpp
+  bc1_decode.cpp
   byte_cursor.cpp
   crc32.cpp
   chunk_codecs.cpp

@@ -11,6 +11,19 @@ add_library(lfm_factor STATIC
 target_include_directories(lfm_factor PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lfm_factor PUBLIC Eigen3::Eigen lfm_warnings)
 
+# Compression of light-field maps: segmentation, vector quantisation, BC1 (libsquish, stb_dxt).
+find_library(SQUISH_LIBRARY squish REQUIRED)
+find_path(SQUISH_INCLUDE_DIR squish.h REQUIRED)
+find_path(STB_INCLUDE_DIR stb_dxt.h PATH_SUFFIXES stb REQUIRED)
+add_library(lfm_compress STATIC
+  bc1_encode.cpp
+  segmentation.cpp
+  vector_quantizer.cpp
+)
+target_include_directories(lfm_compress PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(lfm_compress SYSTEM PRIVATE ${SQUISH_INCLUDE_DIR} ${STB_INCLUDE_DIR})
+target_link_libraries(lfm_compress PUBLIC lfmformat Eigen3::Eigen lfm_warnings PRIVATE ${SQUISH_LIBRARY} Threads::Threads)
+
 # View interpolation onto the view-map grid (CGAL's 2D Delaunay triangulation).
 add_library(lfm_view_interp STATIC view_interpolation.cpp)
 target_link_libraries(lfm_view_interp PUBLIC lfm_factor PRIVATE CGAL::CGAL lfm_warnings)
@@ -50,7 +63,7 @@ target_include_directories(offline PUBLIC ${PROJECT_SOURCE_DIR})
 # TinyGLTF must come before draco on every link line or tinygltf calls bind to Draco's copy
 # (which crashes on corrupt .glb files). tests: MeshGltf.TinygltfSymbolsComeFromLibtinygltf.
 target_link_libraries(offline
-  PUBLIC lfmformat lfm_factor lfm_view_interp lfm_warnings
+  PUBLIC lfmformat lfm_factor lfm_view_interp lfm_compress lfm_warnings
   PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO embree draco::draco
           Threads::Threads)
 

@@ -4,7 +4,6 @@ find_package(Vulkan REQUIRED)
 
 add_library(renderer STATIC
   atlas_textures.cpp
-  bc1_decode.cpp
   device.cpp
   frame_commands.cpp
   frame_targets.cpp

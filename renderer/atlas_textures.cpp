@@ -3,7 +3,7 @@
 #include <cstring>
 #include <string>
 
-#include "renderer/bc1_decode.h"
+#include "lfmformat/bc1_decode.h"
 
 namespace lfm::renderer {
 

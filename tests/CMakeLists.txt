@@ -16,6 +16,7 @@ endfunction()
 lfm_add_test_suite(lfmformat_tests
   SOURCES
     lfmformat/atomic_file_test.cpp
+    lfmformat/bc1_decode_test.cpp
     lfmformat/byte_cursor_test.cpp
     lfmformat/crc32_test.cpp
     lfmformat/geometry_codec_test.cpp
@@ -64,6 +65,14 @@ lfm_add_test_suite(factor_tests
 lfm_add_test_suite(view_interp_tests
   SOURCES offline/view_interpolation_test.cpp
   LIBS lfm_view_interp
+  LABELS cpu)
+
+lfm_add_test_suite(compress_tests
+  SOURCES
+    offline/bc1_encode_test.cpp
+    offline/segmentation_test.cpp
+    offline/vector_quantizer_test.cpp
+  LIBS lfm_compress
   LABELS cpu)
 
 lfm_add_test_suite(maps_tests

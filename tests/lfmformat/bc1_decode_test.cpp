@@ -1,8 +1,8 @@
-#include "renderer/bc1_decode.h"
+#include "lfmformat/bc1_decode.h"
 
 #include <gtest/gtest.h>
 
-namespace lfm::renderer {
+namespace lfm {
 namespace {
 
 std::vector<uint8_t> block(uint16_t c0, uint16_t c1, uint32_t indices) {
@@ -41,4 +41,4 @@ TEST(Bc1Decode, PartialBlocksAtTheEdge) {
 }
 
 }  // namespace
-}  // namespace lfm::renderer
+}  // namespace lfm

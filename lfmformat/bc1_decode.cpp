@@ -1,9 +1,9 @@
-#include "renderer/bc1_decode.h"
+#include "lfmformat/bc1_decode.h"
 
 #include <array>
 #include <cstddef>
 
-namespace lfm::renderer {
+namespace lfm {
 
 namespace {
 
@@ -52,4 +52,4 @@ std::vector<uint8_t> decodeBc1ToRgba8(const std::vector<uint8_t>& blocks, uint32
   return out;
 }
 
-}  // namespace lfm::renderer
+}  // namespace lfm

@@ -1,0 +1,3 @@
+#include "offline/bc1_encode.h"
+
+#include <gtest/gtest.h>

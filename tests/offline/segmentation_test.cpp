@@ -1,0 +1,3 @@
+#include "offline/segmentation.h"
+
+#include <gtest/gtest.h>

@@ -1,0 +1,3 @@
+#include "offline/vector_quantizer.h"
+
+#include <gtest/gtest.h>
