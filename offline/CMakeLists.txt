@@ -29,6 +29,7 @@ add_library(lfm_view_interp STATIC view_interpolation.cpp)
 target_link_libraries(lfm_view_interp PUBLIC lfm_factor PRIVATE CGAL::CGAL lfm_warnings)
 
 add_library(offline STATIC
+  atlas_texels.cpp
   camera.cpp
   camera_layouts.cpp
   cameras_colmap.cpp

@@ -1,17 +1,15 @@
 #include "offline/reference_decoder.h"
 
-#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "lfmformat/validate.h"
+#include "offline/atlas_texels.h"
 
 namespace lfm {
 
 namespace {
-
-float halfToFloat(uint16_t bits) { return float(Eigen::numext::bit_cast<Eigen::half>(bits)); }
 
 // An atlas as float RGB texels (alpha is not part of the approximation).
 struct DecodedAtlas {
@@ -55,7 +53,7 @@ struct DecodedAtlas {
   }
 };
 
-Result<DecodedAtlas> decodeAtlas(const Atlas& atlas, size_t index) {
+DecodedAtlas decodeAtlas(const Atlas& atlas) {
   DecodedAtlas out;
   out.usage = atlas.usage;
   out.width = atlas.width;
@@ -65,24 +63,7 @@ Result<DecodedAtlas> decodeAtlas(const Atlas& atlas, size_t index) {
   out.columns = atlas.tileColumns();
   out.gutter = atlas.gutter;
   out.tile_scale_bias = atlas.tile_scale_bias;
-  const size_t texels = size_t(atlas.width) * atlas.height;
-  out.rgb.resize(texels * 3);
-  switch (atlas.format) {
-    case TexelFormat::Rgba16f:
-      for (size_t i = 0; i < texels; ++i)
-        for (int c = 0; c < 3; ++c) {
-          const uint8_t* p = &atlas.texels[i * 8 + size_t(c) * 2];
-          out.rgb[i * 3 + size_t(c)] = halfToFloat(uint16_t(p[0] | (p[1] << 8)));
-        }
-      break;
-    case TexelFormat::Rgba8:
-      for (size_t i = 0; i < texels; ++i)
-        for (int c = 0; c < 3; ++c) out.rgb[i * 3 + size_t(c)] = float(atlas.texels[i * 4 + size_t(c)]) / 255.0f;
-      break;
-    case TexelFormat::Bc1Rgb:
-      return Status(StatusCode::Unsupported, "ReferenceDecoder: atlas " + std::to_string(index) +
-                                                 " is BC1, which the reference decoder does not decode yet");
-  }
+  out.rgb = decodeAtlasRgb(atlas);
   return out;
 }
 
@@ -132,8 +113,7 @@ Result<ReferenceDecoder> ReferenceDecoder::create(const LfmFile& file) {
   LFM_RETURN_IF_ERROR(validateModel(file));
   auto impl = std::make_shared<Impl>();
   for (size_t i = 0; i < file.atlases.size(); ++i) {
-    LFM_ASSIGN_OR_RETURN(DecodedAtlas atlas, decodeAtlas(file.atlases[i], i));
-    impl->atlases.push_back(std::move(atlas));
+    impl->atlases.push_back(decodeAtlas(file.atlases[i]));
   }
   LFM_RETURN_IF_ERROR(checkTileSizes(file));
   impl->geometry = file.geometry;

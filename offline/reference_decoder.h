@@ -27,8 +27,8 @@ using Rgb = std::array<float, 3>;
 // Copies share the decoded data; every method is const and safe to call from many threads.
 class ReferenceDecoder {
  public:
-  // Runs validateModel (returning its error), decodes every atlas to float RGB texels (RGBA16F
-  // and RGBA8; BC1 is Unsupported until the compression stage writes it) and checks that every
+  // Runs validateModel (returning its error), decodes every atlas to float RGB texels
+  // (decodeAtlasRgb: RGBA16F, RGBA8 and BC1) and checks that every
   // referenced tile holds its term's map and gutter (InvalidData otherwise). Keeps a copy of
   // what it needs; the file may be dropped afterwards.
   static Result<ReferenceDecoder> create(const LfmFile& file);

@@ -7,6 +7,7 @@
 #include <functional>
 #include <thread>
 
+#include "offline/atlas_texels.h"
 #include "offline/map_atlas.h"
 #include "offline/sample_lfm.h"
 
@@ -467,11 +468,26 @@ TEST(ReferenceDecoder, HonoursTermAndPerTileScaleBias) {
   }
 }
 
-TEST(ReferenceDecoder, RejectsBc1WithAClearMessage) {
+TEST(ReferenceDecoder, DecodesBc1ThroughTheReferenceBc1Decoder) {
+  // One block, endpoints pure red (0xF800) and pure blue (0x001F), c0 > c1: the four palette
+  // entries are red, blue, (2 red + blue) / 3 and (red + 2 blue) / 3; rows use indices 0 … 3.
+  Atlas a;
+  a.usage = AtlasUsage::Diffuse;
+  a.format = TexelFormat::Bc1Rgb;
+  a.width = a.height = a.tile_width = a.tile_height = 4;
+  a.tile_count = 1;
+  a.texels = {0x00, 0xF8, 0x1F, 0x00, 0x00, 0x55, 0xAA, 0xFF};
+  const std::vector<float> rgb = decodeAtlasRgb(a);
+  ASSERT_EQ(rgb.size(), 4u * 4u * 3u);
+  const float want[4][3] = {{1, 0, 0}, {0, 0, 1}, {170 / 255.0f, 0, 85 / 255.0f}, {85 / 255.0f, 0, 170 / 255.0f}};
+  for (int y = 0; y < 4; ++y)
+    for (int c = 0; c < 3; ++c) EXPECT_FLOAT_EQ(rgb[(size_t(y) * 4 + 1) * 3 + size_t(c)], want[y][c]) << y << c;
+
+  // The built-in sample file stores BC1 atlases: it decodes, and every value is finite.
   Result<ReferenceDecoder> decoder = ReferenceDecoder::create(makeSampleLfm());
-  ASSERT_FALSE(decoder.isOk());
-  EXPECT_EQ(decoder.status().code(), StatusCode::Unsupported);
-  EXPECT_NE(decoder.status().message().find("BC1"), std::string::npos) << decoder.status().message();
+  ASSERT_TRUE(decoder.isOk()) << decoder.status().toString();
+  const Rgb v = decoder.value().evaluate(0, 0.25f, 0.25f, Vec3{0, 0, 5}, decoder.value().termCount());
+  for (float x : v) EXPECT_TRUE(std::isfinite(x));
 }
 
 TEST(ReferenceDecoder, RejectsInvalidFiles) {
