@@ -81,7 +81,11 @@ struct LightFieldMaps {
   int term_count = 0;          // K: the most terms any vertex has
   MapPrecision precision = MapPrecision::Float16;
 
-  std::vector<float> diffuse;         // #T × surfaceNodeCount(S) × RGB: corner bases pre-summed
+  // Diffuse maps (corner bases pre-summed per triangle), surfaceNodeCount(S) × RGB each; with
+  // diffuse_map empty, map t is triangle t's (#T maps), else diffuse_map[t] names it (a VQ
+  // codebook shares maps between triangles; -1: black).
+  std::vector<float> diffuse;
+  std::vector<int32_t> diffuse_map;   // empty or #T → diffuse map id or -1
   std::vector<int32_t> surface_map;   // K × #T × 3 corners → surface map id or -1
   std::vector<float> surface_texels;  // per surface map: surfaceNodeCount(S) × RGB
   std::vector<int32_t> view_map;      // K × #V → view map id or -1
