@@ -39,8 +39,12 @@ add_library(offline STATIC
   convert.cpp
   convert_report.cpp
   image.cpp
+  image_metrics.cpp
   lfminfo_report.cpp
   map_atlas.cpp
+  compress_maps.cpp
+  map_error.cpp
+  map_quantization.cpp
   mesh_cleanup.cpp
   mesh_gltf.cpp
   mesh_gltf_write.cpp
@@ -52,6 +56,7 @@ add_library(offline STATIC
   reference_render.cpp
   resample.cpp
   sample_lfm.cpp
+  segment_maps.cpp
   synth_dataset.cpp
   synth_environment.cpp
   synth_materials.cpp

@@ -35,7 +35,59 @@ void gatherBlock(const uint8_t* rgba, uint32_t width, uint32_t height, uint32_t 
     }
 }
 
-void encodeBlock(const uint8_t* block, uint8_t* out, Bc1Quality quality) {
+// BC1 is symmetric under complementing a channel (v → 255 − v): bit replication, the 1/3 and
+// 1/2 interpolation and their rounding to nearest all commute with it. The encoders are not:
+// squish's power iteration starts at grey (1, 1, 1) and stb_dxt's at the bounding-box diagonal,
+// so a block whose colours vary orthogonally to grey (red up while blue goes down, common in
+// PCA maps) gets no axis and decodes up to 255 levels off. Each block is therefore encoded in
+// the mirror image whose variance along grey is largest (averaged over all 8 sign patterns
+// that variance is the trace, so the best holds at least the dominant eigenvalue) and the
+// result mirrored back. Returns bit c set where channel c is complemented; red never is (
+// complementing all three channels gives the same line).
+unsigned chooseMirror(const uint8_t* block) {
+  int64_t sum[3] = {}, cross[3][3] = {};
+  for (int t = 0; t < 16; ++t)
+    for (int i = 0; i < 3; ++i) {
+      sum[i] += block[t * 4 + i];
+      for (int j = 0; j < 3; ++j) cross[i][j] += block[t * 4 + i] * block[t * 4 + j];
+    }
+  unsigned best = 0;
+  int64_t best_score = 0;
+  for (unsigned mask : {0u, 2u, 4u, 6u}) {
+    int64_t score = 0;  // 256 × the variance along the mirrored grey axis, exact
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        const int64_t sign = (((mask >> i) ^ (mask >> j)) & 1) ? -1 : 1;
+        score += sign * (16 * cross[i][j] - sum[i] * sum[j]);
+      }
+    if (mask == 0 || score > best_score) best = mask, best_score = score;
+  }
+  return best;
+}
+
+// Complements the channels in `mask` of an encoded block: the endpoints per 5:6:5 field, then
+// the endpoint order restored (it selects the 4- or 3-colour mode) with indices remapped.
+void mirrorEncoded(uint8_t* out, unsigned mask) {
+  const uint16_t c0 = uint16_t(out[0] | (out[1] << 8)), c1 = uint16_t(out[2] | (out[3] << 8));
+  const uint16_t flip = uint16_t((mask & 1 ? 0xF800 : 0) | (mask & 2 ? 0x07E0 : 0) | (mask & 4 ? 0x001F : 0));
+  uint16_t e0 = c0 ^ flip, e1 = c1 ^ flip;  // XOR with all ones in a field is 31 − q / 63 − q
+  uint32_t indices = uint32_t(out[4]) | (uint32_t(out[5]) << 8) | (uint32_t(out[6]) << 16) | (uint32_t(out[7]) << 24);
+  const bool four_colour = c0 > c1;
+  if (four_colour != (e0 > e1)) {
+    std::swap(e0, e1);
+    // 4-colour: 0 ↔ 1 and 2 ↔ 3; 3-colour: 0 ↔ 1 (2 is the symmetric midpoint, 3 unused).
+    indices ^= four_colour ? 0x55555555u : ~(indices >> 1) & 0x55555555u;
+  }
+  const uint8_t bytes[8] = {uint8_t(e0),      uint8_t(e0 >> 8),       uint8_t(e1),           uint8_t(e1 >> 8),
+                            uint8_t(indices), uint8_t(indices >> 8), uint8_t(indices >> 16), uint8_t(indices >> 24)};
+  std::memcpy(out, bytes, 8);
+}
+
+void encodeBlock(uint8_t* block, uint8_t* out, Bc1Quality quality) {
+  const unsigned mirror = chooseMirror(block);
+  for (int t = 0; t < 16; ++t)
+    for (int c = 0; c < 3; ++c)
+      if (mirror >> c & 1) block[t * 4 + c] = uint8_t(255 - block[t * 4 + c]);
   // Squish with no metric weighs R, G and B equally: map channels are independent values, not
   // perceptual colour.
   switch (quality) {
@@ -51,6 +103,7 @@ void encodeBlock(const uint8_t* block, uint8_t* out, Bc1Quality quality) {
       stb_compress_dxt_block(out, block, 0, STB_DXT_HIGHQUAL);
       break;
   }
+  if (mirror) mirrorEncoded(out, mirror);
 }
 
 // Tile `index` of the atlas in texels, row-major over tileColumns().

@@ -426,6 +426,16 @@ Result<LfmFile> convertCapture(const TriangleMesh& input_mesh, const std::vector
     rep.median_projected_edge_px = median;
     if (s == 0) s = automatic;
   }
+  const bool uses_bc1 = options.compression.bc1 || options.compression.compare;
+  if (uses_bc1 && s % 2) {
+    if (options.surface_resolution != 0)
+      return invalidArgument("BC1 needs an even surface resolution (tiles of whole 4×4 blocks), got " +
+                             std::to_string(s));
+    ++s;
+  }
+  if (uses_bc1 && options.view_resolution % 2)
+    return invalidArgument("BC1 needs an even view resolution (tiles of whole 4×4 blocks), got " +
+                           std::to_string(options.view_resolution));
   rep.surface_resolution = s;
   rep.stages.push_back({"mesh preparation", secondsSince(stage_start), peakRssBytes()});
 
@@ -491,6 +501,8 @@ Result<LfmFile> convertCapture(const TriangleMesh& input_mesh, const std::vector
     if (options.compare_methods) rep.other_method_error_curve.push_back(errorPoint(k, other_energy[k], entries));
   }
   rep.selected = errorPoint(-1, selected_energy, entries);
+  rep.factor_error_energy = selected_energy;
+  rep.matrix_entries = entries;
   rep.resampled_bytes = uint64_t(3) * mesh.triangleCount() * nodes * grid;
 
   // 6. Maps → atlases → the .lfm model.
@@ -501,8 +513,16 @@ Result<LfmFile> convertCapture(const TriangleMesh& input_mesh, const std::vector
   results.shrink_to_fit();
   rep.map_bytes =
       uint64_t(3) * (maps.diffuse.size() / 3 + maps.surface_texels.size() / 3 + maps.view_texels.size() / 3);
-  LFM_ASSIGN_OR_RETURN(LfmFile file, packLightFieldMaps(mesh.geometry, mesh.frames, maps));
-  rep.stages.push_back({"atlas packing", secondsSince(stage_start), peakRssBytes()});
+  rep.stages.push_back({"maps", secondsSince(stage_start), peakRssBytes()});
+
+  // 7. Segmentation, VQ, BC1.
+  stage_start = Clock::now();
+  CompressionOptions compression = options.compression;
+  compression.threads = options.threads;
+  compression.vq_options.seed = options.seed;
+  LFM_ASSIGN_OR_RETURN(LfmFile file,
+                       compressLightFieldMaps(mesh.geometry, mesh.frames, maps, compression, &rep.compression));
+  rep.stages.push_back({"compression", secondsSince(stage_start), peakRssBytes()});
   return file;
 }
 

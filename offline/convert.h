@@ -10,6 +10,7 @@
 #include "lfmformat/model.h"
 #include "lfmformat/status.h"
 #include "offline/capture_views.h"
+#include "offline/compress_maps.h"
 #include "offline/conversion_mesh.h"
 #include "offline/light_field.h"
 #include "offline/mesh.h"
@@ -33,6 +34,9 @@ struct ConvertOptions {
   uint64_t seed = 1;
   bool baseline_svd = false;     // also time a randomised truncated SVD of every dense matrix
   bool compare_methods = false;  // also factorise with the other method, for its error curve only
+  // Segmentation, VQ and BC1 (threads and seed are the converter's). BC1 needs even map
+  // resolutions: an automatic S is rounded up to even when any configuration uses BC1.
+  CompressionOptions compression;
   // progress(stage, done, total): called as work completes, from one thread at a time.
   std::function<void(const std::string&, size_t, size_t)> progress;
 };
@@ -77,6 +81,9 @@ struct ConvertReport {
   std::vector<ErrorPoint> other_method_error_curve;  // with compare_methods: the other method's
   ErrorPoint selected;
   std::vector<uint32_t> term_histogram;  // vertices with 0 … K terms
+  double factor_error_energy = 0;        // of the chosen term counts, over matrix_entries
+  double matrix_entries = 0;
+  CompressionReport compression;
   // CPU seconds summed over threads.
   double resample_cpu_seconds = 0, factor_cpu_seconds = 0, baseline_svd_cpu_seconds = 0;
 };

@@ -24,6 +24,94 @@ std::string mib(uint64_t bytes) {
   return text;
 }
 
+double finiteOrZero(double x) { return std::isfinite(x) ? x : 0.0; }
+
+// Matrix error after compression: the factorisation's and the compression's squared errors
+// added (their cross term neglected), over the factorisation's matrix entries.
+ErrorPoint compressedError(const ConvertReport& r, const CompressionConfig& c) {
+  const double energy = r.factor_error_energy + c.compression_energy;
+  const double rms = r.matrix_entries > 0 ? std::sqrt(energy / r.matrix_entries) : 0.0;
+  return {-1, rms, rms > 0 ? 20 * std::log10(1.0 / rms) : INFINITY};
+}
+
+nlohmann::json compressionJson(const ConvertReport& r, bool timings) {
+  const CompressionReport& c = r.compression;
+  nlohmann::json groups = nlohmann::json::array();
+  for (const MapVqGroup& g : c.vq.groups) {
+    nlohmann::json j = {{"name", g.name},         {"maps", g.maps}, {"codewords", g.codewords}, {"rms", g.rms},
+                        {"weighted_rms", g.weighted_rms}, {"lloyd_iterations", g.lloyd_iterations}};
+    if (timings) {
+      j["lloyd_seconds"] = g.lloyd_seconds;
+      j["lloyd_iterations_per_second"] = g.lloyd_seconds > 0 ? g.lloyd_iterations / g.lloyd_seconds : 0.0;
+    }
+    groups.push_back(j);
+  }
+  nlohmann::json configs = nlohmann::json::array();
+  for (const CompressionConfig& k : c.configs) {
+    const ErrorPoint e = compressedError(r, k);
+    nlohmann::json j = {{"name", k.name},
+                        {"vq", k.vq},
+                        {"bc1", k.bc1},
+                        {"atlases", k.atlases},
+                        {"atlas_bytes", k.atlas_bytes},
+                        {"bytes", k.map_texel_bytes},
+                        {"ratio_resampled", ratio(r.resampled_bytes, k.map_texel_bytes)},
+                        {"ratio_images", ratio(r.input_image_bytes, k.map_texel_bytes)},
+                        {"file_bytes_without_meta", k.file_bytes},
+                        {"ratio_resampled_to_file", ratio(r.resampled_bytes, k.file_bytes)},
+                        {"compression_rms", r.matrix_entries > 0 ? std::sqrt(k.compression_energy / r.matrix_entries) : 0.0},
+                        {"matrix_error", errorJson(e)}};
+    if (k.bc1) j["bc1_atlas_psnr_db"] = {{"min", k.bc1_min_psnr_db}, {"median", k.bc1_median_psnr_db}};
+    if (k.test_psnr_db != 0) j["test_views"] = {{"psnr_db", finiteOrZero(k.test_psnr_db)}, {"ape", k.test_ape}};
+    if (timings) j["seconds"] = k.seconds;
+    configs.push_back(j);
+  }
+  return {{"segments", c.segments},
+          {"vertices_after_segmentation", c.vertices_after_segmentation},
+          {"max_triangles_per_segment", c.max_triangles_per_segment},
+          {"max_vertices_per_segment", c.max_vertices_per_segment},
+          {"bytes_convention", "bytes: RGB8 map texels without gutters for uncompressed maps (the dissertation's "
+                               "Table 6.2), stored atlas bytes with scale/bias tables for BC1"},
+          {"matrix_error_convention", "factorisation and compression squared errors added over the vertex "
+                                      "light-field matrices (cross term neglected)"},
+          {"vq_groups", groups},
+          {"configurations", configs},
+          {"written", c.configs.empty() ? "" : c.configs.front().name}};
+}
+
+std::string compressionTable(const ConvertReport& r) {
+  const CompressionReport& c = r.compression;
+  std::string out;
+  char line[320];
+  auto add = [&](const char* format, auto... values) {
+    std::snprintf(line, sizeof line, format, values...);
+    out += line;
+  };
+  add("\ncompression: %u segments (budget %u triangles, %u vertices each); %u vertices with border copies\n",
+      c.segments, c.max_triangles_per_segment, c.max_vertices_per_segment, c.vertices_after_segmentation);
+  if (!c.vq.groups.empty()) {
+    out += "VQ codebooks: ";
+    for (size_t i = 0; i < c.vq.groups.size(); ++i) {
+      const MapVqGroup& g = c.vq.groups[i];
+      add("%s%s %u→%u", i ? ", " : "", g.name.c_str(), g.maps, g.codewords);
+    }
+    out += "\n";
+  }
+  const bool tests = !c.configs.empty() && c.configs.front().test_psnr_db != 0;
+  out += "configuration       bytes        :1 resampled  :1 images  matrix PSNR  file (no META)";
+  out += tests ? "  test PSNR   APE\n" : "\n";
+  for (size_t i = 0; i < c.configs.size(); ++i) {
+    const CompressionConfig& k = c.configs[i];
+    const std::string name = k.name + (i == 0 ? " (written)" : "");
+    add("%-18s  %-11s  %12.1f  %10.2f  %11.2f  %s", name.c_str(), mib(k.map_texel_bytes).c_str(),
+        ratio(r.resampled_bytes, k.map_texel_bytes), ratio(r.input_image_bytes, k.map_texel_bytes),
+        compressedError(r, k).psnr_db, mib(k.file_bytes).c_str());
+    if (tests) add("  %9.2f  %5.2f", k.test_psnr_db, k.test_ape);
+    out += "\n";
+  }
+  return out;
+}
+
 }  // namespace
 
 nlohmann::json convertReportJson(const ConvertReport& r, const ConvertTotals& totals, bool timings) {
@@ -83,6 +171,7 @@ nlohmann::json convertReportJson(const ConvertReport& r, const ConvertTotals& to
     j["errors"]["other_method_every_vertex_k_terms"] = other;
   }
   j["term_histogram"] = r.term_histogram;
+  if (!r.compression.configs.empty()) j["compression"] = compressionJson(r, timings);
   return j;
 }
 
@@ -131,9 +220,9 @@ std::string convertReportTable(const ConvertReport& r, const ConvertTotals& tota
       mib(r.vertex_matrix_bytes).c_str());
   add("light-field maps    %s  = %.1f:1 of resampled, %.1f:1 of images\n", mib(r.map_bytes).c_str(),
       ratio(r.resampled_bytes, r.map_bytes), ratio(r.input_image_bytes, r.map_bytes));
-  add(".lfm file           %s  = %.1f:1 of resampled, %.1f:1 of images (uncompressed RGBA16F atlases)\n",
-      mib(totals.lfm_file_bytes).c_str(), ratio(r.resampled_bytes, totals.lfm_file_bytes),
-      ratio(r.input_image_bytes, totals.lfm_file_bytes));
+  add(".lfm file           %s  = %.1f:1 of resampled, %.1f:1 of images\n", mib(totals.lfm_file_bytes).c_str(),
+      ratio(r.resampled_bytes, totals.lfm_file_bytes), ratio(r.input_image_bytes, totals.lfm_file_bytes));
+  if (!r.compression.configs.empty()) out += compressionTable(r);
   return out;
 }
 

@@ -25,8 +25,8 @@ const char* kUsage =
     "       lfmconvert --mesh MESH --colmap sparse/0 --images images/ --out scene.lfm [options]\n"
     "\n"
     "Resamples the photographs onto the mesh (vertex light fields), factorises them into light-field\n"
-    "maps (PCA or NMF) and writes a renderable .lfm (uncompressed RGBA16F atlases). Prints a summary\n"
-    "table on stdout; progress goes to stderr.\n"
+    "maps (PCA or NMF), segments the mesh, compresses the maps (VQ codebooks, BC1) and writes a\n"
+    "renderable .lfm. Prints a summary table on stdout; progress goes to stderr.\n"
     "\n"
     "  --mesh PATH             .glb/.gltf/.obj/.ply, same world frame as the cameras         (required)\n"
     "  --cameras PATH          NeRF transforms.json (images relative to it)\n"
@@ -43,6 +43,17 @@ const char* kUsage =
     "  --surface-resolution S  nodes along a triangle edge, 2-4094; auto = about one pixel   [auto]\n"
     "                          apart in the view that sees a median triangle largest (2-16)\n"
     "  --view-resolution N     view maps are N x N over the XY map, 2-4096                   [32]\n"
+    "  --compression C         vq+bc1 | vq | bc1 | none (RGBA16F atlases)                     [vq+bc1]\n"
+    "  --vq-distortion E       VQ by distortion: each codebook (diffuse; per term surface,    [0.004]\n"
+    "                          view) is the smallest whose RMS error in radiance is <= E;\n"
+    "                          weaker terms get smaller codebooks\n"
+    "  --vq-ratio R            VQ by ratio instead: ceil(maps / R) code vectors per codebook\n"
+    "  --vq-max-codewords N    largest codebook, 1-65536                                     [4096]\n"
+    "  --bc1-quality Q         cluster (libsquish cluster fit) | range | stb (faster)        [cluster]\n"
+    "  --max-atlas-size N      atlas side in texels, 64-16384; sets the segment budget       [2048]\n"
+    "  --compare-compression   also build maps / VQ / BC1 / VQ+BC1 and report each (Table 6.2)\n"
+    "  --test-cameras PATH     NeRF transforms of held-out views: report the rendered PSNR of\n"
+    "                          each configuration against them (CPU reference renderer)\n"
     "  --report PATH           write the JSON report (stages, sizes, errors per term count)\n"
     "  --baseline-svd          also time a randomised truncated SVD of every matrix (report)\n"
     "  --compare-methods       also factorise with the other method, for its error curve\n"
@@ -67,7 +78,7 @@ bool parseDouble(const std::string& text, double* out) {
 
 struct Arguments {
   lfm::ConvertOptions options;
-  std::string mesh, cameras, colmap, images, out, report;
+  std::string mesh, cameras, colmap, images, out, report, test_cameras;
   bool quiet = false;
   bool help = false;
 };
@@ -90,6 +101,10 @@ std::string parseArguments(int argc, char** argv, Arguments* args) {
     }
     if (arg == "--compare-methods") {
       o.compare_methods = true;
+      continue;
+    }
+    if (arg == "--compare-compression") {
+      o.compression.compare = true;
       continue;
     }
     if (i + 1 >= argc) return "option '" + arg + "' needs a value (or is unknown)";
@@ -122,6 +137,25 @@ std::string parseArguments(int argc, char** argv, Arguments* args) {
       o.surface_resolution = int(n);
     else if (arg == "--view-resolution" && parseUnsigned(value, 4096, &n) && n >= 2)
       o.view_resolution = int(n);
+    else if (arg == "--test-cameras")
+      args->test_cameras = value;
+    else if (arg == "--compression" && (value == "vq+bc1" || value == "vq" || value == "bc1" || value == "none")) {
+      o.compression.vq = value == "vq+bc1" || value == "vq";
+      o.compression.bc1 = value == "vq+bc1" || value == "bc1";
+    } else if (arg == "--vq-distortion" && parseDouble(value, &x) && x > 0) {
+      o.compression.vq_options.target_rms = x;
+      o.compression.vq_options.ratio = 0;
+    } else if (arg == "--vq-ratio" && parseDouble(value, &x) && x >= 1) {
+      o.compression.vq_options.ratio = x;
+      o.compression.vq_options.target_rms = 0;
+    } else if (arg == "--vq-max-codewords" && parseUnsigned(value, 65536, &n) && n >= 1)
+      o.compression.vq_options.max_codewords = uint32_t(n);
+    else if (arg == "--bc1-quality" && (value == "cluster" || value == "range" || value == "stb"))
+      o.compression.bc1_quality = value == "cluster" ? lfm::Bc1Quality::ClusterFit
+                                  : value == "range" ? lfm::Bc1Quality::RangeFit
+                                                     : lfm::Bc1Quality::StbDxt;
+    else if (arg == "--max-atlas-size" && parseUnsigned(value, 16384, &n) && n >= 64)
+      o.compression.max_atlas_size = uint32_t(n);
     else if (arg == "--threads" && parseUnsigned(value, 1024, &n))
       o.threads = unsigned(n);
     else if (arg == "--seed" && parseUnsigned(value, UINT64_MAX, &n))
@@ -152,6 +186,17 @@ std::string settingsJson(const Arguments& args) {
       {"surface_resolution", o.surface_resolution == 0 ? nlohmann::json("auto") : nlohmann::json(o.surface_resolution)},
       {"view_resolution", o.view_resolution},
       {"map_precision", "float16"},
+      {"compression", o.compression.vq && o.compression.bc1 ? "vq+bc1"
+                      : o.compression.vq                    ? "vq"
+                      : o.compression.bc1                   ? "bc1"
+                                                            : "none"},
+      {"vq_distortion", o.compression.vq_options.target_rms},
+      {"vq_ratio", o.compression.vq_options.ratio},
+      {"vq_max_codewords", o.compression.vq_options.max_codewords},
+      {"bc1_quality", o.compression.bc1_quality == lfm::Bc1Quality::ClusterFit ? "cluster"
+                      : o.compression.bc1_quality == lfm::Bc1Quality::RangeFit ? "range"
+                                                                               : "stb"},
+      {"max_atlas_size", o.compression.max_atlas_size},
       {"seed", o.seed}};
   return j.dump();
 }
@@ -191,6 +236,17 @@ int main(int argc, char** argv) {
   if (report.load.non_finite_pixels) {
     printer.message("warning: masked " + std::to_string(report.load.non_finite_pixels) + " NaN/infinite pixels in " +
                     std::to_string(report.load.images_with_non_finite) + " images");
+  }
+  std::vector<lfm::CaptureView> test_views;
+  if (!args.test_cameras.empty()) {
+    lfm::Result<std::vector<lfm::CaptureFrame>> test_frames = lfm::loadNerfTransforms(args.test_cameras);
+    if (!test_frames.isOk()) return fail(test_frames.status());
+    lfm::CaptureLoadStats test_stats;
+    lfm::Result<std::vector<lfm::CaptureView>> loaded =
+        lfm::loadCaptureViews(test_frames.value(), args.options.threads, &test_stats);
+    if (!loaded.isOk()) return fail(loaded.status());
+    test_views = std::move(loaded).value();
+    args.options.compression.test_views = &test_views;
   }
   const double load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start).count();
   const uint64_t load_peak_rss = lfm::peakRssBytes();

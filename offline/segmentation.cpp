@@ -231,6 +231,25 @@ struct Growth {
   uint32_t stamp = 0, triangles = 0, vertices = 0;
   Point sum{};
 
+  Growth(const Geometry& geometry, const EdgeGroups& edge_groups, const std::vector<uint32_t>& components,
+         const std::vector<Point>& triangle_centroids, const SegmentationOptions& segmentation_options)
+      : indices(geometry.indices),
+        groups(edge_groups),
+        component(components),
+        centroids(triangle_centroids),
+        options(segmentation_options),
+        taken(components.size(), 0),
+        queued(components.size(), 0),
+        group_seen(edge_groups.start.size(), 0),
+        vertex_seen(geometry.vertexCount(), 0),
+        left_in_component(components.size(), 0) {
+    for (uint32_t root : component) ++left_in_component[root];
+    // Roots are the lowest triangle of their component, so any non-zero root means several.
+    if (std::any_of(component.begin(), component.end(), [](uint32_t root) { return root != 0; }))
+      tree.emplace(centroids);
+    order.reserve(component.size());
+  }
+
   uint32_t newVertices(uint32_t t) const {
     const uint32_t a = indices[3 * t], b = indices[3 * t + 1], c = indices[3 * t + 2];
     return (vertex_seen[a] != stamp) + (vertex_seen[b] != stamp && b != a) + (vertex_seen[c] != stamp && c != a && c != b);
@@ -288,6 +307,8 @@ SegmentedMesh assembleSegments(const Geometry& geometry, std::vector<uint32_t> o
   SegmentedMesh out;
   out.geometry.position_quantization_bits = geometry.position_quantization_bits;
   out.geometry.indices.reserve(geometry.indices.size());
+  out.geometry.positions.reserve(geometry.positions.size());  // a guess: borders add a few percent
+  out.source_vertex.reserve(geometry.vertexCount());
   std::vector<uint32_t> local(geometry.vertexCount()), seen(geometry.vertexCount(), kNone);
   uint32_t first = 0;
   for (uint32_t s = 0; s < sizes.size(); ++s) {
@@ -326,17 +347,7 @@ Result<SegmentedMesh> segmentMesh(const Geometry& geometry, const SegmentationOp
   const std::vector<Point> centroids = computeCentroids(geometry);
   const std::vector<uint32_t> seeds = sortAlongLongestAxis(centroids);
 
-  Growth growth{geometry.indices, groups, component, centroids, options};
-  growth.taken.assign(triangle_count, 0);
-  growth.queued.assign(triangle_count, 0);
-  growth.group_seen.assign(groups.start.size(), 0);
-  growth.vertex_seen.assign(geometry.vertexCount(), 0);
-  growth.left_in_component.assign(triangle_count, 0);
-  for (uint32_t root : component) ++growth.left_in_component[root];
-  if (std::any_of(component.begin(), component.end(), [](uint32_t root) { return root != 0; }))
-    growth.tree.emplace(centroids);
-  growth.order.reserve(triangle_count);
-
+  Growth growth(geometry, groups, component, centroids, options);
   std::vector<uint32_t> sizes;
   for (size_t next = 0; growth.order.size() < triangle_count; ++next)
     if (!growth.taken[seeds[next]]) sizes.push_back(growth.growSegment(seeds[next]));

@@ -14,36 +14,53 @@
 namespace lfm {
 
 struct VqOptions {
-  // The codebook never has more code vectors than this (≥ 1), nor more than the input has
-  // distinct vectors.
+  // The codebook never has more code vectors than this (1 … 2³¹ − 1), nor more than the input
+  // has distinct vectors. Without a target it has exactly min(max_codewords, distinct vectors).
   uint32_t max_codewords = 256;
-  // Distortion-driven mode when ≥ 0: the codebook grows (by splitting) only while the mean
-  // squared error per vector component is above this; < 0: grow to max_codewords.
+  // Distortion-driven mode when ≥ 0: the codebook grows (by splitting the cells whose split
+  // lowers the error most) only while the mean squared error per vector component is above
+  // this, so it ends near the smallest codebook that meets it. Met on all vectors, not only the
+  // training subset, unless max_codewords stops the growth. < 0: grow to max_codewords.
   double target_distortion = -1;
-  // Vectors the split initialisation runs on (a seeded random subset; all when fewer).
+  // Vectors the split initialisation runs on (a seeded random subset; all when fewer). ≥ 1.
   size_t training_vectors = 16384;
-  int max_iterations = 30;            // generalised Lloyd iterations over all vectors
-  double relative_tolerance = 1e-4;   // stop when an iteration lowers distortion by less than this fraction
+  // Generalised Lloyd iterations over all vectors (≥ 0), per growth round: the codebook grows
+  // again over all vectors only when Lloyd converges short of its goal (distortion-driven mode
+  // above the target, or fewer distinct vectors in the training subset than max_codewords).
+  int max_iterations = 30;
+  // Stop when an iteration lowers distortion by at most this fraction (≥ 0).
+  double relative_tolerance = 1e-4;
   uint64_t seed = 1;
-  unsigned threads = 0;  // 0 = all cores
+  unsigned threads = 0;  // 0 = all cores; the result does not depend on it
 };
 
 struct VqResult {
   size_t dimension = 0;
-  std::vector<float> codebook;      // codewords × dimension, row-major
+  std::vector<float> codebook;      // codewords × dimension, row-major; no two equal, none unused
   std::vector<int32_t> assignment;  // per input vector: its code vector, < codewords()
   double distortion = 0;            // mean squared error per component over all vectors
   // Distortion after initialisation and after each Lloyd iteration over all vectors (never
-  // increasing).
+  // increasing); lloyd_iterations + 1 entries, the last equal to distortion.
   std::vector<double> distortion_history;
   int lloyd_iterations = 0;
   double lloyd_seconds = 0;  // wall time of the Lloyd iterations over all vectors
+  int reseeded_cells = 0;    // empty cells given a new code vector, training included (diagnostic)
 
   uint32_t codewords() const { return dimension ? uint32_t(codebook.size() / dimension) : 0; }
 };
 
-// vectors: count × dimension floats, row-major, all finite. Errors (InvalidArgument): count or
-// dimension 0, a non-finite value, max_codewords 0, non-finite options.
+// vectors: count × dimension floats, row-major, all finite. Each vector is assigned its nearest
+// code vector by exact squared distance (ties: lowest index), so after the last iteration the
+// assignment is a nearest-neighbour partition. Deterministic for a given seed, whatever the
+// thread count. Errors (InvalidArgument): count or dimension 0, a non-finite value,
+// max_codewords 0, options out of range or non-finite.
 Result<VqResult> quantizeVectors(const float* vectors, size_t count, size_t dimension, const VqOptions& options);
+
+// The Lloyd stage alone, from a given codebook (codewords × dimension, finite): uses
+// max_iterations, relative_tolerance and threads; never grows the codebook. Empty cells are
+// re-seeded; code vectors that still end unused (more code vectors than distinct vectors) are
+// dropped and the rest keep their order. Errors as quantizeVectors, plus codewords 0.
+Result<VqResult> refineCodebook(const float* vectors, size_t count, size_t dimension, const float* codebook,
+                                uint32_t codewords, const VqOptions& options);
 
 }  // namespace lfm

@@ -77,6 +77,7 @@ lfm_add_test_suite(compress_tests
 
 lfm_add_test_suite(maps_tests
   SOURCES
+    offline/compress_maps_test.cpp
     offline/map_atlas_test.cpp
     offline/reference_decoder_test.cpp
     offline/reference_render_test.cpp

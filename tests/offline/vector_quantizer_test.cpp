@@ -1,3 +1,512 @@
 #include "offline/vector_quantizer.h"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <set>
+#include <thread>
+#include <vector>
+
+namespace lfm {
+namespace {
+
+// Test data from a fixed generator, so every standard library sees the same vectors.
+struct Rng {
+  uint64_t state;
+  uint64_t next() {
+    uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
+  double uniform() { return double(next() >> 11) * 0x1.0p-53; }  // [0, 1)
+  double normal() {
+    const double u1 = 1.0 - uniform(), u2 = uniform();
+    return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
+  }
+};
+
+struct Clusters {
+  size_t dim = 0;
+  std::vector<float> data;     // count × dim
+  std::vector<int> label;      // generating cluster per vector
+  std::vector<double> centre;  // clusters × dim
+};
+
+// Vectors interleaved over the clusters (label i % clusters); centres drawn in [−extent, extent]^dim
+// and redrawn until all pairs are at least min_separation apart.
+Clusters gaussianClusters(int clusters, int per_cluster, size_t dim, double extent, double min_separation,
+                          double sigma, uint64_t seed) {
+  Rng rng{seed};
+  Clusters c;
+  c.dim = dim;
+  c.centre.resize(size_t(clusters) * dim);
+  for (int k = 0; k < clusters; ++k) {
+    for (bool separated = false; !separated;) {
+      for (size_t i = 0; i < dim; ++i) c.centre[size_t(k) * dim + i] = extent * (2 * rng.uniform() - 1);
+      separated = true;
+      for (int j = 0; j < k; ++j) {
+        double d = 0;
+        for (size_t i = 0; i < dim; ++i) d += std::pow(c.centre[size_t(k) * dim + i] - c.centre[size_t(j) * dim + i], 2);
+        separated = separated && std::sqrt(d) >= min_separation;
+      }
+    }
+  }
+  for (int v = 0; v < clusters * per_cluster; ++v) {
+    const int k = v % clusters;
+    c.label.push_back(k);
+    for (size_t i = 0; i < dim; ++i) c.data.push_back(float(c.centre[size_t(k) * dim + i] + sigma * rng.normal()));
+  }
+  return c;
+}
+
+std::vector<float> uniformData(size_t count, size_t dim, uint64_t seed) {
+  Rng rng{seed};
+  std::vector<float> data(count * dim);
+  for (float& x : data) x = float(rng.uniform());
+  return data;
+}
+
+double distance2(const float* a, const float* b, size_t dim) {
+  double s = 0;
+  for (size_t i = 0; i < dim; ++i) s += (double(a[i]) - b[i]) * (double(a[i]) - b[i]);
+  return s;
+}
+
+VqResult quantize(const std::vector<float>& data, size_t dim, const VqOptions& options) {
+  Result<VqResult> result = quantizeVectors(data.data(), data.size() / dim, dim, options);
+  EXPECT_TRUE(result.isOk()) << result.status().toString();
+  return result.isOk() ? std::move(result).value() : VqResult{};
+}
+
+// The contract every result must keep: sizes, every code vector used and distinct, history
+// non-increasing and ending at distortion, distortion equal to the recomputed mean squared error,
+// and (brute force, when check_nearest) each vector's code vector a nearest one.
+void expectValidResult(const VqResult& r, const std::vector<float>& data, size_t dim, bool check_nearest = true) {
+  const size_t count = data.size() / dim, k_count = r.codewords();
+  ASSERT_EQ(r.dimension, dim);
+  ASSERT_GE(k_count, 1u);
+  ASSERT_EQ(r.codebook.size(), k_count * dim);
+  ASSERT_EQ(r.assignment.size(), count);
+  std::vector<size_t> used(k_count, 0);
+  double sum = 0;
+  for (size_t v = 0; v < count; ++v) {
+    ASSERT_GE(r.assignment[v], 0);
+    ASSERT_LT(size_t(r.assignment[v]), k_count);
+    ++used[size_t(r.assignment[v])];
+    const double assigned = distance2(&data[v * dim], &r.codebook[size_t(r.assignment[v]) * dim], dim);
+    sum += assigned;
+    if (!check_nearest) continue;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (size_t k = 0; k < k_count; ++k) nearest = std::min(nearest, distance2(&data[v * dim], &r.codebook[k * dim], dim));
+    ASSERT_LE(assigned, nearest * (1 + 1e-9)) << "vector " << v << " is not at a nearest code vector";
+  }
+  for (size_t k = 0; k < k_count; ++k) EXPECT_GT(used[k], 0u) << "code vector " << k << " unused";
+  std::set<std::vector<float>> distinct;
+  for (size_t k = 0; k < k_count; ++k) distinct.emplace(r.codebook.begin() + long(k * dim), r.codebook.begin() + long((k + 1) * dim));
+  EXPECT_EQ(distinct.size(), k_count) << "two code vectors are equal";
+  ASSERT_EQ(r.distortion_history.size(), size_t(r.lloyd_iterations) + 1);
+  for (size_t i = 1; i < r.distortion_history.size(); ++i)
+    EXPECT_LE(r.distortion_history[i], r.distortion_history[i - 1]) << "distortion rose at iteration " << i;
+  EXPECT_EQ(r.distortion_history.back(), r.distortion);
+  EXPECT_NEAR(r.distortion, sum / double(count * dim), 1e-9 * r.distortion + 1e-300);
+}
+
+void expectBitwiseEqual(const VqResult& a, const VqResult& b) {
+  ASSERT_EQ(a.codebook.size(), b.codebook.size());
+  EXPECT_EQ(std::memcmp(a.codebook.data(), b.codebook.data(), a.codebook.size() * sizeof(float)), 0);
+  EXPECT_EQ(a.assignment, b.assignment);
+  EXPECT_EQ(a.distortion_history, b.distortion_history);
+}
+
+TEST(VectorQuantizer, RecoversWellSeparatedClusters) {
+  // Several seeds and both initialisation paths: a split that lands two code vectors on one
+  // cluster and one on two clusters is a local minimum Lloyd cannot leave.
+  for (uint64_t seed = 1; seed <= 6; ++seed) {
+    for (size_t training : {size_t(1) << 20, size_t(120)}) {
+      SCOPED_TRACE("seed " + std::to_string(seed) + ", training vectors " + std::to_string(training));
+      const Clusters c = gaussianClusters(5, 200, 8, 10.0, 8.0, 0.5, seed);
+      VqOptions options;
+      options.max_codewords = 5;
+      options.training_vectors = training;
+      options.seed = seed;
+      const VqResult r = quantize(c.data, c.dim, options);
+      expectValidResult(r, c.data, c.dim);
+      ASSERT_EQ(r.codewords(), 5u);
+      // The partition is the generating one: one code vector per cluster, a bijection.
+      std::vector<int> code_of_label(5, -1);
+      std::set<int> codes;
+      for (size_t v = 0; v < c.label.size(); ++v) {
+        int& code = code_of_label[size_t(c.label[v])];
+        if (code < 0) code = r.assignment[v], codes.insert(code);
+        ASSERT_EQ(r.assignment[v], code) << "vector " << v << " left its cluster";
+      }
+      EXPECT_EQ(codes.size(), 5u);
+      // Each code vector is near its cluster's centre: the mean of 200 draws is within
+      // ~σ·√(8/200) = 0.1 of it.
+      for (int k = 0; k < 5; ++k) {
+        const double d = std::sqrt(distance2(&r.codebook[size_t(code_of_label[size_t(k)]) * 8],
+                                             std::vector<float>(c.centre.begin() + k * 8, c.centre.begin() + k * 8 + 8).data(), 8));
+        EXPECT_LT(d, 0.3) << "cluster " << k;
+      }
+    }
+  }
+}
+
+TEST(VectorQuantizer, DistortionNeverIncreasesOnRandomData) {
+  const std::vector<float> data = uniformData(4000, 12, 7);
+  VqOptions options;
+  options.max_codewords = 40;
+  options.training_vectors = 500;
+  options.relative_tolerance = 0;  // iterate as far as it goes
+  options.max_iterations = 60;
+  const VqResult r = quantize(data, 12, options);
+  expectValidResult(r, data, 12);
+  EXPECT_EQ(r.codewords(), 40u);
+  EXPECT_GE(r.lloyd_iterations, 5);
+  EXPECT_LT(r.distortion, r.distortion_history.front());
+}
+
+TEST(VectorQuantizer, DistortionNeverIncreasesOnHugeDynamicRange) {
+  // Components from 1e-6 to 1e4 with random signs: in float, ‖x‖² − 2x·c + ‖c‖² cannot tell
+  // the small vectors' code vectors apart, so only the exact re-check keeps them nearest.
+  Rng rng{11};
+  const size_t dim = 16, count = 3000;
+  std::vector<float> data(count * dim);
+  for (size_t v = 0; v < count; ++v) {
+    const double scale = std::pow(10.0, -6.0 + 2.5 * double(v % 5));  // 1e-6 … 1e4 by vector
+    for (size_t i = 0; i < dim; ++i) data[v * dim + i] = float(scale * (1 + 9 * rng.uniform()) * (rng.next() & 1 ? 1 : -1));
+  }
+  VqOptions options;
+  options.max_codewords = 64;
+  options.relative_tolerance = 0;
+  options.max_iterations = 40;
+  const VqResult r = quantize(data, dim, options);
+  expectValidResult(r, data, dim);
+  EXPECT_EQ(r.codewords(), 64u);
+}
+
+TEST(VectorQuantizer, DistortionNeverIncreasesWithManyNearTies) {
+  // Corners of the unit cube, each copied many times with perturbations at float's last
+  // digits: many vectors are (nearly) equidistant from several code vectors.
+  Rng rng{5};
+  const size_t dim = 6, count = 3000;
+  std::vector<float> data(count * dim);
+  for (size_t v = 0; v < count; ++v)
+    for (size_t i = 0; i < dim; ++i)
+      data[v * dim + i] = float(rng.next() & 1) + (rng.next() % 4 == 0 ? float(1e-7 * rng.normal()) : 0.0f);
+  VqOptions options;
+  options.max_codewords = 10;
+  options.relative_tolerance = 0;
+  options.max_iterations = 50;
+  const VqResult r = quantize(data, dim, options);
+  expectValidResult(r, data, dim);
+  EXPECT_EQ(r.codewords(), 10u);
+}
+
+TEST(VectorQuantizer, TiesGoToTheLowestIndex) {
+  // Exact ties (small integers: every distance exact): (0,0) is at distance 1 from code
+  // vectors 1 and 2 and farther from 0; (0,0,...) against three equidistant code vectors.
+  const std::vector<float> data = {0, 0, 5, 5, 1, 0, -1, 0};
+  const std::vector<float> codebook = {5, 5, 1, 0, -1, 0};
+  VqOptions options;
+  options.max_iterations = 0;  // the assignment alone
+  Result<VqResult> r = refineCodebook(data.data(), 4, 2, codebook.data(), 3, options);
+  ASSERT_TRUE(r.isOk()) << r.status().toString();
+  EXPECT_EQ(r.value().assignment, (std::vector<int32_t>{1, 0, 1, 2}));
+
+  const std::vector<float> square = {0, 0, 0, 1, 1, 0, 0, -1};
+  const std::vector<float> equidistant = {0, 1, 1, 0, 0, -1};
+  Result<VqResult> s = refineCodebook(square.data(), 4, 2, equidistant.data(), 3, options);
+  ASSERT_TRUE(s.isOk()) << s.status().toString();
+  EXPECT_EQ(s.value().assignment, (std::vector<int32_t>{0, 0, 1, 2}));
+}
+
+TEST(VectorQuantizer, SameSeedGivesBitwiseSameResultWhateverTheThreads) {
+  const Clusters c = gaussianClusters(30, 200, 20, 5.0, 0.0, 1.0, 3);  // overlapping: many reassignments
+  VqOptions options;
+  options.max_codewords = 48;
+  options.training_vectors = 1000;
+  options.seed = 42;
+  options.threads = 1;
+  const VqResult one = quantize(c.data, c.dim, options);
+  expectValidResult(one, c.data, c.dim, false);
+  expectBitwiseEqual(one, quantize(c.data, c.dim, options));
+  for (unsigned threads : {2u, 3u, 0u}) {
+    SCOPED_TRACE("threads " + std::to_string(threads));
+    options.threads = threads;
+    expectBitwiseEqual(one, quantize(c.data, c.dim, options));
+  }
+  options.target_distortion = 0.5;  // the distortion-driven path too
+  options.threads = 1;
+  const VqResult driven = quantize(c.data, c.dim, options);
+  options.threads = 2;
+  expectBitwiseEqual(driven, quantize(c.data, c.dim, options));
+}
+
+TEST(VectorQuantizer, DuplicateHeavyDataReducesTheCodebook) {
+  const size_t dim = 5;
+  const float distinct[3][dim] = {{1, 2, 3, 4, 5}, {-1, 0.5f, 0, 0, 1e-3f}, {100, -100, 7, 7, 7}};
+  Rng rng{9};
+  std::vector<float> data;
+  std::vector<int> which;
+  for (int v = 0; v < 10000; ++v) {
+    which.push_back(int(rng.next() % 3));
+    data.insert(data.end(), distinct[which.back()], distinct[which.back()] + dim);
+  }
+  for (double target : {-1.0, 0.0}) {
+    for (size_t training : {size_t(16384), size_t(100)}) {
+      SCOPED_TRACE("target " + std::to_string(target) + ", training " + std::to_string(training));
+      VqOptions options;
+      options.max_codewords = 64;
+      options.target_distortion = target;
+      options.training_vectors = training;
+      const VqResult r = quantize(data, dim, options);
+      expectValidResult(r, data, dim);
+      ASSERT_EQ(r.codewords(), 3u);
+      EXPECT_EQ(r.distortion, 0.0);
+      for (size_t v = 0; v < which.size(); ++v)
+        ASSERT_EQ(std::memcmp(&r.codebook[size_t(r.assignment[v]) * dim], distinct[which[v]], sizeof(distinct[0])), 0);
+    }
+  }
+}
+
+TEST(VectorQuantizer, RareVectorsMissedByTheTrainingSubsetStillGetCodeVectors) {
+  // 16 training vectors out of 5002 almost surely miss the two rare vectors: the codebook
+  // must grow over all vectors to reach min(max_codewords, distinct vectors).
+  std::vector<float> data;
+  for (int v = 0; v < 5000; ++v) data.insert(data.end(), {1, 1, 1});
+  data.insert(data.end(), {9, 9, 9, -4, 0, 4});
+  for (double target : {-1.0, 0.0}) {
+    VqOptions options;
+    options.max_codewords = 8;
+    options.training_vectors = 16;
+    options.target_distortion = target;
+    const VqResult r = quantize(data, 3, options);
+    expectValidResult(r, data, 3);
+    EXPECT_EQ(r.codewords(), 3u);
+    EXPECT_EQ(r.distortion, 0.0);
+  }
+}
+
+TEST(VectorQuantizer, AllZeroInputGivesOneCodeVector) {
+  const std::vector<float> data(100 * 7, 0.0f);
+  VqOptions options;
+  options.max_codewords = 16;
+  const VqResult r = quantize(data, 7, options);
+  expectValidResult(r, data, 7);
+  ASSERT_EQ(r.codewords(), 1u);
+  EXPECT_EQ(r.codebook, std::vector<float>(7, 0.0f));
+  EXPECT_EQ(r.distortion, 0.0);
+}
+
+TEST(VectorQuantizer, SingleVector) {
+  const std::vector<float> data = {0.25f, -3, 1e-20f, 7};
+  for (double target : {-1.0, 0.0, 1.0}) {
+    VqOptions options;
+    options.target_distortion = target;
+    const VqResult r = quantize(data, 4, options);
+    expectValidResult(r, data, 4);
+    EXPECT_EQ(r.codebook, data);
+    EXPECT_EQ(r.assignment, std::vector<int32_t>{0});
+    EXPECT_EQ(r.distortion, 0.0);
+  }
+}
+
+// Twenty clusters of different spreads, overlapping: no codebook size is natural.
+Clusters mixedClusters() {
+  Clusters c = gaussianClusters(20, 200, 8, 4.0, 0.0, 1.0, 21);
+  Rng rng{22};
+  std::vector<double> spread(20);
+  for (double& s : spread) s = 0.1 + rng.uniform();
+  for (size_t v = 0; v < c.label.size(); ++v)
+    for (size_t i = 0; i < 8; ++i) {
+      float& x = c.data[v * 8 + i];
+      const double centre = c.centre[size_t(c.label[v]) * 8 + i];
+      x = float(centre + (x - centre) * spread[size_t(c.label[v])]);
+    }
+  return c;
+}
+
+TEST(VectorQuantizer, MeetsTheDistortionTargetOnAllVectors) {
+  const Clusters c = mixedClusters();
+  VqOptions options;
+  options.max_codewords = 4096;
+  options.training_vectors = 500;  // a subset: the target holds on all vectors nonetheless
+  VqOptions single;
+  single.max_codewords = 1;
+  const VqResult one = quantize(c.data, 8, single);  // its distortion is the data's variance
+  uint32_t previous = 0;
+  for (double fraction : {2.0, 0.25, 0.0625, 0.015625, 0.004}) {
+    SCOPED_TRACE("target " + std::to_string(fraction) + " × variance");
+    options.target_distortion = fraction * one.distortion;
+    const VqResult r = quantize(c.data, 8, options);
+    expectValidResult(r, c.data, 8);
+    EXPECT_LE(r.distortion, options.target_distortion);
+    EXPECT_GT(r.codewords(), previous) << "a smaller target must need more code vectors";
+    if (fraction > 1) {
+      EXPECT_EQ(r.codewords(), 1u);
+    }
+    previous = r.codewords();
+  }
+}
+
+TEST(VectorQuantizer, StopsAtTheSmallestCodebookMeetingTheTarget) {
+  // Seven tight clusters (σ² = 0.25 per component): seven code vectors meet 0.3, six cannot, and
+  // eight are not needed; doubling would give eight.
+  const Clusters c = gaussianClusters(7, 300, 6, 10.0, 8.0, 0.5, 4);
+  VqOptions options;
+  options.target_distortion = 0.3;
+  for (size_t training : {size_t(16384), size_t(400)}) {
+    options.training_vectors = training;
+    const VqResult r = quantize(c.data, c.dim, options);
+    expectValidResult(r, c.data, c.dim);
+    EXPECT_EQ(r.codewords(), 7u) << "training " << training;
+    EXPECT_LE(r.distortion, 0.3);
+  }
+}
+
+TEST(VectorQuantizer, LessEnergyGetsASmallerCodebook) {
+  // The property distortion-driven map quantisation relies on: higher PCA terms carry less
+  // energy and must get smaller codebooks at the same target by themselves.
+  const Clusters c = mixedClusters();
+  VqOptions options;
+  options.max_codewords = 4096;
+  options.target_distortion = 0.002;
+  const VqResult full = quantize(c.data, 8, options);
+  uint32_t previous = full.codewords();
+  for (float scale : {0.3f, 0.1f}) {
+    std::vector<float> scaled = c.data;
+    for (float& x : scaled) x *= scale;
+    const VqResult r = quantize(scaled, 8, options);
+    expectValidResult(r, scaled, 8);
+    EXPECT_LE(r.distortion, options.target_distortion);
+    EXPECT_LT(r.codewords(), previous) << "scale " << scale;
+    previous = r.codewords();
+  }
+}
+
+TEST(VectorQuantizer, DistortionTargetStopsAtMaxCodewords) {
+  const std::vector<float> data = uniformData(2000, 4, 13);
+  VqOptions options;
+  options.max_codewords = 16;
+  options.target_distortion = 0;  // unreachable with 16 code vectors
+  const VqResult r = quantize(data, 4, options);
+  expectValidResult(r, data, 4);
+  EXPECT_EQ(r.codewords(), 16u);
+  EXPECT_GT(r.distortion, 0.0);
+}
+
+TEST(VectorQuantizer, EmptyCellsAreReseeded) {
+  // A codebook with a code vector far from all data and a duplicate: both cells start empty.
+  const Clusters c = gaussianClusters(3, 100, 4, 10.0, 8.0, 0.5, 8);
+  std::vector<float> codebook(c.centre.begin(), c.centre.end());
+  codebook.insert(codebook.end(), {1000, 1000, 1000, 1000});
+  codebook.insert(codebook.end(), codebook.begin(), codebook.begin() + 4);
+  VqOptions options;
+  options.max_iterations = 20;
+  Result<VqResult> r = refineCodebook(c.data.data(), 300, 4, codebook.data(), 5, options);
+  ASSERT_TRUE(r.isOk()) << r.status().toString();
+  expectValidResult(r.value(), c.data, 4);
+  EXPECT_EQ(r.value().codewords(), 5u);
+  EXPECT_GE(r.value().reseeded_cells, 2);
+  Result<VqResult> three = refineCodebook(c.data.data(), 300, 4, codebook.data(), 3, options);
+  ASSERT_TRUE(three.isOk());
+  EXPECT_LT(r.value().distortion, three.value().distortion) << "re-seeded cells must lower distortion";
+
+  // More code vectors than distinct vectors: the extra ones are dropped, the rest keep order.
+  const std::vector<float> two = {1, 1, 2, 2, 1, 1, 2, 2};
+  const std::vector<float> four = {0, 0, 1, 1, 5, 5, 3, 3};
+  Result<VqResult> dropped = refineCodebook(two.data(), 4, 2, four.data(), 4, options);
+  ASSERT_TRUE(dropped.isOk());
+  expectValidResult(dropped.value(), two, 2);
+  EXPECT_EQ(dropped.value().codewords(), 2u);
+  EXPECT_EQ(dropped.value().distortion, 0.0);
+}
+
+TEST(VectorQuantizer, MoreCodeVectorsThanClustersWithOutliersUsesThemAll) {
+  // Three tight clusters and five far outliers the training subset misses: asking for twelve
+  // code vectors must give twelve, each with vectors.
+  Clusters c = gaussianClusters(3, 1000, 4, 10.0, 8.0, 0.1, 10);
+  for (int o = 0; o < 5; ++o) c.data.insert(c.data.end(), {float(300 + 50 * o), -200, float(7 * o), 90});
+  VqOptions options;
+  options.max_codewords = 12;
+  options.training_vectors = 200;
+  const VqResult r = quantize(c.data, 4, options);
+  expectValidResult(r, c.data, 4);
+  EXPECT_EQ(r.codewords(), 12u);
+}
+
+TEST(VectorQuantizer, RejectsBadInput) {
+  const std::vector<float> good(8, 1.0f);
+  auto expectError = [](const Result<VqResult>& r, const std::string& words) {
+    ASSERT_FALSE(r.isOk()) << "expected an error naming " << words;
+    EXPECT_EQ(r.status().code(), StatusCode::InvalidArgument);
+    EXPECT_NE(r.status().message().find(words), std::string::npos) << r.status().message();
+  };
+  expectError(quantizeVectors(good.data(), 0, 2, {}), "count is 0");
+  expectError(quantizeVectors(good.data(), 4, 0, {}), "dimension is 0");
+  expectError(quantizeVectors(nullptr, 4, 2, {}), "null");
+  std::vector<float> bad = good;
+  bad[7] = std::numeric_limits<float>::quiet_NaN();
+  expectError(quantizeVectors(bad.data(), 4, 2, {}), "vector 3 component 1");
+  bad[7] = std::numeric_limits<float>::infinity();
+  expectError(quantizeVectors(bad.data(), 4, 2, {}), "vector 3 component 1");
+  VqOptions o;
+  o.max_codewords = 0;
+  expectError(quantizeVectors(good.data(), 4, 2, o), "max_codewords");
+  o = {};
+  o.target_distortion = std::numeric_limits<double>::quiet_NaN();
+  expectError(quantizeVectors(good.data(), 4, 2, o), "target_distortion");
+  o.target_distortion = std::numeric_limits<double>::infinity();
+  expectError(quantizeVectors(good.data(), 4, 2, o), "target_distortion");
+  o = {};
+  o.relative_tolerance = -1;
+  expectError(quantizeVectors(good.data(), 4, 2, o), "relative_tolerance");
+  o = {};
+  o.max_iterations = -1;
+  expectError(quantizeVectors(good.data(), 4, 2, o), "max_iterations");
+  o = {};
+  o.training_vectors = 0;
+  expectError(quantizeVectors(good.data(), 4, 2, o), "training_vectors");
+  expectError(refineCodebook(good.data(), 4, 2, good.data(), 0, {}), "code vector count is 0");
+  expectError(refineCodebook(good.data(), 4, 2, bad.data(), 4, {}), "code vector 3 component 1");
+}
+
+// Prints Lloyd iterations per second over all vectors (not a tight assertion: shared
+// machines); sanitizer builds only check that it runs.
+TEST(VectorQuantizer, ReportsLloydThroughput) {
+  struct Case {
+    size_t count, dim;
+    uint32_t codewords;
+  };
+  for (const Case& c : {Case{30000, 63, 256}, Case{5000, 3072, 64}}) {
+    const Clusters data = gaussianClusters(int(c.codewords) * 2, int(c.count / (c.codewords * 2)) + 1, c.dim, 1.0, 0.0, 0.3, 17);
+    const std::vector<float> vectors(data.data.begin(), data.data.begin() + long(c.count * c.dim));
+    double rate[2] = {0, 0};
+    VqResult results[2];
+    for (int t = 0; t < 2; ++t) {
+      VqOptions options;
+      options.max_codewords = c.codewords;
+      options.training_vectors = 4096;
+      options.max_iterations = 5;
+      options.relative_tolerance = 0;
+      options.threads = t == 0 ? 1 : 0;
+      results[t] = quantize(vectors, c.dim, options);
+      ASSERT_GE(results[t].lloyd_iterations, 1);
+      rate[t] = results[t].lloyd_iterations / results[t].lloyd_seconds;
+    }
+    expectBitwiseEqual(results[0], results[1]);
+    std::printf("[ lloyd    ] %zu vectors × %zu, %u code vectors: %.2f it/s on 1 thread, %.2f it/s on %u threads (×%.2f)\n",
+                c.count, c.dim, c.codewords, rate[0], rate[1], std::max(1u, std::thread::hardware_concurrency()),
+                rate[1] / rate[0]);
+  }
+}
+
+}  // namespace
+}  // namespace lfm
