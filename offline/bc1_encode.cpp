@@ -39,11 +39,11 @@ void gatherBlock(const uint8_t* rgba, uint32_t width, uint32_t height, uint32_t 
 // 1/2 interpolation and their rounding to nearest all commute with it. The encoders are not:
 // squish's power iteration starts at grey (1, 1, 1) and stb_dxt's at the bounding-box diagonal,
 // so a block whose colours vary orthogonally to grey (red up while blue goes down, common in
-// PCA maps) gets no axis and decodes up to 255 levels off. Each block is therefore encoded in
-// the mirror image whose variance along grey is largest (averaged over all 8 sign patterns
-// that variance is the trace, so the best holds at least the dominant eigenvalue) and the
-// result mirrored back. Returns bit c set where channel c is complemented; red never is (
-// complementing all three channels gives the same line).
+// PCA maps) gets no axis and decoded up to 255 levels off. So each block is encoded in the
+// mirror image with the largest variance along grey, and the result mirrored back. Over all 8
+// sign patterns s that variance sᵀCs averages to trace(C) ≥ λmax, so the chosen start vector
+// holds at least a third of the dominant direction's variance. Returns bit c set where channel
+// c is complemented; red never is (complementing all three gives the same line).
 unsigned chooseMirror(const uint8_t* block) {
   int64_t sum[3] = {}, cross[3][3] = {};
   for (int t = 0; t < 16; ++t)
@@ -78,8 +78,9 @@ void mirrorEncoded(uint8_t* out, unsigned mask) {
     // 4-colour: 0 ↔ 1 and 2 ↔ 3; 3-colour: 0 ↔ 1 (2 is the symmetric midpoint, 3 unused).
     indices ^= four_colour ? 0x55555555u : ~(indices >> 1) & 0x55555555u;
   }
-  const uint8_t bytes[8] = {uint8_t(e0),      uint8_t(e0 >> 8),       uint8_t(e1),           uint8_t(e1 >> 8),
-                            uint8_t(indices), uint8_t(indices >> 8), uint8_t(indices >> 16), uint8_t(indices >> 24)};
+  const uint8_t bytes[8] = {
+      uint8_t(e0),           uint8_t(e0 >> 8),       uint8_t(e1),           uint8_t(e1 >> 8), uint8_t(indices),
+      uint8_t(indices >> 8), uint8_t(indices >> 16), uint8_t(indices >> 24)};
   std::memcpy(out, bytes, 8);
 }
 
@@ -91,12 +92,8 @@ void encodeBlock(uint8_t* block, uint8_t* out, Bc1Quality quality) {
   // Squish with no metric weighs R, G and B equally: map channels are independent values, not
   // perceptual colour.
   switch (quality) {
-    case Bc1Quality::ClusterFit:
-      squish::Compress(block, out, squish::kDxt1 | squish::kColourClusterFit);
-      break;
-    case Bc1Quality::RangeFit:
-      squish::Compress(block, out, squish::kDxt1 | squish::kColourRangeFit);
-      break;
+    case Bc1Quality::ClusterFit: squish::Compress(block, out, squish::kDxt1 | squish::kColourClusterFit); break;
+    case Bc1Quality::RangeFit: squish::Compress(block, out, squish::kDxt1 | squish::kColourRangeFit); break;
     case Bc1Quality::StbDxt:
       // stb_dxt never leaves index 3 in the 3-colour mode (it swaps endpoints into the 4-colour
       // mode), so its blocks are valid BC1_RGB.
@@ -236,7 +233,8 @@ TileOutcome compressTile(const Atlas& atlas, const ScaleBias& term, Bc1Quality q
                          unsigned threads, std::vector<uint8_t>& blocks) {
   TileOutcome out;
   const TileRect r = tileRect(atlas, index);
-  const std::vector<float> values = decodeTile(atlas, r, atlas.tile_scale_bias.empty() ? term : atlas.tile_scale_bias[index]);
+  const std::vector<float> values =
+      decodeTile(atlas, r, atlas.tile_scale_bias.empty() ? term : atlas.tile_scale_bias[index]);
   for (float v : values)
     if (!std::isfinite(v)) {
       out.status = invalidArgument("compressAtlasBc1: tile " + std::to_string(index) + " has a non-finite value");
@@ -248,7 +246,8 @@ TileOutcome compressTile(const Atlas& atlas, const ScaleBias& term, Bc1Quality q
       out.status = invalidArgument("compressAtlasBc1: tile " + std::to_string(index) + " range overflows float");
       return out;
     }
-  const std::vector<uint8_t> tile_blocks = encodeBc1(quantiseTile(values, out.sb).data(), r.width, r.height, quality, threads);
+  const std::vector<uint8_t> tile_blocks =
+      encodeBc1(quantiseTile(values, out.sb).data(), r.width, r.height, quality, threads);
   const uint32_t columns = atlas.width / 4, bw = r.width / 4;
   for (uint32_t by = 0; by < r.height / 4; ++by)
     std::memcpy(&blocks[(size_t(r.y0 / 4 + by) * columns + r.x0 / 4) * kBlockBytes],
@@ -257,7 +256,8 @@ TileOutcome compressTile(const Atlas& atlas, const ScaleBias& term, Bc1Quality q
   for (size_t c = 0; c < 3; ++c) refitChannel(decoded, values, c, out.sb);
   for (size_t i = 0; i < values.size(); ++i) {
     const size_t c = i % 3;
-    const double e = std::abs(double(float(decoded[i / 3 * 4 + c]) / 255.0f * out.sb.scale[c] + out.sb.bias[c]) - values[i]);
+    const double e =
+        std::abs(double(float(decoded[i / 3 * 4 + c]) / 255.0f * out.sb.scale[c] + out.sb.bias[c]) - values[i]);
     out.squared_error += e * e;
     out.max_error = std::max(out.max_error, e);
     out.peak = std::max(out.peak, std::abs(double(values[i])));
@@ -309,7 +309,7 @@ Result<Atlas> compressAtlasBc1(const Atlas& atlas, const ScaleBias& term, Bc1Qua
   }
   const double samples = double(atlas.tile_count) * atlas.tile_width * atlas.tile_height * 3;
   total.rms = std::sqrt(squared_error / samples);
-  total.psnr_db = total.rms == 0 ? kPsnrCapDb
+  total.psnr_db = total.rms == 0    ? kPsnrCapDb
                   : total.peak == 0 ? 0.0
                                     : std::min(kPsnrCapDb, 20 * std::log10(total.peak / total.rms));
   if (stats) *stats = total;

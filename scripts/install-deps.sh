@@ -13,7 +13,8 @@ packages=(
   libglfw3-dev libglm-dev xvfb
   # converter (offline); openimageio-tools because OpenImageIO's CMake config checks its tools exist
   libtinygltf-dev libopenimageio-dev openimageio-tools libembree-dev libmeshoptimizer-dev libeigen3-dev libcgal-dev libsquish-dev libstb-dev
-  # tests and fuzzing
+  # tests and fuzzing; python3 formats scripts/table62.sh output
+  python3
   libgtest-dev clang-14 libclang-rt-14-dev libfuzzer-14-dev
 )
 

@@ -251,3 +251,37 @@ TEST(HostileInput, RandomMutationsNeverCrashAndAcceptedModelsAreConsistent) {
 }
 
 }  // namespace
+
+// The BC1 atlas of the sample file (a VQ+BC1 file's kind of chunk: BC1 blocks, then a per-tile
+// scale/bias table): cut inside its texels or its table, or damaged and resealed, it is refused
+// with the chunk named.
+TEST(HostileInput, CompressedAtlasChunksTruncatedOrCorruptedAreRejected) {
+  const std::vector<uint8_t> file = lfm::test::bytesOf(lfm::makeSampleLfm());
+  std::vector<lfm::test::RawChunk> atlases;
+  for (const lfm::test::RawChunk& c : lfm::test::rawChunks(file))
+    if (c.type == kTagAtlas) atlases.push_back(c);
+  ASSERT_EQ(atlases.size(), 3u);
+  const lfm::test::RawChunk bc1 = atlases[1];  // 32 × 32 BC1 (64 blocks), 16 tiles with scale/bias
+  const uint64_t texels = bc1.offset + 64, table = texels + 64 * 8;
+  ASSERT_EQ(table + 16 * 24, bc1.offset + bc1.size);
+  for (const uint64_t cut : {texels + 5, table - 1, table + 30, bc1.offset + bc1.size - 4}) {
+    // The chunk's size shrinks to the cut, checksums resealed: only the layout can catch it.
+    std::vector<uint8_t> truncated = file;
+    lfm::test::patchU64(truncated, bc1.entry_offset + 8 + 8, cut - bc1.offset);  // the entry's size field
+    lfm::test::resealChecksums(truncated);
+    lfm::Result<lfm::LfmFile> r = lfm::readLfm(truncated);
+    ASSERT_FALSE(r.isOk()) << "cut at " << cut;
+    EXPECT_NE(r.status().message().find("ATLS"), std::string::npos) << r.status().message();
+  }
+  std::vector<uint8_t> flipped = file;
+  flipped[texels + 3] ^= 0x10;  // one BC1 endpoint bit: only the checksum sees it
+  lfm::Result<lfm::LfmFile> r = lfm::readLfm(flipped);
+  ASSERT_FALSE(r.isOk());
+  EXPECT_NE(r.status().message().find("ATLS"), std::string::npos) << r.status().message();
+  std::vector<uint8_t> nan_scale = file;
+  lfm::test::patchU32(nan_scale, table + 24 * 5, 0x7FC00000u);  // tile 5's red scale = NaN
+  lfm::test::resealChecksums(nan_scale);
+  r = lfm::readLfm(nan_scale);
+  ASSERT_FALSE(r.isOk());
+  EXPECT_NE(r.status().message().find("scale/bias"), std::string::npos) << r.status().message();
+}
