@@ -122,37 +122,44 @@ VertexCorners vertexCorners(const Geometry& geometry) {
   return vc;
 }
 
-// ‖Σ_k u_k v_kᵀ − Σ_k u'_k v'_kᵀ‖² for one vertex and channel, as trace(XᵀX · YᵀY) with
-// X = [U, −U'] and Y = [V, V'] (2K columns), from Gram matrices in double.
+// ‖Σ_k u_k v_kᵀ − Σ_k u'_k v'_kᵀ‖² for one vertex and channel, as ‖X Yᵀ‖² = trace(XᵀX · YᵀY)
+// with X = [U − U', U'] and Y = [V, V − V'] (2K columns; X Yᵀ = U Vᵀ − U' V'ᵀ). Built from the
+// differences, the form has no cancellation of large terms: equal maps give exactly 0.
 double vertexTermEnergy(const Geometry& geometry, const LightFieldMaps& a, const LightFieldMaps& b,
                         const VertexCorners& vc, uint32_t vertex) {
   const int k_count = a.term_count;
   const int s_values = surfaceNodeCount(a.surface_resolution), n2 = a.view_resolution * a.view_resolution;
   const uint32_t triangles = geometry.triangleCount(), vertices = geometry.vertexCount();
+  auto surface = [&](const LightFieldMaps& m, int k, uint32_t corner, int p, int c) {
+    const int32_t id = m.surface_map[size_t(k) * triangles * 3 + corner];
+    return id < 0 ? 0.0 : double(m.surface_texels[(size_t(id) * s_values + p) * 3 + c]);
+  };
+  auto view = [&](const LightFieldMaps& m, int k, int q, int c) {
+    const int32_t id = m.view_map[size_t(k) * vertices + vertex];
+    return id < 0 ? 0.0 : double(m.view_texels[(size_t(id) * n2 + q) * 3 + c]);
+  };
   double energy = 0;
+  Eigen::MatrixXd x(s_values, 2 * k_count), y(n2, 2 * k_count);
   for (int c = 0; c < 3; ++c) {
-    Eigen::MatrixXd gram_u = Eigen::MatrixXd::Zero(2 * k_count, 2 * k_count);
-    Eigen::MatrixXd gram_v = Eigen::MatrixXd::Zero(2 * k_count, 2 * k_count);
-    Eigen::MatrixXd x(s_values, 2 * k_count), y(n2, 2 * k_count);
+    Eigen::MatrixXd gram_x = Eigen::MatrixXd::Zero(2 * k_count, 2 * k_count);
     for (uint32_t i = vc.offsets[vertex]; i < vc.offsets[vertex + 1]; ++i) {
       const uint32_t corner = vc.corners[i];
       for (int k = 0; k < k_count; ++k)
-        for (int side = 0; side < 2; ++side) {
-          const LightFieldMaps& m = side == 0 ? a : b;
-          const int32_t id = m.surface_map[size_t(k) * triangles * 3 + corner];
-          for (int p = 0; p < s_values; ++p)
-            x(p, side * k_count + k) = id < 0 ? 0.0 : (side ? -1.0 : 1.0) * m.surface_texels[(size_t(id) * s_values + p) * 3 + c];
+        for (int p = 0; p < s_values; ++p) {
+          const double ub = surface(b, k, corner, p, c);
+          x(p, k) = surface(a, k, corner, p, c) - ub;
+          x(p, k_count + k) = ub;
         }
-      gram_u += x.transpose() * x;
+      gram_x += x.transpose() * x;
     }
     for (int k = 0; k < k_count; ++k)
-      for (int side = 0; side < 2; ++side) {
-        const LightFieldMaps& m = side == 0 ? a : b;
-        const int32_t id = m.view_map[size_t(k) * vertices + vertex];
-        for (int p = 0; p < n2; ++p) y(p, side * k_count + k) = id < 0 ? 0.0 : m.view_texels[(size_t(id) * n2 + p) * 3 + c];
+      for (int q = 0; q < n2; ++q) {
+        const double va = view(a, k, q, c);
+        y(q, k) = va;
+        y(q, k_count + k) = va - view(b, k, q, c);
       }
-    gram_v = y.transpose() * y;
-    energy += (gram_u.cwiseProduct(gram_v)).sum();  // trace(G_u · G_v), both symmetric
+    const Eigen::MatrixXd gram_y = y.transpose() * y;
+    energy += gram_x.cwiseProduct(gram_y).sum();  // trace(G_x · G_y), both symmetric
   }
   return std::max(energy, 0.0);
 }

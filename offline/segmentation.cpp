@@ -29,9 +29,10 @@ Status validateInput(const Geometry& geometry, const SegmentationOptions& option
   if (geometry.indices.empty() || geometry.indices.size() % 3 != 0)
     return fail("indices.size() is " + std::to_string(geometry.indices.size()) +
                 ", expected a positive multiple of 3 (at least one triangle)");
-  if (geometry.indices.size() / 3 > kMaxTriangles || geometry.positions.size() / 3 > 0xFFFFFFFFu)
-    return fail("mesh too large: " + std::to_string(geometry.indices.size() / 3) + " triangles, expected at most " +
-                std::to_string(kMaxTriangles));
+  if (geometry.indices.size() / 3 > kMaxTriangles || geometry.positions.size() / 3 > kNone)
+    return fail("mesh too large: " + std::to_string(geometry.indices.size() / 3) + " triangles, " +
+                std::to_string(geometry.positions.size() / 3) + " vertices, expected at most " +
+                std::to_string(kMaxTriangles) + " and " + std::to_string(kNone));
   for (size_t i = 0; i < geometry.positions.size(); ++i)
     if (!std::isfinite(geometry.positions[i]))
       return fail("positions[" + std::to_string(i) + "] is not finite, expected a finite coordinate");
@@ -43,11 +44,11 @@ Status validateInput(const Geometry& geometry, const SegmentationOptions& option
   return Status::ok();
 }
 
-// Triangles meeting at each undirected edge. All triangles on a non-manifold edge are mutual
-// neighbours; growth expands a group once per segment, so a fin of k triangles costs O(k) there.
+// Triangles meeting at each undirected edge ("group"); all triangles on a non-manifold edge are
+// mutual neighbours.
 struct EdgeGroups {
   std::vector<uint32_t> start;      // group g holds triangles[start[g] .. start[g + 1])
-  std::vector<uint32_t> triangles;  // ascending within a group
+  std::vector<uint32_t> triangles;  // ascending within a group (growth reorders them as it drops used ones)
   std::vector<uint32_t> of_corner;  // #T×3: group of edge (corner c, c + 1); kNone if degenerate or repeated
 };
 
@@ -64,9 +65,9 @@ EdgeGroups groupTrianglesByEdge(const std::vector<uint32_t>& indices) {
   groups.triangles.reserve(edges.size());
   for (size_t i = 0; i < edges.size(); ++i) {
     const bool same_edge = i > 0 && edges[i].first == edges[i - 1].first;
-    if (!same_edge) groups.start.push_back(uint32_t(groups.triangles.size()));
     // A triangle with a repeated index, e.g. (a, b, a), lists edge ab twice; keep it once.
-    else if (edges[i].second / 3 == edges[i - 1].second / 3) continue;
+    if (same_edge && edges[i].second / 3 == edges[i - 1].second / 3) continue;
+    if (!same_edge) groups.start.push_back(uint32_t(groups.triangles.size()));
     groups.triangles.push_back(edges[i].second / 3);
     groups.of_corner[edges[i].second] = uint32_t(groups.start.size() - 1);
   }
@@ -161,8 +162,10 @@ class CentroidTree {
     node.lo.fill(std::numeric_limits<double>::infinity());
     node.hi.fill(-std::numeric_limits<double>::infinity());
     for (uint32_t i = begin; i < end; ++i)
-      for (int k = 0; k < 3; ++k)
-        node.lo[k] = std::min(node.lo[k], centroids_[ids_[i]][k]), node.hi[k] = std::max(node.hi[k], centroids_[ids_[i]][k]);
+      for (int k = 0; k < 3; ++k) {
+        const double x = centroids_[ids_[i]][k];
+        node.lo[k] = std::min(node.lo[k], x), node.hi[k] = std::max(node.hi[k], x);
+      }
     node.begin = begin, node.end = end, node.left = node.right = kNone, node.parent = parent, node.alive = end - begin;
     const uint32_t index = uint32_t(nodes_.size());
     nodes_.push_back(node);
@@ -197,9 +200,10 @@ class CentroidTree {
     if (node.alive == 0 || boxDistance2(node, p) > best_d) return;  // equal distance: may hold a lower index
     if (node.left == kNone) {
       for (uint32_t i = node.begin; i < node.end; ++i) {
-        const uint32_t t = ids_[i];
-        const double d = taken[t] ? best_d : distance2(centroids_[t], p);
-        if (!taken[t] && (d < best_d || (d == best_d && t < best))) best_d = d, best = t;
+        if (const uint32_t t = ids_[i]; !taken[t]) {
+          const double d = distance2(centroids_[t], p);
+          if (d < best_d || (d == best_d && t < best)) best_d = d, best = t;
+        }
       }
       return;
     }
@@ -214,33 +218,44 @@ class CentroidTree {
   std::vector<Node> nodes_;        // root first
 };
 
-// Breadth-first growth of one segment at a time. Per-element stamps (segment number + 1) mark what
-// the current segment has queued, expanded or uses, so nothing is cleared between segments.
+// Breadth-first growth of one segment at a time. The queue holds edges, not triangles: an edge's
+// triangles are tried when the edge comes up, so a full segment stops without scanning the rest.
+// Per-element stamps (segment number + 1) mark what the current segment has queued or uses, so
+// nothing is cleared between segments.
+//
+// Cost stays O(T) over all segments even on an edge shared by k triangles (a hostile fan):
+// - both ends of a queued edge are in the segment, so each triangle on it needs at most one new
+//   vertex and fits while there is room for one: a scan rejects nothing until the room is 0;
+// - with no room left, a triangle fits only if its third vertex is already in; ordinary edges
+//   (≤ 2 triangles) are still scanned for those, non-manifold ones no longer, else every segment
+//   reaching a fan would rescan all k triangles to reject them;
+// - used triangles are dropped from an edge's list as scans meet them, so later segments skip them.
 struct Growth {
   const std::vector<uint32_t>& indices;
-  const EdgeGroups& groups;
+  EdgeGroups groups;
+  std::vector<uint32_t> live_end;  // per group: used triangles are swapped past it
   const std::vector<uint32_t>& component;
   const std::vector<Point>& centroids;
   SegmentationOptions options;
   std::vector<uint8_t> taken;
-  std::vector<uint32_t> queued, group_seen, vertex_seen;
+  std::vector<uint32_t> group_seen, vertex_seen;
   std::vector<uint32_t> left_in_component;  // untaken triangles per component root
   std::optional<CentroidTree> tree;         // only needed when there are several components
   std::vector<uint32_t> order;              // taken triangles, segment after segment
-  std::vector<uint32_t> queue;
+  std::vector<uint32_t> edge_queue;         // edge groups of the current segment, breadth first
   uint32_t stamp = 0, triangles = 0, vertices = 0;
   Point sum{};
 
-  Growth(const Geometry& geometry, const EdgeGroups& edge_groups, const std::vector<uint32_t>& components,
+  Growth(const Geometry& geometry, EdgeGroups edge_groups, const std::vector<uint32_t>& components,
          const std::vector<Point>& triangle_centroids, const SegmentationOptions& segmentation_options)
       : indices(geometry.indices),
-        groups(edge_groups),
+        groups(std::move(edge_groups)),
+        live_end(groups.start.begin() + 1, groups.start.end()),
         component(components),
         centroids(triangle_centroids),
         options(segmentation_options),
         taken(components.size(), 0),
-        queued(components.size(), 0),
-        group_seen(edge_groups.start.size(), 0),
+        group_seen(groups.start.size(), 0),
         vertex_seen(geometry.vertexCount(), 0),
         left_in_component(components.size(), 0) {
     for (uint32_t root : component) ++left_in_component[root];
@@ -252,7 +267,8 @@ struct Growth {
 
   uint32_t newVertices(uint32_t t) const {
     const uint32_t a = indices[3 * t], b = indices[3 * t + 1], c = indices[3 * t + 2];
-    return (vertex_seen[a] != stamp) + (vertex_seen[b] != stamp && b != a) + (vertex_seen[c] != stamp && c != a && c != b);
+    return (vertex_seen[a] != stamp) + (vertex_seen[b] != stamp && b != a) +
+           (vertex_seen[c] != stamp && c != a && c != b);
   }
 
   bool fits(uint32_t t) const {
@@ -268,42 +284,45 @@ struct Growth {
     order.push_back(t);
     --left_in_component[component[t]];
     if (tree) tree->remove(t);
+    for (int k = 0; k < 3; ++k)
+      if (const uint32_t g = groups.of_corner[3 * t + k]; g != kNone && group_seen[g] != stamp)
+        group_seen[g] = stamp, edge_queue.push_back(g);
   }
 
-  void queueNeighbours(uint32_t t) {
-    for (int k = 0; k < 3; ++k) {
-      const uint32_t g = groups.of_corner[3 * t + k];
-      if (g == kNone || group_seen[g] == stamp) continue;
-      group_seen[g] = stamp;
-      for (uint32_t i = groups.start[g]; i < groups.start[g + 1]; ++i) {
-        const uint32_t u = groups.triangles[i];
-        if (!taken[u] && queued[u] != stamp) queued[u] = stamp, queue.push_back(u);
+  void tryEdgeNeighbours(uint32_t g) {
+    const bool non_manifold = groups.start[g + 1] - groups.start[g] > 2;
+    for (uint32_t i = groups.start[g]; i < live_end[g] && triangles < options.max_triangles;) {
+      if (non_manifold && vertices == options.max_vertices) return;
+      const uint32_t u = groups.triangles[i];
+      if (taken[u]) {
+        groups.triangles[i] = groups.triangles[--live_end[g]];
+        continue;
       }
+      if (fits(u)) take(u);
+      ++i;
     }
   }
 
   // Grows a segment from seed; returns its triangle count (≥ 1: any triangle fits an empty segment).
   uint32_t growSegment(uint32_t seed) {
     ++stamp, triangles = 0, vertices = 0, sum = Point{0, 0, 0};
-    queue.assign(1, seed);
-    queued[seed] = stamp;
+    edge_queue.clear();
+    take(seed);
     uint32_t piece = seed;  // where growth last (re)started; its component decides continuation
     for (size_t head = 0;;) {
-      // A candidate that does not fit now never will: its missing vertices only get scarcer.
-      while (head < queue.size() && triangles < options.max_triangles)
-        if (const uint32_t t = queue[head++]; fits(t)) take(t), queueNeighbours(t);
+      while (head < edge_queue.size() && triangles < options.max_triangles) tryEdgeNeighbours(edge_queue[head++]);
       if (triangles == options.max_triangles || order.size() == taken.size() || left_in_component[component[piece]] > 0)
         return triangles;
       const Point centre = {sum[0] / triangles, sum[1] / triangles, sum[2] / triangles};
       piece = tree->nearest(centre, taken);  // other components are left, so there are several
       if (!fits(piece)) return triangles;
-      queued[piece] = stamp;
-      queue.push_back(piece);
+      take(piece);
     }
   }
 };
 
-SegmentedMesh assembleSegments(const Geometry& geometry, std::vector<uint32_t> order, const std::vector<uint32_t>& sizes) {
+SegmentedMesh assembleSegments(const Geometry& geometry, std::vector<uint32_t> order,
+                               const std::vector<uint32_t>& sizes) {
   SegmentedMesh out;
   out.geometry.position_quantization_bits = geometry.position_quantization_bits;
   out.geometry.indices.reserve(geometry.indices.size());
@@ -342,12 +361,12 @@ SegmentedMesh assembleSegments(const Geometry& geometry, std::vector<uint32_t> o
 Result<SegmentedMesh> segmentMesh(const Geometry& geometry, const SegmentationOptions& options) {
   LFM_RETURN_IF_ERROR(validateInput(geometry, options));
   const uint32_t triangle_count = geometry.triangleCount();
-  const EdgeGroups groups = groupTrianglesByEdge(geometry.indices);
+  EdgeGroups groups = groupTrianglesByEdge(geometry.indices);
   const std::vector<uint32_t> component = labelComponents(groups, triangle_count);
   const std::vector<Point> centroids = computeCentroids(geometry);
   const std::vector<uint32_t> seeds = sortAlongLongestAxis(centroids);
 
-  Growth growth(geometry, groups, component, centroids, options);
+  Growth growth(geometry, std::move(groups), component, centroids, options);
   std::vector<uint32_t> sizes;
   for (size_t next = 0; growth.order.size() < triangle_count; ++next)
     if (!growth.taken[seeds[next]]) sizes.push_back(growth.growSegment(seeds[next]));

@@ -243,8 +243,11 @@ TEST(CompressMaps, BuildsEveryConfigurationAndWritesTheAskedOneFirst) {
     } else {
       EXPECT_GT(c.compression_energy, 0.0) << c.name;
     }
+    // Independent uniform noise in [−2, 2] is BC1's worst case (about 16 dB, bc1_encode_test);
+    // here the figure only has to be reported and sane. BC1's accuracy is tested there.
     if (c.bc1) {
-      EXPECT_GT(c.bc1_median_psnr_db, 20.0) << c.name;
+      EXPECT_GT(c.bc1_median_psnr_db, 12.0) << c.name;
+      EXPECT_LT(c.bc1_median_psnr_db, 40.0) << c.name;
     }
   }
   auto config = [&](const char* name) {

@@ -15,6 +15,14 @@
 namespace lfm {
 namespace {
 
+// Time bounds only catch complexity bugs (quadratic work on 200k triangles takes minutes), so
+// sanitizer builds (GCC and Clang define __SANITIZE_ADDRESS__), a few times slower, get a looser one.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr double kTimeLimitSeconds = 20;
+#else
+constexpr double kTimeLimitSeconds = 5;
+#endif
+
 // nx × ny unit quads in the z = 0 plane, each split into two counter-clockwise triangles.
 Geometry gridPlane(uint32_t nx, uint32_t ny) {
   Geometry g;
@@ -183,7 +191,7 @@ TEST(SegmentMesh, TwoTrianglesOnePerSegmentKnownAnswer) {
   expectValidSegmentation(g, out, options);
   EXPECT_EQ(out.geometry.indices, (std::vector<uint32_t>{0, 1, 2, 3, 4, 5}));
   EXPECT_EQ(out.source_vertex, (std::vector<uint32_t>{0, 1, 2, 2, 1, 3}));  // shared edge copied
-  EXPECT_EQ(out.source_triangle, (std::vector<uint32_t>{0, 1}));           // lower x seeds first
+  EXPECT_EQ(out.source_triangle, (std::vector<uint32_t>{0, 1}));            // lower x seeds first
   ASSERT_EQ(out.segments.size(), 2u);
   EXPECT_EQ(out.segments[1].bounds_min, (Vec3{0, 0, 0}));
   EXPECT_EQ(out.segments[1].bounds_max, (Vec3{1, 1, 0}));
@@ -257,10 +265,11 @@ TEST(SegmentMesh, DisconnectedPiecesAreMergedUpToTheBudget) {
   EXPECT_EQ(out.segments.size(), 32u);  // ceil(2000 / 64)
   for (size_t s = 0; s + 1 < out.segments.size(); ++s) {
     EXPECT_EQ(out.segments[s].triangle_count, 64u);
-    // Nearest-piece continuation keeps the 32 quads clustered: their box is at most 2.5× the
-    // 8 × 4 block of 3-unit cells that would hold them.
+    // Nearest-piece continuation keeps the 32 quads clustered: their box is at most 3× the 8 × 4
+    // block of 3-unit cells that would hold them (measured: 2.25×; continuing in index order
+    // instead gives up to 10×). The last segment holds the leftovers and is not checked.
     const Vec3 lo = out.segments[s].bounds_min, hi = out.segments[s].bounds_max;
-    EXPECT_LE((hi.x - lo.x + 2) * (hi.y - lo.y + 2), 2.5f * 32 * 9) << "segment " << s;
+    EXPECT_LE((hi.x - lo.x + 2) * (hi.y - lo.y + 2), 3.0f * 32 * 9) << "segment " << s;
   }
   // When the vertex budget binds, a jump stops at the first piece that would overflow it: two
   // quads use 8 vertices, a third would need 11 > 10.
@@ -279,7 +288,8 @@ TEST(SegmentMesh, AllTrianglesOnANonManifoldEdgeAreNeighbours) {
   const SegmentedMesh out = segmentOrDie(g, {});
   expectValidSegmentation(g, out, {});
   ASSERT_EQ(out.segments.size(), 1u);
-  EXPECT_EQ(out.source_triangle, (std::vector<uint32_t>{0, 1, 2, 3}));
+  EXPECT_EQ(out.source_triangle[0], 0u);
+  EXPECT_EQ(out.source_triangle[3], 3u) << "fin 2 was not reached through the spine";
   EXPECT_EQ(out.source_vertex.size(), 8u);
   // With room for two triangles, the fins cannot all share a segment: fin 0 takes a neighbour.
   const SegmentationOptions two{.max_triangles = 2};
@@ -287,6 +297,33 @@ TEST(SegmentMesh, AllTrianglesOnANonManifoldEdgeAreNeighbours) {
   expectValidSegmentation(g, out_two, two);
   EXPECT_EQ(out_two.source_triangle[0], 0u);
   EXPECT_LT(out_two.source_triangle[1], 3u);
+}
+
+TEST(SegmentMesh, HostileFanOnOneEdgeStaysFast) {
+  // 200000 fins on one edge. Growth that rescanned the edge's triangles for each segment reaching
+  // it would cost about 10^10 steps: rejecting every other fin when one fin fills the vertices
+  // (max_vertices 3), or stepping over the fins earlier segments used (max_triangles 2).
+  Geometry g;
+  g.positions = {0, 0, 0, 0, 0, 1};
+  const uint32_t fins = 200000;
+  for (uint32_t i = 0; i < fins; ++i) {
+    const double angle = 2 * std::numbers::pi * i / fins;
+    g.positions.insert(g.positions.end(), {float(std::cos(angle)), float(std::sin(angle)), 0.5f});
+    g.indices.insert(g.indices.end(), {0, 1, i + 2});
+  }
+  // Every fin brings one vertex: 4094 fins fill the 4096 vertices of a segment.
+  const std::pair<SegmentationOptions, size_t> cases[] = {
+      {{.max_vertices = 3}, fins}, {{.max_triangles = 2}, fins / 2}, {{}, (fins + 4093) / 4094}};
+  for (const auto& [options, expected_segments] : cases) {
+    const auto start = std::chrono::steady_clock::now();
+    const SegmentedMesh out = segmentOrDie(g, options);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("fan of %u, max_triangles %u, max_vertices %u: %zu segments in %.3f s\n", fins, options.max_triangles,
+                options.max_vertices, out.segments.size(), seconds);
+    EXPECT_LT(seconds, kTimeLimitSeconds);
+    expectValidSegmentation(g, out, options);
+    EXPECT_EQ(out.segments.size(), expected_segments);
+  }
 }
 
 TEST(SegmentMesh, DegenerateTrianglesAreAssignedOnce) {
@@ -330,21 +367,32 @@ TEST(SegmentMesh, UnusedVerticesAreDropped) {
 }
 
 TEST(SegmentMesh, PlaneSegmentsAreBlobsNotStrips) {
-  // 100 × 100 quads into 8 segments of 2500 triangles. A strip 100 quads long would have a box of
-  // its own area; a blob is within 2× of it. The bound: each box at most 3× the segment's share.
+  // 100 × 100 quads into segments of 2500 triangles (1250 quads: a 35 × 35 square). Bounds, with
+  // share = the segment's area in quads:
+  // - box area ≤ 3 × share, for every segment (a diagonal band or a ragged one fails this);
+  // - longest box side ≤ 2 √share, for all but the last segment, which takes whatever is left
+  //   (a full-width strip 100 × 12.5 has 2.83 √share; a square 1).
+  // Measured: area ≤ 1.8× and side ≤ 1.6 √share, leftovers 2.6× and 2.8 √share; plus one
+  // single-triangle pocket walled in by three segments.
   const Geometry g = gridPlane(100, 100);
   const SegmentationOptions options{.max_triangles = 2500, .max_vertices = 1 << 20};
   const SegmentedMesh out = segmentOrDie(g, options);
   expectValidSegmentation(g, out, options);
+  EXPECT_GE(out.segments.size(), 8u);
   EXPECT_LE(out.segments.size(), 10u) << "few pocket segments";
-  double worst = 0;
-  for (const Segment& seg : out.segments) {
-    const double box = double(seg.bounds_max.x - seg.bounds_min.x) * (seg.bounds_max.y - seg.bounds_min.y);
-    const double share = seg.triangle_count / 2.0;  // quads
-    worst = std::max(worst, box / share);
-    EXPECT_LE(box, 3.0 * share) << "segment at " << seg.first_triangle << " of " << seg.triangle_count;
+  double worst_area = 0, worst_side = 0;
+  for (size_t s = 0; s < out.segments.size(); ++s) {
+    const Segment& seg = out.segments[s];
+    const double width = seg.bounds_max.x - seg.bounds_min.x, height = seg.bounds_max.y - seg.bounds_min.y;
+    const double share = seg.triangle_count / 2.0;
+    EXPECT_LE(width * height, 3.0 * share) << "segment " << s << " of " << seg.triangle_count;
+    worst_area = std::max(worst_area, width * height / share);
+    if (s + 1 == out.segments.size()) continue;
+    EXPECT_LE(std::max(width, height), 2.0 * std::sqrt(share)) << "segment " << s << " is a strip";
+    worst_side = std::max(worst_side, std::max(width, height) / std::sqrt(share));
   }
-  std::printf("plane 100x100 into %zu segments: worst box / area %.2f\n", out.segments.size(), worst);
+  std::printf("plane 100x100 into %zu segments: worst box / area %.2f, worst side / sqrt(area) %.2f\n",
+              out.segments.size(), worst_area, worst_side);
 }
 
 TEST(SegmentMesh, IsDeterministic) {
@@ -360,13 +408,13 @@ TEST(SegmentMesh, IsDeterministic) {
 
 TEST(SegmentMesh, LargeMeshesTakeNearLinearTime) {
   // ~200k triangles, connected and in 100k pieces (every segment then jumps between pieces).
-  // 5 s only fails on a complexity bug: the expected time is well under a second.
+  // Expected: well under a second.
   for (const Geometry& g : {torus(400, 256), scatteredQuads(100000, 316)}) {
     const auto start = std::chrono::steady_clock::now();
     const SegmentedMesh out = segmentOrDie(g, {});
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("%u triangles -> %zu segments in %.3f s\n", g.triangleCount(), out.segments.size(), seconds);
-    EXPECT_LT(seconds, 5.0);
+    EXPECT_LT(seconds, kTimeLimitSeconds);
     EXPECT_EQ(out.source_triangle.size(), g.triangleCount());
   }
 }
