@@ -13,10 +13,10 @@
 namespace lfm {
 namespace {
 
-constexpr size_t kBlockVectors = 256;  // vectors per distance GEMM; fixed, so results ignore the thread count
+constexpr size_t kBlockVectors = 256;   // vectors per distance GEMM; fixed, so results ignore the thread count
 constexpr int kTrainingIterations = 6;  // Lloyd iterations on the training set after each growth round
-constexpr int kPowerIterations = 8;     // for a cell's principal direction; a split needs no more precision
-constexpr int kMaxGrowthRounds = 64;    // over all vectors; each round at least meets its prediction, so 1–2 suffice
+constexpr int kPowerIterations = 6;     // for a cell's principal direction; a split needs no more precision
+constexpr int kMaxGrowthRounds = 64;    // over all vectors, a bound only: a distortion-driven round meets its target
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 struct VectorSet {  // count × dim row-major floats, not owned
@@ -96,7 +96,8 @@ Cells cellMembers(const std::vector<int32_t>& assignment, size_t codewords) {
 template <typename Fn>
 void forEachBlock(const Context& ctx, Fn&& fn) {
   const size_t blocks = (ctx.vs.count + kBlockVectors - 1) / kBlockVectors;
-  parallelFor(blocks, ctx.threads, [&](size_t b) { fn(b * kBlockVectors, std::min(ctx.vs.count, (b + 1) * kBlockVectors)); });
+  parallelFor(blocks, ctx.threads,
+              [&](size_t b) { fn(b * kBlockVectors, std::min(ctx.vs.count, (b + 1) * kBlockVectors)); });
 }
 
 void refreshErrors(const Context& ctx, Quantization& q) {
@@ -115,16 +116,17 @@ void assignBlock(const Context& ctx, const Eigen::Map<const Eigen::MatrixXf>& co
   const size_t dim = ctx.vs.dim, n = last - first, k_count = size_t(codes.cols());
   Eigen::MatrixXf x(static_cast<Eigen::Index>(dim), static_cast<Eigen::Index>(n));
   for (size_t j = 0; j < n; ++j)
-    for (size_t i = 0; i < dim; ++i) x(Eigen::Index(i), Eigen::Index(j)) = ctx.vs.row(first + j)[i] - ctx.mean[i];
-  const Eigen::MatrixXf dots = codes.transpose() * x;  // K × n
+    for (size_t i = 0; i < dim; ++i) x.data()[j * dim + i] = ctx.vs.row(first + j)[i] - ctx.mean[i];
+  const Eigen::MatrixXf dots = codes.transpose() * x;  // K × n, column-major
   const Eigen::VectorXf norms = x.colwise().squaredNorm().transpose();
   std::vector<double> approx(k_count), slack(k_count);
   for (size_t j = 0; j < n; ++j) {
     const size_t v = first + j;
+    const double norm = norms.data()[j];
     double upper = kInf;
     for (size_t k = 0; k < k_count; ++k) {
-      approx[k] = double(norms[Eigen::Index(j)]) - 2.0 * dots(Eigen::Index(k), Eigen::Index(j)) + code_norms[Eigen::Index(k)];
-      slack[k] = gamma * (double(norms[Eigen::Index(j)]) + code_norms[Eigen::Index(k)]);
+      approx[k] = norm - 2.0 * dots.data()[j * k_count + k] + code_norms.data()[k];
+      slack[k] = gamma * (norm + code_norms.data()[k]);
       upper = std::min(upper, approx[k] + slack[k]);
     }
     // Leave the current cell only for a strictly smaller exact distance (or an equal one at a
@@ -170,6 +172,10 @@ std::vector<size_t> cellSizes(const Quantization& q, size_t codewords) {
   return sizes;
 }
 
+size_t firstEmptyCell(const std::vector<size_t>& sizes) {  // sizes.size() when none
+  return size_t(std::find(sizes.begin(), sizes.end(), 0) - sizes.begin());
+}
+
 // Gives each empty cell the vector now worst represented (largest exact error, lowest index on
 // ties) and every vector closer to it than to its own code vector. Left dead, a cell would waste
 // a code vector for good; the worst vector is where one lowers distortion most. A cell stays
@@ -177,12 +183,12 @@ std::vector<size_t> cellSizes(const Quantization& q, size_t codewords) {
 int reseedEmptyCells(const Context& ctx, Quantization& q) {
   const size_t dim = ctx.vs.dim, k_count = codewordCount(q, dim);
   std::vector<size_t> sizes = cellSizes(q, k_count);
-  if (std::find(sizes.begin(), sizes.end(), 0) == sizes.end()) return 0;
+  if (firstEmptyCell(sizes) == k_count) return 0;
   refreshErrors(ctx, q);
   int reseeded = 0;
   // Taking vectors over can empty another cell; distortion falls strictly each time, so this ends.
   for (size_t attempt = 0; attempt < 2 * k_count; ++attempt) {
-    const size_t empty = size_t(std::find(sizes.begin(), sizes.end(), 0) - sizes.begin());
+    const size_t empty = firstEmptyCell(sizes);
     if (empty == k_count) break;
     const size_t worst = size_t(std::max_element(q.error.begin(), q.error.end()) - q.error.begin());
     if (q.error[worst] == 0) break;
@@ -207,64 +213,54 @@ double lloydIteration(Context& ctx, Quantization& q) {
 }
 
 struct CellSplit {
-  double gain = 0;              // drop in summed squared error; 0 = the cell cannot be split
+  double gain = 0;               // drop in summed squared error; 0 = the cell cannot be split
   std::vector<float> low, high;  // code vectors of the two halves
   std::vector<uint8_t> in_high;  // per member
   std::vector<double> error;     // per member, to its half's code vector
 };
 
-// Cuts a cell through its mean across its principal direction (power iteration started at its
-// farthest member). That is where 2-means would cut an elongated or two-cluster cell, where a
-// ± perturbation of the code vector cuts along an arbitrary direction and relies on Lloyd to fix it.
+// Cuts a cell through its mean across its principal direction (power iteration, in float:
+// only a direction, started at the member farthest from the mean). That is where 2-means would
+// cut an elongated or two-cluster cell; a ± perturbation of the code vector cuts along an
+// arbitrary direction and leaves Lloyd to repair it.
 CellSplit splitCell(const VectorSet& vs, const size_t* members, size_t n, double cell_error) {
-  const size_t dim = vs.dim;
-  const std::vector<float> mean_f = meanVector(vs, members, n);
-  const std::vector<double> mean(mean_f.begin(), mean_f.end());
-  auto deviation = [&](size_t m, size_t i) { return double(vs.row(members[m])[i]) - mean[i]; };
-  auto project = [&](size_t m, const std::vector<double>& dir) {
-    double p = 0;
-    for (size_t i = 0; i < dim; ++i) p += deviation(m, i) * dir[i];
-    return p;
-  };
+  using Vec = Eigen::VectorXf;
+  const Eigen::Index dim = Eigen::Index(vs.dim);
+  const std::vector<float> mean_vector = meanVector(vs, members, n);
+  const Eigen::Map<const Vec> mean(mean_vector.data(), dim);
+  auto member = [&](size_t m) { return Eigen::Map<const Vec>(vs.row(members[m]), dim); };
+  CellSplit split;
   size_t far = 0;
-  double far_distance = 0;
+  float far_distance = 0;
   for (size_t m = 0; m < n; ++m) {
-    double d = 0;
-    for (size_t i = 0; i < dim; ++i) d += deviation(m, i) * deviation(m, i);
+    const float d = (member(m) - mean).squaredNorm();
     if (d > far_distance) far = m, far_distance = d;
   }
-  CellSplit split;
   if (far_distance == 0) return split;  // all members equal
-  std::vector<double> dir(dim);
-  for (size_t i = 0; i < dim; ++i) dir[i] = deviation(far, i);
+  Vec dir = (member(far) - mean).normalized(), next(dim);
   for (int it = 0; it < kPowerIterations; ++it) {
-    std::vector<double> next(dim, 0.0);
-    for (size_t m = 0; m < n; ++m) {
-      const double p = project(m, dir);
-      for (size_t i = 0; i < dim; ++i) next[i] += p * deviation(m, i);
-    }
-    const double norm = std::sqrt(std::inner_product(next.begin(), next.end(), next.begin(), 0.0));
-    if (!(norm > 0)) break;
-    for (size_t i = 0; i < dim; ++i) dir[i] = next[i] / norm;
+    next.setZero();
+    for (size_t m = 0; m < n; ++m) next.noalias() += ((member(m) - mean).dot(dir)) * (member(m) - mean);
+    const float norm = next.norm();
+    if (!(norm > 0) || !std::isfinite(norm)) break;
+    dir = next / norm;
   }
-  std::vector<double> proj(n);
-  for (size_t m = 0; m < n; ++m) proj[m] = project(m, dir);
+  std::vector<float> proj(n);
+  for (size_t m = 0; m < n; ++m) proj[m] = (member(m) - mean).dot(dir);
   const auto [lo, hi] = std::minmax_element(proj.begin(), proj.end());
-  const double cut = (*lo < 0 && *hi > 0) ? 0.0 : 0.5 * (*lo + *hi);  // the mean, unless rounding put it outside
-  std::vector<size_t> low_members, high_members;
+  const float cut = (*lo < 0 && *hi > 0) ? 0.0f : 0.5f * (*lo + *hi);  // the mean, unless rounding put it outside
+  std::vector<size_t> halves[2];
   split.in_high.resize(n);
-  for (size_t m = 0; m < n; ++m) {
-    split.in_high[m] = proj[m] > cut;
-    (split.in_high[m] ? high_members : low_members).push_back(members[m]);
-  }
-  if (low_members.empty() || high_members.empty()) return split;
-  split.low = meanVector(vs, low_members.data(), low_members.size());
-  split.high = meanVector(vs, high_members.data(), high_members.size());
+  for (size_t m = 0; m < n; ++m) halves[split.in_high[m] = proj[m] > cut].push_back(members[m]);
+  if (halves[0].empty() || halves[1].empty()) return split;
+  split.low = meanVector(vs, halves[0].data(), halves[0].size());
+  split.high = meanVector(vs, halves[1].data(), halves[1].size());
   split.error.resize(n);
-  double sum = 0;
+  double total = 0;
   for (size_t m = 0; m < n; ++m)
-    sum += split.error[m] = squaredDistance(vs.row(members[m]), (split.in_high[m] ? split.high : split.low).data(), dim);
-  split.gain = std::max(0.0, cell_error - sum);
+    total += split.error[m] =
+        squaredDistance(vs.row(members[m]), (split.in_high[m] ? split.high : split.low).data(), vs.dim);
+  split.gain = std::max(0.0, cell_error - total);
   return split;
 }
 
@@ -355,8 +351,7 @@ void lloydOverAll(Context& ctx, Quantization& q, const VqOptions& options, bool 
         break;
       }
       const std::vector<size_t> sizes = cellSizes(q, codewordCount(q, ctx.vs.dim));
-      const bool has_empty = std::find(sizes.begin(), sizes.end(), 0) != sizes.end();
-      const bool converged = sum - next <= options.relative_tolerance * sum && !has_empty;
+      const bool converged = sum - next <= options.relative_tolerance * sum && firstEmptyCell(sizes) == sizes.size();
       sum = next;
       result.distortion_history.push_back(sum * scale);
       ++result.lloyd_iterations;
@@ -371,48 +366,32 @@ void lloydOverAll(Context& ctx, Quantization& q, const VqOptions& options, bool 
   result.distortion = sum * scale;
 }
 
-// Drops code vectors no vector uses (left only when re-seeding had nothing to offer them or the
-// iterations ran out) and renumbers the rest in order.
-void dropEmptyCells(Quantization& q, size_t dim) {
-  const std::vector<size_t> sizes = cellSizes(q, codewordCount(q, dim));
-  std::vector<int32_t> renumber(sizes.size(), -1);
-  std::vector<float> kept;
-  for (size_t k = 0; k < sizes.size(); ++k) {
-    if (sizes[k] == 0) continue;
-    renumber[k] = int32_t(kept.size() / dim);
-    kept.insert(kept.end(), q.codebook.begin() + std::ptrdiff_t(k * dim), q.codebook.begin() + std::ptrdiff_t((k + 1) * dim));
-  }
-  for (int32_t& a : q.assignment) a = renumber[size_t(a)];
-  q.codebook = std::move(kept);
-}
-
 Status validate(const char* who, const float* data, size_t count, size_t dimension, const char* what) {
-  const std::string prefix = std::string(who) + ": ";
-  if (count == 0) return invalidArgument(prefix + what + " count is 0, expected at least 1");
-  if (dimension == 0) return invalidArgument(prefix + "dimension is 0, expected at least 1");
+  auto fail = [&](const std::string& message) { return invalidArgument(std::string(who) + ": " + message); };
+  if (count == 0) return fail(std::string(what) + " count is 0, expected at least 1");
+  if (dimension == 0) return fail("dimension is 0, expected at least 1");
   if (count > std::numeric_limits<size_t>::max() / dimension / sizeof(float))
-    return invalidArgument(prefix + what + " count × dimension overflows");
-  if (!data) return invalidArgument(prefix + what + " is null, expected count × dimension floats");
+    return fail("count × dimension overflows");
+  if (!data) return fail(std::string(what) + "s are null, expected count × dimension floats");
   for (size_t i = 0; i < count * dimension; ++i)
     if (!std::isfinite(data[i]))
-      return invalidArgument(prefix + what + " " + std::to_string(i / dimension) + " component " +
-                             std::to_string(i % dimension) + " is " + std::to_string(data[i]) + ", expected finite");
+      return fail(std::string(what) + " " + std::to_string(i / dimension) + " component " +
+                  std::to_string(i % dimension) + " is " + std::to_string(data[i]) + ", expected finite");
   return Status::ok();
 }
 
 Status validateOptions(const char* who, const VqOptions& o) {
-  const std::string prefix = std::string(who) + ": ";
+  auto fail = [&](const char* field, const std::string& value, const char* expected) {
+    return invalidArgument(std::string(who) + ": " + field + " is " + value + ", expected " + expected);
+  };
   if (o.max_codewords == 0 || o.max_codewords > uint32_t(std::numeric_limits<int32_t>::max()))
-    return invalidArgument(prefix + "max_codewords is " + std::to_string(o.max_codewords) + ", expected 1 … 2147483647");
+    return fail("max_codewords", std::to_string(o.max_codewords), "1 … 2147483647");
   if (!std::isfinite(o.target_distortion))
-    return invalidArgument(prefix + "target_distortion is " + std::to_string(o.target_distortion) +
-                           ", expected a finite value (< 0 for none)");
-  if (o.training_vectors == 0) return invalidArgument(prefix + "training_vectors is 0, expected at least 1");
-  if (o.max_iterations < 0)
-    return invalidArgument(prefix + "max_iterations is " + std::to_string(o.max_iterations) + ", expected ≥ 0");
+    return fail("target_distortion", std::to_string(o.target_distortion), "a finite value (< 0 for none)");
+  if (o.training_vectors == 0) return fail("training_vectors", "0", "at least 1");
+  if (o.max_iterations < 0) return fail("max_iterations", std::to_string(o.max_iterations), "≥ 0");
   if (!(o.relative_tolerance >= 0) || !std::isfinite(o.relative_tolerance))
-    return invalidArgument(prefix + "relative_tolerance is " + std::to_string(o.relative_tolerance) +
-                           ", expected a finite value ≥ 0");
+    return fail("relative_tolerance", std::to_string(o.relative_tolerance), "a finite value ≥ 0");
   return Status::ok();
 }
 
@@ -429,10 +408,18 @@ std::vector<float> trainingSubset(const VectorSet& vs, size_t wanted, uint64_t s
   return rows;
 }
 
+// Drops code vectors no vector uses (left only when re-seeding had nothing to offer them or the
+// iterations ran out), keeping the rest in order, and fills in the result.
 VqResult finish(Quantization& q, size_t dim, VqResult result, int reseeded) {
-  dropEmptyCells(q, dim);
+  const std::vector<size_t> sizes = cellSizes(q, codewordCount(q, dim));
+  std::vector<int32_t> renumber(sizes.size(), -1);
+  for (size_t k = 0; k < sizes.size(); ++k) {
+    if (sizes[k] == 0) continue;
+    renumber[k] = int32_t(result.codebook.size() / dim);
+    result.codebook.insert(result.codebook.end(), &q.codebook[k * dim], &q.codebook[k * dim] + dim);
+  }
+  for (int32_t& a : q.assignment) a = renumber[size_t(a)];
   result.dimension = dim;
-  result.codebook = std::move(q.codebook);
   result.assignment = std::move(q.assignment);
   result.reseeded_cells = reseeded;
   return result;
@@ -463,7 +450,7 @@ Result<VqResult> refineCodebook(const float* vectors, size_t count, size_t dimen
   LFM_RETURN_IF_ERROR(validate("refineCodebook", vectors, count, dimension, "vector"));
   LFM_RETURN_IF_ERROR(validate("refineCodebook", codebook, codewords, dimension, "code vector"));
   VqOptions fixed = options;
-  fixed.max_codewords = std::max(codewords, 1u);  // only validated; refinement never grows
+  fixed.max_codewords = codewords;  // only validated: refinement never grows
   LFM_RETURN_IF_ERROR(validateOptions("refineCodebook", fixed));
   Context ctx = makeContext({vectors, count, dimension}, options.threads);
   Quantization q;

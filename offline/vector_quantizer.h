@@ -15,18 +15,21 @@ namespace lfm {
 
 struct VqOptions {
   // The codebook never has more code vectors than this (1 … 2³¹ − 1), nor more than the input
-  // has distinct vectors. Without a target it has exactly min(max_codewords, distinct vectors).
+  // has distinct vectors. Without a target it has min(max_codewords, distinct vectors) (fewer
+  // only when max_iterations is 0, or runs out with a cell still empty).
   uint32_t max_codewords = 256;
   // Distortion-driven mode when ≥ 0: the codebook grows (by splitting the cells whose split
   // lowers the error most) only while the mean squared error per vector component is above
   // this, so it ends near the smallest codebook that meets it. Met on all vectors, not only the
-  // training subset, unless max_codewords stops the growth. < 0: grow to max_codewords.
+  // training subset, unless max_codewords stops the growth (or max_iterations is 0).
+  // < 0: grow to max_codewords.
   double target_distortion = -1;
   // Vectors the split initialisation runs on (a seeded random subset; all when fewer). ≥ 1.
   size_t training_vectors = 16384;
-  // Generalised Lloyd iterations over all vectors (≥ 0), per growth round: the codebook grows
-  // again over all vectors only when Lloyd converges short of its goal (distortion-driven mode
-  // above the target, or fewer distinct vectors in the training subset than max_codewords).
+  // Generalised Lloyd iterations over all vectors (≥ 0) per growth round. When they end
+  // (converged or run out) short of the goal — above the target, or below max_codewords because
+  // the training subset lacked distinct vectors — the codebook grows over all vectors and Lloyd
+  // runs again. 0: the initial assignment only, no growth over all vectors.
   int max_iterations = 30;
   // Stop when an iteration lowers distortion by at most this fraction (≥ 0).
   double relative_tolerance = 1e-4;
@@ -43,15 +46,15 @@ struct VqResult {
   // increasing); lloyd_iterations + 1 entries, the last equal to distortion.
   std::vector<double> distortion_history;
   int lloyd_iterations = 0;
-  double lloyd_seconds = 0;  // wall time of the Lloyd iterations over all vectors
+  double lloyd_seconds = 0;  // wall time of the Lloyd iterations (and growth) over all vectors
   int reseeded_cells = 0;    // empty cells given a new code vector, training included (diagnostic)
 
   uint32_t codewords() const { return dimension ? uint32_t(codebook.size() / dimension) : 0; }
 };
 
 // vectors: count × dimension floats, row-major, all finite. Each vector is assigned its nearest
-// code vector by exact squared distance (ties: lowest index), so after the last iteration the
-// assignment is a nearest-neighbour partition. Deterministic for a given seed, whatever the
+// code vector by squared distance evaluated in double (ties: lowest index), so the final
+// assignment is a nearest-neighbour partition of the final codebook. Deterministic for a given seed, whatever the
 // thread count. Errors (InvalidArgument): count or dimension 0, a non-finite value,
 // max_codewords 0, options out of range or non-finite.
 Result<VqResult> quantizeVectors(const float* vectors, size_t count, size_t dimension, const VqOptions& options);

@@ -1,6 +1,6 @@
-// Hand-run benchmark of quantizeVectors (not built by CMake): total and Lloyd time for the sizes
-// map quantisation sees. Build, e.g.:
-//   g++ -O2 -std=c++20 -I. -isystem /usr/include/eigen3 tests/bench/vq_bench.cpp \
+// Hand-run benchmark of quantizeVectors (not built by CMake): total and Lloyd time for sizes
+// map quantisation sees, on one thread and on all. Build from the repository root, e.g.
+//   g++ -O2 -std=c++20 -I. -isystem /usr/include/eigen3 tests/bench/vq_bench.cpp
 //       build/offline/liblfm_compress.a build/lfmformat/liblfmformat.a -lpthread -o vq_bench
 #include <chrono>
 #include <cmath>
@@ -25,7 +25,8 @@ std::vector<float> clusteredData(size_t count, size_t dim, size_t clusters, uint
   for (float& c : centres) c = float(double(splitMix64(seed) >> 11) * 0x1p-52 - 1.0);
   for (size_t v = 0; v < count; ++v)
     for (size_t i = 0; i < dim; ++i)
-      data[v * dim + i] = centres[(v % clusters) * dim + i] + float(double(splitMix64(seed) >> 11) * 0x1p-53 - 0.5) * 0.6f;
+      data[v * dim + i] =
+          centres[(v % clusters) * dim + i] + float(double(splitMix64(seed) >> 11) * 0x1p-53 - 0.5) * 0.6f;
   return data;
 }
 
@@ -43,10 +44,11 @@ void run(size_t count, size_t dim, uint32_t codewords, double target, unsigned t
     std::exit(1);
   }
   const lfm::VqResult& v = r.value();
-  std::printf("%6zu × %4zu  K %4u (asked %4u, target %g)  threads %u: total %.2f s, Lloyd %d it in %.2f s (%.2f it/s), "
-              "distortion %.5g\n",
-              count, dim, v.codewords(), codewords, target, threads, total, v.lloyd_iterations, v.lloyd_seconds,
-              v.lloyd_iterations / v.lloyd_seconds, v.distortion);
+  std::printf(
+      "%6zu × %4zu  K %4u (asked %4u, target %g)  threads %u: total %.2f s, Lloyd %d it in %.2f s (%.2f it/s), "
+      "distortion %.5g\n",
+      count, dim, v.codewords(), codewords, target, threads, total, v.lloyd_iterations, v.lloyd_seconds,
+      v.lloyd_iterations / v.lloyd_seconds, v.distortion);
 }
 
 }  // namespace

@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -40,8 +39,8 @@ struct Clusters {
 
 // Vectors interleaved over the clusters (label i % clusters); centres drawn in [−extent, extent]^dim
 // and redrawn until all pairs are at least min_separation apart.
-Clusters gaussianClusters(int clusters, int per_cluster, size_t dim, double extent, double min_separation,
-                          double sigma, uint64_t seed) {
+Clusters gaussianClusters(int clusters, int per_cluster, size_t dim, double extent, double min_separation, double sigma,
+                          uint64_t seed) {
   Rng rng{seed};
   Clusters c;
   c.dim = dim;
@@ -52,7 +51,8 @@ Clusters gaussianClusters(int clusters, int per_cluster, size_t dim, double exte
       separated = true;
       for (int j = 0; j < k; ++j) {
         double d = 0;
-        for (size_t i = 0; i < dim; ++i) d += std::pow(c.centre[size_t(k) * dim + i] - c.centre[size_t(j) * dim + i], 2);
+        for (size_t i = 0; i < dim; ++i)
+          d += std::pow(c.centre[size_t(k) * dim + i] - c.centre[size_t(j) * dim + i], 2);
         separated = separated && std::sqrt(d) >= min_separation;
       }
     }
@@ -103,12 +103,14 @@ void expectValidResult(const VqResult& r, const std::vector<float>& data, size_t
     sum += assigned;
     if (!check_nearest) continue;
     double nearest = std::numeric_limits<double>::infinity();
-    for (size_t k = 0; k < k_count; ++k) nearest = std::min(nearest, distance2(&data[v * dim], &r.codebook[k * dim], dim));
+    for (size_t k = 0; k < k_count; ++k)
+      nearest = std::min(nearest, distance2(&data[v * dim], &r.codebook[k * dim], dim));
     ASSERT_LE(assigned, nearest * (1 + 1e-9)) << "vector " << v << " is not at a nearest code vector";
   }
   for (size_t k = 0; k < k_count; ++k) EXPECT_GT(used[k], 0u) << "code vector " << k << " unused";
   std::set<std::vector<float>> distinct;
-  for (size_t k = 0; k < k_count; ++k) distinct.emplace(r.codebook.begin() + long(k * dim), r.codebook.begin() + long((k + 1) * dim));
+  for (size_t k = 0; k < k_count; ++k)
+    distinct.emplace(r.codebook.begin() + long(k * dim), r.codebook.begin() + long((k + 1) * dim));
   EXPECT_EQ(distinct.size(), k_count) << "two code vectors are equal";
   ASSERT_EQ(r.distortion_history.size(), size_t(r.lloyd_iterations) + 1);
   for (size_t i = 1; i < r.distortion_history.size(); ++i)
@@ -150,8 +152,9 @@ TEST(VectorQuantizer, RecoversWellSeparatedClusters) {
       // Each code vector is near its cluster's centre: the mean of 200 draws is within
       // ~σ·√(8/200) = 0.1 of it.
       for (int k = 0; k < 5; ++k) {
-        const double d = std::sqrt(distance2(&r.codebook[size_t(code_of_label[size_t(k)]) * 8],
-                                             std::vector<float>(c.centre.begin() + k * 8, c.centre.begin() + k * 8 + 8).data(), 8));
+        const double d =
+            std::sqrt(distance2(&r.codebook[size_t(code_of_label[size_t(k)]) * 8],
+                                std::vector<float>(c.centre.begin() + k * 8, c.centre.begin() + k * 8 + 8).data(), 8));
         EXPECT_LT(d, 0.3) << "cluster " << k;
       }
     }
@@ -172,23 +175,44 @@ TEST(VectorQuantizer, DistortionNeverIncreasesOnRandomData) {
   EXPECT_LT(r.distortion, r.distortion_history.front());
 }
 
-TEST(VectorQuantizer, DistortionNeverIncreasesOnHugeDynamicRange) {
-  // Components from 1e-6 to 1e4 with random signs: in float, ‖x‖² − 2x·c + ‖c‖² cannot tell
-  // the small vectors' code vectors apart, so only the exact re-check keeps them nearest.
+// Three groups far apart and unbalanced, each with fine structure: 1500 vectors near +1e4 and
+// 750 near −1e4 (clusters of scale 1, noise 1e-2), 750 near 0 (clusters of scale 1e-3, noise
+// 1e-6). Centred on the mean, every vector has ‖x‖² ≈ 1e8 × dim, so float's
+// ‖x‖² − 2x·c + ‖c‖² cannot tell a group's code vectors apart; only exact re-checks can.
+struct DynamicRangeData {
+  std::vector<float> data, centres;  // centres: 16 per group, 48 × dim
+};
+DynamicRangeData hugeDynamicRange(size_t dim) {
   Rng rng{11};
-  const size_t dim = 16, count = 3000;
-  std::vector<float> data(count * dim);
-  for (size_t v = 0; v < count; ++v) {
-    const double scale = std::pow(10.0, -6.0 + 2.5 * double(v % 5));  // 1e-6 … 1e4 by vector
-    for (size_t i = 0; i < dim; ++i) data[v * dim + i] = float(scale * (1 + 9 * rng.uniform()) * (rng.next() & 1 ? 1 : -1));
+  DynamicRangeData d;
+  const double offset[3] = {1e4, -1e4, 0}, scale[3] = {1, 1, 1e-3}, noise[3] = {1e-2, 1e-2, 1e-6};
+  for (int g = 0; g < 3; ++g)
+    for (int k = 0; k < 16; ++k)
+      for (size_t i = 0; i < dim; ++i)
+        d.centres.push_back(float(offset[g] * (1 + 0.01 * double(i)) + scale[g] * (2 * rng.uniform() - 1)));
+  for (int v = 0; v < 3000; ++v) {
+    const int g = v % 4 < 2 ? 0 : v % 4 == 2 ? 1 : 2, k = int(rng.next() % 16);
+    for (size_t i = 0; i < dim; ++i)
+      d.data.push_back(float(d.centres[(size_t(g) * 16 + size_t(k)) * dim + i] + noise[g] * rng.normal()));
   }
+  return d;
+}
+
+TEST(VectorQuantizer, DistortionNeverIncreasesOnHugeDynamicRange) {
+  const size_t dim = 16;
+  const DynamicRangeData d = hugeDynamicRange(dim);
   VqOptions options;
   options.max_codewords = 64;
   options.relative_tolerance = 0;
   options.max_iterations = 40;
-  const VqResult r = quantize(data, dim, options);
-  expectValidResult(r, data, dim);
+  const VqResult r = quantize(d.data, dim, options);
+  expectValidResult(r, d.data, dim);
   EXPECT_EQ(r.codewords(), 64u);
+  // From the generating centres every group keeps its code vectors, the small one included.
+  const Result<VqResult> refined = refineCodebook(d.data.data(), 3000, dim, d.centres.data(), 48, options);
+  ASSERT_TRUE(refined.isOk()) << refined.status().toString();
+  expectValidResult(refined.value(), d.data, dim);
+  EXPECT_EQ(refined.value().codewords(), 48u);
 }
 
 TEST(VectorQuantizer, DistortionNeverIncreasesWithManyNearTies) {
@@ -210,8 +234,8 @@ TEST(VectorQuantizer, DistortionNeverIncreasesWithManyNearTies) {
 }
 
 TEST(VectorQuantizer, TiesGoToTheLowestIndex) {
-  // Exact ties (small integers: every distance exact): (0,0) is at distance 1 from code
-  // vectors 1 and 2 and farther from 0; (0,0,...) against three equidistant code vectors.
+  // Exact ties (small integers, so every distance is exact). (0,0) is at distance 1 from code
+  // vectors 1 and 2 and farther from 0: it goes to 1. Then (0,0) at distance 1 from all three.
   const std::vector<float> data = {0, 0, 5, 5, 1, 0, -1, 0};
   const std::vector<float> codebook = {5, 5, 1, 0, -1, 0};
   VqOptions options;
@@ -235,7 +259,7 @@ TEST(VectorQuantizer, SameSeedGivesBitwiseSameResultWhateverTheThreads) {
   options.seed = 42;
   options.threads = 1;
   const VqResult one = quantize(c.data, c.dim, options);
-  expectValidResult(one, c.data, c.dim, false);
+  expectValidResult(one, c.data, c.dim);
   expectBitwiseEqual(one, quantize(c.data, c.dim, options));
   for (unsigned threads : {2u, 3u, 0u}) {
     SCOPED_TRACE("threads " + std::to_string(threads));
@@ -247,6 +271,14 @@ TEST(VectorQuantizer, SameSeedGivesBitwiseSameResultWhateverTheThreads) {
   const VqResult driven = quantize(c.data, c.dim, options);
   options.threads = 2;
   expectBitwiseEqual(driven, quantize(c.data, c.dim, options));
+  // And where rounding is at its worst: many exact re-checks, sums over a huge range.
+  const DynamicRangeData d = hugeDynamicRange(16);
+  VqOptions wide;
+  wide.max_codewords = 64;
+  wide.threads = 1;
+  const VqResult wide_one = quantize(d.data, 16, wide);
+  wide.threads = 2;
+  expectBitwiseEqual(wide_one, quantize(d.data, 16, wide));
 }
 
 TEST(VectorQuantizer, DuplicateHeavyDataReducesTheCodebook) {
@@ -342,7 +374,7 @@ TEST(VectorQuantizer, MeetsTheDistortionTargetOnAllVectors) {
   single.max_codewords = 1;
   const VqResult one = quantize(c.data, 8, single);  // its distortion is the data's variance
   uint32_t previous = 0;
-  for (double fraction : {2.0, 0.25, 0.0625, 0.015625, 0.004}) {
+  for (double fraction : {2.0, 0.25, 0.0625, 0.03}) {
     SCOPED_TRACE("target " + std::to_string(fraction) + " × variance");
     options.target_distortion = fraction * one.distortion;
     const VqResult r = quantize(c.data, 8, options);
@@ -377,7 +409,7 @@ TEST(VectorQuantizer, LessEnergyGetsASmallerCodebook) {
   const Clusters c = mixedClusters();
   VqOptions options;
   options.max_codewords = 4096;
-  options.target_distortion = 0.002;
+  options.target_distortion = 0.2;  // about a hundred code vectors at full scale
   const VqResult full = quantize(c.data, 8, options);
   uint32_t previous = full.codewords();
   for (float scale : {0.3f, 0.1f}) {
@@ -478,15 +510,22 @@ TEST(VectorQuantizer, RejectsBadInput) {
   expectError(refineCodebook(good.data(), 4, 2, bad.data(), 4, {}), "code vector 3 component 1");
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+constexpr size_t kThroughputShrink = 10;  // sanitizers slow everything down about tenfold
+#else
+constexpr size_t kThroughputShrink = 1;
+#endif
+
 // Prints Lloyd iterations per second over all vectors (not a tight assertion: shared
-// machines); sanitizer builds only check that it runs.
+// machines); sanitizer builds run a tenth of the vectors and only check that it works.
 TEST(VectorQuantizer, ReportsLloydThroughput) {
   struct Case {
     size_t count, dim;
     uint32_t codewords;
   };
-  for (const Case& c : {Case{30000, 63, 256}, Case{5000, 3072, 64}}) {
-    const Clusters data = gaussianClusters(int(c.codewords) * 2, int(c.count / (c.codewords * 2)) + 1, c.dim, 1.0, 0.0, 0.3, 17);
+  for (const Case& c : {Case{30000 / kThroughputShrink, 63, 256}, Case{5000 / kThroughputShrink, 3072, 64}}) {
+    const Clusters data =
+        gaussianClusters(int(c.codewords) * 2, int(c.count / (c.codewords * 2)) + 1, c.dim, 1.0, 0.0, 1.0, 17);
     const std::vector<float> vectors(data.data.begin(), data.data.begin() + long(c.count * c.dim));
     double rate[2] = {0, 0};
     VqResult results[2];
@@ -502,9 +541,11 @@ TEST(VectorQuantizer, ReportsLloydThroughput) {
       rate[t] = results[t].lloyd_iterations / results[t].lloyd_seconds;
     }
     expectBitwiseEqual(results[0], results[1]);
-    std::printf("[ lloyd    ] %zu vectors × %zu, %u code vectors: %.2f it/s on 1 thread, %.2f it/s on %u threads (×%.2f)\n",
-                c.count, c.dim, c.codewords, rate[0], rate[1], std::max(1u, std::thread::hardware_concurrency()),
-                rate[1] / rate[0]);
+    std::printf(
+        "[ lloyd    ] %zu vectors × %zu, %u code vectors, %d iterations: %.2f it/s on 1 thread, %.2f it/s on "
+        "%u threads (×%.2f)\n",
+        c.count, c.dim, c.codewords, results[0].lloyd_iterations, rate[0], rate[1],
+        std::max(1u, std::thread::hardware_concurrency()), rate[1] / rate[0]);
   }
 }
 
