@@ -205,7 +205,8 @@ double channelError(const std::vector<uint8_t>& rgba, const std::vector<float>& 
 
 // Least-squares scale/bias of channel c for the BC1-decoded values `rgba`: closed-form line
 // fit of v against q / 255. BC1 rarely hits 0 and 255 exactly, so the min/max pair is not the
-// best decode of what was actually stored. Keeps `sb` when degenerate or not strictly better.
+// best decode of what was actually stored. Keeps `sb` when degenerate, not strictly better, or
+// when it would make a non-negative channel decode below 0.
 void refitChannel(const std::vector<uint8_t>& rgba, const std::vector<float>& values, size_t c, ScaleBias& sb) {
   const double n = double(values.size() / 3);
   double sx = 0, sv = 0, sxx = 0, sxv = 0;
@@ -218,6 +219,13 @@ void refitChannel(const std::vector<uint8_t>& rgba, const std::vector<float>& va
   const double slope = (sxv - sx * sv / n) / var;
   const float scale = float(slope), bias = float((sv - slope * sx) / n);
   if (!std::isfinite(scale) || !std::isfinite(bias)) return;
+  // Non-negative maps (NMF factors, radiance) must decode non-negative, as the min/max pair does.
+  double lowest_value = INFINITY, lowest_decoded = INFINITY;
+  for (size_t i = 0; i < values.size() / 3; ++i) {
+    lowest_value = std::min(lowest_value, double(values[i * 3 + c]));
+    lowest_decoded = std::min(lowest_decoded, double(float(rgba[i * 4 + c]) / 255.0f * scale + bias));
+  }
+  if (lowest_value >= 0 && lowest_decoded < 0) return;
   if (channelError(rgba, values, c, scale, bias) < channelError(rgba, values, c, sb.scale[c], sb.bias[c]))
     sb.scale[c] = scale, sb.bias[c] = bias;
 }

@@ -21,11 +21,9 @@ using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-uint32_t alignedTile(int resolution, uint32_t gutter, uint32_t alignment) {
-  uint32_t tile = uint32_t(resolution) + 2 * gutter;
-  while (tile % alignment) tile += 2;
-  return tile;
-}
+// The largest tile a map of this resolution takes in any configuration (BC1 rounds up to whole
+// blocks), so that the segment budget holds whichever is built.
+uint32_t largestTile(int resolution) { return (uint32_t(resolution) + 2 + 3) / 4 * 4; }
 
 // The configurations to build: the one asked for first, then (compare) the other three.
 std::vector<CompressionConfig> configurations(const CompressionOptions& options) {
@@ -86,11 +84,28 @@ Status measureTestViews(const LfmFile& file, const std::vector<CaptureView>& vie
   return Status::ok();
 }
 
+// A mesh within one segment's budget keeps its triangle and vertex order (its .lfm indexes the
+// converter's mesh directly); anything larger is segmented breadth first.
+Result<SegmentedMesh> segmentMeshUnlessItFits(const Geometry& geometry, const SegmentationOptions& options) {
+  if (geometry.triangleCount() > options.max_triangles || geometry.vertexCount() > options.max_vertices)
+    return segmentMesh(geometry, options);
+  SegmentedMesh whole;
+  whole.geometry = geometry;
+  whole.source_triangle.resize(geometry.triangleCount());
+  whole.source_vertex.resize(geometry.vertexCount());
+  for (uint32_t t = 0; t < geometry.triangleCount(); ++t) whole.source_triangle[t] = t;
+  for (uint32_t v = 0; v < geometry.vertexCount(); ++v) whole.source_vertex[v] = v;
+  Segment segment;
+  segment.triangle_count = geometry.triangleCount();
+  whole.segments = {segment};  // bounds are filled in by the packer
+  return whole;
+}
+
 }  // namespace
 
 SegmentBudget segmentBudget(uint32_t max_atlas_size, int surface_resolution, int view_resolution) {
-  const uint64_t surface_columns = max_atlas_size / alignedTile(surface_resolution, 1, 4);
-  const uint64_t view_columns = max_atlas_size / alignedTile(view_resolution, 1, 4);
+  const uint64_t surface_columns = max_atlas_size / largestTile(surface_resolution);
+  const uint64_t view_columns = max_atlas_size / largestTile(view_resolution);
   SegmentBudget budget;
   budget.max_triangles = uint32_t(std::clamp<uint64_t>(surface_columns * surface_columns / 3, 1, 1u << 26));
   budget.max_vertices = uint32_t(std::clamp<uint64_t>(view_columns * view_columns, 3, 1u << 26));
@@ -106,7 +121,7 @@ Result<LfmFile> compressLightFieldMaps(const Geometry& geometry, const std::vect
   SegmentationOptions segmentation;
   segmentation.max_triangles = budget.max_triangles;
   segmentation.max_vertices = budget.max_vertices;
-  LFM_ASSIGN_OR_RETURN(SegmentedMesh segmented, segmentMesh(geometry, segmentation));
+  LFM_ASSIGN_OR_RETURN(SegmentedMesh segmented, segmentMeshUnlessItFits(geometry, segmentation));
   rep.segments = uint32_t(segmented.segments.size());
   rep.vertices_after_segmentation = segmented.geometry.vertexCount();
   rep.max_triangles_per_segment = budget.max_triangles;

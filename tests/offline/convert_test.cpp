@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -12,6 +13,7 @@
 #include "lfmformat/validate.h"
 #include "lfmformat/writer.h"
 #include "offline/cameras_nerf.h"
+#include "offline/image_metrics.h"
 #include "offline/mesh_loader.h"
 #include "offline/reference_decoder.h"
 #include "offline/reference_render.h"
@@ -66,29 +68,12 @@ const SmallCapture& smallCapture() {
   return capture;
 }
 
-// PSNR over the reference's foreground pixels (alpha > 0.5), on sRGB-encoded values clamped to
-// [0, 1] (the 8-bit images a viewer shows), peak 1. Foreground the render misses counts as error.
-double foregroundPsnr(const Image& rendered, const Image& reference) {
-  double sum = 0;
-  size_t count = 0;
-  for (size_t p = 0; p < reference.rgba.size(); p += 4) {
-    if (!(reference.rgba[p + 3] > 0.5f)) continue;
-    for (int c = 0; c < 3; ++c) {
-      const double a = linearToSrgb(std::clamp(rendered.rgba[p + c], 0.0f, 1.0f));
-      const double b = linearToSrgb(std::clamp(reference.rgba[p + c], 0.0f, 1.0f));
-      sum += (a - b) * (a - b);
-    }
-    ++count;
-  }
-  return 10 * std::log10(1.0 / (sum / (3.0 * count)));
-}
-
 double meanViewPsnr(const ReferenceDecoder& decoder, const std::vector<CaptureView>& views, uint32_t terms) {
   double total = 0;
   for (const CaptureView& view : views) {
     Result<Image> image = renderReferenceView(decoder, view.camera, terms);
     EXPECT_TRUE(image.isOk()) << image.status().toString();
-    total += foregroundPsnr(image.value(), view.image);
+    total += foregroundError(image.value(), view.image).psnr_db;
   }
   return total / double(views.size());
 }
@@ -100,7 +85,46 @@ ConvertOptions allTerms(int terms, TermMethod method = TermMethod::Pca) {
   options.max_error = 0;
   options.min_term_gain = 0;
   options.threads = 2;
+  // These tests check the factorisation and the maps as factorised; compression has its own.
+  options.compression.vq = options.compression.bc1 = false;
   return options;
+}
+
+// The default conversion (VQ+BC1) against the same capture converted without compression:
+// what the compression costs in file size and in rendered error on held-out and fitted views.
+TEST(Convert, DefaultCompressionIsVqBc1AndCostsLittleRenderedError) {
+  const SmallCapture& capture = smallCapture();
+  ConvertOptions compressed;
+  compressed.threads = 2;
+  compressed.compression.compare = true;
+  compressed.compression.test_views = &capture.test;
+  ConvertReport report;
+  Result<LfmFile> file = convertCapture(capture.mesh, capture.train, compressed, &report);
+  ASSERT_TRUE(file.isOk()) << file.status().toString();
+  for (const Atlas& a : file.value().atlases) {
+    EXPECT_EQ(a.format, TexelFormat::Bc1Rgb);
+    EXPECT_EQ(a.tile_scale_bias.size(), a.tile_count);
+  }
+  ASSERT_EQ(report.compression.configs.size(), 4u);
+  const CompressionConfig& written = report.compression.configs[0];
+  EXPECT_EQ(written.name, "VQ+BC1");
+  const CompressionConfig& maps = *std::find_if(report.compression.configs.begin(), report.compression.configs.end(),
+                                                [](const CompressionConfig& c) { return c.name == "maps"; });
+  std::printf("maps %llu bytes, test PSNR %.2f dB; VQ+BC1 %llu bytes, test PSNR %.2f dB\n",
+              (unsigned long long)maps.map_texel_bytes, maps.test_psnr_db,
+              (unsigned long long)written.map_texel_bytes, written.test_psnr_db);
+  // Measured 3.9× smaller: this 48-view 64² capture leaves noisy maps (matrix PSNR 39 dB at 3
+  // terms), which the distortion target keeps many code vectors for. Shrinking less than 3× would
+  // mean VQ or BC1 no longer compress.
+  EXPECT_LT(written.map_texel_bytes * 3, maps.map_texel_bytes);
+  // The bound: at most 1.5 dB of rendered PSNR against ground truth for the compression.
+  EXPECT_GE(written.test_psnr_db, maps.test_psnr_db - 1.5);
+  EXPECT_EQ(maps.compression_energy, 0.0);  // RGBA16F keeps the fp16 maps exactly
+
+  // The written file decodes to what the report measured: same PSNR from an independent render.
+  Result<ReferenceDecoder> decoder = ReferenceDecoder::create(file.value());
+  ASSERT_TRUE(decoder.isOk()) << decoder.status().toString();
+  EXPECT_NEAR(meanViewPsnr(decoder.value(), capture.test, decoder.value().termCount()), written.test_psnr_db, 1e-9);
 }
 
 TEST(Convert, ConstantLightFieldDecodesToItsColourEverywhere) {

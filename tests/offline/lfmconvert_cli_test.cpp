@@ -85,7 +85,10 @@ TEST(LfmconvertCli, ConvertsAGeneratedCaptureAndWritesTheReport) {
   EXPECT_EQ(j["errors"]["every_vertex_k_terms"].size(), 3u);
   EXPECT_GT(j["sizes"]["lfm_file_bytes"].get<uint64_t>(), 0u);
   EXPECT_GT(j["sizes"]["resampled_bytes"].get<uint64_t>(), j["sizes"]["map_bytes"].get<uint64_t>());
-  EXPECT_EQ(j["stages"].size(), 6u);
+  // load images, mesh preparation, visibility, resample and factorise, maps, compression, write.
+  EXPECT_EQ(j["stages"].size(), 7u);
+  EXPECT_EQ(j["compression"]["written"], "VQ+BC1");
+  EXPECT_EQ(j["compression"]["configurations"].size(), 1u);
   const nlohmann::json meta = nlohmann::json::parse(file.value().metadata_json);
   EXPECT_EQ(meta["settings"]["terms"], 2);
   EXPECT_FALSE(meta["stats"].contains("stages"));  // timings stay out of the file
