@@ -39,10 +39,10 @@ struct CompressionConfig {
   std::string name;  // "maps", "VQ", "BC1", "VQ+BC1"
   bool vq = false, bc1 = false;
   uint32_t atlases = 0;
-  uint64_t atlas_bytes = 0;        // texels and scale/bias tables, as stored
-  uint64_t map_texel_bytes = 0;    // the maps' own texels at 3 bytes (RGB8), as the dissertation counts
-  uint64_t file_bytes = 0;         // the serialised model without META
-  double compression_energy = 0;   // squared error the compression adds on the vertex matrices
+  uint64_t atlas_bytes = 0;       // texels and scale/bias tables, as stored
+  uint64_t map_texel_bytes = 0;   // the maps' own texels at 3 bytes (RGB8), as the dissertation counts
+  uint64_t file_bytes = 0;        // the serialised model without META
+  double compression_energy = 0;  // squared error the compression adds on the vertex matrices
   double bc1_min_psnr_db = 0, bc1_median_psnr_db = 0;  // per atlas, BC1 against its input atlas
   double test_psnr_db = 0, test_ape = 0;               // rendered against the test views (if any)
   double seconds = 0;                                  // building this configuration (VQ counted once)
@@ -53,7 +53,7 @@ struct CompressionReport {
   uint32_t vertices_after_segmentation = 0;  // with border vertices copied per segment
   uint32_t max_triangles_per_segment = 0, max_vertices_per_segment = 0;
   MapVqReport vq;
-  double entries = 0;                    // vertex-matrix entries the energies are over
+  double entries = 0;                      // vertex-matrix entries the energies are over
   std::vector<CompressionConfig> configs;  // the written one first
 };
 

@@ -38,8 +38,12 @@ nlohmann::json compressionJson(const ConvertReport& r, bool timings) {
   const CompressionReport& c = r.compression;
   nlohmann::json groups = nlohmann::json::array();
   for (const MapVqGroup& g : c.vq.groups) {
-    nlohmann::json j = {{"name", g.name},         {"maps", g.maps}, {"codewords", g.codewords}, {"rms", g.rms},
-                        {"weighted_rms", g.weighted_rms}, {"lloyd_iterations", g.lloyd_iterations}};
+    nlohmann::json j = {{"name", g.name},
+                        {"maps", g.maps},
+                        {"codewords", g.codewords},
+                        {"rms", g.rms},
+                        {"weighted_rms", g.weighted_rms},
+                        {"lloyd_iterations", g.lloyd_iterations}};
     if (timings) {
       j["lloyd_seconds"] = g.lloyd_seconds;
       j["lloyd_iterations_per_second"] = g.lloyd_seconds > 0 ? g.lloyd_iterations / g.lloyd_seconds : 0.0;
@@ -49,18 +53,19 @@ nlohmann::json compressionJson(const ConvertReport& r, bool timings) {
   nlohmann::json configs = nlohmann::json::array();
   for (const CompressionConfig& k : c.configs) {
     const ErrorPoint e = compressedError(r, k);
-    nlohmann::json j = {{"name", k.name},
-                        {"vq", k.vq},
-                        {"bc1", k.bc1},
-                        {"atlases", k.atlases},
-                        {"atlas_bytes", k.atlas_bytes},
-                        {"bytes", k.map_texel_bytes},
-                        {"ratio_resampled", ratio(r.resampled_bytes, k.map_texel_bytes)},
-                        {"ratio_images", ratio(r.input_image_bytes, k.map_texel_bytes)},
-                        {"file_bytes_without_meta", k.file_bytes},
-                        {"ratio_resampled_to_file", ratio(r.resampled_bytes, k.file_bytes)},
-                        {"compression_rms", r.matrix_entries > 0 ? std::sqrt(k.compression_energy / r.matrix_entries) : 0.0},
-                        {"matrix_error", errorJson(e)}};
+    nlohmann::json j = {
+        {"name", k.name},
+        {"vq", k.vq},
+        {"bc1", k.bc1},
+        {"atlases", k.atlases},
+        {"atlas_bytes", k.atlas_bytes},
+        {"bytes", k.map_texel_bytes},
+        {"ratio_resampled", ratio(r.resampled_bytes, k.map_texel_bytes)},
+        {"ratio_images", ratio(r.input_image_bytes, k.map_texel_bytes)},
+        {"file_bytes_without_meta", k.file_bytes},
+        {"ratio_resampled_to_file", ratio(r.resampled_bytes, k.file_bytes)},
+        {"compression_rms", r.matrix_entries > 0 ? std::sqrt(k.compression_energy / r.matrix_entries) : 0.0},
+        {"matrix_error", errorJson(e)}};
     if (k.bc1) j["bc1_atlas_psnr_db"] = {{"min", k.bc1_min_psnr_db}, {"median", k.bc1_median_psnr_db}};
     if (k.test_psnr_db != 0) j["test_views"] = {{"psnr_db", finiteOrZero(k.test_psnr_db)}, {"ape", k.test_ape}};
     if (timings) j["seconds"] = k.seconds;
@@ -70,10 +75,12 @@ nlohmann::json compressionJson(const ConvertReport& r, bool timings) {
           {"vertices_after_segmentation", c.vertices_after_segmentation},
           {"max_triangles_per_segment", c.max_triangles_per_segment},
           {"max_vertices_per_segment", c.max_vertices_per_segment},
-          {"bytes_convention", "bytes: RGB8 map texels without gutters for uncompressed maps (the dissertation's "
-                               "Table 6.2), stored atlas bytes with scale/bias tables for BC1"},
-          {"matrix_error_convention", "factorisation and compression squared errors added over the vertex "
-                                      "light-field matrices (cross term neglected)"},
+          {"bytes_convention",
+           "bytes: RGB8 map texels without gutters for uncompressed maps (the dissertation's "
+           "Table 6.2), stored atlas bytes with scale/bias tables for BC1"},
+          {"matrix_error_convention",
+           "factorisation and compression squared errors added over the vertex "
+           "light-field matrices (cross term neglected)"},
           {"vq_groups", groups},
           {"configurations", configs},
           {"written", c.configs.empty() ? "" : c.configs.front().name}};

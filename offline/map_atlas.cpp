@@ -287,7 +287,7 @@ MapKind mapKind(AtlasUsage usage, const LightFieldMaps& maps, const AtlasOptions
   kind.usage = usage;
   kind.triangular = usage != AtlasUsage::View;
   kind.resolution = uint32_t(kind.triangular ? maps.surface_resolution : maps.view_resolution);
-  kind.pool = usage == AtlasUsage::Diffuse ? &maps.diffuse
+  kind.pool = usage == AtlasUsage::Diffuse   ? &maps.diffuse
               : usage == AtlasUsage::Surface ? &maps.surface_texels
                                              : &maps.view_texels;
   kind.values_per_map =

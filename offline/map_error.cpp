@@ -28,8 +28,8 @@ class PoolReader {
     if (ids[ref.tile] >= 0) return ids[ref.tile];
     if (atlas.tile_width < uint32_t(resolution_) + 2 * atlas.gutter ||
         atlas.tile_height < uint32_t(resolution_) + 2 * atlas.gutter)
-      return invalidData("readLightFieldMaps: atlas " + std::to_string(ref.atlas) + " has tiles too small for maps of " +
-                         std::to_string(resolution_) + " texels");
+      return invalidData("readLightFieldMaps: atlas " + std::to_string(ref.atlas) +
+                         " has tiles too small for maps of " + std::to_string(resolution_) + " texels");
     const ScaleBias& sb = tileScaleBias(atlas, ref.tile, fallback);
     const uint32_t columns = atlas.tileColumns();
     const uint32_t x0 = (ref.tile % columns) * atlas.tile_width + atlas.gutter;
@@ -180,7 +180,8 @@ MapDifference compareMaps(const Geometry& geometry, const LightFieldMaps& a, con
   const size_t s_values = size_t(surfaceNodeCount(a.surface_resolution));
   std::vector<double> per_vertex(vertices, 0.0);
   if (a.term_count > 0)
-    parallelFor(vertices, threads, [&](size_t v) { per_vertex[v] = vertexTermEnergy(geometry, a, b, vc, uint32_t(v)); });
+    parallelFor(vertices, threads,
+                [&](size_t v) { per_vertex[v] = vertexTermEnergy(geometry, a, b, vc, uint32_t(v)); });
   for (uint32_t v = 0; v < vertices; ++v) {
     d.term_energy += per_vertex[v];
     d.entries += double(vc.offsets[v + 1] - vc.offsets[v]) * double(s_values) * n2 * 3;

@@ -26,7 +26,6 @@ struct MapDifference {
 // a and b: maps for the same geometry (same triangles and vertices; pools may differ). A vertex's
 // matrix rows are its ring's corner maps, as the factorisation built them; a missing map (-1)
 // counts as zero. Exact for the term part (Gram matrices in double, no matrix formed).
-MapDifference compareMaps(const Geometry& geometry, const LightFieldMaps& a, const LightFieldMaps& b,
-                          unsigned threads);
+MapDifference compareMaps(const Geometry& geometry, const LightFieldMaps& a, const LightFieldMaps& b, unsigned threads);
 
 }  // namespace lfm

@@ -44,8 +44,8 @@ struct Codebook {
 
 // Quantises one group; `weight_square` converts the maps' squared error into the squared error
 // they contribute to radiance.
-Result<Codebook> quantizeGroup(const std::string& name, const GroupInput& input, size_t dimension,
-                               double weight_square, const MapVqOptions& options, MapVqReport* report) {
+Result<Codebook> quantizeGroup(const std::string& name, const GroupInput& input, size_t dimension, double weight_square,
+                               const MapVqOptions& options, MapVqReport* report) {
   MapVqGroup group;
   group.name = name;
   group.maps = uint32_t(input.map_of_vector.size());
@@ -62,8 +62,8 @@ Result<Codebook> quantizeGroup(const std::string& name, const GroupInput& input,
     // A group that contributes nothing (weight 0) needs a single code vector.
     vq.target_distortion = weight_square > 0 ? options.target_rms * options.target_rms / weight_square : 1e300;
   } else {
-    vq.max_codewords = uint32_t(std::clamp(std::ceil(double(group.maps) / options.ratio), 1.0,
-                                           double(options.max_codewords)));
+    vq.max_codewords =
+        uint32_t(std::clamp(std::ceil(double(group.maps) / options.ratio), 1.0, double(options.max_codewords)));
   }
   LFM_ASSIGN_OR_RETURN(VqResult result, quantizeVectors(input.vectors.data(), group.maps, dimension, vq));
   group.codewords = result.codewords();
@@ -122,8 +122,8 @@ Result<LightFieldMaps> quantizeMaps(const LightFieldMaps& maps, uint32_t triangl
     // Each map's error reaches radiance multiplied by its partner maps.
     const double surface_power = meanSquare(surface_input.vectors), view_power = meanSquare(view_input.vectors);
     const std::string term = std::to_string(k + 1);
-    LFM_ASSIGN_OR_RETURN(Codebook surface_book, quantizeGroup("surface " + term, surface_input, surface_dim,
-                                                              view_power, options, &rep));
+    LFM_ASSIGN_OR_RETURN(Codebook surface_book,
+                         quantizeGroup("surface " + term, surface_input, surface_dim, view_power, options, &rep));
     LFM_ASSIGN_OR_RETURN(Codebook view_book,
                          quantizeGroup("view " + term, view_input, view_dim, surface_power, options, &rep));
     applyCodebook(surface_book, surface_input, surface_dim, &out.surface_texels, surface, surface_ids);

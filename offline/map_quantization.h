@@ -29,10 +29,10 @@ struct MapVqOptions {
 };
 
 struct MapVqGroup {
-  std::string name;      // "diffuse", "surface k", "view k" (k from 1)
-  uint32_t maps = 0;     // distinct maps the group's references use
+  std::string name;   // "diffuse", "surface k", "view k" (k from 1)
+  uint32_t maps = 0;  // distinct maps the group's references use
   uint32_t codewords = 0;
-  double rms = 0;        // RMS quantisation error of the maps themselves
+  double rms = 0;           // RMS quantisation error of the maps themselves
   double weighted_rms = 0;  // the same, as contributed to radiance (what target_rms bounds)
   int lloyd_iterations = 0;
   double lloyd_seconds = 0;

@@ -30,8 +30,7 @@ struct DecodedAtlas {
     const float x0 = std::floor(xs), y0 = std::floor(ys);
     const float fx = xs - x0, fy = ys - y0;
     const int i0 = int(x0), j0 = int(y0);
-    const float *t00 = texel(i0, j0), *t10 = texel(i0 + 1, j0), *t01 = texel(i0, j0 + 1),
-                *t11 = texel(i0 + 1, j0 + 1);
+    const float *t00 = texel(i0, j0), *t10 = texel(i0 + 1, j0), *t01 = texel(i0, j0 + 1), *t11 = texel(i0 + 1, j0 + 1);
     Rgb out;
     for (int c = 0; c < 3; ++c) {
       const float top = t00[c] + fx * (t10[c] - t00[c]);
@@ -183,8 +182,8 @@ Rgb ReferenceDecoder::evaluateTerm(uint32_t triangle, float b1, float b2, const 
     y = std::clamp(y, -1.0f, 1.0f);
     // Step 3.
     const Rgb s = d.atlases[sref.atlas].sample(sref.tile, b1 * surface_scale, b2 * surface_scale, record.surface);
-    const Rgb v = d.atlases[vref.atlas].sample(vref.tile, (x + 1.0f) * view_scale, (y + 1.0f) * view_scale,
-                                               record.view);
+    const Rgb v =
+        d.atlases[vref.atlas].sample(vref.tile, (x + 1.0f) * view_scale, (y + 1.0f) * view_scale, record.view);
     for (int c = 0; c < 3; ++c) sum[c] += s[c] * v[c];
   }
   return sum;

@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 #include <set>
 
 #include "lfmformat/validate.h"
@@ -14,6 +16,7 @@
 #include "offline/map_error.h"
 #include "offline/map_quantization.h"
 #include "offline/map_test_maps.h"
+#include "offline/reference_decoder.h"
 
 namespace lfm {
 namespace {
@@ -174,10 +177,10 @@ TEST(MapQuantization, RatioSetsTheCodebookSizes) {
   MapVqReport report;
   Result<LightFieldMaps> q = quantizeMaps(m, g.triangleCount(), g.vertexCount(), options, &report);
   ASSERT_TRUE(q.isOk()) << q.status().toString();
-  ASSERT_EQ(report.groups.size(), 5u);  // diffuse; surface, view × 2 terms
-  EXPECT_EQ(report.groups[0].codewords, 8u);  // ⌈60 / 8⌉
+  ASSERT_EQ(report.groups.size(), 5u);         // diffuse; surface, view × 2 terms
+  EXPECT_EQ(report.groups[0].codewords, 8u);   // ⌈60 / 8⌉
   EXPECT_EQ(report.groups[1].codewords, 23u);  // ⌈180 / 8⌉
-  EXPECT_EQ(report.groups[2].codewords, 6u);  // ⌈42 / 8⌉
+  EXPECT_EQ(report.groups[2].codewords, 6u);   // ⌈42 / 8⌉
   // The pools are the codebooks, and every reference is in range.
   const size_t surface_dim = size_t(surfaceNodeCount(4)) * 3;
   EXPECT_EQ(q.value().diffuse.size(), 8 * surface_dim);
@@ -257,6 +260,48 @@ TEST(CompressMaps, BuildsEveryConfigurationAndWritesTheAskedOneFirst) {
   EXPECT_LT(config("VQ+BC1").atlas_bytes, config("VQ").atlas_bytes);
   EXPECT_LT(config("BC1").atlas_bytes, config("maps").atlas_bytes);
   EXPECT_LT(config("VQ").map_texel_bytes, config("maps").map_texel_bytes);
+}
+
+// Segmentation reorders triangles and copies border vertices; the uncompressed result must decode
+// to exactly what the unsegmented maps decode to, triangle for triangle (matched by position).
+TEST(CompressMaps, SegmentedMapsDecodeLikeTheUnsegmentedOnes) {
+  const Geometry g = gridMesh(10, 8);
+  const LightFieldMaps m = randomMaps(g, 4, 6, 2, 12);
+  CompressionOptions options;
+  options.vq = options.bc1 = false;
+  options.max_atlas_size = 24;  // 4 view tiles (8²) per atlas: segments of at most 4 vertices
+  CompressionReport report;
+  Result<LfmFile> segmented = compressLightFieldMaps(g, axisFrames(g), m, options, &report);
+  ASSERT_TRUE(segmented.isOk()) << segmented.status().toString();
+  ASSERT_GT(report.segments, 10u);
+  EXPECT_GT(segmented.value().geometry.vertexCount(), g.vertexCount());  // border copies
+  Result<LfmFile> whole = packLightFieldMaps(g, axisFrames(g), m);
+  ASSERT_TRUE(whole.isOk()) << whole.status().toString();
+  Result<ReferenceDecoder> a = ReferenceDecoder::create(whole.value());
+  Result<ReferenceDecoder> b = ReferenceDecoder::create(segmented.value());
+  ASSERT_TRUE(a.isOk() && b.isOk());
+  auto key = [](const Geometry& geometry, uint32_t t) {
+    std::array<float, 9> k;
+    for (size_t i = 0; i < 9; ++i) k[i] = geometry.positions[size_t(geometry.indices[t * 3 + i / 3]) * 3 + i % 3];
+    return k;
+  };
+  std::map<std::array<float, 9>, uint32_t> original;
+  for (uint32_t t = 0; t < g.triangleCount(); ++t) original[key(g, t)] = t;
+  const Geometry& sg = segmented.value().geometry;
+  ASSERT_EQ(sg.triangleCount(), g.triangleCount());
+  for (uint32_t t = 0; t < sg.triangleCount(); ++t) {
+    auto it = original.find(key(sg, t));
+    ASSERT_NE(it, original.end()) << "triangle " << t << " has no source";
+    for (const Vec3& eye : {Vec3{0.3f, 0.2f, 2}, Vec3{-2, 5, 1}})
+      for (const auto& [b1, b2] : {std::pair{0.2f, 0.3f}, std::pair{0.0f, 1.0f}, std::pair{0.5f, 0.5f}}) {
+        const Rgb want = a.value().evaluate(it->second, b1, b2, eye, 2);
+        const Rgb got = b.value().evaluate(t, b1, b2, eye, 2);
+        // Same texels, but at other atlas positions: the texel coordinates round differently
+        // (an ulp of a coordinate near 100 is 8e-6 texel), so bilinear weights differ by ~1e-5
+        // and the sum of 6 products of values ≤ 2 by ≤ 1e-4. A wrong map would differ by ~1.
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], want[c], 1e-4f) << "triangle " << t << " channel " << c;
+      }
+  }
 }
 
 TEST(ImageMetrics, ForegroundErrorCountsMissedPixelsAndIgnoresBackground) {

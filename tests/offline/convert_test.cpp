@@ -111,8 +111,8 @@ TEST(Convert, DefaultCompressionIsVqBc1AndCostsLittleRenderedError) {
   const CompressionConfig& maps = *std::find_if(report.compression.configs.begin(), report.compression.configs.end(),
                                                 [](const CompressionConfig& c) { return c.name == "maps"; });
   std::printf("maps %llu bytes, test PSNR %.2f dB; VQ+BC1 %llu bytes, test PSNR %.2f dB\n",
-              (unsigned long long)maps.map_texel_bytes, maps.test_psnr_db,
-              (unsigned long long)written.map_texel_bytes, written.test_psnr_db);
+              (unsigned long long)maps.map_texel_bytes, maps.test_psnr_db, (unsigned long long)written.map_texel_bytes,
+              written.test_psnr_db);
   // Measured 3.9× smaller: this 48-view 64² capture leaves noisy maps (matrix PSNR 39 dB at 3
   // terms), which the distortion target keeps many code vectors for. Shrinking less than 3× would
   // mean VQ or BC1 no longer compress.

@@ -48,10 +48,10 @@ TEST(MapAtlas, EveryMapGetsItsOwnTileAndManyMapsSpillIntoSeveralAtlases) {
 
   // Order: diffuse, then per term its surface atlases and then its view atlases.
   std::vector<AtlasUsage> expected_order;
-  expected_order.insert(expected_order.end(), 5, AtlasUsage::Diffuse);        // 40 tiles
+  expected_order.insert(expected_order.end(), 5, AtlasUsage::Diffuse);  // 40 tiles
   for (int k = 0; k < 2; ++k) {
-    expected_order.insert(expected_order.end(), 14, AtlasUsage::Surface);     // 120 tiles
-    expected_order.insert(expected_order.end(), 2, AtlasUsage::View);         // 30 tiles of 5 texels, 4 × 4
+    expected_order.insert(expected_order.end(), 14, AtlasUsage::Surface);  // 120 tiles
+    expected_order.insert(expected_order.end(), 2, AtlasUsage::View);      // 30 tiles of 5 texels, 4 × 4
   }
   ASSERT_EQ(f.atlases.size(), expected_order.size());
   for (size_t i = 0; i < f.atlases.size(); ++i) {
@@ -229,8 +229,7 @@ TEST(MapAtlas, MissingMapsGetNoneReferences) {
   for (int k = 0; k < 2; ++k) {
     for (int t = 0; t < triangles; ++t)
       for (int c = 0; c < 3; ++c)
-        EXPECT_EQ(f.surfaceRef(uint32_t(k), uint32_t(t), uint32_t(c)).isNone(),
-                  m.surfaceMapId(k, t, c, triangles) < 0);
+        EXPECT_EQ(f.surfaceRef(uint32_t(k), uint32_t(t), uint32_t(c)).isNone(), m.surfaceMapId(k, t, c, triangles) < 0);
     for (int v = 0; v < vertices; ++v) {
       const TileRef& r = f.viewRef(uint32_t(k), uint32_t(v));
       EXPECT_EQ(r.isNone(), m.viewMapId(k, v, vertices) < 0);

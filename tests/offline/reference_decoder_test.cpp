@@ -71,7 +71,8 @@ LightFieldMaps sampleMaps(const Geometry& g, const MapFunctions& f) {
   auto nodes = [&](const std::function<float(float, float, int)>& value, std::vector<float>* out) {
     for (int j = 0; j < f.s; ++j)
       for (int i = 0; i + j < f.s; ++i)
-        for (int c = 0; c < 3; ++c) out->push_back(roundHalf(value(float(i) / float(f.s - 1), float(j) / float(f.s - 1), c)));
+        for (int c = 0; c < 3; ++c)
+          out->push_back(roundHalf(value(float(i) / float(f.s - 1), float(j) / float(f.s - 1), c)));
   };
   for (uint32_t t = 0; t < triangles; ++t)
     nodes([&](float b1, float b2, int c) { return f.diffuse(t, b1, b2, c); }, &m.diffuse);
@@ -351,10 +352,10 @@ TEST(ReferenceDecoder, SharedEdgesDecodeIdenticallyFromBothSides) {
             // texel enter, with weight fx(1 − fx) ≤ 1/4 and its fp16 rounding ≤ 2^-11 · 2, so
             // ≤ 2.5e-4 per map. Diffuse: that plus float noise. Full value: diffuse and two
             // corners × two terms, each surface error times a view value ≤ 0.8: ≤ 1.5e-3.
-            ASSERT_NEAR(da[ch], db[ch], 3e-4f) << "rotations " << rot_a << "," << rot_b << " flip " << flip_b
-                                              << " s " << s;
-            ASSERT_NEAR(ea[ch], eb[ch], 1.5e-3f) << "rotations " << rot_a << "," << rot_b << " flip " << flip_b
-                                                << " s " << s;
+            ASSERT_NEAR(da[ch], db[ch], 3e-4f)
+                << "rotations " << rot_a << "," << rot_b << " flip " << flip_b << " s " << s;
+            ASSERT_NEAR(ea[ch], eb[ch], 1.5e-3f)
+                << "rotations " << rot_a << "," << rot_b << " flip " << flip_b << " s " << s;
           }
         }
         ++combinations;
@@ -450,7 +451,9 @@ LfmFile handBuiltRgba8File() {
 TEST(ReferenceDecoder, HonoursTermAndPerTileScaleBias) {
   Result<ReferenceDecoder> decoder = ReferenceDecoder::create(handBuiltRgba8File());
   ASSERT_TRUE(decoder.isOk()) << decoder.status().toString();
-  auto stored = [](int tile, int c) { return float(c == 0 ? 40 + 60 * tile : c == 1 ? 90 + 50 * tile : 200 - 70 * tile) / 255.0f; };
+  auto stored = [](int tile, int c) {
+    return float(c == 0 ? 40 + 60 * tile : c == 1 ? 90 + 50 * tile : 200 - 70 * tile) / 255.0f;
+  };
   const float surface_scale[3] = {0.5f, 0.25f, 2}, surface_bias[3] = {0.1f, -0.2f, 0.3f};
   const float diffuse_scale[3] = {2, 3, 4}, diffuse_bias[3] = {-1, 0.5f, 0.25f};
   const float view_scale[2][3] = {{1, 2, 3}, {-1, 0.5f, 2}}, view_bias[2][3] = {{0, 0, 0}, {1, 1, -1}};
