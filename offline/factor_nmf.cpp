@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "offline/map_precision.h"
+#include "offline/splitmix64.h"
 
 namespace lfm {
 namespace {
@@ -27,13 +28,6 @@ constexpr double kSweepDecay = 0.1;
 constexpr int kMaxSweeps = 20;
 
 thread_local std::vector<double> objective_history;
-
-uint64_t splitMix64(uint64_t& state) {
-  uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
 
 // Uniform in [0.5, 1.5) · scale: strictly positive, so no entry starts at the fixed point 0.
 MatrixXd seededPositive(int rows, int cols, double scale, uint64_t& state) {

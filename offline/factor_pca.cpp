@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "offline/map_precision.h"
+#include "offline/splitmix64.h"
 
 namespace lfm {
 namespace {
@@ -23,13 +24,6 @@ constexpr double kNegligibleEnergy = 1e-13;
 constexpr int kMaxKrylovBasis = 24;
 // β below this fraction of the Ritz value means the Krylov space is invariant (exact low rank).
 constexpr double kBreakdown = 1e-13;
-
-uint64_t splitMix64(uint64_t& state) {
-  uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
 
 // Uniform in [-1, 1): any direction works for a Krylov start as long as it is seeded, because
 // the chance of being orthogonal to the top eigenvector is zero.

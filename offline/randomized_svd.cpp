@@ -6,15 +6,10 @@
 #include <cmath>
 #include <numbers>
 
+#include "offline/splitmix64.h"
+
 namespace lfm {
 namespace {
-
-uint64_t splitMix64(uint64_t& state) {
-  uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
 
 // Standard normal entries (Box–Muller): the range finder's error bounds assume a Gaussian test
 // matrix.

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "offline/parallel_for.h"
+#include "offline/splitmix64.h"
 
 namespace lfm {
 namespace {
@@ -45,13 +46,6 @@ struct Cells {  // members of every cell, each list ascending
   size_t size(size_t k) const { return offset[k + 1] - offset[k]; }
   const size_t* begin(size_t k) const { return members.data() + offset[k]; }
 };
-
-uint64_t splitMix64(uint64_t& state) {
-  uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
 
 // In double, with four partial sums in a fixed order: exact enough to judge what the GEMM cannot.
 double squaredDistance(const float* a, const float* b, size_t dim) {

@@ -8,16 +8,12 @@
 #include <cstdlib>
 #include <vector>
 
+#include "offline/splitmix64.h"
 #include "offline/vector_quantizer.h"
 
 namespace {
 
-uint64_t splitMix64(uint64_t& state) {
-  uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
+using lfm::splitMix64;
 
 // Clustered data: `clusters` centres in [−1, 1]^dim, uniform noise of ±0.3 around them.
 std::vector<float> clusteredData(size_t count, size_t dim, size_t clusters, uint64_t seed) {
