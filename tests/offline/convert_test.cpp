@@ -265,6 +265,7 @@ TEST(Convert, DecoderReproducesTheResampledLightFieldWithinTheReportedError) {
 TEST(Convert, SameBytesAtOneAndTwoThreads) {
   const SmallCapture& capture = smallCapture();
   ConvertOptions options = allTerms(2);
+  options.compression.vq = options.compression.bc1 = true;  // VQ and BC1 run threads too
   options.threads = 1;
   Result<LfmFile> one = convertCapture(capture.mesh, capture.train, options, nullptr);
   options.threads = 2;

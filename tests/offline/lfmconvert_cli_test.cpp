@@ -45,7 +45,8 @@ TEST(LfmconvertCli, HelpListsEveryOptionWithItsDefault) {
   for (const char* option :
        {"--mesh", "--cameras", "--colmap", "--images", "--out", "--terms", "--method", "--max-error", "--min-term-gain",
         "--surface-resolution", "--view-resolution", "--report", "--baseline-svd", "--compare-methods", "--threads",
-        "--seed", "--quiet", "--help", "Exit codes"}) {
+        "--seed", "--quiet", "--help", "--compression", "--vq-distortion", "--vq-ratio", "--vq-max-codewords",
+        "--bc1-quality", "--max-atlas-size", "--compare-compression", "--test-cameras", "Exit codes"}) {
     EXPECT_NE(r.out.find(option), std::string::npos) << option;
   }
 }
