@@ -153,6 +153,13 @@ RenderResult<Device> createDevice(VkInstance instance, const DeviceOptions& opti
   vkGetPhysicalDeviceProperties(physical, &out.properties);
   vkGetPhysicalDeviceMemoryProperties(physical, &out.memory);
   out.queue_family = uint32_t(graphicsQueueFamily(physical));
+  {
+    uint32_t count = 0;
+    vkGetPhysicalDeviceQueueFamilyProperties(physical, &count, nullptr);
+    std::vector<VkQueueFamilyProperties> families(count);
+    vkGetPhysicalDeviceQueueFamilyProperties(physical, &count, families.data());
+    out.timestamp_valid_bits = families[out.queue_family].timestampValidBits;
+  }
 
   VkFormatProperties bc1;
   vkGetPhysicalDeviceFormatProperties(physical, VK_FORMAT_BC1_RGB_UNORM_BLOCK, &bc1);

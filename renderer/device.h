@@ -30,6 +30,7 @@ struct Device {
   VkDevice device = VK_NULL_HANDLE;
   VkQueue queue = VK_NULL_HANDLE;
   uint32_t queue_family = 0;
+  uint32_t timestamp_valid_bits = 0;  // of the queue family; 0: no GPU timestamps
   VkPhysicalDeviceProperties properties{};
   VkPhysicalDeviceMemoryProperties memory{};
   DeviceCapabilities capabilities;

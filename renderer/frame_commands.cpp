@@ -170,7 +170,7 @@ uint32_t recordFrame(VkCommandBuffer commands, const Pipelines& pipelines, const
   rendering.pDepthAttachment = &depth;
   vkCmdBeginRendering(commands, &rendering);
   setViewport(commands, t.width, t.height);
-  const uint32_t draws = recordScenePasses(commands, pipelines, scene, plan);
+  const uint32_t draws = plan.draw_scene ? recordScenePasses(commands, pipelines, scene, plan) : 0;
   vkCmdEndRendering(commands);
 
   transitionImage(commands, t.accumulation.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,

@@ -24,6 +24,7 @@ struct FramePlan {
   std::vector<uint32_t> segment_order;  // a permutation of the scene's segments
   gpu::GpuPush push{};                  // clip_from_world, eye, exposure, counts filled in
   bool readback = true;
+  bool draw_scene = true;  // false: clear and resolve only
 };
 
 // Records into `commands` (begun by the caller). Layouts: every target starts UNDEFINED (its

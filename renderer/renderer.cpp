@@ -33,6 +33,14 @@ RenderResult<std::unique_ptr<Renderer>> Renderer::create(const RendererOptions& 
   LFM_RENDER_ASSIGN_OR_RETURN(r->device_, createDevice(r->instance_.instance, options.device));
   LFM_RENDER_ASSIGN_OR_RETURN(r->commands_, createCommandContext(r->device_));
   LFM_RENDER_ASSIGN_OR_RETURN(r->pipelines_, createPipelines(r->device_));
+  if (r->device_.timestamp_valid_bits > 0) {
+    VkQueryPoolCreateInfo queries{};
+    queries.sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO;
+    queries.queryType = VK_QUERY_TYPE_TIMESTAMP;
+    queries.queryCount = 2;
+    const VkResult created = vkCreateQueryPool(r->device_.device, &queries, nullptr, &r->timestamps_);
+    if (created != VK_SUCCESS) return statusFromVk(created, "creating the timestamp query pool");
+  }
   return r;
 }
 
@@ -41,6 +49,7 @@ Renderer::~Renderer() {
   if (targets_) destroyFrameTargets(device_, targets_.get());
   if (scene_) destroyScene(device_, scene_.get());
   if (device_.device != VK_NULL_HANDLE) {
+    if (timestamps_ != VK_NULL_HANDLE) vkDestroyQueryPool(device_.device, timestamps_, nullptr);
     destroyPipelines(device_, &pipelines_);
     destroyCommandContext(device_, &commands_);
   }
@@ -79,6 +88,7 @@ RenderResult<FramePlan> Renderer::plan(const ViewCamera& camera, const FrameSett
   plan.mode = settings.mode;
   plan.term_count = std::min(settings.term_count, tables.term_count);
   plan.readback = settings.readback;
+  plan.draw_scene = settings.draw_scene;
 
   std::vector<Vec3> lo, hi;
   Vec3 all_lo = tables.segments.front().bounds_min, all_hi = tables.segments.front().bounds_max;
@@ -124,10 +134,25 @@ RenderResult<FrameImages> Renderer::render(const ViewCamera& camera, const Frame
   FrameImages out;
   out.width = camera.width;
   out.height = camera.height;
+  // Timestamps only at the frame's ends: between term passes they would force lavapipe to flush.
+  if (timestamps_ != VK_NULL_HANDLE) {
+    vkCmdResetQueryPool(commands_.commands, timestamps_, 0, 2);
+    vkCmdWriteTimestamp2(commands_.commands, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, timestamps_, 0);
+  }
   out.draws = recordFrame(commands_.commands, pipelines_, *scene_, *targets_, frame);
+  if (timestamps_ != VK_NULL_HANDLE)
+    vkCmdWriteTimestamp2(commands_.commands, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, timestamps_, 1);
   const auto start = std::chrono::steady_clock::now();
   LFM_RENDER_RETURN_IF_ERROR(submitAndWait(device_, commands_, options_.fence_timeout_ns));
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (timestamps_ != VK_NULL_HANDLE) {
+    uint64_t ticks[2] = {};
+    if (vkGetQueryPoolResults(device_.device, timestamps_, 0, 2, sizeof(ticks), ticks, sizeof(uint64_t),
+                              VK_QUERY_RESULT_64_BIT) == VK_SUCCESS) {
+      const uint64_t mask = device_.timestamp_valid_bits >= 64 ? ~0ull : (1ull << device_.timestamp_valid_bits) - 1;
+      out.gpu_seconds = double((ticks[1] - ticks[0]) & mask) * device_.properties.limits.timestampPeriod * 1e-9;
+    }
+  }
   if (!settings.readback) return out;
 
   const size_t pixels = size_t(out.width) * out.height;

@@ -29,6 +29,7 @@ struct FrameSettings {
   float exposure = 1.0f;                // linear multiplier before sRGB encoding
   std::vector<uint32_t> segment_order;  // empty: front to back from the camera
   bool readback = true;                 // copy the images back (off for timing)
+  bool draw_scene = true;               // false: clear and resolve only (a benchmark's fixed cost)
 };
 
 struct FrameImages {
@@ -37,6 +38,7 @@ struct FrameImages {
   std::vector<uint8_t> output;      // width × height × 4: sRGB-encoded RGBA8 after exposure
   uint32_t draws = 0;               // draw calls recorded (resolve included)
   double seconds = 0;               // submission to fence signal, wall clock
+  double gpu_seconds = -1;          // GPU timestamps at the frame's start and end; −1: unsupported
 };
 
 class Renderer {
@@ -77,6 +79,7 @@ class Renderer {
   Pipelines pipelines_;
   std::unique_ptr<GpuScene> scene_;
   std::unique_ptr<FrameTargets> targets_;
+  VkQueryPool timestamps_ = VK_NULL_HANDLE;  // 2 queries: frame start, frame end
 };
 
 // IEEE binary16 bits to float (the accumulation readback).

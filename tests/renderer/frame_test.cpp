@@ -178,6 +178,27 @@ TEST_F(VulkanTest, ResolveAppliesExposureAndSrgb) {
   EXPECT_EQ(checked, kSize * kSize);
 }
 
+// The benchmark's fixed cost: draw_scene = false clears and resolves only, so nothing is
+// covered; and where the queue has timestamps the GPU time is positive and cannot exceed the
+// wall clock around the fenced submit that contains it.
+TEST_F(VulkanTest, BaselineFrameDrawsNothingAndGpuTimeIsBounded) {
+  createRenderer();
+  ASSERT_TRUE(renderer_);
+  ASSERT_TRUE(renderer_->loadScene(makeWavyGrid()).isOk());
+  FrameSettings baseline;
+  baseline.draw_scene = false;
+  const FrameImages empty = renderOrFail(*renderer_, {2.5, 1.0, 3.0}, baseline);
+  EXPECT_EQ(empty.draws, 1u) << "the resolve only";
+  EXPECT_TRUE(std::all_of(empty.accumulation.begin(), empty.accumulation.end(), [](float v) { return v == 0.0f; }));
+  const FrameImages full = renderOrFail(*renderer_, {2.5, 1.0, 3.0}, {});
+  EXPECT_GT(full.draws, 1u);
+  if (renderer_->device().timestamp_valid_bits == 0) GTEST_SKIP() << "the queue has no timestamps";
+  for (const FrameImages* frame : {&empty, &full}) {
+    EXPECT_GT(frame->gpu_seconds, 0.0);
+    EXPECT_LE(frame->gpu_seconds, frame->seconds * 1.01 + 1e-4);
+  }
+}
+
 // The separate run with synchronisation validation: a few frames, a resize and a scene
 // reload raise no hazard.
 TEST_F(VulkanTest, SynchronizationValidationIsClean) {
