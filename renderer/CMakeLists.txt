@@ -11,6 +11,7 @@ add_library(renderer STATIC
   gpu_scene.cpp
   instance.cpp
   pipelines.cpp
+  present_target.cpp
   render_status.cpp
   renderer.cpp
   scene_tables.cpp

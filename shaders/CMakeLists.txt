@@ -10,6 +10,8 @@ set(LFM_SHADER_SOURCES
   lfm_fused.frag
   lfm_resolve.vert
   lfm_resolve.frag
+  lfm_overlay.vert
+  lfm_overlay.frag
 )
 # Included by the sources above; any change recompiles every shader.
 set(LFM_SHADER_INCLUDES

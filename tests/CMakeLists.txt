@@ -32,6 +32,8 @@ lfm_add_test_suite(lfmformat_tests
 
 # The renderer's suites (Vulkan on lavapipe) live in their own list.
 include(renderer/tests.cmake)
+# lfmview's suites.
+include(app/tests.cmake)
 
 lfm_add_test_suite(offline_tests
   SOURCES

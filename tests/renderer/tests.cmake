@@ -14,6 +14,7 @@ lfm_add_test_suite(renderer_vulkan_tests
   SOURCES
     renderer/converted_scene_test.cpp
     renderer/frame_test.cpp
+    renderer/golden_test.cpp
     renderer/render_compare.cpp
     renderer/render_test_scenes.cpp
     renderer/renderer_test.cpp

@@ -1,0 +1,1 @@
+#include "app/capture_views.h"

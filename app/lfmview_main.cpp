@@ -1,0 +1,2 @@
+#include <cstdio>
+int main() { std::puts("lfmview: being written"); return 1; }

@@ -1,0 +1,1 @@
+#include "app/orbit_camera.h"

@@ -1,0 +1,1 @@
+#include "app/overlay_text.h"

@@ -1,0 +1,1 @@
+#include "app/png_io.h"

@@ -1,0 +1,1 @@
+#include "renderer/present_target.h"
