@@ -1,2 +1,23 @@
 #pragma once
-// (stub: being written)
+// 8-bit RGBA PNG files (stb_image / stb_image_write from Debian's libstb-dev): screenshots,
+// reference images, the benchmark plot.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "lfmformat/status.h"
+
+namespace lfm::app {
+
+struct Rgba8Image {
+  uint32_t width = 0, height = 0;
+  std::vector<uint8_t> pixels;  // width × height × 4, rows top to bottom
+};
+
+// Any 8-bit PNG/JPEG, expanded to RGBA (no alpha channel: alpha 255). Errors name the file.
+Result<Rgba8Image> readImageRgba8(const std::string& path);
+// Writes through a temporary file renamed into place, so a failed write leaves no torn file.
+Status writePng(const std::string& path, const Rgba8Image& image);
+
+}  // namespace lfm::app

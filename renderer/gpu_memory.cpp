@@ -89,6 +89,7 @@ RenderResult<Image> createImage(const Device& device, uint32_t width, uint32_t h
     return memory.status();
   }
   out.memory = memory.value();
+  out.bytes = needs.size;
   VkResult result = vkBindImageMemory(device.device, out.image, out.memory, 0);
   if (result == VK_SUCCESS) {
     VkImageViewCreateInfo view{};

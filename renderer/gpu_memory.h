@@ -28,6 +28,7 @@ struct Image {
   VkImageView view = VK_NULL_HANDLE;
   VkFormat format = VK_FORMAT_UNDEFINED;
   uint32_t width = 0, height = 0;
+  VkDeviceSize bytes = 0;  // the memory allocated for it
 };
 
 // A device-local 2D image with one mip level and layer, and a view of it (colour or depth aspect

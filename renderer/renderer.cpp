@@ -70,6 +70,20 @@ RenderStatus Renderer::loadScene(const LfmFile& file) {
 
 uint32_t Renderer::sceneTermCount() const { return scene_ ? scene_->tables.term_count : 0; }
 uint32_t Renderer::sceneSegmentCount() const { return scene_ ? uint32_t(scene_->tables.segments.size()) : 0; }
+uint32_t Renderer::sceneTriangleCount() const { return scene_ ? uint32_t(scene_->tables.triangles.size()) : 0; }
+
+uint64_t Renderer::sceneTextureBytes() const {
+  if (!scene_) return 0;
+  uint64_t bytes = 0;
+  for (const Image& atlas : scene_->textures.atlases) bytes += atlas.bytes;
+  return bytes;
+}
+
+uint64_t Renderer::sceneBufferBytes() const {
+  if (!scene_) return 0;
+  return scene_->vertices.size + scene_->triangles.size + scene_->diffuse_refs.size + scene_->surface_refs.size +
+         scene_->view_refs.size;
+}
 
 RenderResult<FramePlan> Renderer::plan(const ViewCamera& camera, const FrameSettings& settings) const {
   if (!scene_) return RenderStatus(RenderErrorCode::InvalidInput, "render: no scene loaded");

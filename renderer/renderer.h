@@ -63,6 +63,11 @@ class Renderer {
   bool validationEnabled() const { return instance_.validation_enabled; }
   uint32_t sceneTermCount() const;
   uint32_t sceneSegmentCount() const;
+  uint32_t sceneTriangleCount() const;
+  // Bytes of the loaded scene on the GPU as allocated: its atlases (as uploaded: BC1 stays
+  // 8 bytes per 4×4 block natively, 64 once decoded to RGBA8) and its storage buffers.
+  uint64_t sceneTextureBytes() const;
+  uint64_t sceneBufferBytes() const;
   // Replaces RendererOptions::fence_timeout_ns (tests force a Timeout with 0).
   void setFenceTimeoutForTesting(uint64_t timeout_ns) { options_.fence_timeout_ns = timeout_ns; }
   // Applies to the next loadScene.
