@@ -11,6 +11,7 @@ add_library(lfmview_lib STATIC
   capture_views.cpp
   image_error.cpp
   png_io.cpp
+  bench_orbit.cpp
   benchmark.cpp
   bench_output.cpp
   bench_plot.cpp

@@ -1,1 +1,203 @@
 #include "app/bench_output.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <span>
+
+#include <nlohmann/json.hpp>
+
+#include "app/bench_orbit.h"
+#include "lfmformat/atomic_file.h"
+
+namespace lfm::app {
+namespace {
+
+using nlohmann::json;
+
+json numberOrNull(double value) { return std::isfinite(value) ? json(value) : json(nullptr); }
+
+const BenchmarkRow* findRow(const BenchmarkReport& report, const BenchmarkRow& like, uint32_t terms) {
+  for (const BenchmarkRow& row : report.rows) {
+    if (row.mode == like.mode && row.format == like.format && row.terms == terms) return &row;
+  }
+  return nullptr;
+}
+
+// "%.*f" of a value, or "-" for NaN, "inf" for infinity.
+std::string fixed(double value, int decimals) {
+  if (std::isnan(value)) return "-";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", decimals, value);
+  return text;
+}
+
+std::string csvNumber(double value) {
+  if (std::isnan(value)) return "";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  char text[64];
+  std::snprintf(text, sizeof text, "%.9g", value);
+  return text;
+}
+
+json rowJson(const BenchmarkRow& row) {
+  json out = {{"terms", row.terms},
+              {"mode", row.mode},
+              {"format", row.format},
+              {"frames", row.frames},
+              {"fps", numberOrNull(row.fps)},
+              {"frame_ms_median", numberOrNull(row.frame_ms_median)},
+              {"frame_ms_p10", numberOrNull(row.frame_ms_p10)},
+              {"frame_ms_p90", numberOrNull(row.frame_ms_p90)},
+              {"gpu_ms_median", numberOrNull(row.gpu_ms_median)},
+              {"covered_pixels", row.covered_pixels},
+              {"layer_pixels", row.layer_pixels},
+              {"mpixel_terms_per_s", numberOrNull(row.mpixel_terms_per_s)},
+              {"gpu_bytes", row.gpu_bytes},
+              {"buffer_bytes", row.buffer_bytes},
+              {"layer_ms", numberOrNull(row.layer_ms)},
+              {"per_fetch_ratio", numberOrNull(row.per_fetch_ratio)},
+              {"psnr_db", numberOrNull(row.psnr_db)},
+              {"ape", numberOrNull(row.ape)}};
+  if (std::isinf(row.psnr_db)) out["psnr_infinite"] = true;
+  return out;
+}
+
+// One line per mode/format: the terms' per-fetch ratios against the 1.5 limit.
+std::string perFetchSummary(const BenchmarkReport& report) {
+  std::string out;
+  std::vector<std::string> seen;
+  for (const BenchmarkRow& first : report.rows) {
+    const std::string name = first.mode + "/" + first.format;
+    if (std::find(seen.begin(), seen.end(), name) != seen.end()) continue;
+    seen.push_back(name);
+    std::string ratios;
+    double worst = NAN;
+    for (const BenchmarkRow& row : report.rows) {
+      if (row.mode != first.mode || row.format != first.format || row.terms == 0) continue;
+      ratios += (ratios.empty() ? "" : ", ") + fixed(row.per_fetch_ratio, 2);
+      if (std::isfinite(row.per_fetch_ratio)) worst = std::isnan(worst) ? row.per_fetch_ratio : std::max(worst, row.per_fetch_ratio);
+    }
+    if (ratios.empty()) continue;
+    out += "per-fetch cost ratio " + name + " (terms 1...K): " + ratios + "; worst " + fixed(worst, 2) +
+           (std::isnan(worst) ? "" : worst <= 1.5 ? " (within 1.5x)" : " (above 1.5x)") + "\n";
+  }
+  return out;
+}
+
+}  // namespace
+
+void computeLayerCosts(BenchmarkReport* report) {
+  for (BenchmarkRow& row : report->rows) {
+    const BenchmarkRow* diffuse = findRow(*report, row, 0);
+    const BenchmarkRow* previous = row.terms == 0 ? nullptr : findRow(*report, row, row.terms - 1);
+    const double previous_ms = row.terms == 0 ? report->baseline_ms : previous ? previous->frame_ms_median : NAN;
+    row.layer_ms = row.frame_ms_median - previous_ms;
+    row.per_fetch_ratio = NAN;
+    if (row.terms == 0 || !diffuse || !(diffuse->covered_pixels > 0) || !(row.layer_pixels > 0)) continue;
+    const double diffuse_per_fetch = diffuse->layer_ms / diffuse->covered_pixels;  // one fetch per pixel
+    const double term_per_fetch = row.layer_ms / (6.0 * row.layer_pixels);          // 3 surface + 3 view maps
+    row.per_fetch_ratio = term_per_fetch / diffuse_per_fetch;
+  }
+}
+
+std::string formatTable(const BenchmarkReport& report) {
+  std::string out;
+  char line[512];
+  std::snprintf(line, sizeof line, "device: %s (%s, %s)\nfile: %s (%llu bytes, %u terms)\n", report.device_name.c_str(),
+                report.device_driver.c_str(), report.device_type.c_str(), report.file.c_str(),
+                (unsigned long long)report.file_bytes, report.term_count);
+  out += line;
+  std::snprintf(line, sizeof line,
+                "%ux%u, %u timed frames after %u warm-up frames per row on an orbit of %u stops "
+                "(%.0f deg above the XY plane, %.0f deg vertical field of view, the object covering %.0f %% of "
+                "the frame); baseline (clear + resolve) %s ms\n",
+                report.width, report.height, report.frames, report.warmup, report.path_stops,
+                report.elevation_degrees, report.fov_y_degrees, 100 * report.orbit_coverage,
+                fixed(report.baseline_ms, 3).c_str());
+  out += line;
+  if (!report.reference.empty()) {
+    std::snprintf(line, sizeof line,
+                  "reference: %s (%u views at their own size; PSNR/APE pooled over all %llu foreground pixels)\n",
+                  report.reference.c_str(), report.reference_views,
+                  (unsigned long long)report.reference_foreground_pixels);
+    out += line;
+  }
+  std::snprintf(line, sizeof line, "\n%-8s %-9s %5s %8s %9s %9s %9s %9s %9s %9s %9s %8s %9s %7s\n", "format", "mode",
+                "terms", "fps", "median_ms", "p10_ms", "p90_ms", "gpu_ms", "covered", "Mpx*t/s", "tex_MiB", "layer_ms",
+                "fetch_rat", "psnr_db");
+  out += line;
+  for (const BenchmarkRow& row : report.rows) {
+    std::snprintf(line, sizeof line, "%-8s %-9s %5u %8s %9s %9s %9s %9s %9.0f %9s %9s %8s %9s %7s  ape %s\n",
+                  row.format.c_str(), row.mode.c_str(), row.terms, fixed(row.fps, 2).c_str(),
+                  fixed(row.frame_ms_median, 3).c_str(), fixed(row.frame_ms_p10, 3).c_str(),
+                  fixed(row.frame_ms_p90, 3).c_str(), fixed(row.gpu_ms_median, 3).c_str(), row.covered_pixels,
+                  fixed(row.mpixel_terms_per_s, 2).c_str(), fixed(double(row.gpu_bytes) / (1 << 20), 2).c_str(),
+                  fixed(row.layer_ms, 3).c_str(), fixed(row.per_fetch_ratio, 2).c_str(), fixed(row.psnr_db, 2).c_str(),
+                  fixed(row.ape, 3).c_str());
+    out += line;
+  }
+  out += "\nfetch_rat: a term pass's cost per texture fetch (6 per pixel) over the diffuse pass's (1 per pixel);\n"
+         "layer_ms: t(k) - t(k-1), for 0 terms t(0) - t(baseline). Mpx*t/s: covered pixels x terms per second.\n";
+  out += perFetchSummary(report);
+  for (const std::string& note : report.notes) out += "note: " + note + "\n";
+  return out;
+}
+
+std::string formatJson(const BenchmarkReport& report) {
+  json rows = json::array();
+  for (const BenchmarkRow& row : report.rows) rows.push_back(rowJson(row));
+  json root = {
+      {"device", {{"name", report.device_name}, {"driver", report.device_driver}, {"type", report.device_type}}},
+      {"resolution", {{"width", report.width}, {"height", report.height}}},
+      {"file", report.file},
+      {"file_bytes", report.file_bytes},
+      {"term_count", report.term_count},
+      {"frames", report.frames},
+      {"warmup", report.warmup},
+      {"baseline_ms", numberOrNull(report.baseline_ms)},
+      {"camera_path",
+       {{"stops", report.path_stops},
+        {"elevation_deg", report.elevation_degrees},
+        {"fov_y_deg", report.fov_y_degrees},
+        {"distance", report.orbit_distance},
+        {"target_coverage", kOrbitTargetCoverage},
+        {"coverage", report.orbit_coverage},
+        {"bounding_sphere_diameter_of_height", report.orbit_sphere_fraction}}},
+      {"notes", report.notes},
+      {"null_values", "JSON has no NaN or infinity: null is a value that does not exist (gpu_ms_median without GPU "
+                      "timestamps, per_fetch_ratio of 0 terms, psnr_db/ape without --reference); psnr_db is also null "
+                      "when infinite (identical foregrounds), with psnr_infinite: true"},
+      {"rows", std::move(rows)}};
+  if (!report.reference.empty()) {
+    root["reference"] = {{"path", report.reference},
+                         {"views", report.reference_views},
+                         {"foreground_pixels", report.reference_foreground_pixels},
+                         {"pooling", "PSNR and APE over all foreground pixels (alpha > 0.5) of all views, sRGB 8-bit"}};
+  }
+  return root.dump(2) + "\n";
+}
+
+std::string formatCsv(const BenchmarkReport& report) {
+  std::string out =
+      "terms,mode,format,frames,fps,frame_ms_median,frame_ms_p10,frame_ms_p90,gpu_ms_median,covered_pixels,"
+      "layer_pixels,mpixel_terms_per_s,gpu_bytes,buffer_bytes,layer_ms,per_fetch_ratio,psnr_db,ape\n";
+  for (const BenchmarkRow& row : report.rows) {
+    out += std::to_string(row.terms) + "," + row.mode + "," + row.format + "," + std::to_string(row.frames);
+    for (double value : {row.fps, row.frame_ms_median, row.frame_ms_p10, row.frame_ms_p90, row.gpu_ms_median,
+                         row.covered_pixels, row.layer_pixels, row.mpixel_terms_per_s}) {
+      out += "," + csvNumber(value);
+    }
+    out += "," + std::to_string(row.gpu_bytes) + "," + std::to_string(row.buffer_bytes);
+    for (double value : {row.layer_ms, row.per_fetch_ratio, row.psnr_db, row.ape}) out += "," + csvNumber(value);
+    out += "\n";
+  }
+  return out;
+}
+
+Status writeTextFile(const std::string& path, const std::string& text) {
+  return writeFileAtomically(path, std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
+}
+
+}  // namespace lfm::app

@@ -1,2 +1,77 @@
 #pragma once
-// (stub: being written)
+// The benchmark's results and their three forms: a table for people (stdout), JSON and CSV for
+// scripts. Plain data, no Vulkan: the benchmark fills a BenchmarkReport, these functions print it.
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "lfmformat/status.h"
+
+namespace lfm::app {
+
+// One measured configuration: a term count, a render mode, a texture format.
+// Times are milliseconds per frame over the timed frames of the orbit path; NaN where a value
+// does not exist (no GPU timestamps, no reference, a ratio without a previous row).
+struct BenchmarkRow {
+  uint32_t terms = 0;
+  std::string mode;    // "multipass" | "fused"
+  std::string format;  // "bc1" | "rgba8" (BC1 decoded at upload) | a non-BC1 file's atlas format ("rgba16f")
+  uint32_t frames = 0;
+  double fps = 0;  // 1000 / frame_ms_median
+  double frame_ms_median = 0, frame_ms_p10 = 0, frame_ms_p90 = 0;  // wall clock around a fenced submit
+  double gpu_ms_median = NAN;                                      // GPU timestamps; NaN: unsupported
+  double covered_pixels = 0;  // mean over the path's coverage frames: output alpha > 0
+  // Pixels this row's last layer shades, mean over the same frames: the covered pixels for 0 terms
+  // (the diffuse pass), else the pixels term `terms` is drawn on (its segments' visible pixels).
+  double layer_pixels = 0;
+  double mpixel_terms_per_s = 0;  // covered_pixels × terms / frame time / 1e6 (0 for 0 terms)
+  uint64_t gpu_bytes = 0;         // the scene's textures on the GPU, as uploaded
+  uint64_t buffer_bytes = 0;      // the scene's storage buffers
+  // Cost of this row's last layer: t(0) − t(baseline) for 0 terms, else t(k) − t(k − 1), medians.
+  double layer_ms = NAN;
+  // (layer_ms / (6 · layer_pixels)) / (diffuse layer_ms / covered pixels of the 0-term row):
+  // a term's cost per texture fetch over the diffuse pass's (six fetches per pixel against one).
+  double per_fetch_ratio = NAN;
+  double psnr_db = NAN;  // pooled over every reference view's foreground; +inf when identical
+  double ape = NAN;      // mean absolute 8-bit error over foreground R, G, B
+};
+
+struct BenchmarkReport {
+  std::string device_name, device_driver, device_type;
+  uint32_t width = 0, height = 0;
+  std::string file;
+  uint64_t file_bytes = 0;
+  uint32_t term_count = 0;  // K of the file
+  uint32_t frames = 0, warmup = 0;
+  double baseline_ms = NAN;  // median clear + resolve frame (FrameSettings::draw_scene = false)
+  double fov_y_degrees = 0, elevation_degrees = 0;
+  uint32_t path_stops = 0;
+  double orbit_distance = 0;         // eye to the orbit's centre, world units
+  double orbit_coverage = 0;         // estimated mean fraction of the frame the object covers
+  double orbit_sphere_fraction = 0;  // the bounding sphere's projected diameter / image height
+  std::string reference;  // empty: no reference views
+  uint32_t reference_views = 0;
+  uint64_t reference_foreground_pixels = 0;
+  std::vector<std::string> notes;  // skipped modes/formats and why
+  std::vector<BenchmarkRow> rows;
+};
+
+// Fills layer_ms and per_fetch_ratio of every row from the frame-time medians of the rows with
+// the same mode and format and from report->baseline_ms.
+void computeLayerCosts(BenchmarkReport* report);
+
+// A fixed-width table with one line per row, then the notes and the per-fetch summary.
+std::string formatTable(const BenchmarkReport& report);
+// JSON text: top-level device {name, driver, type}, resolution {width, height}, file_bytes, rows
+// [...] with the BenchmarkRow fields by name. JSON has no NaN or infinity: those values are null,
+// and an infinite PSNR (identical foregrounds) is null with "psnr_infinite": true beside it.
+std::string formatJson(const BenchmarkReport& report);
+// CSV with a header line and the rows' fields; NaN is an empty field, infinity "inf".
+std::string formatCsv(const BenchmarkReport& report);
+
+// Writes text to path atomically; errors name the path.
+Status writeTextFile(const std::string& path, const std::string& text);
+
+}  // namespace lfm::app

@@ -1,1 +1,441 @@
 #include "app/benchmark.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <numbers>
+#include <optional>
+
+#include "app/bench_plot.h"
+#include "app/capture_views.h"
+#include "app/image_error.h"
+#include "app/png_io.h"
+#include "lfmformat/exit_codes.h"
+#include "lfmformat/reader.h"
+
+namespace lfm::app {
+namespace {
+
+using renderer::RenderErrorCode;
+using renderer::RenderStatus;
+
+constexpr uint32_t kMaxSide = 16384;       // the renderer's targets; larger is a typo
+constexpr uint32_t kCoverageFrames = 4;    // read back to count the pixels each layer shades (see below)
+
+std::string describeDeviceType(VkPhysicalDeviceType type) {
+  switch (type) {
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return "discrete GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return "integrated GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return "virtual GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_CPU: return "CPU";
+    default: return "other";
+  }
+}
+
+void describeDevice(const renderer::Device& device, BenchmarkReport* report) {
+  VkPhysicalDeviceDriverProperties driver{};
+  driver.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES;
+  VkPhysicalDeviceProperties2 properties{};
+  properties.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2;
+  properties.pNext = &driver;
+  vkGetPhysicalDeviceProperties2(device.physical, &properties);
+  report->device_name = device.properties.deviceName;
+  report->device_driver = std::string(driver.driverName) + " " + driver.driverInfo;
+  report->device_type = describeDeviceType(device.properties.deviceType);
+}
+
+// Linear interpolation between order statistics; values must not be empty.
+double percentile(std::vector<double> values, double fraction) {
+  std::sort(values.begin(), values.end());
+  const double position = fraction * double(values.size() - 1);
+  const size_t below = size_t(std::floor(position));
+  const size_t above = std::min(below + 1, values.size() - 1);
+  return values[below] + (values[above] - values[below]) * (position - double(below));
+}
+
+// A texture format the benchmark measures: how the file's atlases reach the GPU.
+struct FormatChoice {
+  std::string name;
+  renderer::Bc1Upload upload = renderer::Bc1Upload::Auto;
+};
+
+const char* texelFormatName(TexelFormat format) {
+  switch (format) {
+    case TexelFormat::Bc1Rgb: return "bc1";
+    case TexelFormat::Rgba8: return "rgba8";
+    case TexelFormat::Rgba16f: return "rgba16f";
+  }
+  return "unknown";
+}
+
+// BC1 files: the requested formats among bc1 (native) and rgba8 (decoded at upload). Other files
+// have one way to upload, named by their atlas format ("rgba16f").
+std::vector<FormatChoice> formatChoices(const LfmFile& file, const BenchmarkOptions& options,
+                                        std::vector<std::string>* notes) {
+  bool has_bc1 = false;
+  std::string native;
+  for (const Atlas& atlas : file.atlases) {
+    has_bc1 = has_bc1 || atlas.format == TexelFormat::Bc1Rgb;
+    const std::string name = texelFormatName(atlas.format);
+    if (native.find(name) == std::string::npos) native += (native.empty() ? "" : "+") + name;
+  }
+  if (!has_bc1) {
+    if (options.formats_given) notes->push_back("--formats ignored: the file has no BC1 atlases; measured its " + native);
+    return {{native.empty() ? "none" : native, renderer::Bc1Upload::Auto}};
+  }
+  std::vector<FormatChoice> choices;
+  for (const std::string& name : options.formats) {
+    if (name == "bc1") choices.push_back({name, renderer::Bc1Upload::Native});
+    if (name == "rgba8") choices.push_back({name, renderer::Bc1Upload::DecodeToRgba8});
+  }
+  return choices;
+}
+
+// The reference views and their images, checked against each other up front so a bad capture
+// fails before minutes of timing.
+struct References {
+  std::vector<CaptureView> views;
+  std::vector<Rgba8Image> images;
+};
+
+Result<References> loadReferences(const std::string& transforms_path) {
+  References references;
+  LFM_ASSIGN_OR_RETURN(references.views, loadCaptureViews(transforms_path));
+  for (size_t i = 0; i < references.views.size(); ++i) {
+    const CaptureView& view = references.views[i];
+    LFM_ASSIGN_OR_RETURN(Rgba8Image image, readImageRgba8(view.image_path));
+    if (image.width != view.camera.width || image.height != view.camera.height) {
+      return invalidData(transforms_path + ": frames[" + std::to_string(i) + "]: w x h is " +
+                         std::to_string(view.camera.width) + "x" + std::to_string(view.camera.height) +
+                         " but the image " + view.image_path + " is " + std::to_string(image.width) + "x" +
+                         std::to_string(image.height));
+    }
+    references.images.push_back(std::move(image));
+  }
+  return references;
+}
+
+struct FrameTimes {
+  std::vector<double> wall_ms, gpu_ms;  // gpu_ms empty when the device has no timestamps
+};
+
+// `warmup` discarded frames, then `frames` timed ones, along the orbit.
+renderer::RenderResult<FrameTimes> timeFrames(renderer::Renderer& renderer, const BenchOrbit& orbit,
+                                              const BenchmarkOptions& options, renderer::FrameSettings settings) {
+  settings.readback = false;  // the copy back is not part of drawing a frame
+  FrameTimes times;
+  bool gpu = true;
+  for (uint32_t i = 0; i < options.warmup + options.frames; ++i) {
+    const renderer::ViewCamera camera = orbitCamera(orbit, options.width, options.height, i % kOrbitStops);
+    LFM_RENDER_ASSIGN_OR_RETURN(renderer::FrameImages frame, renderer.render(camera, settings));
+    if (i < options.warmup) continue;
+    times.wall_ms.push_back(1000 * frame.seconds);
+    gpu = gpu && frame.gpu_seconds >= 0;
+    times.gpu_ms.push_back(1000 * frame.gpu_seconds);
+  }
+  if (!gpu) times.gpu_ms.clear();
+  return times;
+}
+
+// The pixels each layer shades, as means over up to kCoverageFrames stops spread over the timed
+// frames' stops (frame time is a mean over the path, so its pixel count should be too).
+// pixels[0]: covered pixels (output alpha > 0), which the diffuse pass shades; pixels[k]: those
+// term k adds to. Counted once per run on a copy of the file whose surface and view maps all
+// decode to 1, so term k adds 1 per corner it covers wherever it is drawn: counting the real
+// maps' changes would miss pixels where a weak term rounds away in the RGBA16F accumulation.
+struct LayerPixels {
+  std::vector<double> pixels;  // K + 1 entries
+};
+
+LfmFile withUnitTermMaps(const LfmFile& file) {
+  LfmFile copy = file;
+  const ScaleBias unit{{0, 0, 0}, {1, 1, 1}};  // stored × 0 + 1
+  for (TermRecord& term : copy.terms) term.surface = term.view = unit;
+  for (Atlas& atlas : copy.atlases) {
+    if (atlas.usage != AtlasUsage::Diffuse) std::fill(atlas.tile_scale_bias.begin(), atlas.tile_scale_bias.end(), unit);
+  }
+  return copy;
+}
+
+renderer::RenderResult<LayerPixels> countLayerPixels(renderer::Renderer& renderer, const LfmFile& file, const BenchOrbit& orbit,
+                                                     const BenchmarkOptions& options) {
+  renderer.setBc1Upload(renderer::Bc1Upload::DecodeToRgba8);  // every device can; the maps' values do not matter
+  LFM_RENDER_RETURN_IF_ERROR(renderer.loadScene(withUnitTermMaps(file)));
+  const uint32_t term_count = renderer.sceneTermCount();
+  const uint32_t used = std::min(options.frames, kOrbitStops);
+  const uint32_t stops = std::min(kCoverageFrames, used);
+  LayerPixels counted;
+  counted.pixels.assign(term_count + 1, 0.0);
+  for (uint32_t s = 0; s < stops; ++s) {
+    const renderer::ViewCamera camera = orbitCamera(orbit, options.width, options.height, s * used / stops);
+    std::vector<float> previous;
+    for (uint32_t k = 0; k <= term_count; ++k) {
+      renderer::FrameSettings settings;
+      settings.term_count = k;
+      LFM_RENDER_ASSIGN_OR_RETURN(renderer::FrameImages frame, renderer.render(camera, settings));
+      const size_t pixel_count = size_t(frame.width) * frame.height;
+      for (size_t p = 0; p < pixel_count; ++p) {
+        // A corner adds 1 to each channel; half of that tells drawn from not drawn.
+        const bool shaded = k == 0 ? frame.output[p * 4 + 3] > 0
+                                   : frame.accumulation[p * 4] - previous[p * 4] > 0.5f;
+        counted.pixels[k] += shaded ? 1 : 0;
+      }
+      previous = std::move(frame.accumulation);
+    }
+  }
+  for (double& value : counted.pixels) value /= stops;
+  return counted;
+}
+
+// Renders every reference view at its own intrinsics and pools the foreground error.
+renderer::RenderResult<ImageErrorSums> referenceError(renderer::Renderer& renderer, const References& references,
+                                                     renderer::FrameSettings settings) {
+  settings.readback = true;
+  ImageErrorSums pooled;
+  for (size_t i = 0; i < references.views.size(); ++i) {
+    LFM_RENDER_ASSIGN_OR_RETURN(renderer::FrameImages frame, renderer.render(references.views[i].camera, settings));
+    const Rgba8Image render{frame.width, frame.height, std::move(frame.output)};
+    Result<ImageErrorSums> sums = foregroundError(render, references.images[i]);
+    if (!sums.isOk()) return RenderStatus(RenderErrorCode::Internal, sums.status().message());
+    pooled += sums.value();
+  }
+  return pooled;
+}
+
+struct RowPlan {
+  uint32_t terms = 0;
+  renderer::RenderMode mode = renderer::RenderMode::MultiPass;
+  const char* mode_name = "multipass";
+  const FormatChoice* format = nullptr;
+};
+
+renderer::RenderResult<BenchmarkRow> measureRow(renderer::Renderer& renderer, const BenchOrbit& orbit,
+                                                const BenchmarkOptions& options, const References* references,
+                                                const LayerPixels& layers, const RowPlan& plan) {
+  renderer::FrameSettings settings;
+  settings.mode = plan.mode;
+  settings.term_count = plan.terms;
+  LFM_RENDER_ASSIGN_OR_RETURN(FrameTimes times, timeFrames(renderer, orbit, options, settings));
+  BenchmarkRow row;
+  row.terms = plan.terms;
+  row.mode = plan.mode_name;
+  row.format = plan.format->name;
+  row.frames = options.frames;
+  row.frame_ms_median = percentile(times.wall_ms, 0.5);
+  row.frame_ms_p10 = percentile(times.wall_ms, 0.1);
+  row.frame_ms_p90 = percentile(times.wall_ms, 0.9);
+  row.fps = 1000 / row.frame_ms_median;
+  if (!times.gpu_ms.empty()) row.gpu_ms_median = percentile(times.gpu_ms, 0.5);
+  row.gpu_bytes = renderer.sceneTextureBytes();
+  row.buffer_bytes = renderer.sceneBufferBytes();
+  row.covered_pixels = layers.pixels[0];
+  row.layer_pixels = plan.terms < layers.pixels.size() ? layers.pixels[plan.terms] : 0;
+  row.mpixel_terms_per_s = row.covered_pixels * plan.terms / (row.frame_ms_median / 1000) / 1e6;
+  if (references) {
+    LFM_RENDER_ASSIGN_OR_RETURN(ImageErrorSums sums, referenceError(renderer, *references, settings));
+    row.psnr_db = psnrDb(sums);
+    row.ape = averagePixelError(sums);
+  }
+  return row;
+}
+
+// A mode the device or file cannot render is skipped with a note; other failures are errors.
+bool isSkippable(const RenderStatus& status) {
+  return status.code() == RenderErrorCode::MissingFeature || status.code() == RenderErrorCode::InvalidInput;
+}
+
+struct Progress {
+  bool quiet = false;
+  size_t done = 0, total = 0;
+  void row(const BenchmarkRow& r) {
+    ++done;
+    if (!quiet) {
+      std::fprintf(stderr, "lfmview: [%zu/%zu] %s %s %u terms: %.3f ms median\n", done, total, r.format.c_str(),
+                   r.mode.c_str(), r.terms, r.frame_ms_median);
+    }
+  }
+};
+
+// Every row of one uploaded format: each mode, 0 … K terms.
+RenderStatus measureFormat(renderer::Renderer& renderer, const BenchOrbit& orbit, const BenchmarkOptions& options,
+                           const References* references, const LayerPixels& layers, const FormatChoice& format,
+                           Progress* progress, BenchmarkReport* report) {
+  for (const std::string& mode_name : options.modes) {
+    RowPlan plan;
+    plan.format = &format;
+    plan.mode = mode_name == "fused" ? renderer::RenderMode::Fused : renderer::RenderMode::MultiPass;
+    plan.mode_name = mode_name == "fused" ? "fused" : "multipass";
+    for (uint32_t terms = 0; terms <= renderer.sceneTermCount(); ++terms) {
+      plan.terms = terms;
+      renderer::RenderResult<BenchmarkRow> row = measureRow(renderer, orbit, options, references, layers, plan);
+      if (!row.isOk() && terms == 0 && isSkippable(row.status())) {
+        report->notes.push_back(format.name + " " + mode_name + " skipped: " + row.status().toString());
+        progress->total -= renderer.sceneTermCount() + 1;
+        break;
+      }
+      if (!row.isOk()) return row.status();
+      progress->row(row.value());
+      report->rows.push_back(std::move(row).value());
+    }
+  }
+  return RenderStatus::ok();
+}
+
+renderer::RenderResult<double> measureBaseline(renderer::Renderer& renderer, const BenchOrbit& orbit,
+                                               const BenchmarkOptions& options) {
+  renderer::FrameSettings settings;
+  settings.draw_scene = false;
+  LFM_RENDER_ASSIGN_OR_RETURN(FrameTimes times, timeFrames(renderer, orbit, options, settings));
+  return percentile(times.wall_ms, 0.5);
+}
+
+RenderStatus measureAll(renderer::Renderer& renderer, const LfmFile& file, const BenchmarkOptions& options,
+                        const References* references, BenchmarkReport* report) {
+  const std::vector<FormatChoice> formats = formatChoices(file, options, &report->notes);
+  Progress progress{options.common.quiet, 0, formats.size() * options.modes.size() * (file.terms.size() + 1)};
+  const BenchOrbit orbit = frameOrbit(file, options.width, options.height);
+  report->orbit_distance = orbit.distance;
+  report->orbit_coverage = orbit.coverage;
+  report->orbit_sphere_fraction = orbit.sphere_fraction;
+  LFM_RENDER_ASSIGN_OR_RETURN(const LayerPixels layers, countLayerPixels(renderer, file, orbit, options));
+  bool baseline_done = false;
+  for (const FormatChoice& format : formats) {
+    renderer.setBc1Upload(format.upload);
+    const RenderStatus loaded = renderer.loadScene(file);
+    if (!loaded.isOk() && format.upload == renderer::Bc1Upload::Native &&
+        loaded.code() == RenderErrorCode::MissingFeature) {
+      report->notes.push_back("bc1 skipped: the device cannot sample BC1 (" + loaded.message() + ")");
+      progress.total -= options.modes.size() * (file.terms.size() + 1);
+      continue;
+    }
+    LFM_RENDER_RETURN_IF_ERROR(loaded);
+    if (!baseline_done) {
+      LFM_RENDER_ASSIGN_OR_RETURN(report->baseline_ms, measureBaseline(renderer, orbit, options));
+      baseline_done = true;
+      if (!options.common.quiet) std::fprintf(stderr, "lfmview: baseline %.3f ms median\n", report->baseline_ms);
+    }
+    LFM_RENDER_RETURN_IF_ERROR(measureFormat(renderer, orbit, options, references, layers, format, &progress, report));
+  }
+  return RenderStatus::ok();
+}
+
+Status writeOutputs(const BenchmarkOptions& options, const BenchmarkReport& report) {
+  if (!options.json_path.empty()) LFM_RETURN_IF_ERROR(writeTextFile(options.json_path, formatJson(report)));
+  if (!options.csv_path.empty()) LFM_RETURN_IF_ERROR(writeTextFile(options.csv_path, formatCsv(report)));
+  if (!options.plot_path.empty()) LFM_RETURN_IF_ERROR(writePng(options.plot_path, drawBenchmarkPlot(report)));
+  return Status::ok();
+}
+
+}  // namespace
+
+std::string benchmarkUsage() {
+  return "lfmview --benchmark scene.lfm [--reference transforms_test.json] [--width 1024 --height 768]\n"
+         "        [--frames N] [--warmup W] [--modes multipass,fused] [--formats bc1,rgba8]\n"
+         "        [--json bench.json] [--csv bench.csv] [--plot bench.png] [common options]\n"
+         "  Times offscreen frames for every term count 0...K, render mode and texture format on an\n"
+         "  orbit of 24 cameras around the world Z axis (30 deg elevation, 40 deg vertical field of\n"
+         "  view, at the distance where the object covers about a third of the frame, but never so close\n"
+         "  that its bounding sphere leaves the frame). Frame times are\n"
+         "  the wall clock around a fenced submit (and GPU timestamps where the device has them),\n"
+         "  median/p10/p90 over the timed frames; a clear + resolve baseline gives each layer's cost.\n"
+         "  --reference        also render every view of this transforms.json at its own size and\n"
+         "                     report PSNR/APE over the foreground (alpha > 0.5), pooled over views\n"
+         "  --width, --height  timed frame size                                        [1024 x 768]\n"
+         "  --frames N         timed frames per row, 1-10000                                    [24]\n"
+         "  --warmup W         frames discarded before them (shader compilation), 0-1000          [3]\n"
+         "  --modes LIST       multipass, fused; one the device or file cannot do is skipped   [both]\n"
+         "  --formats LIST     BC1 files: bc1 (sampled natively), rgba8 (decoded at upload)    [both]\n"
+         "                     other files are measured in their atlas format (e.g. rgba16f)\n"
+         "  --json/--csv PATH  machine-readable rows (JSON: null where a value does not exist)\n"
+         "  --plot PATH        PNG of frame time against PSNR (or against terms without reference)\n";
+}
+
+Result<BenchmarkOptions> parseBenchmarkArguments(ArgCursor args) {
+  BenchmarkOptions o;
+  while (!args.done()) {
+    const std::string arg = args.next();
+    LFM_ASSIGN_OR_RETURN(bool common, parseCommonOption(arg, &args, &o.common));
+    if (common || arg == "--benchmark") continue;
+    if (!arg.starts_with("--")) {
+      if (!o.scene.empty()) return invalidArgument("more than one scene file given: '" + o.scene + "' and '" + arg + "'");
+      o.scene = arg;
+      continue;
+    }
+    LFM_ASSIGN_OR_RETURN(std::string value, args.value(arg));
+    if (arg == "--reference") {
+      o.reference = value;
+    } else if (arg == "--width") {
+      LFM_ASSIGN_OR_RETURN(o.width, parseUnsignedOption(arg, value, 1, kMaxSide));
+    } else if (arg == "--height") {
+      LFM_ASSIGN_OR_RETURN(o.height, parseUnsignedOption(arg, value, 1, kMaxSide));
+    } else if (arg == "--frames") {
+      LFM_ASSIGN_OR_RETURN(o.frames, parseUnsignedOption(arg, value, 1, 10000));
+    } else if (arg == "--warmup") {
+      LFM_ASSIGN_OR_RETURN(o.warmup, parseUnsignedOption(arg, value, 0, 1000));
+    } else if (arg == "--modes") {
+      LFM_ASSIGN_OR_RETURN(o.modes, parseNameList(arg, value, {"multipass", "fused"}));
+    } else if (arg == "--formats") {
+      LFM_ASSIGN_OR_RETURN(o.formats, parseNameList(arg, value, {"bc1", "rgba8"}));
+      o.formats_given = true;
+    } else if (arg == "--json") {
+      o.json_path = value;
+    } else if (arg == "--csv") {
+      o.csv_path = value;
+    } else if (arg == "--plot") {
+      o.plot_path = value;
+    } else {
+      return invalidArgument("unknown option '" + arg + "' for --benchmark (see lfmview --help)");
+    }
+  }
+  if (o.scene.empty()) return invalidArgument("--benchmark needs a scene file (lfmview --benchmark scene.lfm)");
+  return o;
+}
+
+int runBenchmark(const BenchmarkOptions& options) {
+  Result<LfmFile> file = readLfmFile(options.scene);
+  if (!file.isOk()) return reportFailure(file.status());
+  std::error_code error;
+  BenchmarkReport report;
+  report.file = options.scene;
+  report.file_bytes = std::filesystem::file_size(options.scene, error);
+  if (error) report.file_bytes = 0;
+  report.term_count = uint32_t(file.value().terms.size());
+  report.width = options.width;
+  report.height = options.height;
+  report.frames = options.frames;
+  report.warmup = options.warmup;
+  report.fov_y_degrees = kOrbitFovYDegrees;
+  report.elevation_degrees = kOrbitElevationDegrees;
+  report.path_stops = kOrbitStops;
+  std::optional<References> references;
+  if (!options.reference.empty()) {
+    Result<References> loaded = loadReferences(options.reference);
+    if (!loaded.isOk()) return reportFailure(loaded.status());
+    references = std::move(loaded).value();
+    report.reference = options.reference;
+    report.reference_views = uint32_t(references->views.size());
+    for (const Rgba8Image& image : references->images) {
+      for (size_t p = 3; p < image.pixels.size(); p += 4) report.reference_foreground_pixels += isForeground(image.pixels[p]);
+    }
+  }
+  renderer::RenderResult<RenderSession> session = createRenderSession(options.common);
+  if (!session.isOk()) return reportFailure(session.status());
+  renderer::Renderer& renderer = *session.value().renderer;
+  describeDevice(renderer.device(), &report);
+  const RenderStatus measured =
+      measureAll(renderer, file.value(), options, references ? &*references : nullptr, &report);
+  if (!measured.isOk()) return finishRenderSession(&session.value(), reportFailure(measured));
+  if (report.rows.empty()) {
+    for (const std::string& note : report.notes) std::fprintf(stderr, "lfmview: %s\n", note.c_str());
+    const RenderStatus nothing(RenderErrorCode::MissingFeature, "no requested mode/format can be rendered");
+    return finishRenderSession(&session.value(), reportFailure(nothing));
+  }
+  computeLayerCosts(&report);
+  std::fputs(formatTable(report).c_str(), stdout);
+  std::fflush(stdout);
+  const Status written = writeOutputs(options, report);
+  return finishRenderSession(&session.value(), written.isOk() ? kExitOk : reportFailure(written));
+}
+
+}  // namespace lfm::app

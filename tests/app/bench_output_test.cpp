@@ -1,1 +1,130 @@
-// (stub: being written)
+// The benchmark's JSON/CSV schema and its derived numbers (layer costs, per-fetch ratio).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "app/bench_output.h"
+
+namespace lfm::app {
+namespace {
+
+BenchmarkRow row(uint32_t terms, const std::string& mode, double ms, double covered, double layer_pixels) {
+  BenchmarkRow r;
+  r.terms = terms;
+  r.mode = mode;
+  r.format = "bc1";
+  r.frames = 5;
+  r.frame_ms_median = ms;
+  r.frame_ms_p10 = ms - 0.5;
+  r.frame_ms_p90 = ms + 0.5;
+  r.fps = 1000 / ms;
+  r.covered_pixels = covered;
+  r.layer_pixels = layer_pixels;
+  r.gpu_bytes = 4096;
+  r.buffer_bytes = 1024;
+  r.psnr_db = 30 + terms;
+  r.ape = 2.5 - terms * 0.5;
+  return r;
+}
+
+BenchmarkReport sampleReport() {
+  BenchmarkReport report;
+  report.device_name = "llvmpipe";
+  report.device_driver = "llvmpipe Mesa";
+  report.device_type = "CPU";
+  report.width = 128;
+  report.height = 96;
+  report.file = "scene.lfm";
+  report.file_bytes = 12345;
+  report.term_count = 2;
+  report.frames = 5;
+  report.baseline_ms = 1.0;
+  report.reference = "transforms_test.json";
+  // Diffuse: 3 ms − 1 ms baseline over 1000 px = 0.002 ms per fetch. Term 1: 1.2 ms over
+  // 6 × 500 fetches = 0.0004 ms per fetch → ratio 0.2. Term 2: 4.8 ms over 6 × 400 → 0.002 → 1.
+  report.rows = {row(0, "multipass", 3.0, 1000, 1000), row(1, "multipass", 4.2, 1000, 500),
+                 row(2, "multipass", 9.0, 1000, 400), row(0, "fused", 5.0, 1000, 1000)};
+  report.rows[2].psnr_db = std::numeric_limits<double>::infinity();
+  return report;
+}
+
+TEST(BenchOutput, LayerCostsAndPerFetchRatio) {
+  BenchmarkReport report = sampleReport();
+  computeLayerCosts(&report);
+  EXPECT_NEAR(report.rows[0].layer_ms, 2.0, 1e-12);
+  EXPECT_TRUE(std::isnan(report.rows[0].per_fetch_ratio));  // the diffuse pass is the unit
+  EXPECT_NEAR(report.rows[1].layer_ms, 1.2, 1e-12);
+  EXPECT_NEAR(report.rows[1].per_fetch_ratio, 0.2, 1e-12);
+  EXPECT_NEAR(report.rows[2].per_fetch_ratio, 1.0, 1e-12);
+  EXPECT_NEAR(report.rows[3].layer_ms, 4.0, 1e-12);  // each mode against the same baseline
+}
+
+TEST(BenchOutput, JsonSchema) {
+  BenchmarkReport report = sampleReport();
+  computeLayerCosts(&report);
+  const nlohmann::json json = nlohmann::json::parse(formatJson(report));
+  EXPECT_EQ(json["device"]["name"], "llvmpipe");
+  EXPECT_EQ(json["device"]["driver"], "llvmpipe Mesa");
+  EXPECT_EQ(json["device"]["type"], "CPU");
+  EXPECT_EQ(json["resolution"]["width"], 128);
+  EXPECT_EQ(json["resolution"]["height"], 96);
+  EXPECT_EQ(json["file_bytes"], 12345);
+  EXPECT_DOUBLE_EQ(json["baseline_ms"].get<double>(), 1.0);
+  ASSERT_EQ(json["rows"].size(), 4u);
+  for (const auto& r : json["rows"]) {
+    for (const char* key : {"terms", "mode", "format", "fps", "frame_ms_median", "frame_ms_p10", "frame_ms_p90",
+                            "gpu_bytes", "psnr_db", "ape", "per_fetch_ratio", "covered_pixels", "buffer_bytes"}) {
+      EXPECT_TRUE(r.contains(key)) << key;
+    }
+  }
+  EXPECT_EQ(json["rows"][1]["terms"], 1);
+  EXPECT_EQ(json["rows"][1]["mode"], "multipass");
+  EXPECT_EQ(json["rows"][1]["format"], "bc1");
+  EXPECT_DOUBLE_EQ(json["rows"][1]["frame_ms_median"].get<double>(), 4.2);
+  EXPECT_DOUBLE_EQ(json["rows"][1]["psnr_db"].get<double>(), 31);
+  EXPECT_EQ(json["rows"][1]["gpu_bytes"], 4096);
+  EXPECT_NEAR(json["rows"][1]["per_fetch_ratio"].get<double>(), 0.2, 1e-12);
+  // JSON cannot hold NaN or infinity: null, with the infinite PSNR flagged.
+  EXPECT_TRUE(json["rows"][0]["per_fetch_ratio"].is_null());
+  EXPECT_TRUE(json["rows"][0]["gpu_ms_median"].is_null());
+  EXPECT_TRUE(json["rows"][2]["psnr_db"].is_null());
+  EXPECT_EQ(json["rows"][2]["psnr_infinite"], true);
+  EXPECT_FALSE(json["rows"][1].contains("psnr_infinite"));
+  EXPECT_EQ(json["reference"]["path"], "transforms_test.json");
+}
+
+TEST(BenchOutput, CsvHasTheSameRowsAndColumns) {
+  BenchmarkReport report = sampleReport();
+  computeLayerCosts(&report);
+  std::istringstream csv(formatCsv(report));
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("terms,mode,format,", 0), 0u) << header;
+  const size_t columns = std::count(header.begin(), header.end(), ',') + 1;
+  std::vector<std::string> lines;
+  while (std::getline(csv, line)) lines.push_back(line);
+  ASSERT_EQ(lines.size(), report.rows.size());
+  for (const std::string& l : lines) EXPECT_EQ(size_t(std::count(l.begin(), l.end(), ',') + 1), columns) << l;
+  EXPECT_EQ(lines[1].rfind("1,multipass,bc1,5,", 0), 0u) << lines[1];
+  EXPECT_NE(lines[2].find(",inf,"), std::string::npos) << "infinite PSNR: " << lines[2];
+}
+
+TEST(BenchOutput, TableHasALinePerRow) {
+  BenchmarkReport report = sampleReport();
+  report.notes.push_back("fused skipped: because");
+  computeLayerCosts(&report);
+  const std::string table = formatTable(report);
+  EXPECT_NE(table.find("llvmpipe"), std::string::npos);
+  EXPECT_NE(table.find("note: fused skipped: because"), std::string::npos);
+  size_t data_lines = 0;
+  std::istringstream lines(table);
+  for (std::string line; std::getline(lines, line);) data_lines += line.rfind("bc1 ", 0) == 0;
+  EXPECT_EQ(data_lines, report.rows.size());
+}
+
+}  // namespace
+}  // namespace lfm::app

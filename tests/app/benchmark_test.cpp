@@ -1,1 +1,209 @@
-// (stub: being written)
+// `lfmview --benchmark` as a process on the small test capture, validation layer on (any
+// message fails the command): the JSON's schema and values, and PSNR equal to the one computed
+// here from `lfmview --screenshot` images of the same views.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "app/app_test_capture.h"
+#include "app/capture_views.h"
+#include "app/image_error.h"
+#include "app/png_io.h"
+#include "lfmformat/reader.h"
+
+namespace lfm::app {
+namespace {
+
+namespace fs = std::filesystem;
+using app_testing::runCommand;
+using app_testing::smallTestCapture;
+
+fs::path scratch() {
+  const fs::path folder = fs::path(::testing::TempDir()) / ("lfmview_bench_" + std::to_string(::getpid()));
+  fs::create_directories(folder);
+  return folder;
+}
+
+struct BenchmarkRun {
+  int exit_code = -1;
+  std::string output;
+  nlohmann::json json;
+  std::string csv;
+  bool plot_written = false;
+};
+
+// One small benchmark per test process, shared by the tests below (about 5 s on lavapipe).
+const BenchmarkRun& smallBenchmark() {
+  static BenchmarkRun run;
+  static bool done = false;
+  if (done) return run;
+  done = true;
+  const auto& capture = smallTestCapture();
+  const fs::path out = scratch();
+  const std::string command = std::string(LFMVIEW_PATH) + " --benchmark " + capture.lfm + " --reference " +
+                              capture.transforms_test + " --width 128 --height 96 --frames 3 --warmup 1 --validation" +
+                              " --json " + (out / "b.json").string() + " --csv " + (out / "b.csv").string() +
+                              " --plot " + (out / "b.png").string();
+  run.exit_code = runCommand(command, &run.output);
+  std::ifstream json_file(out / "b.json");
+  std::stringstream text;
+  text << json_file.rdbuf();
+  run.json = nlohmann::json::parse(text.str(), nullptr, false);
+  std::ifstream csv_file(out / "b.csv");
+  std::stringstream csv;
+  csv << csv_file.rdbuf();
+  run.csv = csv.str();
+  Result<Rgba8Image> plot = readImageRgba8((out / "b.png").string());
+  run.plot_written = plot.isOk() && plot.value().width > 0;
+  return run;
+}
+
+bool mentions(const nlohmann::json& notes, const std::string& text) {
+  for (const auto& note : notes) {
+    if (note.get<std::string>().find(text) != std::string::npos) return true;
+  }
+  return false;
+}
+
+TEST(Benchmark, JsonSchemaAndSaneValues) {
+  const BenchmarkRun& run = smallBenchmark();
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  ASSERT_TRUE(run.json.is_object()) << "no JSON written\n" << run.output;
+  const nlohmann::json& j = run.json;
+  EXPECT_FALSE(j["device"]["name"].get<std::string>().empty());
+  EXPECT_TRUE(j["device"]["driver"].is_string());
+  EXPECT_TRUE(j["device"]["type"].is_string());
+  EXPECT_EQ(j["resolution"]["width"], 128);
+  EXPECT_EQ(j["resolution"]["height"], 96);
+  EXPECT_EQ(j["file_bytes"].get<uint64_t>(), fs::file_size(smallTestCapture().lfm));
+  EXPECT_GT(j["baseline_ms"].get<double>(), 0);
+  EXPECT_TRUE(run.plot_written);
+
+  Result<LfmFile> file = readLfmFile(smallTestCapture().lfm);
+  ASSERT_TRUE(file.isOk());
+  const uint32_t k = uint32_t(file.value().terms.size());
+  ASSERT_GT(k, 0u) << "the test capture should have terms";
+  // Every mode/format either has a row per term count 0 … K or a note saying why it was skipped.
+  size_t expected_rows = 0;
+  for (const std::string format : {"bc1", "rgba8"}) {
+    for (const std::string mode : {"multipass", "fused"}) {
+      size_t rows = 0;
+      for (const auto& row : j["rows"]) rows += row["format"] == format && row["mode"] == mode;
+      if (rows == 0) {
+        EXPECT_TRUE(mentions(j["notes"], format + " " + mode + " skipped") || mentions(j["notes"], format + " skipped"))
+            << format << " " << mode << " has neither rows nor a note";
+        EXPECT_NE(format + mode, "rgba8multipass") << "the decoded multi-pass path works on every device";
+        continue;
+      }
+      EXPECT_EQ(rows, k + 1) << format << " " << mode;
+      for (uint32_t t = 0; t <= k; ++t) {
+        bool found = false;
+        for (const auto& row : j["rows"]) found = found || (row["format"] == format && row["mode"] == mode && row["terms"] == t);
+        EXPECT_TRUE(found) << format << " " << mode << " " << t << " terms";
+      }
+      expected_rows += rows;
+    }
+  }
+  EXPECT_EQ(j["rows"].size(), expected_rows);
+  for (const auto& row : j["rows"]) {
+    SCOPED_TRACE(row.dump());
+    EXPECT_GT(row["fps"].get<double>(), 0);
+    EXPECT_LE(row["frame_ms_p10"].get<double>(), row["frame_ms_median"].get<double>());
+    EXPECT_LE(row["frame_ms_median"].get<double>(), row["frame_ms_p90"].get<double>());
+    EXPECT_NEAR(row["fps"].get<double>() * row["frame_ms_median"].get<double>(), 1000, 1e-6);
+    EXPECT_GT(row["covered_pixels"].get<double>(), 0);
+    EXPECT_LE(row["covered_pixels"].get<double>(), 128 * 96);
+    EXPECT_GT(row["gpu_bytes"].get<uint64_t>(), 0u);
+    ASSERT_TRUE(row["psnr_db"].is_number()) << "PSNR must be finite on a lossy conversion";
+    EXPECT_GT(row["psnr_db"].get<double>(), 10);  // far below means a wrong camera, not a lossy map
+    EXPECT_GE(row["ape"].get<double>(), 0);
+    EXPECT_LE(row["ape"].get<double>(), 255);
+    if (row["terms"] == 0) {
+      EXPECT_TRUE(row["per_fetch_ratio"].is_null());
+    }
+  }
+  // The CSV holds the same rows.
+  EXPECT_EQ(size_t(std::count(run.csv.begin(), run.csv.end(), '\n')), j["rows"].size() + 1);
+}
+
+// PSNR the benchmark reports for (mode, format, terms) must equal the PSNR of screenshots of the
+// same views with the same settings: the same pixels, so only the printed digits (%.17g in JSON)
+// may differ — 1e-6 dB.
+TEST(Benchmark, PsnrEqualsPsnrOfScreenshots) {
+  const BenchmarkRun& run = smallBenchmark();
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const auto& capture = smallTestCapture();
+  Result<std::vector<CaptureView>> views = loadCaptureViews(capture.transforms_test);
+  ASSERT_TRUE(views.isOk()) << views.status().toString();
+  // Screenshots upload BC1 the default way (native where the device samples it): compare with
+  // the bc1 rows when they exist, else with the decoded ones.
+  bool has_bc1 = false;
+  for (const auto& row : run.json["rows"]) has_bc1 = has_bc1 || row["format"] == "bc1";
+  const std::string format = has_bc1 ? "bc1" : "rgba8";
+  const fs::path out = scratch();
+  for (uint32_t terms : {0u, 1u}) {
+    ImageErrorSums pooled;
+    for (size_t i = 0; i < views.value().size(); ++i) {
+      const std::string png = (out / ("shot_" + std::to_string(terms) + "_" + std::to_string(i) + ".png")).string();
+      std::string log;
+      const std::string command = std::string(LFMVIEW_PATH) + " --screenshot " + png + " " + capture.lfm +
+                                  " --camera " + capture.transforms_test + " --frame " + std::to_string(i) +
+                                  " --terms " + std::to_string(terms) + " --quiet --validation";
+      ASSERT_EQ(runCommand(command, &log), 0) << command << "\n" << log;
+      Result<Rgba8Image> shot = readImageRgba8(png);
+      Result<Rgba8Image> reference = readImageRgba8(views.value()[i].image_path);
+      ASSERT_TRUE(shot.isOk() && reference.isOk());
+      Result<ImageErrorSums> sums = foregroundError(shot.value(), reference.value());
+      ASSERT_TRUE(sums.isOk()) << sums.status().toString();
+      pooled += sums.value();
+    }
+    const double expected = psnrDb(pooled);
+    bool compared = false;
+    for (const auto& row : run.json["rows"]) {
+      if (row["format"] != format || row["mode"] != "multipass" || row["terms"] != terms) continue;
+      EXPECT_NEAR(row["psnr_db"].get<double>(), expected, 1e-6) << terms << " terms";
+      EXPECT_NEAR(row["ape"].get<double>(), averagePixelError(pooled), 1e-9) << terms << " terms";
+      compared = true;
+    }
+    EXPECT_TRUE(compared) << "no " << format << " multipass row with " << terms << " terms";
+  }
+}
+
+TEST(Benchmark, BadInputsGiveTheirExitCodes) {
+  const fs::path out = scratch();
+  std::string log;
+  EXPECT_EQ(runCommand(std::string(LFMVIEW_PATH) + " --benchmark " + (out / "absent.lfm").string(), &log), 4) << log;
+  EXPECT_NE(log.find("absent.lfm"), std::string::npos) << log;
+  const std::string garbage = (out / "garbage.lfm").string();
+  std::ofstream(garbage) << "not an lfm file at all, just some text that is long enough to have a header";
+  log.clear();
+  EXPECT_EQ(runCommand(std::string(LFMVIEW_PATH) + " --benchmark " + garbage, &log), 3) << log;
+  log.clear();
+  EXPECT_EQ(runCommand(std::string(LFMVIEW_PATH) + " --benchmark x.lfm --frames 0", &log), 2) << log;
+  EXPECT_NE(log.find("--frames"), std::string::npos) << log;
+  log.clear();
+  EXPECT_EQ(runCommand(std::string(LFMVIEW_PATH) + " --benchmark " + smallTestCapture().lfm + " --reference " +
+                           (out / "absent.json").string(), &log),
+            4)
+      << log;
+  EXPECT_NE(log.find("absent.json"), std::string::npos) << log;
+}
+
+TEST(Benchmark, HelpDescribesEveryCommand) {
+  std::string log;
+  ASSERT_EQ(runCommand(std::string(LFMVIEW_PATH) + " --help", &log), 0) << log;
+  for (const char* option : {"--benchmark", "--screenshot", "--reference", "--frames", "--warmup", "--modes",
+                             "--formats", "--json", "--csv", "--plot", "--camera", "--terms", "--device",
+                             "--validation", "--list-devices", "--quiet"}) {
+    EXPECT_NE(log.find(option), std::string::npos) << option;
+  }
+}
+
+}  // namespace
+}  // namespace lfm::app

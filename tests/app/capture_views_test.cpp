@@ -1,1 +1,182 @@
-// (stub: being written)
+// lfmview's transforms.json reader against offline's loadNerfTransforms (the converter's reader):
+// both must give the same cameras, on a generated capture and on hand-written files of each
+// intrinsics style; bad fields are named in the error, lens distortion is rejected.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "app/capture_views.h"
+#include "app/png_io.h"
+#include "offline/cameras_nerf.h"
+#include "offline/synth_dataset.h"
+
+namespace lfm::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+class CaptureViewsTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    folder_ = fs::path(::testing::TempDir()) / ("lfmview_capture_views_" + std::to_string(::getpid()));
+    fs::create_directories(folder_);
+    // A 40 × 30 image so files without w/h take their size from it.
+    Rgba8Image image{40, 30, std::vector<uint8_t>(40 * 30 * 4, 128)};
+    ASSERT_TRUE(writePng((folder_ / "r_0.png").string(), image).isOk());
+  }
+  void TearDown() override { fs::remove_all(folder_); }
+
+  std::string write(const std::string& name, const std::string& text) {
+    const std::string path = (folder_ / name).string();
+    std::ofstream(path) << text;
+    return path;
+  }
+
+  fs::path folder_;
+};
+
+// Offline stores the polar-decomposition nearest rotation; ours keeps the file's. Files printed
+// with shortest round-trip doubles hold rotations to ~1e-16, so 1e-9 leaves room only for that.
+constexpr double kTolerance = 1e-9;
+
+void expectSameCameras(const std::string& path) {
+  Result<std::vector<CaptureView>> ours = loadCaptureViews(path);
+  Result<std::vector<CaptureFrame>> offline = loadNerfTransforms(path);
+  ASSERT_TRUE(ours.isOk()) << ours.status().toString();
+  ASSERT_TRUE(offline.isOk()) << offline.status().toString();
+  ASSERT_EQ(ours.value().size(), offline.value().size());
+  for (size_t i = 0; i < ours.value().size(); ++i) {
+    SCOPED_TRACE("frame " + std::to_string(i));
+    const renderer::ViewCamera& a = ours.value()[i].camera;
+    const Camera& b = offline.value()[i].camera;
+    EXPECT_EQ(a.width, b.intrinsics.width);
+    EXPECT_EQ(a.height, b.intrinsics.height);
+    EXPECT_NEAR(a.fx, b.intrinsics.fx, kTolerance * b.intrinsics.fx);
+    EXPECT_NEAR(a.fy, b.intrinsics.fy, kTolerance * b.intrinsics.fy);
+    EXPECT_NEAR(a.cx, b.intrinsics.cx, kTolerance * b.intrinsics.width);
+    EXPECT_NEAR(a.cy, b.intrinsics.cy, kTolerance * b.intrinsics.height);
+    for (int k = 0; k < 9; ++k) EXPECT_NEAR(a.rotation[k], b.rotation[k], kTolerance) << "rotation " << k;
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(a.position[k], b.position[k], kTolerance) << "position " << k;
+    EXPECT_EQ(fs::weakly_canonical(ours.value()[i].image_path), fs::weakly_canonical(offline.value()[i].image_path));
+  }
+}
+
+TEST_F(CaptureViewsTest, GeneratedCaptureMatchesOfflineReader) {
+  SynthDatasetOptions options;
+  options.train_views = 2;
+  options.test_views = 3;
+  options.width = 24;
+  options.height = 20;
+  options.samples_per_pixel = 1;
+  options.detail.segments = 8;
+  options.quiet = true;
+  Result<SynthDatasetReport> made = writeSynthDataset((folder_ / "synth").string(), options);
+  ASSERT_TRUE(made.isOk()) << made.status().toString();
+  expectSameCameras((folder_ / "synth" / "transforms_test.json").string());
+  Result<std::vector<CaptureView>> views = loadCaptureViews((folder_ / "synth" / "transforms_test.json").string());
+  ASSERT_TRUE(views.isOk());
+  EXPECT_EQ(views.value().size(), 3u);
+  EXPECT_EQ(views.value()[0].camera.width, 24u);
+  EXPECT_EQ(views.value()[0].camera.height, 20u);
+}
+
+// A camera at (1, 2, 3) looking down −Z with OpenGL axes: identity rotation.
+const char* kPose = R"("transform_matrix": [[1, 0, 0, 1], [0, 1, 0, 2], [0, 0, 1, 3], [0, 0, 0, 1]])";
+
+TEST_F(CaptureViewsTest, CameraAngleOnlyTakesTheImageSize) {
+  const std::string path =
+      write("angle.json", std::string(R"({"camera_angle_x": 0.8, "frames": [{"file_path": "r_0", )") + kPose + "}]}");
+  expectSameCameras(path);
+  Result<std::vector<CaptureView>> views = loadCaptureViews(path);
+  ASSERT_TRUE(views.isOk()) << views.status().toString();
+  const renderer::ViewCamera& camera = views.value()[0].camera;
+  EXPECT_EQ(camera.width, 40u);
+  EXPECT_EQ(camera.height, 30u);
+  EXPECT_NEAR(camera.fx, 20 / std::tan(0.4), 1e-12);
+  EXPECT_NEAR(camera.fy, camera.fx, 1e-12);  // square pixels when only the x angle is given
+  EXPECT_DOUBLE_EQ(camera.cx, 20);
+  EXPECT_DOUBLE_EQ(camera.cy, 15);
+  // OpenGL → OpenCV: camera y and z columns negated.
+  EXPECT_EQ(camera.rotation, (std::array<double, 9>{1, 0, 0, 0, -1, 0, 0, 0, -1}));
+  EXPECT_EQ(camera.position, (std::array<double, 3>{1, 2, 3}));
+  EXPECT_EQ(fs::path(views.value()[0].image_path).filename(), "r_0.png");
+}
+
+TEST_F(CaptureViewsTest, FocalLengthsAndPrincipalPoint) {
+  const std::string path = write("focal.json", std::string(R"({"fl_x": 50, "fl_y": 52, "cx": 19.5, "cy": 14, "w": 40, )") +
+                                                   R"("h": 30, "frames": [{"file_path": "r_0.png", )" + kPose + "}]}");
+  expectSameCameras(path);
+  Result<std::vector<CaptureView>> views = loadCaptureViews(path);
+  ASSERT_TRUE(views.isOk());
+  EXPECT_DOUBLE_EQ(views.value()[0].camera.fx, 50);
+  EXPECT_DOUBLE_EQ(views.value()[0].camera.fy, 52);
+  EXPECT_DOUBLE_EQ(views.value()[0].camera.cx, 19.5);
+}
+
+TEST_F(CaptureViewsTest, PerFrameIntrinsicsOverrideTheTopLevel) {
+  const std::string path = write(
+      "per_frame.json", std::string(R"({"camera_angle_x": 0.5, "frames": [)") +
+                            R"({"file_path": "r_0.png", "fl_x": 70, "fl_y": 71, "cx": 21, "cy": 16, )" + kPose + "}, " +
+                            R"({"file_path": "r_0.png", )" + kPose + "}]}");
+  expectSameCameras(path);
+  Result<std::vector<CaptureView>> views = loadCaptureViews(path);
+  ASSERT_TRUE(views.isOk());
+  EXPECT_DOUBLE_EQ(views.value()[0].camera.fx, 70);
+  EXPECT_DOUBLE_EQ(views.value()[0].camera.cy, 16);
+  EXPECT_NEAR(views.value()[1].camera.fx, 20 / std::tan(0.25), 1e-12);  // the top level's angle
+}
+
+TEST_F(CaptureViewsTest, ErrorsNameTheField) {
+  const std::pair<std::string, std::string> cases[] = {
+      {R"({"frames": [{"file_path": "r_0.png", "transform_matrix": [[1,0,0,0],[0,1,0,0],[0,0,1,0]]}], "fl_x": 9})",
+       "frames[0].transform_matrix: expected 4 rows of 4 numbers"},
+      {R"({"fl_x": "wide", "frames": []})", "fl_x: expected a number"},
+      {R"({"fl_x": 10})", "frames: missing field"},
+      {std::string(R"({"frames": [{"file_path": "r_0.png", )") + kPose + "}]}", "missing field: none of fl_x"},
+      {std::string(R"({"fl_x": 10, "frames": [{)") + kPose + "}]}", "frames[0].file_path: missing field"},
+      {R"({"fl_x": 10, "frames": [{"file_path": "r_0.png", "transform_matrix": [[2,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]}]})",
+       "frames[0].transform_matrix: the 3x3 part is not a rotation"},
+      {R"({"fl_x": 10, "frames": [{"file_path": "r_0.png", "transform_matrix": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,1,1]]}]})",
+       "frames[0].transform_matrix[3]"},
+      {R"({"fl_x": 10, "w": 3.5, "h": 2, "frames": []})", ": w: 3.5"},
+      {"{not json", "not valid JSON"},
+  };
+  for (const auto& [text, names] : cases) {
+    const std::string path = write("bad.json", text);
+    Result<std::vector<CaptureView>> views = loadCaptureViews(path);
+    ASSERT_FALSE(views.isOk()) << text;
+    EXPECT_NE(views.status().message().find(names), std::string::npos)
+        << views.status().message() << "\nshould contain: " << names;
+    EXPECT_NE(views.status().message().find(path), std::string::npos) << "the file is named";
+  }
+}
+
+TEST_F(CaptureViewsTest, LensDistortionIsRejected) {
+  for (const char* field : {R"("k1": 0.1)", R"("p2": -0.01)"}) {
+    for (bool per_frame : {false, true}) {
+      const std::string frame = std::string(R"({"file_path": "r_0.png", )") + (per_frame ? std::string(field) + ", " : "") + kPose + "}";
+      const std::string text = std::string(R"({"fl_x": 30, )") + (per_frame ? "" : std::string(field) + ", ") +
+                               R"("frames": [)" + frame + "]}";
+      Result<std::vector<CaptureView>> views = loadCaptureViews(write("distorted.json", text));
+      ASSERT_FALSE(views.isOk()) << text;
+      EXPECT_EQ(views.status().code(), StatusCode::Unsupported);
+      EXPECT_NE(views.status().message().find(std::string(field).substr(1, 2)), std::string::npos)
+          << views.status().message();
+    }
+  }
+  // Zero coefficients are a pinhole camera and are fine.
+  const std::string zero = write("zero.json", std::string(R"({"fl_x": 30, "k1": 0, "p1": 0, "frames": [{"file_path": "r_0.png", )") + kPose + "}]}");
+  EXPECT_TRUE(loadCaptureViews(zero).isOk());
+}
+
+TEST_F(CaptureViewsTest, MissingFileIsAnIoError) {
+  Result<std::vector<CaptureView>> views = loadCaptureViews((folder_ / "absent.json").string());
+  ASSERT_FALSE(views.isOk());
+  EXPECT_EQ(views.status().code(), StatusCode::IoError);
+}
+
+}  // namespace
+}  // namespace lfm::app

@@ -1,1 +1,195 @@
-// (stub: being written)
+// Argument parsing of lfmview's benchmark and screenshot commands: every bad input is an
+// InvalidArgument (exit code 2) whose message names the option.
+#include <gtest/gtest.h>
+
+#include "app/benchmark.h"
+#include "app/cli_args.h"
+#include "app/screenshot.h"
+
+namespace lfm::app {
+namespace {
+
+void expectError(const Status& status, const std::string& names) {
+  EXPECT_EQ(status.code(), StatusCode::InvalidArgument) << status.toString();
+  EXPECT_NE(status.message().find(names), std::string::npos) << status.message() << " should name " << names;
+}
+
+TEST(CliArgs, UnsignedOptionRejectsNonNumbersAndOutOfRange) {
+  for (const char* bad : {"", "abc", "-1", "5x", "1.5", " 3", "0", "10001", "99999999999999999999"}) {
+    Result<uint32_t> parsed = parseUnsignedOption("--frames", bad, 1, 10000);
+    ASSERT_FALSE(parsed.isOk()) << bad;
+    expectError(parsed.status(), "--frames");
+  }
+  Result<uint32_t> parsed = parseUnsignedOption("--frames", "10000", 1, 10000);
+  ASSERT_TRUE(parsed.isOk());
+  EXPECT_EQ(parsed.value(), 10000u);
+}
+
+TEST(CliArgs, NameListAcceptsKnownNamesOnceEach) {
+  const std::vector<std::string> allowed = {"multipass", "fused"};
+  Result<std::vector<std::string>> both = parseNameList("--modes", "fused,multipass", allowed);
+  ASSERT_TRUE(both.isOk());
+  EXPECT_EQ(both.value(), (std::vector<std::string>{"fused", "multipass"}));
+  for (const char* bad : {"", "fused,", ",fused", "wireframe", "fused,fused", "Fused"}) {
+    Result<std::vector<std::string>> parsed = parseNameList("--modes", bad, allowed);
+    ASSERT_FALSE(parsed.isOk()) << bad;
+    expectError(parsed.status(), "--modes");
+  }
+}
+
+TEST(CliArgs, CursorReportsAMissingValue) {
+  ArgCursor cursor(std::vector<std::string>{"--frames"});
+  EXPECT_EQ(cursor.next(), "--frames");
+  Result<std::string> value = cursor.value("--frames");
+  ASSERT_FALSE(value.isOk());
+  expectError(value.status(), "--frames needs a value");
+}
+
+TEST(CliArgs, DeviceIsAnIndexWhenAllDigitsElseAName) {
+  CommonOptions options;
+  ArgCursor index(std::vector<std::string>{"2"});
+  Result<bool> parsed = parseCommonOption("--device", &index, &options);
+  ASSERT_TRUE(parsed.isOk() && parsed.value());
+  EXPECT_EQ(options.device.index, 2);
+  ArgCursor name(std::vector<std::string>{"llvmpipe"});
+  parsed = parseCommonOption("--device", &name, &options);
+  ASSERT_TRUE(parsed.isOk() && parsed.value());
+  EXPECT_EQ(options.device.name, "llvmpipe");
+  ArgCursor empty(std::vector<std::string>{});
+  parsed = parseCommonOption("--device", &empty, &options);
+  ASSERT_FALSE(parsed.isOk());
+  expectError(parsed.status(), "--device");
+  ArgCursor none(std::vector<std::string>{});
+  parsed = parseCommonOption("--frames", &none, &options);
+  ASSERT_TRUE(parsed.isOk());
+  EXPECT_FALSE(parsed.value());
+}
+
+Result<BenchmarkOptions> parseBenchmark(std::vector<std::string> args) {
+  args.insert(args.begin(), "--benchmark");
+  return parseBenchmarkArguments(ArgCursor(std::move(args)));
+}
+
+TEST(CliArgs, BenchmarkDefaultsFollowTheProtocol) {
+  Result<BenchmarkOptions> parsed = parseBenchmark({"scene.lfm"});
+  ASSERT_TRUE(parsed.isOk()) << parsed.status().toString();
+  const BenchmarkOptions& o = parsed.value();
+  EXPECT_EQ(o.scene, "scene.lfm");
+  EXPECT_EQ(o.width, 1024u);
+  EXPECT_EQ(o.height, 768u);
+  EXPECT_EQ(o.modes, (std::vector<std::string>{"multipass", "fused"}));
+  EXPECT_EQ(o.formats, (std::vector<std::string>{"bc1", "rgba8"}));
+  EXPECT_FALSE(o.common.validation);
+}
+
+TEST(CliArgs, BenchmarkParsesEveryOption) {
+  Result<BenchmarkOptions> parsed =
+      parseBenchmark({"--reference", "t.json", "s.lfm", "--width", "128", "--height", "96", "--frames", "3", "--warmup",
+                      "0", "--modes", "fused", "--formats", "rgba8", "--json", "b.json", "--csv", "b.csv", "--plot",
+                      "b.png", "--validation", "--quiet", "--device", "1"});
+  ASSERT_TRUE(parsed.isOk()) << parsed.status().toString();
+  const BenchmarkOptions& o = parsed.value();
+  EXPECT_EQ(o.reference, "t.json");
+  EXPECT_EQ(o.scene, "s.lfm");
+  EXPECT_EQ(o.width, 128u);
+  EXPECT_EQ(o.height, 96u);
+  EXPECT_EQ(o.frames, 3u);
+  EXPECT_EQ(o.warmup, 0u);
+  EXPECT_EQ(o.modes, std::vector<std::string>{"fused"});
+  EXPECT_EQ(o.formats, std::vector<std::string>{"rgba8"});
+  EXPECT_TRUE(o.formats_given);
+  EXPECT_EQ(o.json_path, "b.json");
+  EXPECT_EQ(o.csv_path, "b.csv");
+  EXPECT_EQ(o.plot_path, "b.png");
+  EXPECT_TRUE(o.common.validation);
+  EXPECT_TRUE(o.common.quiet);
+  EXPECT_EQ(o.common.device.index, 1);
+}
+
+TEST(CliArgs, BenchmarkErrorsNameTheOption) {
+  const std::pair<std::vector<std::string>, std::string> cases[] = {
+      {{}, "scene file"},
+      {{"a.lfm", "b.lfm"}, "more than one scene"},
+      {{"s.lfm", "--frames", "0"}, "--frames"},
+      {{"s.lfm", "--width", "0"}, "--width"},
+      {{"s.lfm", "--height", "big"}, "--height"},
+      {{"s.lfm", "--modes", "wireframe"}, "--modes"},
+      {{"s.lfm", "--formats", "bc7"}, "--formats"},
+      {{"s.lfm", "--json"}, "--json needs a value"},
+      {{"s.lfm", "--fps", "3"}, "--fps"},
+  };
+  for (const auto& [args, names] : cases) {
+    Result<BenchmarkOptions> parsed = parseBenchmark(args);
+    ASSERT_FALSE(parsed.isOk()) << names;
+    expectError(parsed.status(), names);
+  }
+}
+
+TEST(CliArgs, ScreenshotParsesAndRejects) {
+  Result<ScreenshotOptions> parsed = parseScreenshotArguments(ArgCursor(std::vector<std::string>{
+      "--screenshot", "out.png", "s.lfm", "--camera", "t.json", "--frame", "2", "--terms", "1", "--mode", "fused"}));
+  ASSERT_TRUE(parsed.isOk()) << parsed.status().toString();
+  EXPECT_EQ(parsed.value().out, "out.png");
+  EXPECT_EQ(parsed.value().scene, "s.lfm");
+  EXPECT_EQ(parsed.value().camera, "t.json");
+  EXPECT_EQ(parsed.value().frame, 2u);
+  EXPECT_EQ(parsed.value().terms, 1u);
+  EXPECT_TRUE(parsed.value().fused);
+  const std::pair<std::vector<std::string>, std::string> cases[] = {
+      {{"--screenshot", "out.png"}, "scene file"},
+      {{"--screenshot"}, "--screenshot needs a value"},
+      {{"--screenshot", "o.png", "s.lfm", "--mode", "deferred"}, "--mode"},
+      {{"--screenshot", "o.png", "s.lfm", "--terms", "-1"}, "--terms"},
+      {{"--screenshot", "o.png", "s.lfm", "--frames", "1"}, "--frames"},
+  };
+  for (const auto& [args, names] : cases) {
+    Result<ScreenshotOptions> bad = parseScreenshotArguments(ArgCursor(args));
+    ASSERT_FALSE(bad.isOk()) << names;
+    expectError(bad.status(), names);
+  }
+}
+
+TEST(CliArgs, ResizedCameraScalesIntrinsicsPerAxis) {
+  renderer::ViewCamera camera;
+  camera.width = 100;
+  camera.height = 50;
+  camera.fx = 120;
+  camera.fy = 110;
+  camera.cx = 49;
+  camera.cy = 26;
+  const renderer::ViewCamera both = resizedCamera(camera, 200, 150);
+  EXPECT_EQ(both.width, 200u);
+  EXPECT_EQ(both.height, 150u);
+  EXPECT_DOUBLE_EQ(both.fx, 240);
+  EXPECT_DOUBLE_EQ(both.cx, 98);
+  EXPECT_DOUBLE_EQ(both.fy, 330);
+  EXPECT_DOUBLE_EQ(both.cy, 78);
+  const renderer::ViewCamera width_only = resizedCamera(camera, 50, 0);  // height follows: 25
+  EXPECT_EQ(width_only.height, 25u);
+  EXPECT_DOUBLE_EQ(width_only.fy, 55);
+  const renderer::ViewCamera same = resizedCamera(camera, 0, 0);
+  EXPECT_EQ(same.width, 100u);
+  EXPECT_DOUBLE_EQ(same.fx, 120);
+}
+
+}  // namespace
+}  // namespace lfm::app
+
+namespace lfm::app {
+namespace {
+
+// With --validation, a message from the layer turns success into a failure (exit 1), and an
+// earlier failure keeps its own code. No device needed: the session holds no renderer here.
+TEST(CliArgs, ValidationMessagesFailTheCommand) {
+  RenderSession clean;
+  EXPECT_EQ(finishRenderSession(&clean, 0), 0);
+  RenderSession reported;
+  reported.messages->warnings_and_errors.push_back("VUID-test: a made-up message");
+  EXPECT_EQ(finishRenderSession(&reported, 0), 1);
+  RenderSession failed;
+  failed.messages->warnings_and_errors.push_back("VUID-test: a made-up message");
+  EXPECT_EQ(finishRenderSession(&failed, 4), 4);
+}
+
+}  // namespace
+}  // namespace lfm::app

@@ -1,1 +1,117 @@
-// (stub: being written)
+// `lfmview --screenshot` as a process on the small test capture (validation layer on): the size
+// of the camera, sRGB with a black background and alpha = coverage, comparable with the capture.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "app/app_test_capture.h"
+#include "app/bench_orbit.h"
+#include "app/capture_views.h"
+#include "app/png_io.h"
+#include "lfmformat/reader.h"
+
+namespace lfm::app {
+namespace {
+
+namespace fs = std::filesystem;
+using app_testing::runCommand;
+using app_testing::smallTestCapture;
+
+Rgba8Image screenshot(const std::string& arguments) {
+  const fs::path folder = fs::path(::testing::TempDir()) / ("lfmview_shot_" + std::to_string(::getpid()));
+  fs::create_directories(folder);
+  const std::string png = (folder / "shot.png").string();
+  fs::remove(png);
+  std::string log;
+  const std::string command = std::string(LFMVIEW_PATH) + " --screenshot " + png + " " + smallTestCapture().lfm +
+                              " --validation --quiet " + arguments;
+  EXPECT_EQ(runCommand(command, &log), 0) << command << "\n" << log;
+  Result<Rgba8Image> image = readImageRgba8(png);
+  EXPECT_TRUE(image.isOk()) << image.status().toString();
+  return image.isOk() ? image.value() : Rgba8Image{};
+}
+
+size_t coveredPixels(const Rgba8Image& image) {
+  size_t covered = 0;
+  for (size_t p = 3; p < image.pixels.size(); p += 4) covered += image.pixels[p] > 0;
+  return covered;
+}
+
+TEST(Screenshot, CameraSizeBlackBackgroundAlphaIsCoverage) {
+  Result<std::vector<CaptureView>> views = loadCaptureViews(smallTestCapture().transforms_test);
+  ASSERT_TRUE(views.isOk()) << views.status().toString();
+  const Rgba8Image shot = screenshot("--camera " + smallTestCapture().transforms_test + " --frame 1 --terms 1");
+  ASSERT_EQ(shot.width, views.value()[1].camera.width);
+  ASSERT_EQ(shot.height, views.value()[1].camera.height);
+  Result<Rgba8Image> reference = readImageRgba8(views.value()[1].image_path);
+  ASSERT_TRUE(reference.isOk());
+  size_t empty_not_black = 0, full = 0, disagree = 0, foreground = 0;
+  for (size_t p = 0; p < size_t(shot.width) * shot.height; ++p) {
+    const uint8_t* s = &shot.pixels[p * 4];
+    const uint8_t* r = &reference.value().pixels[p * 4];
+    if (s[3] == 0 && (s[0] | s[1] | s[2]) != 0) ++empty_not_black;
+    full += s[3] == 255;
+    foreground += r[3] >= 128;
+    disagree += (s[3] >= 128) != (r[3] >= 128);
+  }
+  EXPECT_EQ(empty_not_black, 0u) << "the background must be black";
+  EXPECT_GT(full, 0u);
+  ASSERT_GT(foreground, 100u);
+  // Same camera, same mesh: coverage differs only along silhouettes (mesh vs ray-traced edge
+  // samples). 10% of the foreground is several silhouette rings at this size; a wrong camera
+  // (a flipped axis, an offset principal point) disagrees on far more.
+  EXPECT_LT(disagree, foreground / 10) << disagree << " of " << foreground;
+}
+
+TEST(Screenshot, WidthAndHeightScaleTheIntrinsics) {
+  const Rgba8Image full = screenshot("--camera " + smallTestCapture().transforms_test + " --frame 0");
+  const Rgba8Image half = screenshot("--camera " + smallTestCapture().transforms_test + " --frame 0 --width 48 --height 48");
+  ASSERT_EQ(half.width, 48u);
+  ASSERT_EQ(half.height, 48u);
+  // The same view at half the size covers a quarter of the pixels; 15% for the edge pixels.
+  const double ratio = double(coveredPixels(half)) / double(coveredPixels(full));
+  EXPECT_NEAR(ratio, 0.25, 0.25 * 0.15) << coveredPixels(half) << " vs " << coveredPixels(full);
+}
+
+TEST(Screenshot, WithoutCameraUsesTheBenchmarkOrbit) {
+  const Rgba8Image shot = screenshot("--width 160 --height 120 --mode fused");
+  ASSERT_EQ(shot.width, 160u);
+  ASSERT_EQ(shot.height, 120u);
+  // Stop 0 of the benchmark orbit: the GPU's coverage matches the CPU silhouette estimate the
+  // framing uses, evaluated at every pixel centre of the same camera. They differ only where the
+  // rasterisers' edge rules differ, about one pixel along the outline, so 10 %.
+  Result<LfmFile> file = readLfmFile(smallTestCapture().lfm);
+  ASSERT_TRUE(file.isOk()) << file.status().toString();
+  const renderer::ViewCamera camera = orbitCamera(frameOrbit(file.value(), 160, 120), 160, 120, 0);
+  const double expected = silhouetteCoverage(file.value().geometry, camera, 160, 120);
+  size_t covered = 0;
+  bool on_border = false;
+  for (uint32_t y = 0; y < shot.height; ++y) {
+    for (uint32_t x = 0; x < shot.width; ++x) {
+      const bool drawn = shot.pixels[(size_t(y) * shot.width + x) * 4 + 3] > 0;
+      covered += drawn;
+      on_border = on_border || (drawn && (x == 0 || y == 0 || x + 1 == shot.width || y + 1 == shot.height));
+    }
+  }
+  EXPECT_NEAR(double(covered) / (160 * 120), expected, 0.1 * expected);
+  EXPECT_FALSE(on_border) << "the orbit never cuts the object off";
+}
+
+TEST(Screenshot, BadArgumentsGiveTheirExitCodes) {
+  std::string log;
+  const std::string base = std::string(LFMVIEW_PATH) + " --screenshot /tmp/unused.png " + smallTestCapture().lfm;
+  EXPECT_EQ(runCommand(base + " --camera " + smallTestCapture().transforms_test + " --frame 99", &log), 2) << log;
+  EXPECT_NE(log.find("--frame"), std::string::npos) << log;
+  log.clear();
+  EXPECT_EQ(runCommand(base + " --camera /nonexistent/transforms.json", &log), 4) << log;
+  log.clear();
+  EXPECT_EQ(runCommand(std::string(LFMVIEW_PATH) + " --screenshot /nonexistent/dir/out.png " + smallTestCapture().lfm +
+                           " --quiet", &log),
+            4)
+      << log;
+}
+
+}  // namespace
+}  // namespace lfm::app

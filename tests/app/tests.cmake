@@ -3,6 +3,7 @@
 # display it starts itself when DISPLAY is unset) and includes the soak test.
 lfm_add_test_suite(app_tests
   SOURCES
+    app/bench_orbit_test.cpp
     app/bench_output_test.cpp
     app/bench_plot_test.cpp
     app/capture_views_test.cpp

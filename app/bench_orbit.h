@@ -1,0 +1,45 @@
+#pragma once
+// The benchmark's fixed camera path: kOrbitStops cameras evenly spaced around the world Z axis
+// (the capture's up, as lfmsynth and NeRF-synthetic scenes have it) through the centre of the
+// segments' bounding boxes, kOrbitElevationDegrees above the XY plane, looking at the centre,
+// with a kOrbitFovYDegrees vertical field of view, at the distance where the object covers about
+// a third of the frame (the dissertation's "objects occupying approximately 1/3 of the window",
+// Fig. 5.3): a coverage, not a size, so that a thin object is not timed on a few pixels.
+
+#include <cstdint>
+
+#include "lfmformat/model.h"
+#include "renderer/view_camera.h"
+
+namespace lfm::app {
+
+constexpr uint32_t kOrbitStops = 24;
+constexpr double kOrbitElevationDegrees = 30;
+constexpr double kOrbitFovYDegrees = 40;
+constexpr double kOrbitTargetCoverage = 1.0 / 3.0;
+
+struct BenchOrbit {
+  double centre[3] = {0, 0, 0};
+  double radius = 0;             // of the boxes' bounding sphere
+  double distance = 0;           // eye to centre
+  double coverage = 0;           // estimated mean fraction of the frame the object covers
+  double sphere_fraction = 0;    // the bounding sphere's projected diameter / image height
+};
+
+// Chooses the distance for frames of width × height: the mean silhouette coverage over the
+// stops, estimated by rasterising the mesh on the CPU at a quarter of the size, is brought to
+// kOrbitTargetCoverage (coverage goes as 1 / distance², refined a few times), but the camera
+// never comes closer than where the bounding sphere fills the image height, so the object is
+// never cut off; a thin object then covers less (see `coverage`).
+BenchOrbit frameOrbit(const LfmFile& file, uint32_t width, uint32_t height);
+
+// Stop `stop` (mod kOrbitStops) of the orbit for frames of width × height.
+renderer::ViewCamera orbitCamera(const BenchOrbit& orbit, uint32_t width, uint32_t height, uint32_t stop);
+
+// The fraction of the camera's pixels (sampled on a grid of sample_width × sample_height pixel
+// centres spread over the image) inside at least one projected triangle, either facing.
+// Triangles with a corner at or behind the camera plane are skipped.
+double silhouetteCoverage(const Geometry& geometry, const renderer::ViewCamera& camera, uint32_t sample_width,
+                          uint32_t sample_height);
+
+}  // namespace lfm::app

@@ -1,0 +1,98 @@
+// The benchmark's camera path: silhouette coverage on known shapes, and framing that brings the
+// object to a third of the frame without cutting it off.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "app/bench_orbit.h"
+
+namespace lfm::app {
+namespace {
+
+// A square of side `side` in the plane z = 0 centred at the origin, two triangles, one segment.
+LfmFile square(float side) {
+  LfmFile file;
+  const float h = side / 2;
+  file.geometry.positions = {-h, -h, 0, h, -h, 0, h, h, 0, -h, h, 0};
+  file.geometry.indices = {0, 1, 2, 0, 2, 3};
+  Segment segment;
+  segment.first_triangle = 0;
+  segment.triangle_count = 2;
+  segment.bounds_min = {-h, -h, 0};
+  segment.bounds_max = {h, h, 0};
+  file.segments.push_back(segment);
+  return file;
+}
+
+// Looking straight down at the square from above, so its projection is a square of known size.
+renderer::ViewCamera topDown(double distance, uint32_t size) {
+  renderer::ViewCamera camera;
+  camera.width = camera.height = size;
+  camera.fx = camera.fy = size;  // 1 world unit at distance 1 spans `size` pixels
+  camera.cx = camera.cy = size / 2.0;
+  camera.position = {0, 0, distance};
+  camera.rotation = {1, 0, 0, 0, -1, 0, 0, 0, -1};  // x right, y down = −world y, forward = −world z
+  return camera;
+}
+
+TEST(BenchOrbit, CoverageOfASquareIsItsProjectedArea) {
+  const LfmFile file = square(1.0f);
+  // At distance 2 the unit square spans size/2 pixels: a quarter of the image. A 64² grid resolves
+  // the edge to 1/64 of the side, so the fraction is within 2 × 1/64 · 1/2 of 0.25.
+  EXPECT_NEAR(silhouetteCoverage(file.geometry, topDown(2.0, 256), 64, 64), 0.25, 1.0 / 64);
+  // Closer than 1: the square fills the image.
+  EXPECT_DOUBLE_EQ(silhouetteCoverage(file.geometry, topDown(0.5, 256), 64, 64), 1.0);
+  // Behind the camera: nothing.
+  renderer::ViewCamera away = topDown(2.0, 256);
+  away.rotation = {1, 0, 0, 0, 1, 0, 0, 0, 1};  // looking up, +z
+  EXPECT_EQ(silhouetteCoverage(file.geometry, away, 64, 64), 0.0);
+}
+
+TEST(BenchOrbit, DegenerateTrianglesCoverNothing) {
+  LfmFile file = square(1.0f);
+  file.geometry.positions = {0, 0, 0, 1, 1, 0, 2, 2, 0, 3, 3, 0};  // all on a line
+  EXPECT_EQ(silhouetteCoverage(file.geometry, topDown(2.0, 128), 64, 64), 0.0);
+}
+
+TEST(BenchOrbit, FramingReachesAThirdOfTheFrameForABox) {
+  // A closed cube of side 1: seen from 30 degrees up it covers a solid silhouette.
+  LfmFile file;
+  file.geometry.positions = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1};
+  file.geometry.indices = {0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7, 0, 1, 5, 0, 5, 4,
+                           1, 2, 6, 1, 6, 5, 2, 3, 7, 2, 7, 6, 3, 0, 4, 3, 4, 7};
+  Segment segment;
+  segment.triangle_count = 12;
+  segment.bounds_min = {0, 0, 0};
+  segment.bounds_max = {1, 1, 1};
+  file.segments.push_back(segment);
+  const BenchOrbit orbit = frameOrbit(file, 1024, 768);
+  // frameOrbit stops within 3 % of the target (its tolerance) on the quarter-size estimate.
+  EXPECT_NEAR(orbit.coverage, kOrbitTargetCoverage, 0.03 * kOrbitTargetCoverage + 1e-9);
+  EXPECT_LE(orbit.sphere_fraction, 1.0 + 1e-9);
+  // Every stop looks at the centre from the same distance.
+  for (uint32_t stop : {0u, 5u, 17u}) {
+    const renderer::ViewCamera camera = orbitCamera(orbit, 1024, 768, stop);
+    const double d = std::hypot(camera.position[0] - 0.5, camera.position[1] - 0.5, camera.position[2] - 0.5);
+    EXPECT_NEAR(d, orbit.distance, 1e-9);
+    // forward (third column of world_from_camera) points at the centre
+    const double f[3] = {camera.rotation[2], camera.rotation[5], camera.rotation[8]};
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(f[i], (0.5 - camera.position[i]) / d, 1e-9);
+  }
+}
+
+TEST(BenchOrbit, AThinObjectIsNotCutOff) {
+  // A long thin sliver cannot cover a third of the frame without leaving it: the camera stops
+  // where the bounding sphere fills the image height, and the coverage stays below the target.
+  LfmFile file = square(1.0f);
+  file.geometry.positions = {-0.5f, -0.01f, 0, 0.5f, -0.01f, 0, 0.5f, 0.01f, 0, -0.5f, 0.01f, 0};
+  file.segments[0].bounds_min = {-0.5f, -0.01f, 0};
+  file.segments[0].bounds_max = {0.5f, 0.01f, 0};
+  const BenchOrbit orbit = frameOrbit(file, 1024, 768);
+  EXPECT_NEAR(orbit.sphere_fraction, 1.0, 1e-9);
+  EXPECT_LT(orbit.coverage, kOrbitTargetCoverage);
+  EXPECT_GT(orbit.coverage, 0.0);
+}
+
+}  // namespace
+}  // namespace lfm::app
