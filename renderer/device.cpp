@@ -27,21 +27,44 @@ std::vector<VkPhysicalDevice> physicalDevices(VkInstance instance) {
   return devices;
 }
 
-// The first queue family with graphics (which implies transfer), or −1.
-int graphicsQueueFamily(VkPhysicalDevice device) {
+// The first queue family with graphics (which implies transfer) that can also present to
+// `surface` when one is given, or −1.
+int graphicsQueueFamily(VkPhysicalDevice device, VkSurfaceKHR surface) {
   uint32_t count = 0;
   vkGetPhysicalDeviceQueueFamilyProperties(device, &count, nullptr);
   std::vector<VkQueueFamilyProperties> families(count);
   vkGetPhysicalDeviceQueueFamilyProperties(device, &count, families.data());
-  for (uint32_t i = 0; i < count; ++i)
-    if (families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) return int(i);
+  for (uint32_t i = 0; i < count; ++i) {
+    if (!(families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT)) continue;
+    VkBool32 presents = VK_TRUE;
+    if (surface != VK_NULL_HANDLE && vkGetPhysicalDeviceSurfaceSupportKHR(device, i, surface, &presents) != VK_SUCCESS)
+      presents = VK_FALSE;
+    if (presents) return int(i);
+  }
   return -1;
 }
 
-bool usable(VkPhysicalDevice device) {
+bool hasDeviceExtension(VkPhysicalDevice device, const std::string& name) {
+  uint32_t count = 0;
+  if (vkEnumerateDeviceExtensionProperties(device, nullptr, &count, nullptr) != VK_SUCCESS) return false;
+  std::vector<VkExtensionProperties> extensions(count);
+  if (vkEnumerateDeviceExtensionProperties(device, nullptr, &count, extensions.data()) != VK_SUCCESS) return false;
+  for (const VkExtensionProperties& extension : extensions)
+    if (name == extension.extensionName) return true;
+  return false;
+}
+
+// Why `device` cannot be used with `options`, or empty when it can.
+std::string unusableBecause(VkPhysicalDevice device, const DeviceOptions& options) {
   VkPhysicalDeviceProperties p;
   vkGetPhysicalDeviceProperties(device, &p);
-  return p.apiVersion >= VK_API_VERSION_1_3 && graphicsQueueFamily(device) >= 0;
+  if (p.apiVersion < VK_API_VERSION_1_3) return "Vulkan 1.3";
+  if (graphicsQueueFamily(device, VK_NULL_HANDLE) < 0) return "a graphics queue";
+  for (const std::string& name : options.extensions)
+    if (!hasDeviceExtension(device, name)) return "the device extension " + name;
+  if (options.present_surface != VK_NULL_HANDLE && graphicsQueueFamily(device, options.present_surface) < 0)
+    return "a graphics queue that can present to the window";
+  return {};
 }
 
 RenderStatus noDevice(VkInstance instance, const std::string& why) {
@@ -62,22 +85,32 @@ RenderResult<VkPhysicalDevice> choosePhysicalDevice(VkInstance instance, const D
     if (!options.name.empty() && std::string(p.deviceName).find(options.name) == std::string::npos)
       return noDevice(instance, "device " + std::to_string(options.index) + " is \"" + p.deviceName + "\", not \"" +
                                     options.name + "\"");
-    if (!usable(devices[size_t(options.index)]))
-      return noDevice(instance, "device " + std::to_string(options.index) + " lacks Vulkan 1.3 or a graphics queue");
+    const std::string lacks = unusableBecause(devices[size_t(options.index)], options);
+    if (!lacks.empty())
+      return RenderStatus(RenderErrorCode::MissingFeature,
+                          "device " + std::to_string(options.index) + " (\"" + p.deviceName + "\") lacks " + lacks);
     return devices[size_t(options.index)];
   }
   VkPhysicalDevice best = VK_NULL_HANDLE;
   int best_rank = -1;
+  std::string last_lack;  // of the last device that matched the name but was unusable
   for (VkPhysicalDevice device : devices) {
     VkPhysicalDeviceProperties p;
     vkGetPhysicalDeviceProperties(device, &p);
     if (!options.name.empty() && std::string(p.deviceName).find(options.name) == std::string::npos) continue;
-    if (!usable(device)) continue;
+    const std::string lacks = unusableBecause(device, options);
+    if (!lacks.empty()) {
+      last_lack = std::string("\"") + p.deviceName + "\" lacks " + lacks;
+      continue;
+    }
     if (deviceTypeRank(p.deviceType) > best_rank) best = device, best_rank = deviceTypeRank(p.deviceType);
   }
+  if (best == VK_NULL_HANDLE && !options.name.empty() && !last_lack.empty())
+    return RenderStatus(RenderErrorCode::MissingFeature, "device " + last_lack);
   if (best == VK_NULL_HANDLE)
-    return noDevice(instance, options.name.empty() ? "no device with Vulkan 1.3 and a graphics queue"
-                                                   : "no usable device named like \"" + options.name + "\"");
+    return noDevice(instance, last_lack.empty() ? (options.name.empty() ? "no Vulkan device"
+                                                                        : "no device named like \"" + options.name + "\"")
+                                                : "no usable device (" + last_lack + ")");
   return best;
 }
 
@@ -152,7 +185,7 @@ RenderResult<Device> createDevice(VkInstance instance, const DeviceOptions& opti
   out.physical = physical;
   vkGetPhysicalDeviceProperties(physical, &out.properties);
   vkGetPhysicalDeviceMemoryProperties(physical, &out.memory);
-  out.queue_family = uint32_t(graphicsQueueFamily(physical));
+  out.queue_family = uint32_t(graphicsQueueFamily(physical, options.present_surface));
   {
     uint32_t count = 0;
     vkGetPhysicalDeviceQueueFamilyProperties(physical, &count, nullptr);
@@ -187,6 +220,10 @@ RenderResult<Device> createDevice(VkInstance instance, const DeviceOptions& opti
   info.pNext = &want;
   info.queueCreateInfoCount = 1;
   info.pQueueCreateInfos = &queue;
+  std::vector<const char*> extensions;
+  for (const std::string& name : options.extensions) extensions.push_back(name.c_str());
+  info.enabledExtensionCount = uint32_t(extensions.size());
+  info.ppEnabledExtensionNames = extensions.data();
   LFM_VK_RETURN_IF_ERROR(vkCreateDevice(physical, &info, nullptr, &out.device));
   vkGetDeviceQueue(out.device, out.queue_family, 0, &out.queue);
   return out;

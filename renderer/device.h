@@ -17,6 +17,12 @@ struct DeviceOptions {
   // it; an index picks that entry of vkEnumeratePhysicalDevices. Both set: both must agree.
   std::string name;
   int index = -1;
+  // Further device extensions the caller uses, e.g. VK_KHR_swapchain for a window; a device
+  // without one of them is not chosen.
+  std::vector<std::string> extensions;
+  // A window surface (VK_KHR_surface enabled on the instance) the chosen queue family must be
+  // able to present to; VK_NULL_HANDLE: offscreen only. Not owned here.
+  VkSurfaceKHR present_surface = VK_NULL_HANDLE;
 };
 
 // What the chosen device can do beyond what the renderer requires.
@@ -40,10 +46,12 @@ struct Device {
 // NoDevice message.
 std::vector<std::string> describePhysicalDevices(VkInstance instance);
 
-// Picks a device by `options` and checks it. Errors: NoDevice (none, none matching, or none with
-// Vulkan 1.3 and a graphics queue), MissingFeature (dynamic rendering, synchronization2, and the
-// formats: RGBA16F colour attachment with blending and
-// sampling, RGBA8 sRGB colour attachment, RGBA8 linear sampling, D32 depth attachment).
+// Picks a device by `options` and checks it. The queue is the first family with graphics (and,
+// with a present_surface, presentation to it). Errors: NoDevice (none, none matching, or none with
+// Vulkan 1.3, a graphics queue, options.extensions and presentation to options.present_surface),
+// MissingFeature (the device picked by name or index lacks an extension or cannot present to the
+// surface; dynamic rendering, synchronization2, and the formats: RGBA16F colour attachment with
+// blending and sampling, RGBA8 sRGB colour attachment, RGBA8 linear sampling, D32 depth attachment).
 RenderResult<Device> createDevice(VkInstance instance, const DeviceOptions& options);
 void destroyDevice(Device* device);
 

@@ -34,6 +34,16 @@ bool layerAvailable(const char* name) {
   return false;
 }
 
+bool instanceExtensionAvailable(const std::string& name) {
+  uint32_t count = 0;
+  if (vkEnumerateInstanceExtensionProperties(nullptr, &count, nullptr) != VK_SUCCESS) return false;
+  std::vector<VkExtensionProperties> extensions(count);
+  if (vkEnumerateInstanceExtensionProperties(nullptr, &count, extensions.data()) != VK_SUCCESS) return false;
+  for (const VkExtensionProperties& extension : extensions)
+    if (name == extension.extensionName) return true;
+  return false;
+}
+
 VkDebugUtilsMessengerCreateInfoEXT messengerInfo(DebugMessages* messages) {
   VkDebugUtilsMessengerCreateInfoEXT info{};
   info.sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT;
@@ -65,6 +75,12 @@ RenderResult<Instance> createInstance(const InstanceOptions& options) {
                         "validation was requested but VK_LAYER_KHRONOS_validation is not installed "
                         "(Debian: vulkan-validationlayers)");
 
+  for (const std::string& name : options.extensions)
+    if (!instanceExtensionAvailable(name))
+      return RenderStatus(RenderErrorCode::MissingFeature,
+                          "the Vulkan loader does not offer the instance extension " + name +
+                              " (a window needs the window system's surface extensions)");
+
   Instance out;
   VkApplicationInfo app{};
   app.sType = VK_STRUCTURE_TYPE_APPLICATION_INFO;
@@ -93,6 +109,7 @@ RenderResult<Instance> createInstance(const InstanceOptions& options) {
       messenger.pNext = &features;
     }
   }
+  for (const std::string& name : options.extensions) extensions.push_back(name.c_str());
   info.enabledLayerCount = uint32_t(layers.size());
   info.ppEnabledLayerNames = layers.data();
   info.enabledExtensionCount = uint32_t(extensions.size());

@@ -27,6 +27,10 @@ struct InstanceOptions {
   // Where validation messages go; caller-owned and alive until after destroyInstance, so that
   // messages reported while objects are destroyed (leaks) are kept. Null: printed to stderr.
   DebugMessages* messages = nullptr;
+  // Further instance extensions, e.g. the window system's surface extensions from
+  // glfwGetRequiredInstanceExtensions; each must be offered by the loader (MissingFeature names
+  // the first that is not).
+  std::vector<std::string> extensions;
 };
 
 struct Instance {
@@ -36,7 +40,7 @@ struct Instance {
 };
 
 // Errors: NoDevice when the loader offers no Vulkan 1.3, MissingFeature when validation was asked
-// for and the layer is not installed.
+// for and the layer is not installed, or when one of options.extensions is not offered.
 RenderResult<Instance> createInstance(const InstanceOptions& options);
 void destroyInstance(Instance* instance);
 

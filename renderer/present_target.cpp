@@ -1,1 +1,333 @@
 #include "renderer/present_target.h"
+
+#include <algorithm>
+#include <cstddef>
+#include <cstring>
+#include <string>
+
+#include "renderer/pipelines.h"
+#include "renderer/shader_library.h"
+
+namespace lfm::renderer {
+
+// shaders/lfm_overlay.vert reads location 0 = rect at offset 0 and location 1 = colour at 16.
+static_assert(offsetof(OverlayRect, x0) == 0 && offsetof(OverlayRect, colour) == 16);
+static_assert(sizeof(OverlayRect) == 32);
+
+namespace {
+
+struct OverlayPush {
+  float target_size[2];  // lfm_overlay.vert's push.target_size, pixels
+};
+static_assert(sizeof(OverlayPush) == 8);
+
+constexpr VkDeviceSize kMinOverlayRects = 1024;  // a few lines of text; grows when exceeded
+
+bool isBgra(VkFormat format) { return format == VK_FORMAT_B8G8R8A8_SRGB || format == VK_FORMAT_B8G8R8A8_UNORM; }
+
+// Same channel order as kOutputFormat: a plain copy moves the sRGB-encoded bytes unchanged.
+bool copiesDirectly(VkFormat format) { return format == VK_FORMAT_R8G8B8A8_SRGB || format == VK_FORMAT_R8G8B8A8_UNORM; }
+
+bool hasOptimalFeatures(const Device& device, VkFormat format, VkFormatFeatureFlags needed) {
+  VkFormatProperties props;
+  vkGetPhysicalDeviceFormatProperties(device.physical, format, &props);
+  return (props.optimalTilingFeatures & needed) == needed;
+}
+
+RenderResult<VkShaderModule> createModule(const Device& device, ShaderId id) {
+  const std::span<const uint32_t> words = shaderSpirv(id);
+  VkShaderModuleCreateInfo info{};
+  info.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO;
+  info.codeSize = words.size_bytes();
+  info.pCode = words.data();
+  VkShaderModule module = VK_NULL_HANDLE;
+  LFM_VK_RETURN_IF_ERROR(vkCreateShaderModule(device.device, &info, nullptr, &module));
+  return module;
+}
+
+// Instance-rate rectangles, alpha blending, no depth, into kOutputFormat (dynamic rendering).
+RenderResult<VkPipeline> createOverlayPipeline(const Device& device, VkPipelineLayout layout, VkShaderModule vertex,
+                                               VkShaderModule fragment) {
+  VkPipelineShaderStageCreateInfo stages[2] = {};
+  stages[0].sType = stages[1].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
+  stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
+  stages[0].module = vertex;
+  stages[0].pName = "main";
+  stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
+  stages[1].module = fragment;
+  stages[1].pName = "main";
+
+  const VkVertexInputBindingDescription binding{0, sizeof(OverlayRect), VK_VERTEX_INPUT_RATE_INSTANCE};
+  const VkVertexInputAttributeDescription attributes[2] = {
+      {0, 0, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(offsetof(OverlayRect, x0))},
+      {1, 0, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(offsetof(OverlayRect, colour))}};
+  VkPipelineVertexInputStateCreateInfo input{};
+  input.sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO;
+  input.vertexBindingDescriptionCount = 1;
+  input.pVertexBindingDescriptions = &binding;
+  input.vertexAttributeDescriptionCount = 2;
+  input.pVertexAttributeDescriptions = attributes;
+  VkPipelineInputAssemblyStateCreateInfo assembly{};
+  assembly.sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO;
+  assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  VkPipelineViewportStateCreateInfo viewport{};
+  viewport.sType = VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO;
+  viewport.viewportCount = 1;
+  viewport.scissorCount = 1;
+  VkPipelineRasterizationStateCreateInfo raster{};
+  raster.sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO;
+  raster.polygonMode = VK_POLYGON_MODE_FILL;
+  raster.cullMode = VK_CULL_MODE_NONE;
+  raster.lineWidth = 1.0f;
+  VkPipelineMultisampleStateCreateInfo multisample{};
+  multisample.sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO;
+  multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+  VkPipelineDepthStencilStateCreateInfo depth{};
+  depth.sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO;
+  VkPipelineColorBlendAttachmentState blend{};
+  blend.colorWriteMask =
+      VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+  blend.blendEnable = VK_TRUE;
+  blend.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
+  blend.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+  blend.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+  blend.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+  blend.colorBlendOp = blend.alphaBlendOp = VK_BLEND_OP_ADD;
+  VkPipelineColorBlendStateCreateInfo colour{};
+  colour.sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO;
+  colour.attachmentCount = 1;
+  colour.pAttachments = &blend;
+  const VkDynamicState dynamic_states[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+  VkPipelineDynamicStateCreateInfo dynamic{};
+  dynamic.sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO;
+  dynamic.dynamicStateCount = 2;
+  dynamic.pDynamicStates = dynamic_states;
+  const VkFormat output_format = kOutputFormat;
+  VkPipelineRenderingCreateInfo rendering{};
+  rendering.sType = VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO;
+  rendering.colorAttachmentCount = 1;
+  rendering.pColorAttachmentFormats = &output_format;
+
+  VkGraphicsPipelineCreateInfo info{};
+  info.sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO;
+  info.pNext = &rendering;
+  info.stageCount = 2;
+  info.pStages = stages;
+  info.pVertexInputState = &input;
+  info.pInputAssemblyState = &assembly;
+  info.pViewportState = &viewport;
+  info.pRasterizationState = &raster;
+  info.pMultisampleState = &multisample;
+  info.pDepthStencilState = &depth;
+  info.pColorBlendState = &colour;
+  info.pDynamicState = &dynamic;
+  info.layout = layout;
+  VkPipeline pipeline = VK_NULL_HANDLE;
+  LFM_VK_RETURN_IF_ERROR(vkCreateGraphicsPipelines(device.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
+  return pipeline;
+}
+
+RenderStatus createAll(const Device& device, PresentTarget* out) {
+  const VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(OverlayPush)};
+  VkPipelineLayoutCreateInfo layout{};
+  layout.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO;
+  layout.pushConstantRangeCount = 1;
+  layout.pPushConstantRanges = &push;
+  LFM_VK_RETURN_IF_ERROR(vkCreatePipelineLayout(device.device, &layout, nullptr, &out->overlay_layout));
+  LFM_RENDER_ASSIGN_OR_RETURN(VkShaderModule vertex, createModule(device, ShaderId::OverlayVertex));
+  RenderResult<VkShaderModule> fragment = createModule(device, ShaderId::OverlayFragment);
+  RenderResult<VkPipeline> pipeline =
+      fragment.isOk() ? createOverlayPipeline(device, out->overlay_layout, vertex, fragment.value())
+                      : RenderResult<VkPipeline>(fragment.status());
+  if (fragment.isOk()) vkDestroyShaderModule(device.device, fragment.value(), nullptr);
+  vkDestroyShaderModule(device.device, vertex, nullptr);
+  if (!pipeline.isOk()) return pipeline.status();
+  out->overlay = pipeline.value();
+  return RenderStatus::ok();
+}
+
+// Replaces `buffer` by a larger one when it holds fewer than `bytes` (doubling, so a growing
+// overlay does not allocate every frame). The caller guarantees the old one is idle.
+RenderStatus ensureHostBuffer(const Device& device, Buffer* buffer, VkDeviceSize bytes, VkDeviceSize minimum,
+                              VkBufferUsageFlags usage) {
+  if (buffer->buffer != VK_NULL_HANDLE && buffer->size >= bytes) return RenderStatus::ok();
+  VkDeviceSize size = std::max(minimum, buffer->size);
+  while (size < bytes) size *= 2;
+  destroyBuffer(device, buffer);
+  LFM_RENDER_ASSIGN_OR_RETURN(*buffer, createBuffer(device, size, usage, true));
+  return RenderStatus::ok();
+}
+
+void recordOverlay(VkCommandBuffer commands, const PresentTarget& target, const FrameTargets& t, uint32_t rects) {
+  // The resolve pass wrote the output; the overlay blends over it.
+  transitionImage(commands, t.output.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                  VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                  VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                  VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+  VkRenderingAttachmentInfo output{};
+  output.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO;
+  output.imageView = t.output.view;
+  output.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  output.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+  output.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  VkRenderingInfo rendering{};
+  rendering.sType = VK_STRUCTURE_TYPE_RENDERING_INFO;
+  rendering.renderArea = {{0, 0}, {t.width, t.height}};
+  rendering.layerCount = 1;
+  rendering.colorAttachmentCount = 1;
+  rendering.pColorAttachments = &output;
+  vkCmdBeginRendering(commands, &rendering);
+  const VkViewport viewport{0, 0, float(t.width), float(t.height), 0, 1};
+  const VkRect2D scissor{{0, 0}, {t.width, t.height}};
+  vkCmdSetViewport(commands, 0, 1, &viewport);
+  vkCmdSetScissor(commands, 0, 1, &scissor);
+  vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, target.overlay);
+  const OverlayPush push{{float(t.width), float(t.height)}};
+  vkCmdPushConstants(commands, target.overlay_layout, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
+  const VkDeviceSize offset = 0;
+  vkCmdBindVertexBuffers(commands, 0, 1, &target.overlay_rects.buffer, &offset);
+  vkCmdDraw(commands, 6, rects, 0, 0);
+  vkCmdEndRendering(commands);
+}
+
+void recordOutputToImage(VkCommandBuffer commands, const FrameTargets& t, const PresentImage& image) {
+  const VkImageSubresourceLayers layers{VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  if (copiesDirectly(image.format)) {
+    VkImageCopy region{};
+    region.srcSubresource = region.dstSubresource = layers;
+    region.extent = {t.width, t.height, 1};
+    vkCmdCopyImage(commands, t.output.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image.image,
+                   VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+    return;
+  }
+  // Same size, nearest: each texel is decoded from sRGB and encoded again, which returns its bytes.
+  VkImageBlit region{};
+  region.srcSubresource = region.dstSubresource = layers;
+  region.srcOffsets[1] = {int32_t(t.width), int32_t(t.height), 1};
+  region.dstOffsets[1] = region.srcOffsets[1];
+  vkCmdBlitImage(commands, t.output.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image.image,
+                 VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region, VK_FILTER_NEAREST);
+}
+
+void recordCapture(VkCommandBuffer commands, const PresentTarget& target, const PresentImage& image) {
+  transitionImage(commands, image.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                  VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                  VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+  VkBufferImageCopy region{};
+  region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  region.imageExtent = {image.extent.width, image.extent.height, 1};
+  vkCmdCopyImageToBuffer(commands, image.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target.capture.buffer, 1,
+                         &region);
+  VkMemoryBarrier2 host{};
+  host.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER_2;
+  host.srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+  host.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+  host.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
+  host.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
+  VkDependencyInfo dependency{};
+  dependency.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO;
+  dependency.memoryBarrierCount = 1;
+  dependency.pMemoryBarriers = &host;
+  vkCmdPipelineBarrier2(commands, &dependency);
+}
+
+}  // namespace
+
+bool presentFormatSupported(const Device& device, VkFormat format) {
+  if (copiesDirectly(format)) return hasOptimalFeatures(device, format, VK_FORMAT_FEATURE_TRANSFER_DST_BIT);
+  return format == VK_FORMAT_B8G8R8A8_SRGB && hasOptimalFeatures(device, kOutputFormat, VK_FORMAT_FEATURE_BLIT_SRC_BIT) &&
+         hasOptimalFeatures(device, format, VK_FORMAT_FEATURE_BLIT_DST_BIT);
+}
+
+RenderResult<PresentTarget> createPresentTarget(const Device& device) {
+  PresentTarget out;
+  const RenderStatus status = createAll(device, &out);
+  if (!status.isOk()) {
+    destroyPresentTarget(device, &out);
+    return status;
+  }
+  return out;
+}
+
+void destroyPresentTarget(const Device& device, PresentTarget* target) {
+  destroyBuffer(device, &target->capture);
+  destroyBuffer(device, &target->overlay_rects);
+  if (target->overlay != VK_NULL_HANDLE) vkDestroyPipeline(device.device, target->overlay, nullptr);
+  if (target->overlay_layout != VK_NULL_HANDLE) vkDestroyPipelineLayout(device.device, target->overlay_layout, nullptr);
+  *target = PresentTarget{};
+}
+
+RenderStatus recordPresent(VkCommandBuffer commands, const Device& device, PresentTarget* target,
+                           const FrameTargets& t, const PresentImage& image) {
+  if (!image.overlay.empty()) {
+    LFM_RENDER_RETURN_IF_ERROR(ensureHostBuffer(device, &target->overlay_rects, image.overlay.size_bytes(),
+                                                kMinOverlayRects * sizeof(OverlayRect),
+                                                VK_BUFFER_USAGE_VERTEX_BUFFER_BIT));
+    std::memcpy(target->overlay_rects.mapped, image.overlay.data(), image.overlay.size_bytes());
+    recordOverlay(commands, *target, t, uint32_t(image.overlay.size()));
+  }
+  if (image.capture)
+    LFM_RENDER_RETURN_IF_ERROR(ensureHostBuffer(device, &target->capture,
+                                                VkDeviceSize(image.extent.width) * image.extent.height * 4, 4,
+                                                VK_BUFFER_USAGE_TRANSFER_DST_BIT));
+
+  transitionImage(commands, t.output.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                  VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                  VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                  VK_ACCESS_2_TRANSFER_READ_BIT);
+  // The source stage is the one the acquire semaphore is waited at, so the layout change waits
+  // for the presentation engine to release the image.
+  transitionImage(commands, image.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                  VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_NONE,
+                  VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+  recordOutputToImage(commands, t, image);
+  if (image.capture) recordCapture(commands, *target, image);
+  const VkImageLayout last = image.capture ? VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL : VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+  // Presentation is ordered by the signal semaphore, which waits for all commands.
+  transitionImage(commands, image.image, VK_IMAGE_ASPECT_COLOR_BIT, last, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR,
+                  VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, image.capture ? VK_ACCESS_2_NONE : VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                  VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_NONE);
+  return RenderStatus::ok();
+}
+
+RenderStatus submitPresent(const Device& device, VkCommandBuffer commands, VkFence fence, const PresentImage& image,
+                           uint64_t timeout_ns) {
+  LFM_VK_RETURN_IF_ERROR(vkEndCommandBuffer(commands));
+  LFM_VK_RETURN_IF_ERROR(vkResetFences(device.device, 1, &fence));
+  VkCommandBufferSubmitInfo command_info{};
+  command_info.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO;
+  command_info.commandBuffer = commands;
+  VkSemaphoreSubmitInfo wait{};
+  wait.sType = VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO;
+  wait.semaphore = image.wait;
+  wait.stageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+  VkSemaphoreSubmitInfo signal{};
+  signal.sType = VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO;
+  signal.semaphore = image.signal;
+  signal.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+  VkSubmitInfo2 submit{};
+  submit.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO_2;
+  submit.waitSemaphoreInfoCount = image.wait != VK_NULL_HANDLE ? 1 : 0;
+  submit.pWaitSemaphoreInfos = &wait;
+  submit.commandBufferInfoCount = 1;
+  submit.pCommandBufferInfos = &command_info;
+  submit.signalSemaphoreInfoCount = image.signal != VK_NULL_HANDLE ? 1 : 0;
+  submit.pSignalSemaphoreInfos = &signal;
+  LFM_VK_RETURN_IF_ERROR(vkQueueSubmit2(device.queue, 1, &submit, fence));
+  const VkResult waited = vkWaitForFences(device.device, 1, &fence, VK_TRUE, timeout_ns);
+  if (waited == VK_TIMEOUT)
+    return {RenderErrorCode::Timeout,
+            "the GPU did not finish a presented frame within " + std::to_string(timeout_ns / 1000000) + " ms"};
+  if (waited != VK_SUCCESS) return statusFromVk(waited, "vkWaitForFences");
+  return RenderStatus::ok();
+}
+
+void copyCapturedPixels(const PresentTarget& target, const PresentImage& image, uint8_t* rgba) {
+  const size_t pixels = size_t(image.extent.width) * image.extent.height;
+  const auto* bytes = static_cast<const uint8_t*>(target.capture.mapped);
+  std::memcpy(rgba, bytes, pixels * 4);
+  if (isBgra(image.format))
+    for (size_t i = 0; i < pixels; ++i) std::swap(rgba[4 * i], rgba[4 * i + 2]);
+}
+
+}  // namespace lfm::renderer

@@ -30,7 +30,12 @@ RenderResult<std::unique_ptr<Renderer>> Renderer::create(const RendererOptions& 
   std::unique_ptr<Renderer> r(new Renderer);
   r->options_ = options;
   LFM_RENDER_ASSIGN_OR_RETURN(r->instance_, createInstance(options.instance));
-  LFM_RENDER_ASSIGN_OR_RETURN(r->device_, createDevice(r->instance_.instance, options.device));
+  DeviceOptions device = options.device;
+  if (options.create_surface) {
+    LFM_RENDER_ASSIGN_OR_RETURN(r->surface_, options.create_surface(r->instance_.instance));
+    device.present_surface = r->surface_;
+  }
+  LFM_RENDER_ASSIGN_OR_RETURN(r->device_, createDevice(r->instance_.instance, device));
   LFM_RENDER_ASSIGN_OR_RETURN(r->commands_, createCommandContext(r->device_));
   LFM_RENDER_ASSIGN_OR_RETURN(r->pipelines_, createPipelines(r->device_));
   if (r->device_.timestamp_valid_bits > 0) {
@@ -46,6 +51,7 @@ RenderResult<std::unique_ptr<Renderer>> Renderer::create(const RendererOptions& 
 
 Renderer::~Renderer() {
   if (device_.device != VK_NULL_HANDLE) vkDeviceWaitIdle(device_.device);  // a lost device returns at once
+  if (present_) destroyPresentTarget(device_, present_.get());
   if (targets_) destroyFrameTargets(device_, targets_.get());
   if (scene_) destroyScene(device_, scene_.get());
   if (device_.device != VK_NULL_HANDLE) {
@@ -54,6 +60,7 @@ Renderer::~Renderer() {
     destroyCommandContext(device_, &commands_);
   }
   destroyDevice(&device_);
+  if (surface_ != VK_NULL_HANDLE) vkDestroySurfaceKHR(instance_.instance, surface_, nullptr);
   destroyInstance(&instance_);
 }
 
@@ -71,6 +78,18 @@ RenderStatus Renderer::loadScene(const LfmFile& file) {
 uint32_t Renderer::sceneTermCount() const { return scene_ ? scene_->tables.term_count : 0; }
 uint32_t Renderer::sceneSegmentCount() const { return scene_ ? uint32_t(scene_->tables.segments.size()) : 0; }
 uint32_t Renderer::sceneTriangleCount() const { return scene_ ? uint32_t(scene_->tables.triangles.size()) : 0; }
+
+SceneBounds Renderer::sceneBounds() const {
+  if (!scene_ || scene_->tables.segments.empty()) return {};
+  SceneBounds out{scene_->tables.segments.front().bounds_min, scene_->tables.segments.front().bounds_max};
+  for (const DrawSegment& s : scene_->tables.segments) {
+    out.min = {std::min(out.min.x, s.bounds_min.x), std::min(out.min.y, s.bounds_min.y),
+               std::min(out.min.z, s.bounds_min.z)};
+    out.max = {std::max(out.max.x, s.bounds_max.x), std::max(out.max.y, s.bounds_max.y),
+               std::max(out.max.z, s.bounds_max.z)};
+  }
+  return out;
+}
 
 uint64_t Renderer::sceneTextureBytes() const {
   if (!scene_) return 0;
@@ -135,15 +154,57 @@ RenderResult<FramePlan> Renderer::plan(const ViewCamera& camera, const FrameSett
   return plan;
 }
 
+RenderStatus Renderer::ensureTargets(uint32_t width, uint32_t height) {
+  if (targets_ && targets_->width == width && targets_->height == height) return RenderStatus::ok();
+  if (targets_) destroyFrameTargets(device_, targets_.get());  // idle: every frame waits for its fence
+  targets_.reset();
+  LFM_RENDER_ASSIGN_OR_RETURN(FrameTargets targets, createFrameTargets(device_, pipelines_, width, height));
+  targets_ = std::make_unique<FrameTargets>(targets);
+  return RenderStatus::ok();
+}
+
+RenderResult<FrameImages> Renderer::renderToSwapchainImage(const ViewCamera& camera, const FrameSettings& settings,
+                                                           const PresentImage& image) {
+  FrameSettings no_readback = settings;
+  no_readback.readback = false;
+  LFM_RENDER_ASSIGN_OR_RETURN(FramePlan frame, plan(camera, no_readback));
+  if (image.image == VK_NULL_HANDLE)
+    return RenderStatus(RenderErrorCode::InvalidInput, "renderToSwapchainImage: no image");
+  if (image.extent.width != camera.width || image.extent.height != camera.height)
+    return RenderStatus(RenderErrorCode::InvalidInput,
+                        "renderToSwapchainImage: the image is " + std::to_string(image.extent.width) + "x" +
+                            std::to_string(image.extent.height) + ", the camera " + std::to_string(camera.width) +
+                            "x" + std::to_string(camera.height));
+  if (!presentFormatSupported(device_, image.format))
+    return RenderStatus(RenderErrorCode::MissingFeature,
+                        "renderToSwapchainImage: cannot copy or blit R8G8B8A8_SRGB into format " +
+                            std::to_string(int(image.format)) + " on \"" + device_.properties.deviceName +
+                            "\" (supported: R8G8B8A8_SRGB, R8G8B8A8_UNORM, B8G8R8A8_SRGB with blits)");
+  LFM_RENDER_RETURN_IF_ERROR(ensureTargets(camera.width, camera.height));
+  if (!present_) {
+    LFM_RENDER_ASSIGN_OR_RETURN(PresentTarget target, createPresentTarget(device_));
+    present_ = std::make_unique<PresentTarget>(target);
+  }
+  LFM_RENDER_RETURN_IF_ERROR(beginCommands(device_, commands_));
+  FrameImages out;
+  out.width = camera.width;
+  out.height = camera.height;
+  out.draws = recordFrame(commands_.commands, pipelines_, *scene_, *targets_, frame);
+  LFM_RENDER_RETURN_IF_ERROR(recordPresent(commands_.commands, device_, present_.get(), *targets_, image));
+  const auto start = std::chrono::steady_clock::now();
+  LFM_RENDER_RETURN_IF_ERROR(
+      submitPresent(device_, commands_.commands, commands_.fence, image, options_.fence_timeout_ns));
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (image.capture) {
+    out.output.resize(size_t(out.width) * out.height * 4);
+    copyCapturedPixels(*present_, image, out.output.data());
+  }
+  return out;
+}
+
 RenderResult<FrameImages> Renderer::render(const ViewCamera& camera, const FrameSettings& settings) {
   LFM_RENDER_ASSIGN_OR_RETURN(FramePlan frame, plan(camera, settings));
-  if (!targets_ || targets_->width != camera.width || targets_->height != camera.height) {
-    if (targets_) destroyFrameTargets(device_, targets_.get());
-    targets_.reset();
-    LFM_RENDER_ASSIGN_OR_RETURN(FrameTargets targets,
-                                createFrameTargets(device_, pipelines_, camera.width, camera.height));
-    targets_ = std::make_unique<FrameTargets>(targets);
-  }
+  LFM_RENDER_RETURN_IF_ERROR(ensureTargets(camera.width, camera.height));
   LFM_RENDER_RETURN_IF_ERROR(beginCommands(device_, commands_));
   FrameImages out;
   out.width = camera.width;

@@ -1,8 +1,10 @@
 #pragma once
-// Renders a loaded .lfm offscreen with Vulkan 1.3 (no window code): the owner of the instance,
-// device, pipelines, uploaded scene and frame targets, destroyed in reverse order of creation.
+// Renders a loaded .lfm offscreen with Vulkan 1.3, or into a swapchain image the app hands it (no
+// window code): the owner of the instance, the app's surface, the device, pipelines, uploaded
+// scene and frame targets, destroyed in reverse order of creation.
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -11,6 +13,7 @@
 #include "renderer/device.h"
 #include "renderer/frame_commands.h"
 #include "renderer/instance.h"
+#include "renderer/present_target.h"
 #include "renderer/render_status.h"
 #include "renderer/view_camera.h"
 
@@ -21,6 +24,16 @@ struct RendererOptions {
   DeviceOptions device;
   uint64_t fence_timeout_ns = 20'000'000'000ull;  // per submission; lavapipe at 4K needs seconds
   Bc1Upload bc1_upload = Bc1Upload::Auto;         // how loadScene uploads BC1 atlases
+  // For a window: called once the instance exists (with instance.extensions enabled), before the
+  // device is chosen; the surface it returns becomes device.present_surface and is owned by the
+  // renderer from then on (destroyed after the device, before the instance), also when create
+  // fails later. Empty: offscreen only. An error it returns is create's error.
+  std::function<RenderResult<VkSurfaceKHR>(VkInstance)> create_surface;
+};
+
+// Axis-aligned bounds of a loaded scene, world space.
+struct SceneBounds {
+  Vec3 min, max;
 };
 
 struct FrameSettings {
@@ -59,11 +72,25 @@ class Renderer {
   // device without fused_mode), DeviceLost, OutOfMemory, Timeout.
   RenderResult<FrameImages> render(const ViewCamera& camera, const FrameSettings& settings);
 
+  // Renders the loaded scene as render() does (settings.readback is ignored: nothing is read
+  // back) and puts it into `image` (present_target.h): overlay, copy or blit, PRESENT_SRC_KHR
+  // layout; the submission waits on image.wait and signals image.signal, and returns after its
+  // fence (one frame in flight). FrameImages: size, draws, seconds; output holds the image's
+  // pixels as RGBA8 when image.capture, else it is empty. Errors: render()'s; InvalidInput when
+  // image.extent differs from the camera's size or image.image is null; MissingFeature for a
+  // format presentFormatSupported() rejects.
+  RenderResult<FrameImages> renderToSwapchainImage(const ViewCamera& camera, const FrameSettings& settings,
+                                                   const PresentImage& image);
+
   const Device& device() const { return device_; }
+  VkInstance instance() const { return instance_.instance; }
+  VkSurfaceKHR presentSurface() const { return surface_; }  // from create_surface, or VK_NULL_HANDLE
   bool validationEnabled() const { return instance_.validation_enabled; }
   uint32_t sceneTermCount() const;
   uint32_t sceneSegmentCount() const;
   uint32_t sceneTriangleCount() const;
+  // The union of the segments' bounds; all zero when no scene is loaded.
+  SceneBounds sceneBounds() const;
   // Bytes of the loaded scene on the GPU as allocated: its atlases (as uploaded: BC1 stays
   // 8 bytes per 4×4 block natively, 64 once decoded to RGBA8) and its storage buffers.
   uint64_t sceneTextureBytes() const;
@@ -76,14 +103,17 @@ class Renderer {
  private:
   Renderer() = default;
   RenderResult<FramePlan> plan(const ViewCamera& camera, const FrameSettings& settings) const;
+  RenderStatus ensureTargets(uint32_t width, uint32_t height);  // (re)creates targets_ for this size
 
   RendererOptions options_;
   Instance instance_;
+  VkSurfaceKHR surface_ = VK_NULL_HANDLE;  // created by options_.create_surface, owned
   Device device_;
   CommandContext commands_;
   Pipelines pipelines_;
   std::unique_ptr<GpuScene> scene_;
   std::unique_ptr<FrameTargets> targets_;
+  std::unique_ptr<PresentTarget> present_;  // made by the first renderToSwapchainImage
   VkQueryPool timestamps_ = VK_NULL_HANDLE;  // 2 queries: frame start, frame end
 };
 

@@ -2,6 +2,8 @@
 
 #include "shaders/lfm_diffuse_frag.h"
 #include "shaders/lfm_fused_frag.h"
+#include "shaders/lfm_overlay_frag.h"
+#include "shaders/lfm_overlay_vert.h"
 #include "shaders/lfm_resolve_frag.h"
 #include "shaders/lfm_resolve_vert.h"
 #include "shaders/lfm_term_frag.h"
@@ -17,6 +19,8 @@ std::span<const uint32_t> shaderSpirv(ShaderId id) {
     case ShaderId::FusedFragment: return lfm_fused_frag;
     case ShaderId::ResolveVertex: return lfm_resolve_vert;
     case ShaderId::ResolveFragment: return lfm_resolve_frag;
+    case ShaderId::OverlayVertex: return lfm_overlay_vert;
+    case ShaderId::OverlayFragment: return lfm_overlay_frag;
   }
   return {};
 }

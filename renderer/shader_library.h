@@ -14,10 +14,13 @@ enum class ShaderId {
   FusedFragment,    // lfm_fused.frag: every term in one pass
   ResolveVertex,    // lfm_resolve.vert
   ResolveFragment,  // lfm_resolve.frag
+  OverlayVertex,    // lfm_overlay.vert: text rectangles over a presented frame
+  OverlayFragment,  // lfm_overlay.frag
 };
 inline constexpr ShaderId kAllShaders[] = {ShaderId::TriangleVertex, ShaderId::DiffuseFragment,
                                            ShaderId::TermFragment,   ShaderId::FusedFragment,
-                                           ShaderId::ResolveVertex,  ShaderId::ResolveFragment};
+                                           ShaderId::ResolveVertex,  ShaderId::ResolveFragment,
+                                           ShaderId::OverlayVertex,  ShaderId::OverlayFragment};
 
 // The module's words (never empty).
 std::span<const uint32_t> shaderSpirv(ShaderId id);
