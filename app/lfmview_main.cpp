@@ -22,7 +22,7 @@ std::string usage() {
          "\nCommon options:\n" + lfm::app::commonOptionsUsage() + "  --help                this text\n" +
          "\nExit codes: 0 ok, 1 internal error (also: a validation message with --validation), 2 bad\n"
          "arguments, 3 invalid input, 4 I/O error, 10 no Vulkan device, 11 missing device feature,\n"
-         "12 out of memory, 13 device lost, 14 GPU timeout.\n";
+         "12 out of memory, 13 device lost, 14 GPU timeout, 20 no display (the viewer).\n";
 }
 
 bool hasArgument(int argc, char** argv, const std::string& name) {

@@ -262,7 +262,7 @@ std::vector<std::string> Viewer::overlayLines() const {
                 1000.0 * render_seconds_);
   lines.emplace_back(line);
   std::snprintf(line, sizeof(line), "terms %u of %u%s   %s", std::min(terms_, k), k, terms_ == 0 ? " (diffuse only)" : "",
-                mode_ == renderer::RenderMode::Fused ? "fused" : "multi-pass");
+                mode_ == renderer::RenderMode::Fused ? "fused" : "multipass");
   lines.emplace_back(line);
   std::snprintf(line, sizeof(line), "triangles %u   segments drawn %u   draws %u", renderer_->sceneTriangleCount(),
                 renderer_->sceneSegmentCount(), last_draws_);
@@ -443,7 +443,7 @@ Status parseViewerArguments(ArgCursor cursor, ViewerOptions* options) {
       LFM_ASSIGN_OR_RETURN(options->frames, parseUnsignedOption(arg, text, 1, UINT32_MAX));
     } else if (arg == "--mode") {
       LFM_ASSIGN_OR_RETURN(const std::string text, cursor.value(arg));
-      LFM_ASSIGN_OR_RETURN(const std::string mode, parseChoice(arg, text, {"multi-pass", "fused"}));
+      LFM_ASSIGN_OR_RETURN(const std::string mode, parseChoice(arg, text, {"multipass", "fused"}));
       options->mode = mode == "fused" ? renderer::RenderMode::Fused : renderer::RenderMode::MultiPass;
     } else if (arg == "--screenshot-dir") {
       LFM_ASSIGN_OR_RETURN(options->screenshot_dir, cursor.value(arg));
@@ -498,7 +498,7 @@ std::string viewerUsage() {
          "  --frame I                 ... its frames[I] (default 0)\n"
          "  --width W --height H      window size (default 1024 x 768)\n"
          "  --terms N                 initial term count (default: all; 0 = diffuse only)\n"
-         "  --mode multi-pass|fused   initial render mode (default multi-pass)\n"
+         "  --mode multipass|fused    initial render mode (default multipass)\n"
          "  --frames N                exit 0 after N presented frames (scripts, tests)\n"
          "  --screenshot-dir DIR      where S writes lfmview-<n>.png (default: current folder)\n"
          "  --no-vsync                MAILBOX or IMMEDIATE presentation instead of FIFO\n"
