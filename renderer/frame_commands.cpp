@@ -1,5 +1,8 @@
 #include "renderer/frame_commands.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "renderer/gpu_layout.h"
 
 namespace lfm::renderer {
@@ -15,8 +18,9 @@ void setViewport(VkCommandBuffer commands, uint32_t width, uint32_t height) {
   vkCmdSetScissor(commands, 0, 1, &scissor);
 }
 
-void drawSegment(VkCommandBuffer commands, const DrawSegment& segment) {
-  vkCmdDraw(commands, segment.triangle_count * 3, 1, segment.first_triangle * 3, 0);
+// One draw of a triangle list: lfm_triangle.vert reads triangle draw_triangles[gl_VertexIndex / 3].
+void drawList(VkCommandBuffer commands, const DrawList& list) {
+  vkCmdDraw(commands, list.count * 3, 1, list.first * 3, 0);
 }
 
 void bindAtlases(VkCommandBuffer commands, const Pipelines& pipelines, const GpuScene& scene, AtlasPair pair) {
@@ -33,59 +37,57 @@ void push(VkCommandBuffer commands, VkPipelineLayout layout, const gpu::GpuPush&
 uint32_t recordFusedPass(VkCommandBuffer commands, const Pipelines& pipelines, const GpuScene& scene,
                          const FramePlan& plan) {
   gpu::GpuPush values = plan.push;
+  values.pass = LFM_PASS_FUSED;
   values.term_count = plan.term_count;
-  values.min_term_count = 0;
-  values.diffuse_atlas = LFM_ANY_ATLAS;
   const VkDescriptorSet sets[2] = {scene.scene_set, scene.all_atlases_set};
   vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.fused_layout, 0, 2, sets, 0, nullptr);
   vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.fused);
   push(commands, pipelines.fused_layout, values);
-  for (uint32_t s : plan.segment_order) drawSegment(commands, scene.tables.segments[s]);
+  for (uint32_t s : plan.segment_order) drawList(commands, scene.tables.segment_lists[s]);
   return uint32_t(plan.segment_order.size());
 }
 
-// Per segment, one draw per diffuse atlas; triangles without a diffuse map (black) go with the
-// first. The depth written here is what the term passes meet with EQUAL.
+// Per segment, one draw per diffuse atlas (SceneTables::diffuse_lists: triangles without a
+// diffuse map, black, go with the first). The depth written here is what the term passes meet
+// with EQUAL.
 uint32_t recordDiffusePass(VkCommandBuffer commands, const Pipelines& pipelines, const GpuScene& scene,
                            const FramePlan& plan) {
   uint32_t draws = 0;
   gpu::GpuPush values = plan.push;
-  values.min_term_count = 0;
+  values.pass = LFM_PASS_DIFFUSE;
   vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.diffuse);
+  push(commands, pipelines.pair_layout, values);
   for (uint32_t s : plan.segment_order) {
-    std::vector<uint32_t> atlases = scene.tables.diffuse_atlases[s];
-    if (atlases.empty()) atlases.push_back(LFM_NO_ATLAS);
-    for (size_t i = 0; i < atlases.size(); ++i) {
-      values.diffuse_atlas = atlases[i];
-      values.draw_unmapped = i == 0 ? 1u : 0u;
-      bindAtlases(commands, pipelines, scene, {atlases[i], atlases[i]});
-      push(commands, pipelines.pair_layout, values);
-      drawSegment(commands, scene.tables.segments[s]);
+    const std::vector<uint32_t>& atlases = scene.tables.diffuse_atlases[s];
+    const std::vector<DrawList>& lists = scene.tables.diffuse_lists[s];
+    for (size_t i = 0; i < lists.size(); ++i) {
+      const uint32_t atlas = atlases.empty() ? LFM_NO_ATLAS : atlases[i];
+      bindAtlases(commands, pipelines, scene, {atlas, atlas});
+      drawList(commands, lists[i]);
       ++draws;
     }
   }
   return draws;
 }
 
-// Algorithm 5.3's texture-centric traversal: per term, per segment front to back, per atlas pair.
+// Algorithm 5.3's texture-centric traversal: per term, per segment front to back, per atlas pair,
+// each draw only the triangles with a corner in that pair (SceneTables::term_lists).
 uint32_t recordTermPasses(VkCommandBuffer commands, const Pipelines& pipelines, const GpuScene& scene,
                           const FramePlan& plan) {
   uint32_t draws = 0;
   gpu::GpuPush values = plan.push;
-  values.diffuse_atlas = LFM_ANY_ATLAS;
+  values.pass = LFM_PASS_TERM;
   vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.term);
   for (uint32_t k = 0; k < plan.term_count; ++k) {
     values.term = k;
-    values.min_term_count = k + 1;  // triangles without term k are not rasterised
     for (uint32_t s : plan.segment_order) {
-      const DrawSegment& segment = scene.tables.segments[s];
-      if (segment.term_count <= k) continue;
-      for (const AtlasPair& pair : scene.tables.atlas_pairs[k][s]) {
-        values.surface_atlas = pair.surface_atlas;
-        values.view_atlas = pair.view_atlas;
-        bindAtlases(commands, pipelines, scene, pair);
+      const std::vector<AtlasPair>& pairs = scene.tables.atlas_pairs[k][s];
+      for (size_t i = 0; i < pairs.size(); ++i) {
+        values.surface_atlas = pairs[i].surface_atlas;
+        values.view_atlas = pairs[i].view_atlas;
+        bindAtlases(commands, pipelines, scene, pairs[i]);
         push(commands, pipelines.pair_layout, values);
-        drawSegment(commands, segment);
+        drawList(commands, scene.tables.term_lists[k][s][i]);
         ++draws;
       }
     }
@@ -99,6 +101,29 @@ uint32_t recordScenePasses(VkCommandBuffer commands, const Pipelines& pipelines,
   vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.pair_layout, LFM_SET_SCENE, 1,
                           &scene.scene_set, 0, nullptr);
   return recordDiffusePass(commands, pipelines, scene, plan) + recordTermPasses(commands, pipelines, scene, plan);
+}
+
+// The pixels the scene can cover: the bounds of its box's 8 corners projected, plus a pixel of
+// margin; the whole target when a corner is not in front of the eye.
+VkRect2D sceneRect(const SceneTables& tables, const gpu::mat4& clip_from_world, uint32_t width, uint32_t height) {
+  const VkRect2D all{{0, 0}, {width, height}};
+  double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+  const float* m = clip_from_world.m;  // column-major
+  for (int i = 0; i < 8; ++i) {
+    const Vec3& lo = tables.bounds_min;
+    const Vec3& hi = tables.bounds_max;
+    const double p[3] = {(i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z};
+    double clip[4];
+    for (int r = 0; r < 4; ++r) clip[r] = m[r] * p[0] + m[4 + r] * p[1] + m[8 + r] * p[2] + m[12 + r];
+    if (!(clip[3] > 1e-6)) return all;
+    const double x = (clip[0] / clip[3] + 1) * 0.5 * width, y = (clip[1] / clip[3] + 1) * 0.5 * height;
+    x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+  }
+  const double left = std::clamp(std::floor(x0) - 1, 0.0, double(width));
+  const double top = std::clamp(std::floor(y0) - 1, 0.0, double(height));
+  const double right = std::clamp(std::ceil(x1) + 1, 0.0, double(width));
+  const double bottom = std::clamp(std::ceil(y1) + 1, 0.0, double(height));
+  return {{int32_t(left), int32_t(top)}, {uint32_t(right - left), uint32_t(bottom - top)}};
 }
 
 VkRenderingAttachmentInfo colourAttachment(VkImageView view, VkAttachmentLoadOp load) {
@@ -180,11 +205,15 @@ uint32_t recordFrame(VkCommandBuffer commands, const Pipelines& pipelines, const
   transitionImage(commands, t.output.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                   VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_NONE,
                   VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
-  const VkRenderingAttachmentInfo output = colourAttachment(t.output.view, VK_ATTACHMENT_LOAD_OP_DONT_CARE);
+  // Outside the scene's rectangle the accumulation is 0 and so is its resolve: clearing the output
+  // there is much cheaper on lavapipe than shading it (a memset per tile).
+  const VkRect2D resolved = sceneRect(scene.tables, plan.push.clip_from_world, t.width, t.height);
+  const VkRenderingAttachmentInfo output = colourAttachment(t.output.view, VK_ATTACHMENT_LOAD_OP_CLEAR);
   rendering.pColorAttachments = &output;
   rendering.pDepthAttachment = nullptr;
   vkCmdBeginRendering(commands, &rendering);
   setViewport(commands, t.width, t.height);
+  vkCmdSetScissor(commands, 0, 1, &resolved);
   vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.resolve);
   vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.resolve_layout, 0, 1, &t.resolve_set, 0,
                           nullptr);

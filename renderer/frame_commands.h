@@ -1,7 +1,8 @@
 #pragma once
 // Records one frame (issue 6): (1) diffuse pass, depth LESS_OR_EQUAL with write; (2) per term k,
 // per segment in the given order, per atlas pair of that segment and term: additive (ONE, ONE)
-// into the RGBA16F accumulation, depth EQUAL, no write; (3) resolve: × exposure → sRGB output;
+// into the RGBA16F accumulation, depth EQUAL, no write; each draw one of SceneTables' triangle
+// lists; (3) resolve: × exposure → sRGB output, shaded in the scene's projected rectangle only;
 // then, optionally, copies of the accumulation and output into the readback buffers.
 // The fused mode replaces (1) and (2) by one pass that sums every term.
 

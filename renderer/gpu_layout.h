@@ -21,12 +21,11 @@ static_assert(sizeof(GpuMapRef) == 48);
 static_assert(offsetof(GpuMapRef, atlas) == 8 && offsetof(GpuMapRef, node_scale) == 12);
 static_assert(offsetof(GpuMapRef, scale) == 16 && offsetof(GpuMapRef, bias) == 32);
 
-static_assert(offsetof(GpuPush, eye) == 64 && offsetof(GpuPush, term) == 80);
-static_assert(offsetof(GpuPush, min_term_count) == 84 && offsetof(GpuPush, surface_atlas) == 88);
-static_assert(offsetof(GpuPush, view_atlas) == 92 && offsetof(GpuPush, term_count) == 96);
-static_assert(offsetof(GpuPush, triangle_count) == 100 && offsetof(GpuPush, vertex_count) == 104);
-static_assert(offsetof(GpuPush, exposure) == 108 && offsetof(GpuPush, diffuse_atlas) == 112);
-static_assert(offsetof(GpuPush, draw_unmapped) == 116 && sizeof(GpuPush) == 128);
+static_assert(offsetof(GpuPush, eye) == 64 && offsetof(GpuPush, pass) == 80 && offsetof(GpuPush, term) == 84);
+static_assert(offsetof(GpuPush, surface_atlas) == 88 && offsetof(GpuPush, view_atlas) == 92);
+static_assert(offsetof(GpuPush, term_count) == 96 && offsetof(GpuPush, triangle_count) == 100);
+static_assert(offsetof(GpuPush, vertex_count) == 104 && offsetof(GpuPush, exposure) == 108);
+static_assert(sizeof(GpuPush) == 112);
 // Vulkan guarantees 128 bytes of push constants on every device.
 static_assert(sizeof(GpuPush) <= 128);
 

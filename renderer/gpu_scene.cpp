@@ -46,11 +46,14 @@ VkDescriptorImageInfo atlasImage(const AtlasTextures& textures, uint32_t atlas) 
 }
 
 RenderStatus writeSceneSet(const Device& device, GpuScene* scene) {
-  const Buffer* buffers[5] = {&scene->vertices, &scene->triangles, &scene->diffuse_refs, &scene->surface_refs,
-                              &scene->view_refs};
-  VkDescriptorBufferInfo infos[5];
-  VkWriteDescriptorSet writes[5];
-  for (uint32_t b = 0; b < 5; ++b) {
+  // In binding order, LFM_BINDING_VERTICES … LFM_BINDING_ATLAS_TEXEL_SIZE (pipelines.cpp).
+  const Buffer* buffers[LFM_SCENE_BINDING_COUNT] = {&scene->vertices,       &scene->triangles,
+                                                    &scene->diffuse_refs,   &scene->surface_refs,
+                                                    &scene->view_refs,      &scene->draw_triangles,
+                                                    &scene->atlas_texel_size};
+  VkDescriptorBufferInfo infos[LFM_SCENE_BINDING_COUNT];
+  VkWriteDescriptorSet writes[LFM_SCENE_BINDING_COUNT];
+  for (uint32_t b = 0; b < LFM_SCENE_BINDING_COUNT; ++b) {
     infos[b] = {buffers[b]->buffer, 0, VK_WHOLE_SIZE};
     writes[b] = {};
     writes[b].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
@@ -60,7 +63,7 @@ RenderStatus writeSceneSet(const Device& device, GpuScene* scene) {
     writes[b].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     writes[b].pBufferInfo = &infos[b];
   }
-  vkUpdateDescriptorSets(device.device, 5, writes, 0, nullptr);
+  vkUpdateDescriptorSets(device.device, LFM_SCENE_BINDING_COUNT, writes, 0, nullptr);
   return RenderStatus::ok();
 }
 
@@ -68,7 +71,7 @@ RenderStatus createDescriptors(const Device& device, const Pipelines& pipelines,
   scene->pairs = boundAtlasPairs(scene->tables);
   const bool fused = scene->textures.atlases.size() <= LFM_FUSED_MAX_ATLASES && pipelines.fused != VK_NULL_HANDLE;
   const VkDescriptorPoolSize sizes[] = {
-      {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 5},
+      {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, LFM_SCENE_BINDING_COUNT},
       {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, uint32_t(2 * scene->pairs.size() + LFM_FUSED_MAX_ATLASES)}};
   VkDescriptorPoolCreateInfo pool{};
   pool.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
@@ -118,6 +121,8 @@ RenderStatus uploadAll(const Device& device, const CommandContext& commands, con
   LFM_RENDER_ASSIGN_OR_RETURN(scene->diffuse_refs, uploadTable(device, commands, t.diffuse_refs, timeout_ns));
   LFM_RENDER_ASSIGN_OR_RETURN(scene->surface_refs, uploadTable(device, commands, t.surface_refs, timeout_ns));
   LFM_RENDER_ASSIGN_OR_RETURN(scene->view_refs, uploadTable(device, commands, t.view_refs, timeout_ns));
+  LFM_RENDER_ASSIGN_OR_RETURN(scene->draw_triangles, uploadTable(device, commands, t.draw_triangles, timeout_ns));
+  LFM_RENDER_ASSIGN_OR_RETURN(scene->atlas_texel_size, uploadTable(device, commands, t.atlas_texel_size, timeout_ns));
   LFM_RENDER_ASSIGN_OR_RETURN(scene->textures, uploadAtlases(device, commands, file.atlases, bc1, timeout_ns));
   return createDescriptors(device, pipelines, scene);
 }
@@ -139,7 +144,8 @@ RenderResult<GpuScene> uploadScene(const Device& device, const CommandContext& c
 void destroyScene(const Device& device, GpuScene* scene) {
   if (scene->pool != VK_NULL_HANDLE) vkDestroyDescriptorPool(device.device, scene->pool, nullptr);
   destroyAtlasTextures(device, &scene->textures);
-  for (Buffer* b : {&scene->view_refs, &scene->surface_refs, &scene->diffuse_refs, &scene->triangles, &scene->vertices})
+  for (Buffer* b : {&scene->atlas_texel_size, &scene->draw_triangles, &scene->view_refs, &scene->surface_refs,
+                    &scene->diffuse_refs, &scene->triangles, &scene->vertices})
     destroyBuffer(device, b);
   *scene = GpuScene{};
 }

@@ -11,7 +11,7 @@ namespace lfm::renderer {
 
 struct GpuScene {
   SceneTables tables;  // kept for the draw lists and counts
-  Buffer vertices, triangles, diffuse_refs, surface_refs, view_refs;
+  Buffer vertices, triangles, diffuse_refs, surface_refs, view_refs, draw_triangles, atlas_texel_size;
   AtlasTextures textures;
   VkDescriptorPool pool = VK_NULL_HANDLE;  // the sets below are freed with it
   VkDescriptorSet scene_set = VK_NULL_HANDLE;

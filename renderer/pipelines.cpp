@@ -147,14 +147,14 @@ RenderResult<VkPipelineLayout> createLayout(const Device& device, const VkDescri
 }
 
 RenderStatus createLayouts(const Device& device, Pipelines* out) {
-  VkDescriptorSetLayoutBinding scene[5] = {};
-  for (uint32_t b = 0; b < 5; ++b) {
-    scene[b].binding = b;  // LFM_BINDING_VERTICES … LFM_BINDING_VIEW_REFS are 0 … 4
+  VkDescriptorSetLayoutBinding scene[LFM_SCENE_BINDING_COUNT] = {};
+  for (uint32_t b = 0; b < LFM_SCENE_BINDING_COUNT; ++b) {
+    scene[b].binding = b;  // LFM_BINDING_VERTICES … LFM_BINDING_ATLAS_TEXEL_SIZE are 0 … 6
     scene[b].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     scene[b].descriptorCount = 1;
     scene[b].stageFlags = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
   }
-  LFM_RENDER_ASSIGN_OR_RETURN(out->scene_set_layout, createSetLayout(device, scene, 5));
+  LFM_RENDER_ASSIGN_OR_RETURN(out->scene_set_layout, createSetLayout(device, scene, LFM_SCENE_BINDING_COUNT));
   const VkDescriptorSetLayoutBinding pair[2] = {samplerBinding(LFM_BINDING_SURFACE_ATLAS, 1),
                                                 samplerBinding(LFM_BINDING_VIEW_ATLAS, 1)};
   LFM_RENDER_ASSIGN_OR_RETURN(out->pair_set_layout, createSetLayout(device, pair, 2));
@@ -173,7 +173,8 @@ RenderStatus createLayouts(const Device& device, Pipelines* out) {
 
 static_assert(LFM_SET_SCENE == 0 && LFM_SET_ATLASES == 1);
 static_assert(LFM_BINDING_VERTICES == 0 && LFM_BINDING_TRIANGLES == 1 && LFM_BINDING_DIFFUSE_REFS == 2 &&
-              LFM_BINDING_SURFACE_REFS == 3 && LFM_BINDING_VIEW_REFS == 4);
+              LFM_BINDING_SURFACE_REFS == 3 && LFM_BINDING_VIEW_REFS == 4 && LFM_BINDING_DRAW_TRIANGLES == 5 &&
+              LFM_BINDING_ATLAS_TEXEL_SIZE == 6 && LFM_SCENE_BINDING_COUNT == 7);
 
 RenderStatus createAll(const Device& device, Pipelines* out) {
   LFM_RENDER_RETURN_IF_ERROR(createLayouts(device, out));

@@ -101,7 +101,7 @@ uint64_t Renderer::sceneTextureBytes() const {
 uint64_t Renderer::sceneBufferBytes() const {
   if (!scene_) return 0;
   return scene_->vertices.size + scene_->triangles.size + scene_->diffuse_refs.size + scene_->surface_refs.size +
-         scene_->view_refs.size;
+         scene_->view_refs.size + scene_->draw_triangles.size + scene_->atlas_texel_size.size;
 }
 
 RenderResult<FramePlan> Renderer::plan(const ViewCamera& camera, const FrameSettings& settings) const {

@@ -49,6 +49,14 @@ void fillGeometry(const LfmFile& file, SceneTables* out) {
                         {f.tangent.x, f.tangent.y, f.tangent.z, 0.0f},
                         {f.bitangent.x, f.bitangent.y, f.bitangent.z, 0.0f}};
   }
+  for (uint32_t v = 0; v < g.vertexCount(); ++v) {
+    const float* p = &g.positions[size_t(v) * 3];
+    if (v == 0) out->bounds_min = out->bounds_max = {p[0], p[1], p[2]};
+    out->bounds_min = {std::min(out->bounds_min.x, p[0]), std::min(out->bounds_min.y, p[1]),
+                       std::min(out->bounds_min.z, p[2])};
+    out->bounds_max = {std::max(out->bounds_max.x, p[0]), std::max(out->bounds_max.y, p[1]),
+                       std::max(out->bounds_max.z, p[2])};
+  }
   out->triangles.resize(g.triangleCount());
   out->diffuse_refs.resize(g.triangleCount());
   for (uint32_t t = 0; t < g.triangleCount(); ++t) {
@@ -84,6 +92,16 @@ RenderStatus fillTerms(const LfmFile& file, SceneTables* out) {
   return RenderStatus::ok();
 }
 
+// The atlas pair of corner c of triangle t in term k; surface_atlas LFM_NO_ATLAS when either map
+// is absent.
+AtlasPair cornerPair(const SceneTables& tables, const LfmFile& file, uint32_t k, uint32_t t, uint32_t c) {
+  const size_t triangles = tables.triangles.size(), vertices = tables.vertices.size();
+  const gpu::GpuMapRef& sref = tables.surface_refs[(size_t(k) * triangles + t) * 3 + c];
+  const gpu::GpuMapRef& vref = tables.view_refs[size_t(k) * vertices + file.geometry.indices[size_t(t) * 3 + c]];
+  if (sref.atlas == LFM_NO_ATLAS || vref.atlas == LFM_NO_ATLAS) return {LFM_NO_ATLAS, LFM_NO_ATLAS};
+  return {sref.atlas, vref.atlas};
+}
+
 void fillSegments(const LfmFile& file, SceneTables* out) {
   if (file.segments.empty()) {
     DrawSegment all;
@@ -114,7 +132,6 @@ void fillSegments(const LfmFile& file, SceneTables* out) {
         atlases.push_back(atlas);
     }
   }
-  const uint32_t triangles = file.geometry.triangleCount(), vertices = file.geometry.vertexCount();
   out->atlas_pairs.assign(out->term_count, std::vector<std::vector<AtlasPair>>(out->segments.size()));
   for (uint32_t k = 0; k < out->term_count; ++k)
     for (size_t s = 0; s < out->segments.size(); ++s) {
@@ -122,13 +139,53 @@ void fillSegments(const LfmFile& file, SceneTables* out) {
       const DrawSegment& seg = out->segments[s];
       for (uint32_t t = seg.first_triangle; t < seg.first_triangle + seg.triangle_count; ++t)
         for (uint32_t c = 0; c < 3; ++c) {
-          const gpu::GpuMapRef& sref = out->surface_refs[(size_t(k) * triangles + t) * 3 + c];
-          const gpu::GpuMapRef& vref = out->view_refs[size_t(k) * vertices + file.geometry.indices[size_t(t) * 3 + c]];
-          if (sref.atlas == LFM_NO_ATLAS || vref.atlas == LFM_NO_ATLAS) continue;
-          const AtlasPair pair{sref.atlas, vref.atlas};
+          const AtlasPair pair = cornerPair(*out, file, k, t, c);
+          if (pair.surface_atlas == LFM_NO_ATLAS) continue;
           if (std::find(pairs.begin(), pairs.end(), pair) == pairs.end()) pairs.push_back(pair);
         }
     }
+}
+
+// Appends the triangles of `segment` that `covers` into draw_triangles and returns their range.
+template <typename Covers>
+DrawList appendList(const DrawSegment& segment, Covers covers, std::vector<uint32_t>* draw_triangles) {
+  DrawList list{uint32_t(draw_triangles->size()), 0};
+  for (uint32_t t = segment.first_triangle; t < segment.first_triangle + segment.triangle_count; ++t)
+    if (covers(t)) draw_triangles->push_back(t);
+  list.count = uint32_t(draw_triangles->size()) - list.first;
+  return list;
+}
+
+void fillDrawLists(const LfmFile& file, SceneTables* out) {
+  const size_t segments = out->segments.size();
+  out->segment_lists.resize(segments);
+  out->diffuse_lists.resize(segments);
+  out->term_lists.assign(out->term_count, std::vector<std::vector<DrawList>>(segments));
+  for (size_t s = 0; s < segments; ++s) {
+    const DrawSegment& seg = out->segments[s];
+    out->segment_lists[s] = appendList(seg, [](uint32_t) { return true; }, &out->draw_triangles);
+    const std::vector<uint32_t>& atlases = out->diffuse_atlases[s];
+    for (size_t i = 0; i < std::max<size_t>(atlases.size(), 1); ++i) {
+      const uint32_t atlas = atlases.empty() ? LFM_NO_ATLAS : atlases[i];
+      out->diffuse_lists[s].push_back(appendList(
+          seg,
+          [&](uint32_t t) {
+            const uint32_t own = out->diffuse_refs[t].atlas;
+            return own == atlas || (i == 0 && own == LFM_NO_ATLAS);
+          },
+          &out->draw_triangles));
+    }
+    for (uint32_t k = 0; k < out->term_count; ++k)
+      for (const AtlasPair& pair : out->atlas_pairs[k][s])
+        out->term_lists[k][s].push_back(appendList(
+            seg,
+            [&](uint32_t t) {
+              for (uint32_t c = 0; c < 3; ++c)
+                if (cornerPair(*out, file, k, t, c) == pair) return true;
+              return false;
+            },
+            &out->draw_triangles));
+  }
 }
 
 }  // namespace
@@ -157,6 +214,9 @@ RenderResult<SceneTables> buildSceneTables(const LfmFile& file) {
   fillGeometry(file, &out);
   LFM_RENDER_RETURN_IF_ERROR(fillTerms(file, &out));
   fillSegments(file, &out);
+  fillDrawLists(file, &out);
+  for (const Atlas& atlas : file.atlases)
+    out.atlas_texel_size.push_back({1.0f / float(atlas.width), 1.0f / float(atlas.height)});
   return out;
 }
 

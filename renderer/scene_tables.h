@@ -18,6 +18,12 @@ struct AtlasPair {
   bool operator==(const AtlasPair&) const = default;
 };
 
+// A range of SceneTables::draw_triangles: one draw of 3 × count vertices from vertex 3 × first.
+struct DrawList {
+  uint32_t first = 0, count = 0;
+  bool operator==(const DrawList&) const = default;
+};
+
 struct DrawSegment {
   uint32_t first_triangle = 0, triangle_count = 0, term_count = 0;
   Vec3 bounds_min, bounds_max;
@@ -29,7 +35,9 @@ struct SceneTables {
   std::vector<gpu::GpuMapRef> diffuse_refs;  // #T (LFM_NO_ATLAS: black)
   std::vector<gpu::GpuMapRef> surface_refs;  // K × #T × 3
   std::vector<gpu::GpuMapRef> view_refs;     // K × #V
+  std::vector<gpu::vec2> atlas_texel_size;   // #atlases: 1 / (width, height)
   uint32_t term_count = 0;                   // K
+  Vec3 bounds_min, bounds_max;               // of every vertex position (0 when there are none)
   std::vector<DrawSegment> segments;         // SEGM, or one covering every triangle when absent
   // [term][segment]: the atlas pairs whose corners the segment's triangles use in that term, in
   // order of first use (texture-centric traversal, Algorithm 5.3: one draw per pair).
@@ -37,6 +45,17 @@ struct SceneTables {
   // [segment]: the diffuse atlases its triangles use, in order of first use; empty when none has
   // a diffuse map. The diffuse pass draws the segment once per entry (or once when empty).
   std::vector<std::vector<uint32_t>> diffuse_atlases;
+
+  // The draws' triangle ids, so that a draw runs the vertex stage only for the triangles it
+  // covers (ascending ids within a list). All lists are ranges of draw_triangles:
+  std::vector<uint32_t> draw_triangles;
+  // [term][segment][i]: the triangles with a corner in atlas_pairs[term][segment][i] (a triangle
+  // whose corners use several pairs is in several lists; each draw adds only its pair's corners).
+  std::vector<std::vector<std::vector<DrawList>>> term_lists;
+  // [segment][i]: the triangles whose diffuse map is in diffuse_atlases[segment][i], those
+  // without a diffuse map added to i = 0; one list when diffuse_atlases[segment] is empty.
+  std::vector<std::vector<DrawList>> diffuse_lists;
+  std::vector<DrawList> segment_lists;  // [segment]: all its triangles (the fused pass)
 };
 
 // Every atlas pair some draw binds: the term pairs, and (d, d) for each diffuse atlas d, plus

@@ -39,4 +39,3 @@ vec3 sampleAtlas(uint atlas, vec2 texel) {
 
 vec3 sampleSurfaceMap(GpuMapRef ref, vec2 uv) { return decodeMap(ref, sampleAtlas(ref.atlas, texelOf(ref, uv))); }
 vec3 sampleViewMap(GpuMapRef ref, vec2 uv) { return decodeMap(ref, sampleAtlas(ref.atlas, texelOf(ref, uv))); }
-bool drawsCorner(GpuMapRef sref, GpuMapRef vref) { return true; }

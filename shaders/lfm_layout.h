@@ -22,6 +22,9 @@ struct alignas(16) mat4 { float m[16] = {}; };  // column-major, as GLSL
 #define LFM_BINDING_DIFFUSE_REFS 2  // GpuMapRef[#T]
 #define LFM_BINDING_SURFACE_REFS 3  // GpuMapRef[K × #T × 3], [term][triangle][corner]
 #define LFM_BINDING_VIEW_REFS 4     // GpuMapRef[K × #V], [term][vertex]
+#define LFM_BINDING_DRAW_TRIANGLES 5   // uint[]: every draw's triangle ids, concatenated (SceneTables)
+#define LFM_BINDING_ATLAS_TEXEL_SIZE 6  // vec2[#atlases]: 1 / (width, height), texels to sampler coordinates
+#define LFM_SCENE_BINDING_COUNT 7
 // Set 1 of the diffuse and term passes: the draw's atlas pair. Two fixed bindings rather than an
 // indexed array, because lavapipe 22.3 has no shaderSampledImageArrayDynamicIndexing.
 #define LFM_SET_ATLASES 1
@@ -36,8 +39,10 @@ struct alignas(16) mat4 { float m[16] = {}; };  // column-major, as GLSL
 
 // GpuMapRef.atlas of "no map" (TileRef::kNone).
 #define LFM_NO_ATLAS 0xFFFFFFFFu
-// GpuPush.diffuse_atlas when the pass draws triangles whatever their diffuse atlas.
-#define LFM_ANY_ATLAS 0xFFFFFFFEu
+// GpuPush.pass: which outputs the shared vertex shader computes.
+#define LFM_PASS_DIFFUSE 0u  // the diffuse map's coordinates and decoding
+#define LFM_PASS_TERM 1u     // also term push.term's per-corner coordinates and decoding
+#define LFM_PASS_FUSED 2u    // barycentrics, XY points and the triangle id (the fragment reads the tables)
 
 struct GpuVertex {
   vec4 position;   // xyz world space, w unused
@@ -64,16 +69,14 @@ struct GpuMapRef {
 struct GpuPush {
   mat4 clip_from_world;
   vec4 eye;              // xyz world space
+  uint pass;             // LFM_PASS_*
   uint term;             // term pass: the term drawn
-  uint min_term_count;   // triangles with fewer terms are not rasterised (term pass: term + 1)
   uint surface_atlas;    // term pass: only corners whose maps are in these two atlases add
   uint view_atlas;
   uint term_count;       // fused pass: terms summed
   uint triangle_count;   // #T, to index the per-term tables
   uint vertex_count;     // #V
   float exposure;        // resolve: multiplies linear radiance before sRGB encoding
-  uint diffuse_atlas;    // diffuse pass: only triangles whose diffuse map is in this atlas …
-  uint draw_unmapped;    // … and, when non-zero, those without one; LFM_ANY_ATLAS: every triangle
 };
 
 #ifdef __cplusplus

@@ -157,25 +157,31 @@ TEST_F(VulkanTest, NegativeTermContributionsSubtract) {
 
 // Resolve: output = sRGB(exposure × accumulation), rounded to 8 bits by the attachment; the
 // conversion hardware may differ from the exact curve by a fraction of a step (Vulkan allows
-// up to about 0.6 steps in the sRGB encoding), so ≤ 1 step.
+// up to about 0.6 steps in the sRGB encoding), so ≤ 1 step. Every pixel is checked, so the
+// pixels outside the scene's projected box (cleared, not shaded) are too; the second eye is
+// inside the grid's box, where the resolve covers the whole frame.
 TEST_F(VulkanTest, ResolveAppliesExposureAndSrgb) {
   createRenderer();
   ASSERT_TRUE(renderer_);
   ASSERT_TRUE(renderer_->loadScene(makeWavyGrid()).isOk());
   FrameSettings settings;
   settings.exposure = 1.7f;
-  const FrameImages frame = renderOrFail(*renderer_, {1.0, -2.0, 3.0}, settings);
-  uint32_t checked = 0;
-  for (size_t p = 0; p < frame.accumulation.size(); p += 4) {
-    for (int c = 0; c < 3; ++c) {
-      const float linear = std::clamp(frame.accumulation[p + c] * 1.7f, 0.0f, 1.0f);
-      const double expected = linearToSrgb(linear) * 255.0;
-      ASSERT_LE(std::abs(double(frame.output[p + c]) - expected), 1.0) << "pixel " << p / 4;
+  for (const auto& eye : {std::array<double, 3>{1.0, -2.0, 3.0}, std::array<double, 3>{0.9, 0.9, 0.1}}) {
+    const FrameImages frame = renderOrFail(*renderer_, eye, settings);
+    uint32_t checked = 0, covered = 0;
+    for (size_t p = 0; p < frame.accumulation.size(); p += 4) {
+      for (int c = 0; c < 3; ++c) {
+        const float linear = std::clamp(frame.accumulation[p + c] * 1.7f, 0.0f, 1.0f);
+        const double expected = linearToSrgb(linear) * 255.0;
+        ASSERT_LE(std::abs(double(frame.output[p + c]) - expected), 1.0) << "pixel " << p / 4;
+      }
+      ASSERT_EQ(frame.output[p + 3], frame.accumulation[p + 3] > 0.5f ? 255 : 0);
+      ++checked;
+      covered += frame.accumulation[p + 3] > 0.5f;
     }
-    ASSERT_EQ(frame.output[p + 3], frame.accumulation[p + 3] > 0.5f ? 255 : 0);
-    ++checked;
+    EXPECT_EQ(checked, kSize * kSize);
+    EXPECT_GT(covered, kSize * kSize / 10) << eye[0] << "," << eye[1] << "," << eye[2];
   }
-  EXPECT_EQ(checked, kSize * kSize);
 }
 
 // The benchmark's fixed cost: draw_scene = false clears and resolves only, so nothing is
@@ -232,10 +238,13 @@ TEST_F(VulkanTest, FenceWaitHasAFiniteTimeout) {
 }
 
 // Native BC1 sampling and decoding to RGBA8 at upload must render alike (the reference decoder
-// does not read BC1, so this is the check of both paths). Both decode the same 5:6:5 endpoints; the device may
-// interpolate the middle palette entries at higher precision than the CPU's rounded 8 bits (half a step, 1/510) and
-// round its own way, and that texel error is scaled by the map's scale and by the view map it multiplies (|values| < 1
-// here): ≤ 2/255 in linear radiance.
+// does not read BC1, so this is the check of both paths). Both decode the same 5:6:5 endpoints, but
+// the device may interpolate the palette's middle entries at higher precision than the CPU's
+// rounded 8 bits and round its own way: up to one 8-bit step (1/255) of a texel. That step is
+// scaled by the tile's decode scale (its value range: ≤ ~0.8 here, the view maps' ±0.4) and
+// multiplied by the other factor (the surface maps' hat-weighted values sum to ≤ ~0.8 over the
+// corners): ≤ ~2.5e-3 per term, and the diffuse layer's share is smaller, so ≤ 2/255 for 3
+// terms. Measured with lfmconvert's encoder (which uses the 3-colour mode too): 5.4e-3.
 TEST_F(VulkanTest, Bc1NativeAndDecodedUploadsRenderAlike) {
   createRenderer();
   ASSERT_TRUE(renderer_);
@@ -243,7 +252,9 @@ TEST_F(VulkanTest, Bc1NativeAndDecodedUploadsRenderAlike) {
   WavyGridOptions options;  // BC1 tiles must be multiples of 4 texels: S + 2g = 8, N + 2g = 12
   options.surface_resolution = 6;
   options.view_resolution = 10;
-  const LfmFile file = toBc1Atlases(makeWavyGrid(options));
+  auto bc1 = toBc1Atlases(makeWavyGrid(options));
+  ASSERT_TRUE(bc1.isOk()) << bc1.status().toString();
+  const LfmFile& file = bc1.value();
   ASSERT_TRUE(std::any_of(file.atlases.begin(), file.atlases.end(),
                           [](const Atlas& a) { return a.format == TexelFormat::Bc1Rgb; }));
   renderer_->setBc1Upload(renderer::Bc1Upload::Native);

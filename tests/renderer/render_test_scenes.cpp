@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "offline/bc1_encode.h"
 #include "offline/camera_layouts.h"
 #include "offline/light_field.h"
 #include "offline/map_atlas.h"
@@ -179,62 +180,12 @@ LfmFile toRgba8Atlases(const LfmFile& file) {
   return out;
 }
 
-namespace {
-
-uint16_t to565(int r, int g, int b) { return uint16_t(((r >> 3) << 11) | ((g >> 2) << 5) | (b >> 3)); }
-
-std::array<int, 3> from565(uint16_t c) {
-  const int r = (c >> 11) & 31, g = (c >> 5) & 63, b = c & 31;
-  return {(r << 3) | (r >> 2), (g << 2) | (g >> 4), (b << 3) | (b >> 2)};
-}
-
-std::vector<uint8_t> encodeBc1(const std::vector<uint8_t>& rgba, uint32_t width, uint32_t height) {
-  const uint32_t columns = (width + 3) / 4, rows = (height + 3) / 4;
-  std::vector<uint8_t> out;
-  for (uint32_t by = 0; by < rows; ++by)
-    for (uint32_t bx = 0; bx < columns; ++bx) {
-      int lo[3] = {255, 255, 255}, hi[3] = {0, 0, 0};
-      auto texel = [&](uint32_t x, uint32_t y) {
-        return &rgba[(size_t(std::min(y, height - 1)) * width + std::min(x, width - 1)) * 4];
-      };
-      for (uint32_t y = by * 4; y < by * 4 + 4; ++y)
-        for (uint32_t x = bx * 4; x < bx * 4 + 4; ++x)
-          for (int c = 0; c < 3; ++c)
-            lo[c] = std::min(lo[c], int(texel(x, y)[c])), hi[c] = std::max(hi[c], int(texel(x, y)[c]));
-      uint16_t c0 = to565(hi[0], hi[1], hi[2]), c1 = to565(lo[0], lo[1], lo[2]);
-      if (c0 == c1) c1 = c0 > 0 ? uint16_t(c0 - 1) : c0;  // keep c0 > c1: four-colour mode
-      const std::array<int, 3> a = from565(c0), b = from565(c1);
-      std::array<std::array<int, 3>, 4> palette;
-      for (int c = 0; c < 3; ++c) {
-        palette[0][c] = a[c], palette[1][c] = b[c];
-        palette[2][c] = (2 * a[c] + b[c] + 1) / 3, palette[3][c] = (a[c] + 2 * b[c] + 1) / 3;
-      }
-      uint32_t bits = 0;
-      for (uint32_t y = 0; y < 4; ++y)
-        for (uint32_t x = 0; x < 4; ++x) {
-          const uint8_t* t = texel(bx * 4 + x, by * 4 + y);
-          int best = 0, best_error = 1 << 30;
-          for (int i = 0; i < 4; ++i) {
-            int e = 0;
-            for (int c = 0; c < 3; ++c)
-              e += (palette[size_t(i)][size_t(c)] - t[c]) * (palette[size_t(i)][size_t(c)] - t[c]);
-            if (e < best_error) best = i, best_error = e;
-          }
-          bits |= uint32_t(best) << (2 * (y * 4 + x));
-        }
-      out.insert(out.end(), {uint8_t(c0), uint8_t(c0 >> 8), uint8_t(c1), uint8_t(c1 >> 8), uint8_t(bits),
-                             uint8_t(bits >> 8), uint8_t(bits >> 16), uint8_t(bits >> 24)});
-    }
-  return out;
-}
-
-}  // namespace
-
-LfmFile toBc1Atlases(const LfmFile& file) {
-  LfmFile out = toRgba8Atlases(file);
+Result<LfmFile> toBc1Atlases(const LfmFile& file) {
+  LfmFile out = file;
   for (Atlas& atlas : out.atlases) {
-    atlas.texels = encodeBc1(atlas.texels, atlas.width, atlas.height);
-    atlas.format = TexelFormat::Bc1Rgb;
+    // The packed atlases decode with the TERM's identity scale/bias (as in lfmconvert's
+    // compression stage); the encoder gives each tile its own.
+    LFM_ASSIGN_OR_RETURN(atlas, compressAtlasBc1(atlas, ScaleBias{}, Bc1Quality::RangeFit, 0, nullptr));
   }
   return out;
 }

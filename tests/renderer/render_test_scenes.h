@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "lfmformat/model.h"
+#include "lfmformat/status.h"
 #include "offline/camera.h"
 #include "renderer/view_camera.h"
 
@@ -28,10 +29,10 @@ LfmFile makeWavyGrid(const WavyGridOptions& options = {});
 // mapped onto 0 … 255), which the reference decoder and the renderer must read alike.
 LfmFile toRgba8Atlases(const LfmFile& file);
 
-// toRgba8Atlases with every atlas then BC1-compressed by a crude encoder (per block the
-// per-channel min and max as endpoints, nearest of the four palette entries): lossy, but what
-// matters is that the renderer's two BC1 upload paths read the same blocks.
-LfmFile toBc1Atlases(const LfmFile& file);
+// The file with every atlas BC1-compressed by lfmconvert's encoder (compressAtlasBc1, range fit:
+// the fast mode; per-tile scale/bias). Tiles and atlases must be multiples of 4 texels
+// (surface_resolution 6 and view_resolution 10 or 14 give that); errors are the encoder's.
+Result<LfmFile> toBc1Atlases(const LfmFile& file);
 
 // A camera at `eye` looking at the origin, size × size pixels, 40° field of view.
 Camera cameraLookingAtOrigin(const std::array<double, 3>& eye, uint32_t size);

@@ -97,6 +97,59 @@ TEST(SceneTables, AtlasPairsCoverEveryCornerOnce) {
   EXPECT_EQ(bound.front(), (AtlasPair{file.diffuse[0].atlas, file.diffuse[0].atlas}));
 }
 
+std::vector<uint32_t> listed(const SceneTables& t, const DrawList& list) {
+  return {t.draw_triangles.begin() + list.first, t.draw_triangles.begin() + list.first + list.count};
+}
+
+// Each term draw runs the vertex stage only for its triangles: exactly those of the segment with
+// a corner in the draw's pair, ascending. The diffuse lists partition the segment (unmapped
+// triangles with the first), and the fused pass's lists are the segments.
+TEST(SceneTables, DrawListsHoldExactlyTheTrianglesEachDrawCovers) {
+  const LfmFile file = makeWavyGrid();
+  auto tables = buildSceneTables(file);
+  ASSERT_TRUE(tables.isOk());
+  const SceneTables& t = tables.value();
+  const uint32_t triangles = file.geometry.triangleCount(), vertices = file.geometry.vertexCount();
+  size_t shorter = 0;
+  for (size_t s = 0; s < t.segments.size(); ++s) {
+    const DrawSegment& seg = t.segments[s];
+    std::vector<uint32_t> all(seg.triangle_count);
+    for (uint32_t i = 0; i < seg.triangle_count; ++i) all[i] = seg.first_triangle + i;
+    EXPECT_EQ(listed(t, t.segment_lists[s]), all);
+    for (uint32_t k = 0; k < t.term_count; ++k) {
+      ASSERT_EQ(t.term_lists[k][s].size(), t.atlas_pairs[k][s].size());
+      for (size_t i = 0; i < t.atlas_pairs[k][s].size(); ++i) {
+        std::vector<uint32_t> expected;
+        for (uint32_t tri : all)
+          for (uint32_t c = 0; c < 3; ++c) {
+            const AtlasPair pair{t.surface_refs[(size_t(k) * triangles + tri) * 3 + c].atlas,
+                                 t.view_refs[size_t(k) * vertices + file.geometry.indices[tri * 3 + c]].atlas};
+            if (pair == t.atlas_pairs[k][s][i]) {
+              expected.push_back(tri);
+              break;
+            }
+          }
+        EXPECT_EQ(listed(t, t.term_lists[k][s][i]), expected) << "term " << k << " segment " << s << " pair " << i;
+        shorter += expected.size() < all.size();
+      }
+    }
+    ASSERT_EQ(t.diffuse_lists[s].size(), std::max<size_t>(t.diffuse_atlases[s].size(), 1));
+    std::vector<uint32_t> union_of_lists;
+    for (size_t i = 0; i < t.diffuse_lists[s].size(); ++i)
+      for (uint32_t tri : listed(t, t.diffuse_lists[s][i])) {
+        const uint32_t atlas = t.diffuse_refs[tri].atlas;
+        EXPECT_TRUE(atlas == t.diffuse_atlases[s][i] || (i == 0 && atlas == LFM_NO_ATLAS)) << tri;
+        union_of_lists.push_back(tri);
+      }
+    std::sort(union_of_lists.begin(), union_of_lists.end());
+    EXPECT_EQ(union_of_lists, all);
+  }
+  EXPECT_GT(shorter, 0u) << "the test scene should have draws that skip triangles";
+  ASSERT_EQ(t.atlas_texel_size.size(), file.atlases.size());
+  EXPECT_EQ(t.atlas_texel_size[1].x, 1.0f / float(file.atlases[1].width));
+  EXPECT_EQ(t.atlas_texel_size[1].y, 1.0f / float(file.atlases[1].height));
+}
+
 TEST(SceneTables, RejectsAFileTheValidatorRejects) {
   LfmFile file = makeWavyGrid();
   file.frames.pop_back();
