@@ -21,6 +21,25 @@ double distanceForSphereFraction(double radius, double fraction) {
   return radius / std::sin(std::atan(fraction * std::tan(0.5 * kOrbitFovYDegrees * std::numbers::pi / 180)));
 }
 
+// Whether every vertex lies in front of the camera and projects inside the image at every stop
+// of the path: the object is never cut off.
+bool insideAtEveryStop(const LfmFile& file, const BenchOrbit& orbit, uint32_t width, uint32_t height) {
+  for (uint32_t s = 0; s < kOrbitStops; ++s)
+    if (!projectsInside(file.geometry, orbitCamera(orbit, width, height, s))) return false;
+  return true;
+}
+
+// The closest distance at which the object is not cut off: bisection between the sphere framing
+// (always inside) and the centre (never).
+double closestUncutDistance(const LfmFile& file, BenchOrbit orbit, uint32_t width, uint32_t height) {
+  double inside = distanceForSphereFraction(orbit.radius, 1.0), outside = 0;
+  for (int i = 0; i < 30; ++i) {
+    orbit.distance = 0.5 * (inside + outside);
+    (insideAtEveryStop(file, orbit, width, height) ? inside : outside) = orbit.distance;
+  }
+  return inside;
+}
+
 double meanCoverage(const LfmFile& file, const BenchOrbit& orbit, uint32_t width, uint32_t height) {
   const uint32_t w = std::max(1u, width / kFramingDownscale), h = std::max(1u, height / kFramingDownscale);
   double sum = 0;
@@ -30,6 +49,20 @@ double meanCoverage(const LfmFile& file, const BenchOrbit& orbit, uint32_t width
 }
 
 }  // namespace
+
+bool projectsInside(const Geometry& geometry, const renderer::ViewCamera& camera) {
+  const double margin = kOrbitMargin * std::min(camera.width, camera.height);
+  for (uint32_t v = 0; v < geometry.vertexCount(); ++v) {
+    double d[3], c[3] = {0, 0, 0};
+    for (int i = 0; i < 3; ++i) d[i] = geometry.positions[v * 3 + i] - camera.position[i];
+    for (int r = 0; r < 3; ++r)
+      for (int i = 0; i < 3; ++i) c[r] += camera.rotation[i * 3 + r] * d[i];
+    if (!(c[2] > 1e-9)) return false;
+    const double x = camera.fx * c[0] / c[2] + camera.cx, y = camera.fy * c[1] / c[2] + camera.cy;
+    if (x < margin || y < margin || x > camera.width - margin || y > camera.height - margin) return false;
+  }
+  return true;
+}
 
 double silhouetteCoverage(const Geometry& geometry, const renderer::ViewCamera& camera, uint32_t sample_width,
                           uint32_t sample_height) {
@@ -82,8 +115,8 @@ BenchOrbit frameOrbit(const LfmFile& file, uint32_t width, uint32_t height) {
   orbit.centre[1] = 0.5 * (lo.y + hi.y);
   orbit.centre[2] = 0.5 * (lo.z + hi.z);
   orbit.radius = std::max(1e-6, 0.5 * std::hypot(hi.x - lo.x, hi.y - lo.y, hi.z - lo.z));
-  const double closest = distanceForSphereFraction(orbit.radius, 1.0);
   orbit.distance = distanceForSphereFraction(orbit.radius, 1.0 / 3.0);
+  const double closest = closestUncutDistance(file, orbit, width, height);
   for (int i = 0; i < kFramingIterations; ++i) {
     orbit.coverage = meanCoverage(file, orbit, width, height);
     if (orbit.coverage <= 0) break;  // nothing visible: keep the sphere framing

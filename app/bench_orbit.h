@@ -17,6 +17,7 @@ constexpr uint32_t kOrbitStops = 24;
 constexpr double kOrbitElevationDegrees = 30;
 constexpr double kOrbitFovYDegrees = 40;
 constexpr double kOrbitTargetCoverage = 1.0 / 3.0;
+constexpr double kOrbitMargin = 0.02;  // of the image's smaller side, kept clear around the object
 
 struct BenchOrbit {
   double centre[3] = {0, 0, 0};
@@ -29,9 +30,13 @@ struct BenchOrbit {
 // Chooses the distance for frames of width × height: the mean silhouette coverage over the
 // stops, estimated by rasterising the mesh on the CPU at a quarter of the size, is brought to
 // kOrbitTargetCoverage (coverage goes as 1 / distance², refined a few times), but the camera
-// never comes closer than where the bounding sphere fills the image height, so the object is
-// never cut off; a thin object then covers less (see `coverage`).
+// never comes closer than where some vertex would leave the image at one of the stops, so the
+// object is never cut off; a flat or thin object then covers less (see `coverage`).
 BenchOrbit frameOrbit(const LfmFile& file, uint32_t width, uint32_t height);
+
+// Whether every vertex is in front of the camera and projects inside its image, at least
+// kOrbitMargin of the smaller side away from the edges.
+bool projectsInside(const Geometry& geometry, const renderer::ViewCamera& camera);
 
 // Stop `stop` (mod kOrbitStops) of the orbit for frames of width × height.
 renderer::ViewCamera orbitCamera(const BenchOrbit& orbit, uint32_t width, uint32_t height, uint32_t stop);

@@ -336,7 +336,7 @@ std::string benchmarkUsage() {
          "  Times offscreen frames for every term count 0...K, render mode and texture format on an\n"
          "  orbit of 24 cameras around the world Z axis (30 deg elevation, 40 deg vertical field of\n"
          "  view, at the distance where the object covers about a third of the frame, but never so close\n"
-         "  that its bounding sphere leaves the frame). Frame times are\n"
+         "  that it is cut off at any stop). Frame times are\n"
          "  the wall clock around a fenced submit (and GPU timestamps where the device has them),\n"
          "  median/p10/p90 over the timed frames; a clear + resolve baseline gives each layer's cost.\n"
          "  --reference        also render every view of this transforms.json at its own size and\n"

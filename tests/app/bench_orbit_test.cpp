@@ -83,15 +83,32 @@ TEST(BenchOrbit, FramingReachesAThirdOfTheFrameForABox) {
 
 TEST(BenchOrbit, AThinObjectIsNotCutOff) {
   // A long thin sliver cannot cover a third of the frame without leaving it: the camera stops
-  // where the bounding sphere fills the image height, and the coverage stays below the target.
+  // where a vertex would leave the image, and the coverage stays below the target.
   LfmFile file = square(1.0f);
   file.geometry.positions = {-0.5f, -0.01f, 0, 0.5f, -0.01f, 0, 0.5f, 0.01f, 0, -0.5f, 0.01f, 0};
   file.segments[0].bounds_min = {-0.5f, -0.01f, 0};
   file.segments[0].bounds_max = {0.5f, 0.01f, 0};
   const BenchOrbit orbit = frameOrbit(file, 1024, 768);
-  EXPECT_NEAR(orbit.sphere_fraction, 1.0, 1e-9);
   EXPECT_LT(orbit.coverage, kOrbitTargetCoverage);
   EXPECT_GT(orbit.coverage, 0.0);
+  for (uint32_t stop = 0; stop < kOrbitStops; ++stop)
+    EXPECT_TRUE(projectsInside(file.geometry, orbitCamera(orbit, 1024, 768, stop))) << "stop " << stop;
+  // … and it is as close as that allows: 2 % closer, some stop cuts it off.
+  BenchOrbit closer = orbit;
+  closer.distance *= 0.98;
+  bool cut = false;
+  for (uint32_t stop = 0; stop < kOrbitStops; ++stop)
+    cut = cut || !projectsInside(file.geometry, orbitCamera(closer, 1024, 768, stop));
+  EXPECT_TRUE(cut);
+}
+
+TEST(BenchOrbit, ProjectsInsideRejectsPointsOutsideOrBehind) {
+  const LfmFile file = square(1.0f);
+  EXPECT_TRUE(projectsInside(file.geometry, topDown(2.0, 256)));
+  EXPECT_FALSE(projectsInside(file.geometry, topDown(0.4, 256)));  // the corners leave the image
+  renderer::ViewCamera away = topDown(2.0, 256);
+  away.rotation = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  EXPECT_FALSE(projectsInside(file.geometry, away));
 }
 
 }  // namespace
