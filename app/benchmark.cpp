@@ -23,15 +23,6 @@ using renderer::RenderStatus;
 constexpr uint32_t kMaxSide = 16384;       // the renderer's targets; larger is a typo
 constexpr uint32_t kCoverageFrames = 4;    // read back to count the pixels each layer shades (see below)
 
-std::string describeDeviceType(VkPhysicalDeviceType type) {
-  switch (type) {
-    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return "discrete GPU";
-    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return "integrated GPU";
-    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return "virtual GPU";
-    case VK_PHYSICAL_DEVICE_TYPE_CPU: return "CPU";
-    default: return "other";
-  }
-}
 
 void describeDevice(const renderer::Device& device, BenchmarkReport* report) {
   VkPhysicalDeviceDriverProperties driver{};
@@ -42,7 +33,7 @@ void describeDevice(const renderer::Device& device, BenchmarkReport* report) {
   vkGetPhysicalDeviceProperties2(device.physical, &properties);
   report->device_name = device.properties.deviceName;
   report->device_driver = std::string(driver.driverName) + " " + driver.driverInfo;
-  report->device_type = describeDeviceType(device.properties.deviceType);
+  report->device_type = renderer::deviceTypeName(device.properties.deviceType);
 }
 
 // Linear interpolation between order statistics; values must not be empty.

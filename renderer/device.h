@@ -55,6 +55,9 @@ std::vector<std::string> describePhysicalDevices(VkInstance instance);
 RenderResult<Device> createDevice(VkInstance instance, const DeviceOptions& options);
 void destroyDevice(Device* device);
 
+// "discrete GPU", "integrated GPU", "virtual GPU", "CPU" or "other".
+const char* deviceTypeName(VkPhysicalDeviceType type);
+
 // Ranking used by the default choice: higher is preferred.
 int deviceTypeRank(VkPhysicalDeviceType type);
 

@@ -153,17 +153,7 @@ void recordReadback(VkCommandBuffer commands, const FrameTargets& t) {
                   VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
   copyToBuffer(commands, t.accumulation, t.accumulation_readback);
   copyToBuffer(commands, t.output, t.output_readback);
-  VkMemoryBarrier2 host{};
-  host.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER_2;
-  host.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-  host.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-  host.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-  host.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-  VkDependencyInfo dependency{};
-  dependency.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO;
-  dependency.memoryBarrierCount = 1;
-  dependency.pMemoryBarriers = &host;
-  vkCmdPipelineBarrier2(commands, &dependency);
+  hostReadBarrier(commands, VK_PIPELINE_STAGE_2_COPY_BIT);
 }
 
 }  // namespace

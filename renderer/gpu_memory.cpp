@@ -175,6 +175,20 @@ RenderStatus submitAndWait(const Device& device, const CommandContext& context, 
   return RenderStatus::ok();
 }
 
+void hostReadBarrier(VkCommandBuffer commands, VkPipelineStageFlags2 src_stage) {
+  VkMemoryBarrier2 host{};
+  host.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER_2;
+  host.srcStageMask = src_stage;
+  host.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+  host.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
+  host.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
+  VkDependencyInfo dependency{};
+  dependency.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO;
+  dependency.memoryBarrierCount = 1;
+  dependency.pMemoryBarriers = &host;
+  vkCmdPipelineBarrier2(commands, &dependency);
+}
+
 void transitionImage(VkCommandBuffer commands, VkImage image, VkImageAspectFlags aspect, VkImageLayout from,
                      VkImageLayout to, VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access,
                      VkPipelineStageFlags2 dst_stage, VkAccessFlags2 dst_access) {

@@ -54,6 +54,9 @@ RenderStatus beginCommands(const Device& device, const CommandContext& context);
 // DeviceLost when the driver says so). The fence is reset before the submission.
 RenderStatus submitAndWait(const Device& device, const CommandContext& context, uint64_t timeout_ns);
 
+// Makes transfer writes of `src_stage` visible to host reads (after a copy into a readback buffer).
+void hostReadBarrier(VkCommandBuffer commands, VkPipelineStageFlags2 src_stage);
+
 // A synchronization2 image layout transition of the whole image (one dependency).
 void transitionImage(VkCommandBuffer commands, VkImage image, VkImageAspectFlags aspect, VkImageLayout from,
                      VkImageLayout to, VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access,

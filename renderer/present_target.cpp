@@ -218,17 +218,7 @@ void recordCapture(VkCommandBuffer commands, const PresentTarget& target, const 
   region.imageExtent = {image.extent.width, image.extent.height, 1};
   vkCmdCopyImageToBuffer(commands, image.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target.capture.buffer, 1,
                          &region);
-  VkMemoryBarrier2 host{};
-  host.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER_2;
-  host.srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
-  host.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-  host.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-  host.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-  VkDependencyInfo dependency{};
-  dependency.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO;
-  dependency.memoryBarrierCount = 1;
-  dependency.pMemoryBarriers = &host;
-  vkCmdPipelineBarrier2(commands, &dependency);
+  hostReadBarrier(commands, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT);
 }
 
 }  // namespace
