@@ -109,8 +109,11 @@ ViewerFailure Viewer::initialise(const ViewerOptions& options) {
   renderer_ = std::move(created).value();
 
   // T switches between the uploads the device can sample; files without BC1 have one.
-  if (hasBc1Atlases(file_) && renderer_->device().capabilities.bc1_sampling)
+  // The device's faster upload first (renderer::preferredBc1Upload).
+  if (hasBc1Atlases(file_) && renderer_->device().capabilities.bc1_sampling) {
     uploads_ = {renderer::Bc1Upload::Native, renderer::Bc1Upload::DecodeToRgba8};
+    if (renderer::preferredBc1Upload(renderer_->device()) != uploads_[0]) std::swap(uploads_[0], uploads_[1]);
+  }
   else
     uploads_ = {hasBc1Atlases(file_) ? renderer::Bc1Upload::DecodeToRgba8 : renderer::Bc1Upload::Auto};
   renderer_->setBc1Upload(uploads_[0]);

@@ -7,10 +7,17 @@
 
 namespace lfm::renderer {
 
+Bc1Upload preferredBc1Upload(const Device& device) {
+  // Measured (docs/results.md): lavapipe decodes a BC1 block per fetch in the shader, so RGBA8
+  // renders 1.3-1.8x faster there; GPUs sample BC1 in hardware and save bandwidth.
+  const bool cpu = device.properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
+  return device.capabilities.bc1_sampling && !cpu ? Bc1Upload::Native : Bc1Upload::DecodeToRgba8;
+}
+
 namespace {
 
 bool nativeBc1(const Device& device, Bc1Upload bc1) {
-  return bc1 == Bc1Upload::Native || (bc1 == Bc1Upload::Auto && device.capabilities.bc1_sampling);
+  return bc1 == Bc1Upload::Native || (bc1 == Bc1Upload::Auto && preferredBc1Upload(device) == Bc1Upload::Native);
 }
 
 RenderResult<VkFormat> vulkanFormat(const Device& device, const Atlas& atlas, size_t index, Bc1Upload bc1) {

@@ -16,10 +16,14 @@ struct AtlasTextures {
 };
 
 enum class Bc1Upload {
-  Auto,           // native when the device samples BC1 (DeviceCapabilities::bc1_sampling), else decode
+  Auto,           // preferredBc1Upload(device)
   Native,         // BC1_RGB_UNORM_BLOCK; MissingFeature when the device cannot sample it
   DecodeToRgba8,  // decodeBc1ToRgba8 on the CPU, uploaded as R8G8B8A8_UNORM
 };
+
+// Native on a GPU that samples BC1 (DeviceCapabilities::bc1_sampling); DecodeToRgba8 on CPU
+// rasterisers, where sampling BC1 is slower than RGBA8, and on devices without BC1 sampling.
+Bc1Upload preferredBc1Upload(const Device& device);
 
 // RGBA16F → R16G16B16A16_SFLOAT, RGBA8 → R8G8B8A8_UNORM, BC1 per `bc1` (texels as stored; the
 // scale/bias are applied in the shader).
