@@ -8,8 +8,8 @@
 namespace lfm::app {
 namespace {
 
-constexpr uint32_t kFramingStops = 8;       // stops averaged by frameOrbit
-constexpr uint32_t kFramingDownscale = 4;   // coverage sampled at a quarter of the frame size
+constexpr uint32_t kFramingStops = 8;      // stops averaged by frameOrbit
+constexpr uint32_t kFramingDownscale = 4;  // coverage sampled at a quarter of the frame size
 constexpr int kFramingIterations = 6;
 constexpr double kFramingTolerance = 0.03;  // relative, on the coverage
 
@@ -106,8 +106,10 @@ double silhouetteCoverage(const Geometry& geometry, const renderer::ViewCamera& 
 BenchOrbit frameOrbit(const LfmFile& file, uint32_t width, uint32_t height) {
   Vec3 lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
   for (const Segment& segment : file.segments) {
-    lo = {std::min(lo.x, segment.bounds_min.x), std::min(lo.y, segment.bounds_min.y), std::min(lo.z, segment.bounds_min.z)};
-    hi = {std::max(hi.x, segment.bounds_max.x), std::max(hi.y, segment.bounds_max.y), std::max(hi.z, segment.bounds_max.z)};
+    lo = {std::min(lo.x, segment.bounds_min.x), std::min(lo.y, segment.bounds_min.y),
+          std::min(lo.z, segment.bounds_min.z)};
+    hi = {std::max(hi.x, segment.bounds_max.x), std::max(hi.y, segment.bounds_max.y),
+          std::max(hi.z, segment.bounds_max.z)};
   }
   if (file.segments.empty()) lo = hi = Vec3{};
   BenchOrbit orbit;
@@ -126,7 +128,8 @@ BenchOrbit frameOrbit(const LfmFile& file, uint32_t width, uint32_t height) {
     orbit.distance = next;
   }
   orbit.coverage = meanCoverage(file, orbit, width, height);
-  orbit.sphere_fraction = std::tan(std::asin(std::min(1.0, orbit.radius / orbit.distance))) * 2 * focalFor(height) / height;
+  orbit.sphere_fraction =
+      std::tan(std::asin(std::min(1.0, orbit.radius / orbit.distance))) * 2 * focalFor(height) / height;
   return orbit;
 }
 

@@ -21,10 +21,10 @@ constexpr double kOrbitMargin = 0.02;  // of the image's smaller side, kept clea
 
 struct BenchOrbit {
   double centre[3] = {0, 0, 0};
-  double radius = 0;             // of the boxes' bounding sphere
-  double distance = 0;           // eye to centre
-  double coverage = 0;           // estimated mean fraction of the frame the object covers
-  double sphere_fraction = 0;    // the bounding sphere's projected diameter / image height
+  double radius = 0;           // of the boxes' bounding sphere
+  double distance = 0;         // eye to centre
+  double coverage = 0;         // estimated mean fraction of the frame the object covers
+  double sphere_fraction = 0;  // the bounding sphere's projected diameter / image height
 };
 
 // Chooses the distance for frames of width × height: the mean silhouette coverage over the

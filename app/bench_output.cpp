@@ -77,11 +77,15 @@ std::string perFetchSummary(const BenchmarkReport& report) {
     for (const BenchmarkRow& row : report.rows) {
       if (row.mode != first.mode || row.format != first.format || row.terms == 0) continue;
       ratios += (ratios.empty() ? "" : ", ") + fixed(row.per_fetch_ratio, 2);
-      if (std::isfinite(row.per_fetch_ratio)) worst = std::isnan(worst) ? row.per_fetch_ratio : std::max(worst, row.per_fetch_ratio);
+      if (std::isfinite(row.per_fetch_ratio))
+        worst = std::isnan(worst) ? row.per_fetch_ratio : std::max(worst, row.per_fetch_ratio);
     }
     if (ratios.empty()) continue;
     out += "per-fetch cost ratio " + name + " (terms 1...K): " + ratios + "; worst " + fixed(worst, 2) +
-           (std::isnan(worst) ? "" : worst <= 1.5 ? " (within 1.5x)" : " (above 1.5x)") + "\n";
+           (std::isnan(worst) ? ""
+            : worst <= 1.5    ? " (within 1.5x)"
+                              : " (above 1.5x)") +
+           "\n";
   }
   return out;
 }
@@ -97,7 +101,7 @@ void computeLayerCosts(BenchmarkReport* report) {
     row.per_fetch_ratio = NAN;
     if (row.terms == 0 || !diffuse || !(diffuse->covered_pixels > 0) || !(row.layer_pixels > 0)) continue;
     const double diffuse_per_fetch = diffuse->layer_ms / diffuse->covered_pixels;  // one fetch per pixel
-    const double term_per_fetch = row.layer_ms / (6.0 * row.layer_pixels);          // 3 surface + 3 view maps
+    const double term_per_fetch = row.layer_ms / (6.0 * row.layer_pixels);         // 3 surface + 3 view maps
     row.per_fetch_ratio = term_per_fetch / diffuse_per_fetch;
   }
 }
@@ -113,9 +117,8 @@ std::string formatTable(const BenchmarkReport& report) {
                 "%ux%u, %u timed frames after %u warm-up frames per row on an orbit of %u stops "
                 "(%.0f deg above the XY plane, %.0f deg vertical field of view, the object covering %.0f %% of "
                 "the frame); baseline (clear + resolve) %s ms\n",
-                report.width, report.height, report.frames, report.warmup, report.path_stops,
-                report.elevation_degrees, report.fov_y_degrees, 100 * report.orbit_coverage,
-                fixed(report.baseline_ms, 3).c_str());
+                report.width, report.height, report.frames, report.warmup, report.path_stops, report.elevation_degrees,
+                report.fov_y_degrees, 100 * report.orbit_coverage, fixed(report.baseline_ms, 3).c_str());
   out += line;
   if (!report.reference.empty()) {
     std::snprintf(line, sizeof line,
@@ -138,8 +141,9 @@ std::string formatTable(const BenchmarkReport& report) {
                   fixed(row.ape, 3).c_str());
     out += line;
   }
-  out += "\nfetch_rat: a term pass's cost per texture fetch (6 per pixel) over the diffuse pass's (1 per pixel);\n"
-         "layer_ms: t(k) - t(k-1), for 0 terms t(0) - t(baseline). Mpx*t/s: covered pixels x terms per second.\n";
+  out +=
+      "\nfetch_rat: a term pass's cost per texture fetch (6 per pixel) over the diffuse pass's (1 per pixel);\n"
+      "layer_ms: t(k) - t(k-1), for 0 terms t(0) - t(baseline). Mpx*t/s: covered pixels x terms per second.\n";
   out += perFetchSummary(report);
   for (const std::string& note : report.notes) out += "note: " + note + "\n";
   return out;
@@ -166,9 +170,10 @@ std::string formatJson(const BenchmarkReport& report) {
         {"coverage", report.orbit_coverage},
         {"bounding_sphere_diameter_of_height", report.orbit_sphere_fraction}}},
       {"notes", report.notes},
-      {"null_values", "JSON has no NaN or infinity: null is a value that does not exist (gpu_ms_median without GPU "
-                      "timestamps, per_fetch_ratio of 0 terms, psnr_db/ape without --reference); psnr_db is also null "
-                      "when infinite (identical foregrounds), with psnr_infinite: true"},
+      {"null_values",
+       "JSON has no NaN or infinity: null is a value that does not exist (gpu_ms_median without GPU "
+       "timestamps, per_fetch_ratio of 0 terms, psnr_db/ape without --reference); psnr_db is also null "
+       "when infinite (identical foregrounds), with psnr_infinite: true"},
       {"rows", std::move(rows)}};
   if (!report.reference.empty()) {
     root["reference"] = {{"path", report.reference},
@@ -197,7 +202,8 @@ std::string formatCsv(const BenchmarkReport& report) {
 }
 
 Status writeTextFile(const std::string& path, const std::string& text) {
-  return writeFileAtomically(path, std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
+  return writeFileAtomically(path,
+                             std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
 }
 
 }  // namespace lfm::app

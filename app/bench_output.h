@@ -19,7 +19,7 @@ struct BenchmarkRow {
   std::string mode;    // "multipass" | "fused"
   std::string format;  // "bc1" | "rgba8" (BC1 decoded at upload) | a non-BC1 file's atlas format ("rgba16f")
   uint32_t frames = 0;
-  double fps = 0;  // 1000 / frame_ms_median
+  double fps = 0;                                                  // 1000 / frame_ms_median
   double frame_ms_median = 0, frame_ms_p10 = 0, frame_ms_p90 = 0;  // wall clock around a fenced submit
   double gpu_ms_median = NAN;                                      // GPU timestamps; NaN: unsupported
   double covered_pixels = 0;  // mean over the path's coverage frames: output alpha > 0
@@ -51,7 +51,7 @@ struct BenchmarkReport {
   double orbit_distance = 0;         // eye to the orbit's centre, world units
   double orbit_coverage = 0;         // estimated mean fraction of the frame the object covers
   double orbit_sphere_fraction = 0;  // the bounding sphere's projected diameter / image height
-  std::string reference;  // empty: no reference views
+  std::string reference;             // empty: no reference views
   uint32_t reference_views = 0;
   uint64_t reference_foreground_pixels = 0;
   std::vector<std::string> notes;  // skipped modes/formats and why

@@ -16,7 +16,7 @@ namespace {
 
 using Colour = std::array<uint8_t, 3>;
 constexpr Colour kBlack{0, 0, 0}, kGrey{110, 110, 110}, kGridGrey{225, 225, 225};
-constexpr int kTextScale = 2;      // stb_easy_font's glyphs are ~6 × 7 pixels: doubled to be readable
+constexpr int kTextScale = 2;  // stb_easy_font's glyphs are ~6 × 7 pixels: doubled to be readable
 constexpr double kPointRadius = 5;
 constexpr double kLineRadius = 1.2;  // lines are ~2.5 px wide
 
@@ -38,7 +38,8 @@ class Canvas {
 
   void fillRect(double x0, double y0, double x1, double y1, Colour colour) {
     const int ix0 = std::max(0, int(std::floor(x0))), iy0 = std::max(0, int(std::floor(y0)));
-    const int ix1 = std::min(int(image_.width), int(std::ceil(x1))), iy1 = std::min(int(image_.height), int(std::ceil(y1)));
+    const int ix1 = std::min(int(image_.width), int(std::ceil(x1))),
+              iy1 = std::min(int(image_.height), int(std::ceil(y1)));
     for (int y = iy0; y < iy1; ++y) {
       for (int x = ix0; x < ix1; ++x) set(x, y, colour);
     }
@@ -196,7 +197,7 @@ void drawLegend(Canvas* canvas, const PlotSpec& spec, const PlotArea& area) {
 
 std::array<uint8_t, 3> seriesColour(size_t index) {
   // Okabe & Ito's palette, darkened yellow so it shows on white.
-  static const Colour kColours[] = {{0, 114, 178}, {213, 94, 0},  {0, 158, 115},   {204, 121, 167},
+  static const Colour kColours[] = {{0, 114, 178},  {213, 94, 0},  {0, 158, 115},   {204, 121, 167},
                                     {86, 180, 233}, {230, 159, 0}, {120, 120, 120}, {170, 150, 0}};
   return kColours[index % 8];
 }
@@ -249,15 +250,16 @@ Rgba8Image drawPlot(const PlotSpec& spec_in) {
   drawLegend(&canvas, spec, area);
   for (const PlotSeries& series : spec.series) {
     for (size_t i = 0; i < std::min(series.x.size(), series.y.size()); ++i) {
-      if (drawable(spec, series, i)) canvas.disc(area.pixelX(series.x[i]), area.pixelY(series.y[i]), kPointRadius, series.colour);
+      if (drawable(spec, series, i))
+        canvas.disc(area.pixelX(series.x[i]), area.pixelY(series.y[i]), kPointRadius, series.colour);
     }
   }
   // Labels last, beside (not on) their points, so they stay legible and the points stay whole.
   for (const PlotSeries& series : spec.series) {
     for (size_t i = 0; i < std::min(series.x.size(), series.labels.size()); ++i) {
       if (!drawable(spec, series, i)) continue;
-      canvas.text(area.pixelX(series.x[i]) + kPointRadius + 3, area.pixelY(series.y[i]) - kPointRadius - kTextHeight - 1,
-                  series.labels[i], kGrey);
+      canvas.text(area.pixelX(series.x[i]) + kPointRadius + 3,
+                  area.pixelY(series.y[i]) - kPointRadius - kTextHeight - 1, series.labels[i], kGrey);
     }
   }
   return canvas.take();

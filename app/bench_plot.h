@@ -15,10 +15,10 @@
 namespace lfm::app {
 
 struct PlotSeries {
-  std::string name;                  // legend entry
-  std::array<uint8_t, 3> colour{};   // RGB of its line and points
-  std::vector<double> x, y;          // data coordinates, same length; non-finite points are left out
-  std::vector<std::string> labels;   // written beside each point; empty or one per point
+  std::string name;                 // legend entry
+  std::array<uint8_t, 3> colour{};  // RGB of its line and points
+  std::vector<double> x, y;         // data coordinates, same length; non-finite points are left out
+  std::vector<std::string> labels;  // written beside each point; empty or one per point
 };
 
 struct PlotSpec {

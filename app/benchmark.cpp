@@ -20,9 +20,8 @@ namespace {
 using renderer::RenderErrorCode;
 using renderer::RenderStatus;
 
-constexpr uint32_t kMaxSide = 16384;       // the renderer's targets; larger is a typo
-constexpr uint32_t kCoverageFrames = 4;    // read back to count the pixels each layer shades (see below)
-
+constexpr uint32_t kMaxSide = 16384;     // the renderer's targets; larger is a typo
+constexpr uint32_t kCoverageFrames = 4;  // read back to count the pixels each layer shades (see below)
 
 void describeDevice(const renderer::Device& device, BenchmarkReport* report) {
   VkPhysicalDeviceDriverProperties driver{};
@@ -72,7 +71,8 @@ std::vector<FormatChoice> formatChoices(const LfmFile& file, const BenchmarkOpti
     if (native.find(name) == std::string::npos) native += (native.empty() ? "" : "+") + name;
   }
   if (!has_bc1) {
-    if (options.formats_given) notes->push_back("--formats ignored: the file has no BC1 atlases; measured its " + native);
+    if (options.formats_given)
+      notes->push_back("--formats ignored: the file has no BC1 atlases; measured its " + native);
     return {{native.empty() ? "none" : native, renderer::Bc1Upload::Auto}};
   }
   std::vector<FormatChoice> choices;
@@ -149,8 +149,8 @@ LfmFile withUnitTermMaps(const LfmFile& file) {
   return copy;
 }
 
-renderer::RenderResult<LayerPixels> countLayerPixels(renderer::Renderer& renderer, const LfmFile& file, const BenchOrbit& orbit,
-                                                     const BenchmarkOptions& options) {
+renderer::RenderResult<LayerPixels> countLayerPixels(renderer::Renderer& renderer, const LfmFile& file,
+                                                     const BenchOrbit& orbit, const BenchmarkOptions& options) {
   renderer.setBc1Upload(renderer::Bc1Upload::DecodeToRgba8);  // every device can; the maps' values do not matter
   LFM_RENDER_RETURN_IF_ERROR(renderer.loadScene(withUnitTermMaps(file)));
   const uint32_t term_count = renderer.sceneTermCount();
@@ -168,8 +168,7 @@ renderer::RenderResult<LayerPixels> countLayerPixels(renderer::Renderer& rendere
       const size_t pixel_count = size_t(frame.width) * frame.height;
       for (size_t p = 0; p < pixel_count; ++p) {
         // A corner adds 1 to each channel; half of that tells drawn from not drawn.
-        const bool shaded = k == 0 ? frame.output[p * 4 + 3] > 0
-                                   : frame.accumulation[p * 4] - previous[p * 4] > 0.5f;
+        const bool shaded = k == 0 ? frame.output[p * 4 + 3] > 0 : frame.accumulation[p * 4] - previous[p * 4] > 0.5f;
         counted.pixels[k] += shaded ? 1 : 0;
       }
       previous = std::move(frame.accumulation);
@@ -181,7 +180,7 @@ renderer::RenderResult<LayerPixels> countLayerPixels(renderer::Renderer& rendere
 
 // Renders every reference view at its own intrinsics and pools the foreground error.
 renderer::RenderResult<ImageErrorSums> referenceError(renderer::Renderer& renderer, const References& references,
-                                                     renderer::FrameSettings settings) {
+                                                      renderer::FrameSettings settings) {
   settings.readback = true;
   ImageErrorSums pooled;
   for (size_t i = 0; i < references.views.size(); ++i) {
@@ -349,7 +348,8 @@ Result<BenchmarkOptions> parseBenchmarkArguments(ArgCursor args) {
     LFM_ASSIGN_OR_RETURN(bool common, parseCommonOption(arg, &args, &o.common));
     if (common || arg == "--benchmark") continue;
     if (!arg.starts_with("--")) {
-      if (!o.scene.empty()) return invalidArgument("more than one scene file given: '" + o.scene + "' and '" + arg + "'");
+      if (!o.scene.empty())
+        return invalidArgument("more than one scene file given: '" + o.scene + "' and '" + arg + "'");
       o.scene = arg;
       continue;
     }
@@ -407,7 +407,8 @@ int runBenchmark(const BenchmarkOptions& options) {
     report.reference = options.reference;
     report.reference_views = uint32_t(references->views.size());
     for (const Rgba8Image& image : references->images) {
-      for (size_t p = 3; p < image.pixels.size(); p += 4) report.reference_foreground_pixels += isForeground(image.pixels[p]);
+      for (size_t p = 3; p < image.pixels.size(); p += 4)
+        report.reference_foreground_pixels += isForeground(image.pixels[p]);
     }
   }
   renderer::RenderResult<RenderSession> session = createRenderSession(options.common);

@@ -15,10 +15,10 @@
 namespace lfm::app {
 
 struct BenchmarkOptions {
-  std::string scene;                     // the .lfm (positional)
-  std::string reference;                 // --reference transforms_test.json; empty: none
-  uint32_t width = 1024, height = 768;   // --width, --height of the timed frames
-  uint32_t frames = 24, warmup = 3;      // --frames timed per row, --warmup discarded before them
+  std::string scene;                                        // the .lfm (positional)
+  std::string reference;                                    // --reference transforms_test.json; empty: none
+  uint32_t width = 1024, height = 768;                      // --width, --height of the timed frames
+  uint32_t frames = 24, warmup = 3;                         // --frames timed per row, --warmup discarded before them
   std::vector<std::string> modes = {"multipass", "fused"};  // --modes
   std::vector<std::string> formats = {"bc1", "rgba8"};      // --formats (BC1 files only)
   bool formats_given = false;

@@ -72,7 +72,8 @@ Status rejectDistortion(const json& object, const std::string& prefix) {
   }
   auto model = object.find("camera_model");
   if (model != object.end()) {
-    const bool pinhole = model->is_string() && (*model == "PINHOLE" || *model == "SIMPLE_PINHOLE" || *model == "OPENCV");
+    const bool pinhole =
+        model->is_string() && (*model == "PINHOLE" || *model == "SIMPLE_PINHOLE" || *model == "OPENCV");
     if (!pinhole) {
       return Status(StatusCode::Unsupported, prefix + "camera_model: " + model->dump() +
                                                  " is not supported (PINHOLE, SIMPLE_PINHOLE, or OPENCV without "
@@ -174,8 +175,8 @@ Status checkRotation(const std::array<double, 9>& r, const std::string& where) {
       worst = std::max(worst, std::fabs(dot - (i == j ? 1.0 : 0.0)));
     }
   }
-  const double det = r[0] * (r[4] * r[8] - r[5] * r[7]) - r[1] * (r[3] * r[8] - r[5] * r[6]) +
-                     r[2] * (r[3] * r[7] - r[4] * r[6]);
+  const double det =
+      r[0] * (r[4] * r[8] - r[5] * r[7]) - r[1] * (r[3] * r[8] - r[5] * r[6]) + r[2] * (r[3] * r[7] - r[4] * r[6]);
   if (!(worst <= kRotationTolerance)) {
     return invalidData(where + ": the 3x3 part is not a rotation (rows off orthonormal by " + std::to_string(worst) +
                        ")");
@@ -195,7 +196,8 @@ Status readPose(const json& frame, const std::string& where, renderer::ViewCamer
     const json& row = (*it)[r];
     if (!row.is_array() || row.size() != 4) return invalidData(where + ": expected 4 rows of 4 numbers");
     for (size_t c = 0; c < 4; ++c) {
-      LFM_ASSIGN_OR_RETURN(m[r][c], readNumber(row[c], where + "[" + std::to_string(r) + "][" + std::to_string(c) + "]"));
+      LFM_ASSIGN_OR_RETURN(m[r][c],
+                           readNumber(row[c], where + "[" + std::to_string(r) + "][" + std::to_string(c) + "]"));
     }
   }
   for (size_t c = 0; c < 4; ++c) {

@@ -46,7 +46,8 @@ int main(int argc, char** argv) {
   }
   const bool benchmark = hasArgument(argc, argv, "--benchmark");
   const bool screenshot = hasArgument(argc, argv, "--screenshot");
-  if (benchmark && screenshot) return usageError(lfm::invalidArgument("--benchmark and --screenshot exclude each other"));
+  if (benchmark && screenshot)
+    return usageError(lfm::invalidArgument("--benchmark and --screenshot exclude each other"));
   if (hasArgument(argc, argv, "--list-devices")) {
     if (benchmark || screenshot || argc > 3 || (argc == 3 && !hasArgument(argc, argv, "--validation"))) {
       return usageError(lfm::invalidArgument("--list-devices takes only --validation"));
@@ -54,7 +55,8 @@ int main(int argc, char** argv) {
     return lfm::app::listDevices(hasArgument(argc, argv, "--validation"));
   }
   if (benchmark) {
-    lfm::Result<lfm::app::BenchmarkOptions> options = lfm::app::parseBenchmarkArguments(lfm::app::ArgCursor(argc, argv));
+    lfm::Result<lfm::app::BenchmarkOptions> options =
+        lfm::app::parseBenchmarkArguments(lfm::app::ArgCursor(argc, argv));
     if (!options.isOk()) return usageError(options.status());
     return lfm::app::runBenchmark(options.value());
   }

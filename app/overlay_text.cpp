@@ -14,8 +14,8 @@ namespace lfm::app {
 
 namespace {
 
-constexpr float kLineUnits = 12;    // stb_easy_font's line advance
-constexpr int kBytesPerQuad = 64;   // 4 vertices of x, y, z floats and 4 colour bytes
+constexpr float kLineUnits = 12;   // stb_easy_font's line advance
+constexpr int kBytesPerQuad = 64;  // 4 vertices of x, y, z floats and 4 colour bytes
 
 // stb_easy_font indexes its glyph table by character − 32, 95 glyphs.
 std::string printable(const std::string& line) {
@@ -54,8 +54,8 @@ std::vector<renderer::OverlayRect> layoutOverlayText(const std::vector<std::stri
     if (line.empty()) continue;
     widest = std::max(widest, float(stb_easy_font_width(line.data())));
     vertices.resize(line.size() * 40 * kBytesPerQuad);  // no glyph has 40 bars
-    const int quads = stb_easy_font_print(0, kLineUnits * float(i), line.data(), nullptr, vertices.data(),
-                                          int(vertices.size()));
+    const int quads =
+        stb_easy_font_print(0, kLineUnits * float(i), line.data(), nullptr, vertices.data(), int(vertices.size()));
     for (int q = 0; q < quads; ++q) {
       // The quad's corners 0 and 2 are opposite (stb_easy_font_draw_segs).
       float corner0[2], corner2[2];
@@ -71,10 +71,9 @@ std::vector<renderer::OverlayRect> layoutOverlayText(const std::vector<std::stri
   }
   if (text.empty()) return {};
   std::vector<renderer::OverlayRect> out;
-  renderer::OverlayRect backdrop =
-      rectWithColour(style.x, style.y, style.x + 2 * style.padding + style.scale * widest,
-                     style.y + 2 * style.padding + style.scale * kLineUnits * float(lines.size()) - style.scale * 2,
-                     style.backdrop);
+  renderer::OverlayRect backdrop = rectWithColour(
+      style.x, style.y, style.x + 2 * style.padding + style.scale * widest,
+      style.y + 2 * style.padding + style.scale * kLineUnits * float(lines.size()) - style.scale * 2, style.backdrop);
   if (clip(&backdrop, width, height)) out.push_back(backdrop);
   out.insert(out.end(), text.begin(), text.end());
   return out;

@@ -11,9 +11,9 @@
 namespace lfm::app {
 
 struct OverlayStyle {
-  float x = 8, y = 8;       // pixels: top-left corner of the backdrop
-  float scale = 1;          // pixels per font unit (a line is 12 units high)
-  float padding = 4;        // pixels of backdrop around the text
+  float x = 8, y = 8;  // pixels: top-left corner of the backdrop
+  float scale = 1;     // pixels per font unit (a line is 12 units high)
+  float padding = 4;   // pixels of backdrop around the text
   float text[4] = {1, 1, 1, 1};
   float backdrop[4] = {0, 0, 0, 0.55f};  // linear RGB, alpha
 };

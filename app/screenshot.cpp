@@ -59,7 +59,8 @@ Result<ScreenshotOptions> parseScreenshotArguments(ArgCursor args) {
     LFM_ASSIGN_OR_RETURN(bool common, parseCommonOption(arg, &args, &o.common));
     if (common) continue;
     if (!arg.starts_with("--")) {
-      if (!o.scene.empty()) return invalidArgument("more than one scene file given: '" + o.scene + "' and '" + arg + "'");
+      if (!o.scene.empty())
+        return invalidArgument("more than one scene file given: '" + o.scene + "' and '" + arg + "'");
       o.scene = arg;
       continue;
     }
@@ -84,7 +85,8 @@ Result<ScreenshotOptions> parseScreenshotArguments(ArgCursor args) {
     }
   }
   if (o.out.empty() || o.out.starts_with("--")) return invalidArgument("--screenshot needs an output PNG path");
-  if (o.scene.empty()) return invalidArgument("--screenshot needs a scene file (lfmview --screenshot out.png scene.lfm)");
+  if (o.scene.empty())
+    return invalidArgument("--screenshot needs a scene file (lfmview --screenshot out.png scene.lfm)");
   return o;
 }
 
@@ -125,8 +127,8 @@ int runScreenshot(const ScreenshotOptions& options) {
   const Status written = writePng(options.out, image);
   if (!written.isOk()) return finishRenderSession(&session.value(), reportFailure(written));
   if (!options.common.quiet) {
-    std::fprintf(stderr, "lfmview: wrote %s (%ux%u, %u of %u terms)\n", options.out.c_str(), image.width,
-                 image.height, std::min(options.terms, renderer.sceneTermCount()), renderer.sceneTermCount());
+    std::fprintf(stderr, "lfmview: wrote %s (%ux%u, %u of %u terms)\n", options.out.c_str(), image.width, image.height,
+                 std::min(options.terms, renderer.sceneTermCount()), renderer.sceneTermCount());
   }
   return finishRenderSession(&session.value(), kExitOk);
 }

@@ -11,13 +11,13 @@
 namespace lfm::app {
 
 struct ScreenshotOptions {
-  std::string out;                  // --screenshot PATH
-  std::string scene;                // the .lfm (positional)
-  std::string camera;               // --camera transforms.json; empty: the benchmark's orbit
-  uint32_t frame = 0;               // --frame: index into the camera file's frames (or orbit stop)
-  uint32_t terms = UINT32_MAX;      // --terms: min(this, K) terms
-  bool fused = false;               // --mode fused
-  uint32_t width = 0, height = 0;   // --width/--height; 0: the camera's own (orbit: 1024 × 768)
+  std::string out;                 // --screenshot PATH
+  std::string scene;               // the .lfm (positional)
+  std::string camera;              // --camera transforms.json; empty: the benchmark's orbit
+  uint32_t frame = 0;              // --frame: index into the camera file's frames (or orbit stop)
+  uint32_t terms = UINT32_MAX;     // --terms: min(this, K) terms
+  bool fused = false;              // --mode fused
+  uint32_t width = 0, height = 0;  // --width/--height; 0: the camera's own (orbit: 1024 × 768)
   CommonOptions common;
 };
 

@@ -20,7 +20,7 @@ namespace lfm::app {
 
 namespace {
 
-constexpr uint64_t kAcquireTimeoutNs = 5'000'000'000ull;  // a window that shows nothing for 5 s is stuck
+constexpr uint64_t kAcquireTimeoutNs = 5'000'000'000ull;    // a window that shows nothing for 5 s is stuck
 constexpr double kDefaultYaw = -1.1, kDefaultPitch = 0.35;  // a three-quarter view from above
 constexpr int kMaxScreenshotTries = 8;                      // frames skipped while resizing, at most
 
@@ -84,8 +84,10 @@ ViewerFailure Viewer::initialise(const ViewerOptions& options) {
   const Status glfw = initGlfw();
   if (!glfw.isOk()) {
     if (glfwFailedForDisplay())
-      return {kExitNoDisplay, "lfmview: no display (set DISPLAY, or use --benchmark / --screenshot for offscreen "
-                              "rendering): " + glfw.message()};
+      return {kExitNoDisplay,
+              "lfmview: no display (set DISPLAY, or use --benchmark / --screenshot for offscreen "
+              "rendering): " +
+                  glfw.message()};
     return fromStatus(glfw);
   }
   glfw_started_ = true;
@@ -113,8 +115,7 @@ ViewerFailure Viewer::initialise(const ViewerOptions& options) {
   if (hasBc1Atlases(file_) && renderer_->device().capabilities.bc1_sampling) {
     uploads_ = {renderer::Bc1Upload::Native, renderer::Bc1Upload::DecodeToRgba8};
     if (renderer::preferredBc1Upload(renderer_->device()) != uploads_[0]) std::swap(uploads_[0], uploads_[1]);
-  }
-  else
+  } else
     uploads_ = {hasBc1Atlases(file_) ? renderer::Bc1Upload::DecodeToRgba8 : renderer::Bc1Upload::Auto};
   renderer_->setBc1Upload(uploads_[0]);
   const renderer::RenderStatus loaded = renderer_->loadScene(file_);
@@ -264,8 +265,8 @@ std::vector<std::string> Viewer::overlayLines() const {
   std::snprintf(line, sizeof(line), "FPS %.1f   frame %.2f ms   render %.2f ms", fps, frame_ms,
                 1000.0 * render_seconds_);
   lines.emplace_back(line);
-  std::snprintf(line, sizeof(line), "terms %u of %u%s   %s", std::min(terms_, k), k, terms_ == 0 ? " (diffuse only)" : "",
-                mode_ == renderer::RenderMode::Fused ? "fused" : "multipass");
+  std::snprintf(line, sizeof(line), "terms %u of %u%s   %s", std::min(terms_, k), k,
+                terms_ == 0 ? " (diffuse only)" : "", mode_ == renderer::RenderMode::Fused ? "fused" : "multipass");
   lines.emplace_back(line);
   std::snprintf(line, sizeof(line), "triangles %u   segments drawn %u   draws %u", renderer_->sceneTriangleCount(),
                 renderer_->sceneSegmentCount(), last_draws_);
@@ -311,8 +312,8 @@ FrameOutcome Viewer::frame() {
     Rgba8Image image{swapchain_.extent.width, swapchain_.extent.height, std::move(captured)};
     std::string path;
     do {
-      path = (std::filesystem::path(options_.screenshot_dir) / ("lfmview-" + std::to_string(++screenshot_counter_) +
-                                                                ".png"))
+      path = (std::filesystem::path(options_.screenshot_dir) /
+              ("lfmview-" + std::to_string(++screenshot_counter_) + ".png"))
                  .string();
     } while (std::filesystem::exists(path));
     const Status written = writePng(path, image);

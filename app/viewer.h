@@ -114,8 +114,8 @@ class Viewer {
   GLFWwindow* window_ = nullptr;
   std::unique_ptr<renderer::Renderer> renderer_;
   Swapchain swapchain_;
-  bool swapchain_stale_ = false;  // suboptimal / out of date: recreate before the next frame
-  LfmFile file_;                  // kept for reloading with another texture upload
+  bool swapchain_stale_ = false;              // suboptimal / out of date: recreate before the next frame
+  LfmFile file_;                              // kept for reloading with another texture upload
   std::vector<renderer::Bc1Upload> uploads_;  // what T cycles through
   size_t upload_index_ = 0;
   OrbitCamera orbit_;

@@ -75,7 +75,8 @@ RenderStatus createSwapchainObjects(const renderer::Device& device, VkSurfaceKHR
   VkSwapchainCreateInfoKHR info{};
   info.sType = VK_STRUCTURE_TYPE_SWAPCHAIN_CREATE_INFO_KHR;
   info.surface = surface;
-  info.minImageCount = caps.maxImageCount ? std::min(caps.minImageCount + 1, caps.maxImageCount) : caps.minImageCount + 1;
+  info.minImageCount =
+      caps.maxImageCount ? std::min(caps.minImageCount + 1, caps.maxImageCount) : caps.minImageCount + 1;
   info.imageFormat = format.format;
   info.imageColorSpace = format.colorSpace;
   info.imageExtent = out->extent;
@@ -153,7 +154,8 @@ std::vector<std::string> requiredInstanceExtensions() {
 RenderResult<VkSurfaceKHR> createWindowSurface(VkInstance instance, GLFWwindow* window) {
   VkSurfaceKHR surface = VK_NULL_HANDLE;
   const VkResult result = glfwCreateWindowSurface(instance, window, nullptr, &surface);
-  if (result != VK_SUCCESS) return renderer::statusFromVk(result, "glfwCreateWindowSurface (" + g_last_glfw_error + ")");
+  if (result != VK_SUCCESS)
+    return renderer::statusFromVk(result, "glfwCreateWindowSurface (" + g_last_glfw_error + ")");
   return surface;
 }
 
@@ -198,8 +200,8 @@ RenderResult<SwapchainState> acquireImage(const renderer::Device& device, const 
   const VkResult result = vkAcquireNextImageKHR(device.device, swapchain.swapchain, timeout_ns, swapchain.acquired,
                                                 VK_NULL_HANDLE, image_index);
   if (result == VK_TIMEOUT || result == VK_NOT_READY)
-    return RenderStatus(renderer::RenderErrorCode::Timeout, "no swapchain image became available within " +
-                                                                std::to_string(timeout_ns / 1000000) + " ms");
+    return RenderStatus(renderer::RenderErrorCode::Timeout,
+                        "no swapchain image became available within " + std::to_string(timeout_ns / 1000000) + " ms");
   return stateOf(result, "vkAcquireNextImageKHR");
 }
 

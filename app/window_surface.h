@@ -38,10 +38,10 @@ struct Swapchain {
   VkFormat format = VK_FORMAT_UNDEFINED;
   VkExtent2D extent{};
   VkPresentModeKHR present_mode = VK_PRESENT_MODE_FIFO_KHR;
-  bool can_capture = false;     // images have TRANSFER_SRC usage (window screenshots)
-  std::vector<VkImage> images;  // owned by the swapchain
-  std::vector<VkSemaphore> render_done;  // one per image: reused only once its image is re-acquired
-  VkSemaphore acquired = VK_NULL_HANDLE;  // one frame in flight: free again after the frame's fence
+  bool can_capture = false;                           // images have TRANSFER_SRC usage (window screenshots)
+  std::vector<VkImage> images;                        // owned by the swapchain
+  std::vector<VkSemaphore> render_done;               // one per image: reused only once its image is re-acquired
+  VkSemaphore acquired = VK_NULL_HANDLE;              // one frame in flight: free again after the frame's fence
   int framebuffer_width = 0, framebuffer_height = 0;  // glfwGetFramebufferSize when created
 };
 

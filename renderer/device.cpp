@@ -8,7 +8,6 @@ namespace lfm::renderer {
 
 namespace {
 
-
 std::vector<VkPhysicalDevice> physicalDevices(VkInstance instance) {
   uint32_t count = 0;
   if (vkEnumeratePhysicalDevices(instance, &count, nullptr) != VK_SUCCESS) return {};
@@ -99,9 +98,10 @@ RenderResult<VkPhysicalDevice> choosePhysicalDevice(VkInstance instance, const D
   if (best == VK_NULL_HANDLE && !options.name.empty() && !last_lack.empty())
     return RenderStatus(RenderErrorCode::MissingFeature, "device " + last_lack);
   if (best == VK_NULL_HANDLE)
-    return noDevice(instance, last_lack.empty() ? (options.name.empty() ? "no Vulkan device"
-                                                                        : "no device named like \"" + options.name + "\"")
-                                                : "no usable device (" + last_lack + ")");
+    return noDevice(instance,
+                    last_lack.empty()
+                        ? (options.name.empty() ? "no Vulkan device" : "no device named like \"" + options.name + "\"")
+                        : "no usable device (" + last_lack + ")");
   return best;
 }
 

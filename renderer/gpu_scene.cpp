@@ -47,9 +47,8 @@ VkDescriptorImageInfo atlasImage(const AtlasTextures& textures, uint32_t atlas) 
 
 RenderStatus writeSceneSet(const Device& device, GpuScene* scene) {
   // In binding order, LFM_BINDING_VERTICES … LFM_BINDING_ATLAS_TEXEL_SIZE (pipelines.cpp).
-  const Buffer* buffers[LFM_SCENE_BINDING_COUNT] = {&scene->vertices,       &scene->triangles,
-                                                    &scene->diffuse_refs,   &scene->surface_refs,
-                                                    &scene->view_refs,      &scene->draw_triangles,
+  const Buffer* buffers[LFM_SCENE_BINDING_COUNT] = {&scene->vertices,        &scene->triangles, &scene->diffuse_refs,
+                                                    &scene->surface_refs,    &scene->view_refs, &scene->draw_triangles,
                                                     &scene->atlas_texel_size};
   VkDescriptorBufferInfo infos[LFM_SCENE_BINDING_COUNT];
   VkWriteDescriptorSet writes[LFM_SCENE_BINDING_COUNT];

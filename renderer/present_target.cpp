@@ -136,9 +136,9 @@ RenderStatus createAll(const Device& device, PresentTarget* out) {
   LFM_VK_RETURN_IF_ERROR(vkCreatePipelineLayout(device.device, &layout, nullptr, &out->overlay_layout));
   LFM_RENDER_ASSIGN_OR_RETURN(VkShaderModule vertex, createModule(device, ShaderId::OverlayVertex));
   RenderResult<VkShaderModule> fragment = createModule(device, ShaderId::OverlayFragment);
-  RenderResult<VkPipeline> pipeline =
-      fragment.isOk() ? createOverlayPipeline(device, out->overlay_layout, vertex, fragment.value())
-                      : RenderResult<VkPipeline>(fragment.status());
+  RenderResult<VkPipeline> pipeline = fragment.isOk()
+                                          ? createOverlayPipeline(device, out->overlay_layout, vertex, fragment.value())
+                                          : RenderResult<VkPipeline>(fragment.status());
   if (fragment.isOk()) vkDestroyShaderModule(device.device, fragment.value(), nullptr);
   vkDestroyShaderModule(device.device, vertex, nullptr);
   if (!pipeline.isOk()) return pipeline.status();
@@ -225,7 +225,8 @@ void recordCapture(VkCommandBuffer commands, const PresentTarget& target, const 
 
 bool presentFormatSupported(const Device& device, VkFormat format) {
   if (copiesDirectly(format)) return hasOptimalFeatures(device, format, VK_FORMAT_FEATURE_TRANSFER_DST_BIT);
-  return format == VK_FORMAT_B8G8R8A8_SRGB && hasOptimalFeatures(device, kOutputFormat, VK_FORMAT_FEATURE_BLIT_SRC_BIT) &&
+  return format == VK_FORMAT_B8G8R8A8_SRGB &&
+         hasOptimalFeatures(device, kOutputFormat, VK_FORMAT_FEATURE_BLIT_SRC_BIT) &&
          hasOptimalFeatures(device, format, VK_FORMAT_FEATURE_BLIT_DST_BIT);
 }
 
@@ -247,8 +248,8 @@ void destroyPresentTarget(const Device& device, PresentTarget* target) {
   *target = PresentTarget{};
 }
 
-RenderStatus recordPresent(VkCommandBuffer commands, const Device& device, PresentTarget* target,
-                           const FrameTargets& t, const PresentImage& image) {
+RenderStatus recordPresent(VkCommandBuffer commands, const Device& device, PresentTarget* target, const FrameTargets& t,
+                           const PresentImage& image) {
   if (!image.overlay.empty()) {
     LFM_RENDER_RETURN_IF_ERROR(ensureHostBuffer(device, &target->overlay_rects, image.overlay.size_bytes(),
                                                 kMinOverlayRects * sizeof(OverlayRect),
@@ -272,10 +273,12 @@ RenderStatus recordPresent(VkCommandBuffer commands, const Device& device, Prese
                   VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
   recordOutputToImage(commands, t, image);
   if (image.capture) recordCapture(commands, *target, image);
-  const VkImageLayout last = image.capture ? VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL : VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+  const VkImageLayout last =
+      image.capture ? VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL : VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
   // Presentation is ordered by the signal semaphore, which waits for all commands.
   transitionImage(commands, image.image, VK_IMAGE_ASPECT_COLOR_BIT, last, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR,
-                  VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, image.capture ? VK_ACCESS_2_NONE : VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                  VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                  image.capture ? VK_ACCESS_2_NONE : VK_ACCESS_2_TRANSFER_WRITE_BIT,
                   VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_NONE);
   return RenderStatus::ok();
 }

@@ -24,13 +24,13 @@ struct OverlayRect {
 
 // The image to draw into, and how the submission synchronises with the presentation engine.
 struct PresentImage {
-  VkImage image = VK_NULL_HANDLE;  // created with TRANSFER_DST usage (and TRANSFER_SRC for capture)
+  VkImage image = VK_NULL_HANDLE;         // created with TRANSFER_DST usage (and TRANSFER_SRC for capture)
   VkFormat format = VK_FORMAT_UNDEFINED;  // presentFormatSupported() must say yes
   VkExtent2D extent{};                    // must equal the camera's width × height
-  VkSemaphore wait = VK_NULL_HANDLE;    // binary, signalled when the image is acquired (waited at transfer)
-  VkSemaphore signal = VK_NULL_HANDLE;  // binary, signalled when the image may be presented
-  std::span<const OverlayRect> overlay;  // drawn in order over the frame; empty: none
-  bool capture = false;                  // read the finished image back (FrameImages::output)
+  VkSemaphore wait = VK_NULL_HANDLE;      // binary, signalled when the image is acquired (waited at transfer)
+  VkSemaphore signal = VK_NULL_HANDLE;    // binary, signalled when the image may be presented
+  std::span<const OverlayRect> overlay;   // drawn in order over the frame; empty: none
+  bool capture = false;                   // read the finished image back (FrameImages::output)
 };
 
 // Whether frames can be put into images of `format`: R8G8B8A8_SRGB / _UNORM by a copy (the bytes
@@ -42,8 +42,8 @@ bool presentFormatSupported(const Device& device, VkFormat format);
 struct PresentTarget {
   VkPipelineLayout overlay_layout = VK_NULL_HANDLE;
   VkPipeline overlay = VK_NULL_HANDLE;
-  Buffer overlay_rects;   // OverlayRects, host-visible; grows (doubling) and is kept
-  Buffer capture;         // extent × 4 bytes of the last captured image; grows and is kept
+  Buffer overlay_rects;  // OverlayRects, host-visible; grows (doubling) and is kept
+  Buffer capture;        // extent × 4 bytes of the last captured image; grows and is kept
 };
 
 RenderResult<PresentTarget> createPresentTarget(const Device& device);

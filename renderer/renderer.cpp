@@ -173,8 +173,8 @@ RenderResult<FrameImages> Renderer::renderToSwapchainImage(const ViewCamera& cam
   if (image.extent.width != camera.width || image.extent.height != camera.height)
     return RenderStatus(RenderErrorCode::InvalidInput,
                         "renderToSwapchainImage: the image is " + std::to_string(image.extent.width) + "x" +
-                            std::to_string(image.extent.height) + ", the camera " + std::to_string(camera.width) +
-                            "x" + std::to_string(camera.height));
+                            std::to_string(image.extent.height) + ", the camera " + std::to_string(camera.width) + "x" +
+                            std::to_string(camera.height));
   if (!presentFormatSupported(device_, image.format))
     return RenderStatus(RenderErrorCode::MissingFeature,
                         "renderToSwapchainImage: cannot copy or blit R8G8B8A8_SRGB into format " +

@@ -113,7 +113,7 @@ class Renderer {
   Pipelines pipelines_;
   std::unique_ptr<GpuScene> scene_;
   std::unique_ptr<FrameTargets> targets_;
-  std::unique_ptr<PresentTarget> present_;  // made by the first renderToSwapchainImage
+  std::unique_ptr<PresentTarget> present_;   // made by the first renderToSwapchainImage
   VkQueryPool timestamps_ = VK_NULL_HANDLE;  // 2 queries: frame start, frame end
 };
 

@@ -163,7 +163,8 @@ void fillDrawLists(const LfmFile& file, SceneTables* out) {
   out->term_lists.assign(out->term_count, std::vector<std::vector<DrawList>>(segments));
   for (size_t s = 0; s < segments; ++s) {
     const DrawSegment& seg = out->segments[s];
-    out->segment_lists[s] = appendList(seg, [](uint32_t) { return true; }, &out->draw_triangles);
+    out->segment_lists[s] = appendList(
+        seg, [](uint32_t) { return true; }, &out->draw_triangles);
     const std::vector<uint32_t>& atlases = out->diffuse_atlases[s];
     for (size_t i = 0; i < std::max<size_t>(atlases.size(), 1); ++i) {
       const uint32_t atlas = atlases.empty() ? LFM_NO_ATLAS : atlases[i];

@@ -17,10 +17,9 @@ enum class ShaderId {
   OverlayVertex,    // lfm_overlay.vert: text rectangles over a presented frame
   OverlayFragment,  // lfm_overlay.frag
 };
-inline constexpr ShaderId kAllShaders[] = {ShaderId::TriangleVertex, ShaderId::DiffuseFragment,
-                                           ShaderId::TermFragment,   ShaderId::FusedFragment,
-                                           ShaderId::ResolveVertex,  ShaderId::ResolveFragment,
-                                           ShaderId::OverlayVertex,  ShaderId::OverlayFragment};
+inline constexpr ShaderId kAllShaders[] = {
+    ShaderId::TriangleVertex, ShaderId::DiffuseFragment, ShaderId::TermFragment,  ShaderId::FusedFragment,
+    ShaderId::ResolveVertex,  ShaderId::ResolveFragment, ShaderId::OverlayVertex, ShaderId::OverlayFragment};
 
 // The module's words (never empty).
 std::span<const uint32_t> shaderSpirv(ShaderId id);

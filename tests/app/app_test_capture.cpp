@@ -25,13 +25,14 @@ const TestCapture& smallTestCapture() {
   static TestCapture capture;
   static bool made = false;
   if (made) return capture;
-  const std::filesystem::path folder = std::filesystem::path(::testing::TempDir()) /
-                                       ("lfmview_capture_" + std::to_string(::getpid()));
+  const std::filesystem::path folder =
+      std::filesystem::path(::testing::TempDir()) / ("lfmview_capture_" + std::to_string(::getpid()));
   std::filesystem::remove_all(folder);
   std::string log;
   const std::string synth = std::string(LFMSYNTH_PATH) +
                             " --scene chess --segments 16 --views 32 --test-views 3 --size 96x96 --spp 4 --quiet"
-                            " --out " + folder.string();
+                            " --out " +
+                            folder.string();
   if (runCommand(synth, &log) != 0) {
     ADD_FAILURE() << synth << "\n" << log;
     return capture;

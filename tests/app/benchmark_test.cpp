@@ -104,7 +104,8 @@ TEST(Benchmark, JsonSchemaAndSaneValues) {
       EXPECT_EQ(rows, k + 1) << format << " " << mode;
       for (uint32_t t = 0; t <= k; ++t) {
         bool found = false;
-        for (const auto& row : j["rows"]) found = found || (row["format"] == format && row["mode"] == mode && row["terms"] == t);
+        for (const auto& row : j["rows"])
+          found = found || (row["format"] == format && row["mode"] == mode && row["terms"] == t);
         EXPECT_TRUE(found) << format << " " << mode << " " << t << " terms";
       }
       expected_rows += rows;
@@ -189,7 +190,8 @@ TEST(Benchmark, BadInputsGiveTheirExitCodes) {
   EXPECT_NE(log.find("--frames"), std::string::npos) << log;
   log.clear();
   EXPECT_EQ(runCommand(std::string(LFMVIEW_PATH) + " --benchmark " + smallTestCapture().lfm + " --reference " +
-                           (out / "absent.json").string(), &log),
+                           (out / "absent.json").string(),
+                       &log),
             4)
       << log;
   EXPECT_NE(log.find("absent.json"), std::string::npos) << log;
@@ -198,9 +200,9 @@ TEST(Benchmark, BadInputsGiveTheirExitCodes) {
 TEST(Benchmark, HelpDescribesEveryCommand) {
   std::string log;
   ASSERT_EQ(runCommand(std::string(LFMVIEW_PATH) + " --help", &log), 0) << log;
-  for (const char* option : {"--benchmark", "--screenshot", "--reference", "--frames", "--warmup", "--modes",
-                             "--formats", "--json", "--csv", "--plot", "--camera", "--terms", "--device",
-                             "--validation", "--list-devices", "--quiet"}) {
+  for (const char* option :
+       {"--benchmark", "--screenshot", "--reference", "--frames", "--warmup", "--modes", "--formats", "--json", "--csv",
+        "--plot", "--camera", "--terms", "--device", "--validation", "--list-devices", "--quiet"}) {
     EXPECT_NE(log.find(option), std::string::npos) << option;
   }
 }

@@ -106,8 +106,9 @@ TEST_F(CaptureViewsTest, CameraAngleOnlyTakesTheImageSize) {
 }
 
 TEST_F(CaptureViewsTest, FocalLengthsAndPrincipalPoint) {
-  const std::string path = write("focal.json", std::string(R"({"fl_x": 50, "fl_y": 52, "cx": 19.5, "cy": 14, "w": 40, )") +
-                                                   R"("h": 30, "frames": [{"file_path": "r_0.png", )" + kPose + "}]}");
+  const std::string path =
+      write("focal.json", std::string(R"({"fl_x": 50, "fl_y": 52, "cx": 19.5, "cy": 14, "w": 40, )") +
+                              R"("h": 30, "frames": [{"file_path": "r_0.png", )" + kPose + "}]}");
   expectSameCameras(path);
   Result<std::vector<CaptureView>> views = loadCaptureViews(path);
   ASSERT_TRUE(views.isOk());
@@ -117,10 +118,10 @@ TEST_F(CaptureViewsTest, FocalLengthsAndPrincipalPoint) {
 }
 
 TEST_F(CaptureViewsTest, PerFrameIntrinsicsOverrideTheTopLevel) {
-  const std::string path = write(
-      "per_frame.json", std::string(R"({"camera_angle_x": 0.5, "frames": [)") +
-                            R"({"file_path": "r_0.png", "fl_x": 70, "fl_y": 71, "cx": 21, "cy": 16, )" + kPose + "}, " +
-                            R"({"file_path": "r_0.png", )" + kPose + "}]}");
+  const std::string path =
+      write("per_frame.json", std::string(R"({"camera_angle_x": 0.5, "frames": [)") +
+                                  R"({"file_path": "r_0.png", "fl_x": 70, "fl_y": 71, "cx": 21, "cy": 16, )" + kPose +
+                                  "}, " + R"({"file_path": "r_0.png", )" + kPose + "}]}");
   expectSameCameras(path);
   Result<std::vector<CaptureView>> views = loadCaptureViews(path);
   ASSERT_TRUE(views.isOk());
@@ -157,7 +158,8 @@ TEST_F(CaptureViewsTest, ErrorsNameTheField) {
 TEST_F(CaptureViewsTest, LensDistortionIsRejected) {
   for (const char* field : {R"("k1": 0.1)", R"("p2": -0.01)"}) {
     for (bool per_frame : {false, true}) {
-      const std::string frame = std::string(R"({"file_path": "r_0.png", )") + (per_frame ? std::string(field) + ", " : "") + kPose + "}";
+      const std::string frame =
+          std::string(R"({"file_path": "r_0.png", )") + (per_frame ? std::string(field) + ", " : "") + kPose + "}";
       const std::string text = std::string(R"({"fl_x": 30, )") + (per_frame ? "" : std::string(field) + ", ") +
                                R"("frames": [)" + frame + "]}";
       Result<std::vector<CaptureView>> views = loadCaptureViews(write("distorted.json", text));
@@ -168,7 +170,9 @@ TEST_F(CaptureViewsTest, LensDistortionIsRejected) {
     }
   }
   // Zero coefficients are a pinhole camera and are fine.
-  const std::string zero = write("zero.json", std::string(R"({"fl_x": 30, "k1": 0, "p1": 0, "frames": [{"file_path": "r_0.png", )") + kPose + "}]}");
+  const std::string zero =
+      write("zero.json",
+            std::string(R"({"fl_x": 30, "k1": 0, "p1": 0, "frames": [{"file_path": "r_0.png", )") + kPose + "}]}");
   EXPECT_TRUE(loadCaptureViews(zero).isOk());
 }
 

@@ -83,10 +83,10 @@ TEST(CliArgs, BenchmarkDefaultsFollowTheProtocol) {
 }
 
 TEST(CliArgs, BenchmarkParsesEveryOption) {
-  Result<BenchmarkOptions> parsed =
-      parseBenchmark({"--reference", "t.json", "s.lfm", "--width", "128", "--height", "96", "--frames", "3", "--warmup",
-                      "0", "--modes", "fused", "--formats", "rgba8", "--json", "b.json", "--csv", "b.csv", "--plot",
-                      "b.png", "--validation", "--quiet", "--device", "1"});
+  Result<BenchmarkOptions> parsed = parseBenchmark(
+      {"--reference", "t.json", "s.lfm",   "--width",      "128",       "--height", "96",     "--frames", "3",
+       "--warmup",    "0",      "--modes", "fused",        "--formats", "rgba8",    "--json", "b.json",   "--csv",
+       "b.csv",       "--plot", "b.png",   "--validation", "--quiet",   "--device", "1"});
   ASSERT_TRUE(parsed.isOk()) << parsed.status().toString();
   const BenchmarkOptions& o = parsed.value();
   EXPECT_EQ(o.reference, "t.json");

@@ -52,7 +52,8 @@ TEST(ImageError, PoolsPixelsNotViews) {
   // View a: 1 pixel with squared error 3 · 100; view b: 3 pixels without error. Pooled MSE is
   // 300 / 12 = 25, not the mean of the views' MSEs (100 and 0).
   Result<ImageErrorSums> a = foregroundError(image(1, 1, {10, 10, 10, 255}), image(1, 1, {0, 0, 0, 255}));
-  Result<ImageErrorSums> b = foregroundError(image(3, 1, std::vector<uint8_t>(12, 255)), image(3, 1, std::vector<uint8_t>(12, 255)));
+  Result<ImageErrorSums> b =
+      foregroundError(image(3, 1, std::vector<uint8_t>(12, 255)), image(3, 1, std::vector<uint8_t>(12, 255)));
   ASSERT_TRUE(a.isOk() && b.isOk());
   ImageErrorSums pooled = a.value();
   pooled += b.value();

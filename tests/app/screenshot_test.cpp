@@ -67,7 +67,8 @@ TEST(Screenshot, CameraSizeBlackBackgroundAlphaIsCoverage) {
 
 TEST(Screenshot, WidthAndHeightScaleTheIntrinsics) {
   const Rgba8Image full = screenshot("--camera " + smallTestCapture().transforms_test + " --frame 0");
-  const Rgba8Image half = screenshot("--camera " + smallTestCapture().transforms_test + " --frame 0 --width 48 --height 48");
+  const Rgba8Image half =
+      screenshot("--camera " + smallTestCapture().transforms_test + " --frame 0 --width 48 --height 48");
   ASSERT_EQ(half.width, 48u);
   ASSERT_EQ(half.height, 48u);
   // The same view at half the size covers a quarter of the pixels; 15% for the edge pixels.
@@ -108,7 +109,8 @@ TEST(Screenshot, BadArgumentsGiveTheirExitCodes) {
   EXPECT_EQ(runCommand(base + " --camera /nonexistent/transforms.json", &log), 4) << log;
   log.clear();
   EXPECT_EQ(runCommand(std::string(LFMVIEW_PATH) + " --screenshot /nonexistent/dir/out.png " + smallTestCapture().lfm +
-                           " --quiet", &log),
+                           " --quiet",
+                       &log),
             4)
       << log;
 }

@@ -221,9 +221,8 @@ TEST(ViewerProcess, RendersFramesWithValidationAndExitsZero) {
   const TestCapture& capture = smallTestCapture();
   ASSERT_FALSE(capture.lfm.empty());
   std::string output;
-  const int code = runCommand(std::string(LFMVIEW_PATH) + " " + capture.lfm +
-                                  " --frames 5 --validation --width 200 --height 150",
-                              &output);
+  const int code = runCommand(
+      std::string(LFMVIEW_PATH) + " " + capture.lfm + " --frames 5 --validation --width 200 --height 150", &output);
   EXPECT_EQ(code, 0) << output;
 }
 
@@ -231,7 +230,8 @@ TEST(ViewerProcess, WithoutADisplaySaysSoAndExitsWithItsCode) {
   const TestCapture& capture = smallTestCapture();
   ASSERT_FALSE(capture.lfm.empty());
   std::string output;
-  const int code = runCommand("env -u DISPLAY " + std::string(LFMVIEW_PATH) + " " + capture.lfm + " --frames 1", &output);
+  const int code =
+      runCommand("env -u DISPLAY " + std::string(LFMVIEW_PATH) + " " + capture.lfm + " --frames 1", &output);
   EXPECT_EQ(code, app::kExitNoDisplay) << output;
   EXPECT_NE(output.find("lfmview: no display (set DISPLAY, or use --benchmark / --screenshot"), std::string::npos)
       << output;

@@ -193,7 +193,9 @@ TEST_P(GoldenTest, MatchesGoldenImage) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Renderer, GoldenTest, ::testing::ValuesIn(kCases),
-                         [](const ::testing::TestParamInfo<GoldenCase>& param_info) { return std::string(param_info.param.name); });
+                         [](const ::testing::TestParamInfo<GoldenCase>& param_info) {
+                           return std::string(param_info.param.name);
+                         });
 
 }  // namespace
 }  // namespace lfm::render_testing

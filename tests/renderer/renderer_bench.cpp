@@ -7,10 +7,9 @@
 // Each number is the median wall time (submission to fence) of --frames frames after one warm-up
 // frame, and the median CPU time of the process over the same frames (lavapipe's rasteriser
 // threads included): on a loaded 2-core machine the CPU time is the steadier measure of the work,
-// the wall time is what a viewer sees. Per-pass costs come from differences of medians: the diffuse pass is "0 terms" minus the
-// clear-and-resolve baseline, term k is "k terms" minus "k − 1 terms"; "per fetch" divides a
-// term's cost by its 6 bilinear fetches per pixel (3 corners × surface and view map) and the
-// diffuse pass's by its 1.
+// the wall time is what a viewer sees. Per-pass costs come from differences of medians: the diffuse pass is "0 terms"
+// minus the clear-and-resolve baseline, term k is "k terms" minus "k − 1 terms"; "per fetch" divides a term's cost by
+// its 6 bilinear fetches per pixel (3 corners × surface and view map) and the diffuse pass's by its 1.
 //
 // Usage: renderer_bench [--frames N] [--fused] [--camera third|full|both] [--format NAME]
 //                       [device name substring]
@@ -125,10 +124,11 @@ double coverage(renderer::Renderer& r, const renderer::ViewCamera& view) {
 
 void printPasses(const char* variant, const char* camera, const char* clock, double base, const double* ms) {
   const double diffuse = ms[0] - base;
-  std::printf("%-7s %-5s %s per pass ms: clear+resolve %6.2f  diffuse %6.2f  term 0 %6.2f  term 1 %6.2f  term 2 %6.2f;"
-              "  term/diffuse per fetch %4.2f %4.2f %4.2f\n",
-              variant, camera, clock, base, diffuse, ms[1] - ms[0], ms[2] - ms[1], ms[3] - ms[2],
-              (ms[1] - ms[0]) / 6 / diffuse, (ms[2] - ms[1]) / 6 / diffuse, (ms[3] - ms[2]) / 6 / diffuse);
+  std::printf(
+      "%-7s %-5s %s per pass ms: clear+resolve %6.2f  diffuse %6.2f  term 0 %6.2f  term 1 %6.2f  term 2 %6.2f;"
+      "  term/diffuse per fetch %4.2f %4.2f %4.2f\n",
+      variant, camera, clock, base, diffuse, ms[1] - ms[0], ms[2] - ms[1], ms[3] - ms[2], (ms[1] - ms[0]) / 6 / diffuse,
+      (ms[2] - ms[1]) / 6 / diffuse, (ms[3] - ms[2]) / 6 / diffuse);
 }
 
 // One variant (file and upload) at one camera: baseline, multi-pass 0 … 3 terms, per-pass costs.
@@ -148,10 +148,11 @@ bool benchVariant(renderer::Renderer& r, const Variant& v, const BenchCamera& ca
     wall[terms] = t.wall_ms;
     cpu[terms] = t.cpu_ms;
   }
-  std::printf("%-7s %-5s cover %4.1f%%  multi-pass wall ms: 0 terms %6.2f  1 %6.2f  2 %6.2f  3 %6.2f"
-              "  (%5.1f / %5.1f FPS at 1 / 3 terms); cpu ms: %6.2f %6.2f %6.2f %6.2f\n",
-              v.name, cam.name, 100 * coverage(r, view), wall[0], wall[1], wall[2], wall[3], 1000 / wall[1],
-              1000 / wall[3], cpu[0], cpu[1], cpu[2], cpu[3]);
+  std::printf(
+      "%-7s %-5s cover %4.1f%%  multi-pass wall ms: 0 terms %6.2f  1 %6.2f  2 %6.2f  3 %6.2f"
+      "  (%5.1f / %5.1f FPS at 1 / 3 terms); cpu ms: %6.2f %6.2f %6.2f %6.2f\n",
+      v.name, cam.name, 100 * coverage(r, view), wall[0], wall[1], wall[2], wall[3], 1000 / wall[1], 1000 / wall[3],
+      cpu[0], cpu[1], cpu[2], cpu[3]);
   printPasses(v.name, cam.name, "wall", base.wall_ms, wall);
   printPasses(v.name, cam.name, "cpu ", base.cpu_ms, cpu);
   if (o.fused) {
