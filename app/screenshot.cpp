@@ -48,6 +48,8 @@ std::string screenshotUsage() {
          "  --frame i          which frame (or orbit stop)                                        [0]\n"
          "  --terms k          terms drawn, 0 ... K                                          [all, K]\n"
          "  --mode M           multipass or fused                                        [multipass]\n"
+         "  --format F         BC1 files: bc1 (sampled natively) or rgba8 (decoded at upload)\n"
+         "                     [the device's faster one: rgba8 on CPU devices, else bc1]\n"
          "  --width, --height  output size; the intrinsics are scaled to it (one side given: the\n"
          "                     other keeps the aspect ratio)\n";
 }
@@ -76,6 +78,8 @@ Result<ScreenshotOptions> parseScreenshotArguments(ArgCursor args) {
     } else if (arg == "--mode") {
       LFM_ASSIGN_OR_RETURN(std::string mode, parseChoice(arg, value, {"multipass", "fused"}));
       o.fused = mode == "fused";
+    } else if (arg == "--format") {
+      LFM_ASSIGN_OR_RETURN(o.format, parseChoice(arg, value, {"bc1", "rgba8"}));
     } else if (arg == "--width") {
       LFM_ASSIGN_OR_RETURN(o.width, parseUnsignedOption(arg, value, 1, kMaxSide));
     } else if (arg == "--height") {
@@ -116,6 +120,8 @@ int runScreenshot(const ScreenshotOptions& options) {
   renderer::RenderResult<RenderSession> session = createRenderSession(options.common);
   if (!session.isOk()) return reportFailure(session.status());
   renderer::Renderer& renderer = *session.value().renderer;
+  if (!options.format.empty())
+    renderer.setBc1Upload(options.format == "bc1" ? renderer::Bc1Upload::Native : renderer::Bc1Upload::DecodeToRgba8);
   const renderer::RenderStatus loaded = renderer.loadScene(file.value());
   if (!loaded.isOk()) return finishRenderSession(&session.value(), reportFailure(loaded));
   renderer::FrameSettings settings;

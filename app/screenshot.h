@@ -17,6 +17,7 @@ struct ScreenshotOptions {
   uint32_t frame = 0;              // --frame: index into the camera file's frames (or orbit stop)
   uint32_t terms = UINT32_MAX;     // --terms: min(this, K) terms
   bool fused = false;              // --mode fused
+  std::string format;              // --format bc1|rgba8 (BC1 sampled natively or decoded); empty: the device's default
   uint32_t width = 0, height = 0;  // --width/--height; 0: the camera's own (orbit: 1024 × 768)
   CommonOptions common;
 };

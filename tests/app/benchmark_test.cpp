@@ -2,7 +2,9 @@
 // message fails the command): the JSON's schema and values, and PSNR equal to the one computed
 // here from `lfmview --screenshot` images of the same views.
 #include <gtest/gtest.h>
+
 #include <unistd.h>
+#include <algorithm>
 
 #include <cmath>
 #include <filesystem>
@@ -142,37 +144,40 @@ TEST(Benchmark, PsnrEqualsPsnrOfScreenshots) {
   const auto& capture = smallTestCapture();
   Result<std::vector<CaptureView>> views = loadCaptureViews(capture.transforms_test);
   ASSERT_TRUE(views.isOk()) << views.status().toString();
-  // Screenshots upload BC1 the default way (native where the device samples it): compare with
-  // the bc1 rows when they exist, else with the decoded ones.
-  bool has_bc1 = false;
-  for (const auto& row : run.json["rows"]) has_bc1 = has_bc1 || row["format"] == "bc1";
-  const std::string format = has_bc1 ? "bc1" : "rgba8";
+  // Every format the benchmark measured, with screenshots uploaded the same way (--format).
+  std::vector<std::string> formats;
+  for (const auto& row : run.json["rows"])
+    if (std::find(formats.begin(), formats.end(), row["format"]) == formats.end()) formats.push_back(row["format"]);
+  ASSERT_FALSE(formats.empty());
   const fs::path out = scratch();
-  for (uint32_t terms : {0u, 1u}) {
-    ImageErrorSums pooled;
-    for (size_t i = 0; i < views.value().size(); ++i) {
-      const std::string png = (out / ("shot_" + std::to_string(terms) + "_" + std::to_string(i) + ".png")).string();
-      std::string log;
-      const std::string command = std::string(LFMVIEW_PATH) + " --screenshot " + png + " " + capture.lfm +
-                                  " --camera " + capture.transforms_test + " --frame " + std::to_string(i) +
-                                  " --terms " + std::to_string(terms) + " --quiet --validation";
-      ASSERT_EQ(runCommand(command, &log), 0) << command << "\n" << log;
-      Result<Rgba8Image> shot = readImageRgba8(png);
-      Result<Rgba8Image> reference = readImageRgba8(views.value()[i].image_path);
-      ASSERT_TRUE(shot.isOk() && reference.isOk());
-      Result<ImageErrorSums> sums = foregroundError(shot.value(), reference.value());
-      ASSERT_TRUE(sums.isOk()) << sums.status().toString();
-      pooled += sums.value();
+  for (const std::string& format : formats) {
+    for (uint32_t terms : {0u, 1u}) {
+      ImageErrorSums pooled;
+      for (size_t i = 0; i < views.value().size(); ++i) {
+        const std::string png = (out / ("shot_" + std::to_string(terms) + "_" + std::to_string(i) + ".png")).string();
+        std::string log;
+        const std::string command =
+            std::string(LFMVIEW_PATH) + " --screenshot " + png + " " + capture.lfm + " --camera " +
+            capture.transforms_test + " --frame " + std::to_string(i) + " --terms " + std::to_string(terms) +
+            (format == "bc1" || format == "rgba8" ? " --format " + format : std::string()) + " --quiet --validation";
+        ASSERT_EQ(runCommand(command, &log), 0) << command << "\n" << log;
+        Result<Rgba8Image> shot = readImageRgba8(png);
+        Result<Rgba8Image> reference = readImageRgba8(views.value()[i].image_path);
+        ASSERT_TRUE(shot.isOk() && reference.isOk());
+        Result<ImageErrorSums> sums = foregroundError(shot.value(), reference.value());
+        ASSERT_TRUE(sums.isOk()) << sums.status().toString();
+        pooled += sums.value();
+      }
+      const double expected = psnrDb(pooled);
+      bool compared = false;
+      for (const auto& row : run.json["rows"]) {
+        if (row["format"] != format || row["mode"] != "multipass" || row["terms"] != terms) continue;
+        EXPECT_NEAR(row["psnr_db"].get<double>(), expected, 1e-6) << terms << " terms";
+        EXPECT_NEAR(row["ape"].get<double>(), averagePixelError(pooled), 1e-9) << terms << " terms";
+        compared = true;
+      }
+      EXPECT_TRUE(compared) << "no " << format << " multipass row with " << terms << " terms";
     }
-    const double expected = psnrDb(pooled);
-    bool compared = false;
-    for (const auto& row : run.json["rows"]) {
-      if (row["format"] != format || row["mode"] != "multipass" || row["terms"] != terms) continue;
-      EXPECT_NEAR(row["psnr_db"].get<double>(), expected, 1e-6) << terms << " terms";
-      EXPECT_NEAR(row["ape"].get<double>(), averagePixelError(pooled), 1e-9) << terms << " terms";
-      compared = true;
-    }
-    EXPECT_TRUE(compared) << "no " << format << " multipass row with " << terms << " terms";
   }
 }
 
