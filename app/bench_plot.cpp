@@ -4,12 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-// stb_easy_font is a header of static functions, not all of which are used here.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wsign-compare"
-#include <stb_easy_font.h>
-#pragma GCC diagnostic pop
+#include "app/stb_easy_font_include.h"
 
 namespace lfm::app {
 namespace {

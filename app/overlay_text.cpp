@@ -3,12 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
-// stb_easy_font is a header of static functions, some of which this file does not call.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wsign-compare"
-#include <stb_easy_font.h>
-#pragma GCC diagnostic pop
+#include "app/stb_easy_font_include.h"
 
 namespace lfm::app {
 
