@@ -23,7 +23,7 @@ add_library(lfmview_lib STATIC
   viewer.cpp
 )
 target_include_directories(lfmview_lib PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${STB_INCLUDE_DIR})
-target_link_libraries(lfmview_lib PUBLIC renderer lfmformat glfw nlohmann_json::nlohmann_json Threads::Threads
+target_link_libraries(lfmview_lib PUBLIC renderer lfmformat lfm_cli glfw nlohmann_json::nlohmann_json Threads::Threads
                       lfm_warnings)
 
 add_executable(lfmview lfmview_main.cpp)

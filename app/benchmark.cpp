@@ -11,7 +11,7 @@
 #include "app/capture_views.h"
 #include "app/image_error.h"
 #include "app/png_io.h"
-#include "lfmformat/exit_codes.h"
+#include "lfmformat/cli/exit_codes.h"
 #include "lfmformat/reader.h"
 
 namespace lfm::app {

@@ -4,7 +4,7 @@
 #include <charconv>
 #include <cstdio>
 
-#include "lfmformat/exit_codes.h"
+#include "lfmformat/cli/exit_codes.h"
 
 namespace lfm::app {
 

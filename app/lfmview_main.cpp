@@ -8,7 +8,7 @@
 #include "app/cli_args.h"
 #include "app/screenshot.h"
 #include "app/viewer.h"
-#include "lfmformat/exit_codes.h"
+#include "lfmformat/cli/exit_codes.h"
 
 namespace {
 

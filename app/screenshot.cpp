@@ -6,7 +6,7 @@
 #include "app/benchmark.h"
 #include "app/capture_views.h"
 #include "app/png_io.h"
-#include "lfmformat/exit_codes.h"
+#include "lfmformat/cli/exit_codes.h"
 #include "lfmformat/reader.h"
 
 namespace lfm::app {

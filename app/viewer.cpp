@@ -13,7 +13,7 @@
 #include "app/capture_views.h"
 #include "app/cli_args.h"
 #include "app/overlay_text.h"
-#include "lfmformat/exit_codes.h"
+#include "lfmformat/cli/exit_codes.h"
 #include "lfmformat/reader.h"
 
 namespace lfm::app {

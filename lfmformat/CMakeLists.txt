@@ -7,6 +7,7 @@ add_library(lfmformat STATIC
   chunk_codecs.cpp
   geometry_codec.cpp
   model.cpp
+  sample_file.cpp
   reader.cpp
   status.cpp
   validate.cpp
@@ -14,3 +15,7 @@ add_library(lfmformat STATIC
 )
 target_include_directories(lfmformat PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lfmformat PUBLIC lfm_warnings PRIVATE draco::draco)
+
+# What every command-line tool shares (exit codes, version, argument conventions). A separate
+# target so that the container library itself stays Draco and the standard library only.
+add_subdirectory(cli)

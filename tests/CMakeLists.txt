@@ -27,7 +27,7 @@ lfm_add_test_suite(lfmformat_tests
     lfmformat/lfm_test_files.cpp
     fuzz/fuzz_lfm_reader.cpp
     fuzz/fuzz_regressions_test.cpp
-  LIBS lfmformat offline ZLIB::ZLIB
+  LIBS lfmformat ZLIB::ZLIB
   LABELS cpu)
 
 # The renderer's suites (Vulkan on lavapipe) live in their own list.
@@ -49,7 +49,7 @@ lfm_add_test_suite(offline_tests
     offline/synth_dataset_test.cpp
     offline/synth_materials_test.cpp
     offline/synth_raytracer_test.cpp
-  LIBS offline nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO
+  LIBS lfm_capture lfm_synth nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO
   LABELS cpu)
 target_compile_definitions(offline_tests PRIVATE
   LFMINFO_PATH="$<TARGET_FILE:lfminfo>" LFMSAMPLE_PATH="$<TARGET_FILE:lfmsample>"
@@ -61,12 +61,12 @@ lfm_add_test_suite(factor_tests
     offline/factor_nmf_test.cpp
     offline/factor_pca_test.cpp
     offline/randomized_svd_test.cpp
-  LIBS lfm_factor
+  LIBS lfm_fit
   LABELS cpu)
 
 lfm_add_test_suite(view_interp_tests
   SOURCES offline/view_interpolation_test.cpp
-  LIBS lfm_view_interp
+  LIBS lfm_fit
   LABELS cpu)
 
 lfm_add_test_suite(compress_tests
@@ -83,7 +83,7 @@ lfm_add_test_suite(maps_tests
     offline/map_atlas_test.cpp
     offline/reference_decoder_test.cpp
     offline/reference_render_test.cpp
-  LIBS offline
+  LIBS lfm_compress lfm_decode lfm_synth
   LABELS cpu)
 
 lfm_add_test_suite(convert_tests
@@ -93,7 +93,7 @@ lfm_add_test_suite(convert_tests
     offline/lfmconvert_cli_test.cpp
     offline/resample_test.cpp
     offline/visibility_test.cpp
-  LIBS offline nlohmann_json::nlohmann_json
+  LIBS lfm_convert lfm_synth nlohmann_json::nlohmann_json
   LABELS cpu)
 target_compile_definitions(convert_tests PRIVATE
   LFMCONVERT_PATH="$<TARGET_FILE:lfmconvert>" LFMSYNTH_PATH="$<TARGET_FILE:lfmsynth>")

@@ -10,8 +10,8 @@
 
 #include "app/capture_views.h"
 #include "app/png_io.h"
-#include "offline/cameras_nerf.h"
-#include "offline/synth_dataset.h"
+#include "offline/capture/cameras_nerf.h"
+#include "offline/synth/synth_dataset.h"
 
 namespace lfm::app {
 namespace {

@@ -11,7 +11,7 @@ lfm_add_test_suite(app_tests
     app/image_error_test.cpp
     app/orbit_camera_test.cpp
     app/overlay_text_test.cpp
-  LIBS lfmview_lib offline
+  LIBS lfmview_lib lfm_convert lfm_synth
   LABELS cpu)
 
 lfm_add_test_suite(app_vulkan_tests
@@ -19,7 +19,7 @@ lfm_add_test_suite(app_vulkan_tests
     app/app_test_capture.cpp
     app/benchmark_test.cpp
     app/screenshot_test.cpp
-  LIBS lfmview_lib offline
+  LIBS lfmview_lib lfm_convert lfm_synth
   LABELS vulkan)
 target_compile_definitions(app_vulkan_tests PRIVATE LFMVIEW_PATH="$<TARGET_FILE:lfmview>"
   LFMSYNTH_PATH="$<TARGET_FILE:lfmsynth>" LFMCONVERT_PATH="$<TARGET_FILE:lfmconvert>")
@@ -31,7 +31,7 @@ lfm_add_test_suite(app_window_tests
     app/xvfb_environment.cpp
     app/viewer_test.cpp
     app/soak_test.cpp
-  LIBS lfmview_lib offline
+  LIBS lfmview_lib lfm_convert lfm_synth
   LABELS vulkan)
 target_compile_definitions(app_window_tests PRIVATE LFMVIEW_PATH="$<TARGET_FILE:lfmview>"
   LFMSYNTH_PATH="$<TARGET_FILE:lfmsynth>" LFMCONVERT_PATH="$<TARGET_FILE:lfmconvert>")

@@ -8,8 +8,8 @@
 #include <cstdlib>
 #include <vector>
 
-#include "offline/splitmix64.h"
-#include "offline/vector_quantizer.h"
+#include "offline/capture/splitmix64.h"
+#include "offline/compress/vector_quantizer.h"
 
 namespace {
 

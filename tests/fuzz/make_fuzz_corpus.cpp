@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "lfmformat/lfm_test_files.h"
-#include "offline/sample_lfm.h"
+#include "lfmformat/sample_file.h"
 
 int main(int argc, char** argv) {
   if (argc != 2) {

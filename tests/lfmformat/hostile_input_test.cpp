@@ -13,7 +13,7 @@
 #include "lfmformat/byte_cursor.h"
 #include "lfmformat/layout.h"
 #include "lfmformat/reader.h"
-#include "offline/sample_lfm.h"
+#include "lfmformat/sample_file.h"
 
 // Allocation probe for this test binary: while tracking, records the largest single request and
 // the total requested, so that tests can prove hostile sizes are rejected before allocating.

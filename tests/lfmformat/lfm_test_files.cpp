@@ -5,7 +5,7 @@
 #include "lfmformat/byte_cursor.h"
 #include "lfmformat/crc32.h"
 #include "lfmformat/layout.h"
-#include "offline/sample_lfm.h"
+#include "lfmformat/sample_file.h"
 
 namespace lfm::test {
 

@@ -11,7 +11,7 @@
 #include "lfmformat/layout.h"
 #include "lfmformat/reader.h"
 #include "lfmformat/writer.h"
-#include "offline/sample_lfm.h"
+#include "lfmformat/sample_file.h"
 
 namespace {
 

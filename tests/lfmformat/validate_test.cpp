@@ -8,7 +8,7 @@
 #include <cmath>
 #include <functional>
 
-#include "offline/sample_lfm.h"
+#include "lfmformat/sample_file.h"
 
 namespace {
 

@@ -6,7 +6,7 @@
 #include "lfm_test_files.h"
 #include "lfmformat/layout.h"
 #include "lfmformat/reader.h"
-#include "offline/sample_lfm.h"
+#include "lfmformat/sample_file.h"
 
 namespace {
 

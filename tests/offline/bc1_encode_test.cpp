@@ -2,7 +2,7 @@
 // reference decoder (decodeBc1ToRgba8), the decoder the converter, the CPU reference decoder and
 // the renderer's fallback use.
 
-#include "offline/bc1_encode.h"
+#include "offline/compress/bc1_encode.h"
 
 #include <gtest/gtest.h>
 

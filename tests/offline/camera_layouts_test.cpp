@@ -1,4 +1,4 @@
-#include "offline/camera_layouts.h"
+#include "offline/synth/camera_layouts.h"
 
 #include <gtest/gtest.h>
 

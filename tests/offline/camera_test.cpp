@@ -1,4 +1,4 @@
-#include "offline/camera.h"
+#include "offline/capture/camera.h"
 
 #include <gtest/gtest.h>
 

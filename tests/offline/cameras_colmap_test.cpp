@@ -1,4 +1,4 @@
-#include "offline/cameras_colmap.h"
+#include "offline/capture/cameras_colmap.h"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <cstdio>
 
 #include "capture_test_files.h"
-#include "offline/cameras_nerf.h"
+#include "offline/capture/cameras_nerf.h"
 
 namespace lfm {
 namespace {

@@ -1,4 +1,4 @@
-#include "offline/cameras_nerf.h"
+#include "offline/capture/cameras_nerf.h"
 
 #include <gtest/gtest.h>
 

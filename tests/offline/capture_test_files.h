@@ -10,7 +10,7 @@
 #include <fstream>
 #include <string>
 
-#include "offline/image.h"
+#include "offline/capture/image.h"
 
 namespace lfm::testing_files {
 

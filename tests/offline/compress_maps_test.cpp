@@ -1,6 +1,6 @@
 // Packing per segment and with BC1 alignment, reading maps back from atlases, the compression
 // error measure, map VQ and the compression stage end to end.
-#include "offline/compress_maps.h"
+#include "offline/compress/compress_maps.h"
 
 #include <gtest/gtest.h>
 
@@ -11,12 +11,12 @@
 #include <set>
 
 #include "lfmformat/validate.h"
-#include "offline/image_metrics.h"
-#include "offline/map_atlas.h"
-#include "offline/map_error.h"
-#include "offline/map_quantization.h"
+#include "offline/capture/image_metrics.h"
+#include "offline/compress/map_atlas.h"
+#include "offline/compress/map_error.h"
+#include "offline/compress/map_quantization.h"
 #include "offline/map_test_maps.h"
-#include "offline/reference_decoder.h"
+#include "offline/decode/reference_decoder.h"
 
 namespace lfm {
 namespace {

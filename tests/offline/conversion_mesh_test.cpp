@@ -1,4 +1,4 @@
-#include "offline/conversion_mesh.h"
+#include "offline/fit/conversion_mesh.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "offline/convert.h"
+#include "offline/convert/convert.h"
 
 #include <gtest/gtest.h>
 
@@ -12,14 +12,14 @@
 #include "convert_test_scenes.h"
 #include "lfmformat/validate.h"
 #include "lfmformat/writer.h"
-#include "offline/cameras_nerf.h"
-#include "offline/image_metrics.h"
-#include "offline/mesh_loader.h"
-#include "offline/reference_decoder.h"
-#include "offline/reference_render.h"
-#include "offline/resample.h"
-#include "offline/synth_dataset.h"
-#include "offline/synth_scenes.h"
+#include "offline/capture/cameras_nerf.h"
+#include "offline/capture/image_metrics.h"
+#include "offline/capture/mesh_loader.h"
+#include "offline/decode/reference_decoder.h"
+#include "offline/decode/reference_render.h"
+#include "offline/fit/resample.h"
+#include "offline/synth/synth_dataset.h"
+#include "offline/synth/synth_scenes.h"
 
 namespace lfm {
 namespace {

@@ -1,4 +1,4 @@
-#include "offline/factor_nmf.h"
+#include "offline/fit/factor_nmf.h"
 
 #include <gtest/gtest.h>
 

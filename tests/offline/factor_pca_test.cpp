@@ -1,4 +1,4 @@
-#include "offline/factor_pca.h"
+#include "offline/fit/factor_pca.h"
 
 #include <gtest/gtest.h>
 

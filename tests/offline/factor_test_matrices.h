@@ -4,7 +4,7 @@
 #include <Eigen/Core>
 #include <random>
 
-#include "offline/light_field.h"
+#include "offline/fit/light_field.h"
 
 namespace lfm::factor_testing {
 

@@ -1,4 +1,4 @@
-#include "offline/image.h"
+#include "offline/capture/image.h"
 
 #include <gtest/gtest.h>
 

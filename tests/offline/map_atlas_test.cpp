@@ -1,4 +1,4 @@
-#include "offline/map_atlas.h"
+#include "offline/compress/map_atlas.h"
 
 #include <gtest/gtest.h>
 

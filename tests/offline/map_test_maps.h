@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "lfmformat/model.h"
-#include "offline/light_field.h"
+#include "offline/fit/light_field.h"
 
 namespace lfm {
 

@@ -1,4 +1,4 @@
-#include "offline/mesh_cleanup.h"
+#include "offline/capture/mesh_cleanup.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "offline/mesh_gltf.h"
+#include "offline/capture/mesh_gltf.h"
 
 #include <dlfcn.h>
 #include <gtest/gtest.h>
@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mesh_test_files.h"
-#include "offline/mesh_loader.h"
+#include "offline/capture/mesh_loader.h"
 
 namespace lfm {
 namespace {

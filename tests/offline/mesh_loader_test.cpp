@@ -1,4 +1,4 @@
-#include "offline/mesh_loader.h"
+#include "offline/capture/mesh_loader.h"
 
 #include <gtest/gtest.h>
 
@@ -10,8 +10,8 @@
 #include <iostream>
 
 #include "mesh_test_files.h"
-#include "offline/mesh_obj.h"
-#include "offline/mesh_ply.h"
+#include "offline/capture/mesh_obj.h"
+#include "offline/capture/mesh_ply.h"
 
 namespace lfm {
 namespace {

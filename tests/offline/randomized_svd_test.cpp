@@ -1,4 +1,4 @@
-#include "offline/randomized_svd.h"
+#include "offline/fit/randomized_svd.h"
 
 #include <gtest/gtest.h>
 

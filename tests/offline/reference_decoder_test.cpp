@@ -1,4 +1,4 @@
-#include "offline/reference_decoder.h"
+#include "offline/decode/reference_decoder.h"
 
 #include <gtest/gtest.h>
 
@@ -7,9 +7,9 @@
 #include <functional>
 #include <thread>
 
-#include "offline/atlas_texels.h"
-#include "offline/map_atlas.h"
-#include "offline/sample_lfm.h"
+#include "offline/decode/atlas_texels.h"
+#include "offline/compress/map_atlas.h"
+#include "lfmformat/sample_file.h"
 
 namespace lfm {
 namespace {

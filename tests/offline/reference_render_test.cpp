@@ -1,4 +1,4 @@
-#include "offline/reference_render.h"
+#include "offline/decode/reference_render.h"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "offline/map_atlas.h"
+#include "offline/compress/map_atlas.h"
 
 namespace lfm {
 namespace {

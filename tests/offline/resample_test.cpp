@@ -1,4 +1,4 @@
-#include "offline/resample.h"
+#include "offline/fit/resample.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "offline/segmentation.h"
+#include "offline/compress/segmentation.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "offline/synth_dataset.h"
+#include "offline/synth/synth_dataset.h"
 
 #include <gtest/gtest.h>
 
@@ -8,10 +8,10 @@
 #include <fstream>
 #include <sstream>
 
-#include "offline/cameras_nerf.h"
-#include "offline/image.h"
-#include "offline/mesh_loader.h"
-#include "offline/synth_scenes.h"
+#include "offline/capture/cameras_nerf.h"
+#include "offline/capture/image.h"
+#include "offline/capture/mesh_loader.h"
+#include "offline/synth/synth_scenes.h"
 
 namespace lfm {
 namespace {

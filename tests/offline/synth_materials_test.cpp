@@ -1,4 +1,4 @@
-#include "offline/synth_materials.h"
+#include "offline/synth/synth_materials.h"
 
 #include <gtest/gtest.h>
 

@@ -1,12 +1,12 @@
-#include "offline/synth_raytracer.h"
+#include "offline/synth/synth_raytracer.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
 
-#include "offline/camera_layouts.h"
-#include "offline/synth_scenes.h"
+#include "offline/synth/camera_layouts.h"
+#include "offline/synth/synth_scenes.h"
 
 namespace lfm {
 namespace {

@@ -1,4 +1,4 @@
-#include "offline/vector_quantizer.h"
+#include "offline/compress/vector_quantizer.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "offline/view_interpolation.h"
+#include "offline/fit/view_interpolation.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "offline/visibility.h"
+#include "offline/fit/visibility.h"
 
 #include <gtest/gtest.h>
 

@@ -9,14 +9,14 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "offline/cameras_nerf.h"
-#include "offline/capture_views.h"
-#include "offline/convert.h"
-#include "offline/mesh_loader.h"
-#include "offline/reference_decoder.h"
-#include "offline/reference_render.h"
-#include "offline/synth_dataset.h"
-#include "offline/synth_scenes.h"
+#include "offline/capture/cameras_nerf.h"
+#include "offline/capture/capture_views.h"
+#include "offline/convert/convert.h"
+#include "offline/capture/mesh_loader.h"
+#include "offline/decode/reference_decoder.h"
+#include "offline/decode/reference_render.h"
+#include "offline/synth/synth_dataset.h"
+#include "offline/synth/synth_scenes.h"
 #include "renderer/render_compare.h"
 #include "renderer/render_test_scenes.h"
 #include "renderer/vulkan_test_env.h"

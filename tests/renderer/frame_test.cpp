@@ -7,9 +7,9 @@
 #include <cstdio>
 #include <numeric>
 
-#include "offline/image.h"
-#include "offline/reference_decoder.h"
-#include "offline/reference_render.h"
+#include "offline/capture/image.h"
+#include "offline/decode/reference_decoder.h"
+#include "offline/decode/reference_render.h"
 #include "renderer/render_compare.h"
 #include "renderer/render_test_scenes.h"
 #include "renderer/renderer.h"

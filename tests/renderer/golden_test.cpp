@@ -17,7 +17,7 @@
 #include <functional>
 #include <string>
 
-#include "offline/image.h"
+#include "offline/capture/image.h"
 #include "renderer/render_test_scenes.h"
 #include "renderer/vulkan_test_env.h"
 

@@ -3,7 +3,7 @@
 
 #include <cstdint>
 
-#include "offline/image.h"
+#include "offline/capture/image.h"
 #include "renderer/renderer.h"
 
 namespace lfm::render_testing {

@@ -6,10 +6,10 @@
 #include <cmath>
 #include <cstring>
 
-#include "offline/bc1_encode.h"
-#include "offline/camera_layouts.h"
-#include "offline/light_field.h"
-#include "offline/map_atlas.h"
+#include "offline/compress/bc1_encode.h"
+#include "offline/synth/camera_layouts.h"
+#include "offline/fit/light_field.h"
+#include "offline/compress/map_atlas.h"
 
 namespace lfm::render_testing {
 

@@ -8,7 +8,7 @@
 
 #include "lfmformat/model.h"
 #include "lfmformat/status.h"
-#include "offline/camera.h"
+#include "offline/capture/camera.h"
 #include "renderer/view_camera.h"
 
 namespace lfm::render_testing {

@@ -8,8 +8,8 @@
 #include <string>
 #include <utility>
 
-#include "offline/reference_decoder.h"
-#include "offline/reference_render.h"
+#include "offline/decode/reference_decoder.h"
+#include "offline/decode/reference_render.h"
 #include "renderer/render_compare.h"
 #include "renderer/render_test_scenes.h"
 #include "renderer/vulkan_test_env.h"

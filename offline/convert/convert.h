@@ -1,0 +1,104 @@
+#pragma once
+// lfmconvert's pipeline as a library: mesh + loaded photographs → renderable .lfm model, with a
+// report of what each stage cost and what error it left (issue: converter core).
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "lfmformat/model.h"
+#include "lfmformat/status.h"
+#include "offline/capture/capture_views.h"
+#include "offline/compress/compress_maps.h"
+#include "offline/fit/conversion_mesh.h"
+#include "offline/fit/light_field.h"
+#include "offline/capture/mesh.h"
+#include "offline/fit/view_interpolation.h"
+
+namespace lfm {
+
+struct ConvertOptions {
+  TermMethod method = TermMethod::Pca;
+  int max_terms = 3;  // K: the most terms any vertex gets
+  // A vertex gets the fewest terms (0 … K) whose RMS error over its light-field matrix (linear
+  // radiance, all three channels) is at most max_error, and a term is added only while it
+  // removes at least min_term_gain of the vertex's remaining error energy (a term that removes
+  // less is fitting noise). max_error 0 and min_term_gain 0: every vertex gets K terms.
+  double max_error = 0.002;
+  double min_term_gain = 0.05;
+  int surface_resolution = 0;  // S; 0 = from the images' sampling rate (autoSurfaceResolution)
+  int view_resolution = 32;    // N
+  MapPrecision precision = MapPrecision::Float16;
+  unsigned threads = 0;  // 0 = all cores
+  uint64_t seed = 1;
+  bool baseline_svd = false;     // also time a randomised truncated SVD of every dense matrix
+  bool compare_methods = false;  // also factorise with the other method, for its error curve only
+  // Segmentation, VQ and BC1 (threads and seed are the converter's). BC1 needs even map
+  // resolutions: an automatic S is rounded up to even when any configuration uses BC1.
+  CompressionOptions compression;
+  // progress(stage, done, total): called as work completes, from one thread at a time.
+  std::function<void(const std::string&, size_t, size_t)> progress;
+};
+
+struct StageReport {
+  std::string name;
+  double seconds = 0;           // wall clock
+  uint64_t peak_rss_bytes = 0;  // process peak resident memory at the end of the stage
+};
+
+struct ErrorPoint {
+  int terms = 0;
+  double rms = 0;      // linear radiance units
+  double psnr_db = 0;  // 20·log10(1 / rms): peak 1 = the white of an 8-bit image
+};
+
+struct ConvertReport {
+  std::vector<StageReport> stages;
+  // Mesh preparation.
+  uint32_t vertices = 0, triangles = 0, vertices_welded = 0, triangles_dropped = 0;
+  int surface_resolution = 0;
+  bool surface_resolution_auto = false;
+  double median_projected_edge_px = 0;
+  int view_resolution = 0;
+  // Visibility.
+  uint32_t views = 0;
+  uint32_t vertices_without_views = 0;       // no usable view: no terms, diffuse filled from neighbours
+  uint32_t vertices_filled = 0;              // of those, how many got their neighbours' colour
+  uint32_t vertices_under_three_views = 0;   // 0, 1 or 2 usable views
+  std::array<uint32_t, 4> view_set_kinds{};  // by ViewSetKind
+  double mean_views_per_vertex = 0;
+  CaptureLoadStats load;
+  // Sizes, bytes, in the dissertation's convention of 3 bytes per RGB sample (§6.3).
+  uint64_t input_image_bytes = 0;       // every pixel of every image
+  uint64_t input_foreground_bytes = 0;  // foreground pixels only ("effective image size")
+  uint64_t resampled_bytes = 0;         // each triangle's nodes × N² view directions
+  uint64_t vertex_matrix_bytes = 0;     // Σ over vertices of M × N² (each node counted per corner)
+  uint64_t map_bytes = 0;               // texels of every light-field map (diffuse, surface, view)
+  // Errors over all vertex light-field matrices (Fig. 4.4): every vertex with k terms, k = 0 … K,
+  // and with the per-vertex term counts chosen.
+  std::vector<ErrorPoint> error_curve;
+  std::vector<ErrorPoint> other_method_error_curve;  // with compare_methods: the other method's
+  ErrorPoint selected;
+  std::vector<uint32_t> term_histogram;  // vertices with 0 … K terms
+  double factor_error_energy = 0;        // of the chosen term counts, over matrix_entries
+  double matrix_entries = 0;
+  CompressionReport compression;
+  // CPU seconds summed over threads.
+  double resample_cpu_seconds = 0, factor_cpu_seconds = 0, baseline_svd_cpu_seconds = 0;
+};
+
+// Builds the .lfm model (metadata_json left for the caller).
+Result<LfmFile> convertCapture(const TriangleMesh& mesh, const std::vector<CaptureView>& views,
+                               const ConvertOptions& options, ConvertReport* report);
+
+// S from the images' sampling rate: nodes about one pixel apart in the view that sees the median
+// triangle largest (§8.1.1: "proportional to the size of the largest projected view"), within
+// [2, 16]. median_edge_px receives the median of each triangle's longest projected edge.
+int autoSurfaceResolution(const ConversionMesh& mesh, const std::vector<CaptureView>& views, unsigned threads,
+                          double* median_edge_px);
+
+// Process peak resident set size so far, bytes.
+uint64_t peakRssBytes();
+
+}  // namespace lfm

@@ -1,0 +1,40 @@
+#pragma once
+// The mesh lfmconvert factorises on (stage 1, mesh preparation): vertices welded by position so
+// every vertex's ring of triangles is complete, angle-weighted normals and the vertex frames of
+// docs/light-field-maps.md, and each vertex's ring (the triangles its hat function covers).
+
+#include <cstdint>
+#include <vector>
+
+#include "lfmformat/model.h"
+#include "offline/capture/mesh.h"
+
+namespace lfm {
+
+struct RingCorner {
+  uint32_t triangle = 0;
+  uint32_t corner = 0;  // 0, 1 or 2: which corner of the triangle the vertex is
+};
+
+struct ConversionMesh {
+  Geometry geometry;                   // welded positions and triangles, in input order
+  std::vector<VertexFrame> frames;     // per vertex
+  std::vector<float> face_normals;     // #T × 3, unit, (0, 0, 0) for a zero-area triangle
+  std::vector<uint32_t> ring_offsets;  // #V + 1: ring of vertex v = ring[ring_offsets[v] … ring_offsets[v+1])
+  std::vector<RingCorner> ring;
+  uint32_t vertices_welded = 0;    // input vertices merged into another at the same position
+  uint32_t triangles_dropped = 0;  // triangles that welding collapsed (two corners at one vertex)
+
+  uint32_t vertexCount() const { return geometry.vertexCount(); }
+  uint32_t triangleCount() const { return geometry.triangleCount(); }
+};
+
+// Welds vertices at bit-identical positions (normals and texture coordinates ignored), drops
+// triangles that welding collapsed and vertices no triangle uses, and builds frames and rings.
+// The surviving vertices and triangles keep their relative input order (deterministic).
+ConversionMesh prepareConversionMesh(const TriangleMesh& mesh);
+
+// The frame rule of docs/light-field-maps.md for a unit normal z (Duff et al. 2017).
+VertexFrame frameFromNormal(const Vec3& z);
+
+}  // namespace lfm
