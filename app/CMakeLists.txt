@@ -1,6 +1,7 @@
 # lfmview: the desktop viewer (GLFW window, orbit camera, overlay), the offscreen benchmark and
-# screenshots. Links renderer and lfmformat only (architecture: app → renderer → lfmformat); the
-# capture cameras and reference images it compares against are read by its own small reader.
+# screenshots. Links renderer, lfmformat and offline's capture library (architecture: app →
+# renderer → lfmformat, app → lfm_capture), whose camera reader and image metric it shares with
+# the converter.
 find_package(glfw3 3.3 REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_path(STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)  # Debian libstb-dev
@@ -8,8 +9,7 @@ find_path(STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)  # Debian libs
 add_library(lfmview_lib STATIC
   # command line, captures, benchmark, screenshots
   cli_args.cpp
-  capture_views.cpp
-  image_error.cpp
+  capture_cameras.cpp
   png_io.cpp
   bench_orbit.cpp
   benchmark.cpp
@@ -23,7 +23,7 @@ add_library(lfmview_lib STATIC
   viewer.cpp
 )
 target_include_directories(lfmview_lib PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${STB_INCLUDE_DIR})
-target_link_libraries(lfmview_lib PUBLIC renderer lfmformat lfm_cli glfw nlohmann_json::nlohmann_json Threads::Threads
+target_link_libraries(lfmview_lib PUBLIC renderer lfmformat lfm_cli lfm_capture glfw nlohmann_json::nlohmann_json Threads::Threads
                       lfm_warnings)
 
 add_executable(lfmview lfmview_main.cpp)

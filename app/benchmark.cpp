@@ -8,8 +8,8 @@
 #include <optional>
 
 #include "app/bench_plot.h"
-#include "app/capture_views.h"
-#include "app/image_error.h"
+#include "app/capture_cameras.h"
+#include "offline/capture/image_error.h"
 #include "app/png_io.h"
 #include "lfmformat/cli/exit_codes.h"
 #include "lfmformat/reader.h"
@@ -86,15 +86,15 @@ std::vector<FormatChoice> formatChoices(const LfmFile& file, const BenchmarkOpti
 // The reference views and their images, checked against each other up front so a bad capture
 // fails before minutes of timing.
 struct References {
-  std::vector<CaptureView> views;
+  std::vector<CaptureCamera> views;
   std::vector<Rgba8Image> images;
 };
 
 Result<References> loadReferences(const std::string& transforms_path) {
   References references;
-  LFM_ASSIGN_OR_RETURN(references.views, loadCaptureViews(transforms_path));
+  LFM_ASSIGN_OR_RETURN(references.views, loadCaptureCameras(transforms_path));
   for (size_t i = 0; i < references.views.size(); ++i) {
-    const CaptureView& view = references.views[i];
+    const CaptureCamera& view = references.views[i];
     LFM_ASSIGN_OR_RETURN(Rgba8Image image, readImageRgba8(view.image_path));
     if (image.width != view.camera.width || image.height != view.camera.height) {
       return invalidData(transforms_path + ": frames[" + std::to_string(i) + "]: w x h is " +

@@ -7,13 +7,9 @@
 #include <vector>
 
 #include "lfmformat/status.h"
+#include "offline/capture/image.h"  // Rgba8Image
 
 namespace lfm::app {
-
-struct Rgba8Image {
-  uint32_t width = 0, height = 0;
-  std::vector<uint8_t> pixels;  // width × height × 4, rows top to bottom
-};
 
 // Any 8-bit PNG/JPEG, expanded to RGBA (no alpha channel: alpha 255). Errors name the file.
 Result<Rgba8Image> readImageRgba8(const std::string& path);

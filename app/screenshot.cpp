@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "app/benchmark.h"
-#include "app/capture_views.h"
+#include "app/capture_cameras.h"
 #include "app/png_io.h"
 #include "lfmformat/cli/exit_codes.h"
 #include "lfmformat/reader.h"
@@ -29,7 +29,7 @@ Result<renderer::ViewCamera> chooseCamera(const ScreenshotOptions& options, cons
     const uint32_t h = height ? height : uint32_t(std::lround(width * 3.0 / 4.0));
     return orbitCamera(frameOrbit(file, w, std::max(1u, h)), w, std::max(1u, h), options.frame);
   }
-  LFM_ASSIGN_OR_RETURN(std::vector<CaptureView> views, loadCaptureViews(options.camera));
+  LFM_ASSIGN_OR_RETURN(std::vector<CaptureCamera> views, loadCaptureCameras(options.camera));
   if (options.frame >= views.size()) {
     return invalidArgument("--frame " + std::to_string(options.frame) + ": " + options.camera + " has " +
                            std::to_string(views.size()) + " frames (0 ... " + std::to_string(views.size() - 1) + ")");

@@ -1,3 +1,4 @@
+// Over 500 lines: the window loop, its input and its overlay share one viewer state (the rest is in own files).
 #include "app/viewer.h"
 
 #define GLFW_INCLUDE_VULKAN
@@ -10,7 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "app/capture_views.h"
+#include "app/capture_cameras.h"
 #include "app/cli_args.h"
 #include "app/overlay_text.h"
 #include "lfmformat/cli/exit_codes.h"
@@ -73,7 +74,7 @@ ViewerFailure Viewer::initialise(const ViewerOptions& options) {
   if (!file.isOk()) return fromStatus(file.status());
   file_ = std::move(file).value();
   if (!options.camera_path.empty()) {
-    Result<std::vector<CaptureView>> views = loadCaptureViews(options.camera_path);
+    Result<std::vector<CaptureCamera>> views = loadCaptureCameras(options.camera_path);
     if (!views.isOk()) return fromStatus(views.status());
     if (options.camera_frame >= views.value().size())
       return {kExitUsage, "lfmview: " + options.camera_path + " has " + std::to_string(views.value().size()) +

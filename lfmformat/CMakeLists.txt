@@ -6,6 +6,7 @@ add_library(lfmformat STATIC
   crc32.cpp
   chunk_codecs.cpp
   geometry_codec.cpp
+  half_float.cpp
   model.cpp
   sample_file.cpp
   reader.cpp

@@ -1,5 +1,7 @@
 #include "lfmformat/sample_file.h"
 
+#include "lfmformat/half_float.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -21,14 +23,6 @@ VertexFrame frameFor(Vec3 p) {
   return {x, cross(n, x), n};
 }
 
-uint16_t toHalf(float f) {  // exact for the small dyadic values used here
-  uint32_t b;
-  std::memcpy(&b, &f, 4);
-  uint32_t sign = (b >> 16) & 0x8000, exponent = (b >> 23) & 0xFF, mantissa = b & 0x7FFFFF;
-  if (exponent == 0) return uint16_t(sign);
-  return uint16_t(sign | (exponent - 112) << 10 | mantissa >> 13);
-}
-
 Atlas makeAtlas(AtlasUsage usage, TexelFormat format, uint32_t size, uint32_t tile, uint32_t tiles) {
   Atlas a;
   a.usage = usage;
@@ -41,7 +35,7 @@ Atlas makeAtlas(AtlasUsage usage, TexelFormat format, uint32_t size, uint32_t ti
   for (size_t i = 0; i < a.texels.size(); ++i) a.texels[i] = uint8_t((i * 37 + 11) & 0xFF);
   if (format == TexelFormat::Rgba16f)
     for (size_t i = 0; i + 1 < a.texels.size(); i += 2) {
-      uint16_t h = toHalf(float(int(i / 2 % 17) - 8) / 16.0f);
+      uint16_t h = floatToHalf(float(int(i / 2 % 17) - 8) / 16.0f);
       std::memcpy(&a.texels[i], &h, 2);
     }
   return a;

@@ -6,25 +6,10 @@
 #include <cstring>
 #include <string>
 
+#include "lfmformat/half_float.h"
 #include "renderer/gpu_layout.h"
 
 namespace lfm::renderer {
-
-float halfToFloat(uint16_t bits) {
-  const uint32_t sign = uint32_t(bits >> 15) << 31, exponent = (bits >> 10) & 0x1F, mantissa = bits & 0x3FF;
-  if (exponent == 0) {  // zero or subnormal: mantissa · 2^-24
-    const float value = std::ldexp(float(mantissa), -24);
-    return sign ? -value : value;
-  }
-  uint32_t out = sign;
-  if (exponent == 31)
-    out |= 0x7F800000u | (mantissa << 13);  // infinity, NaN
-  else
-    out |= ((exponent + 112u) << 23) | (mantissa << 13);
-  float value;
-  std::memcpy(&value, &out, sizeof(value));
-  return value;
-}
 
 RenderResult<std::unique_ptr<Renderer>> Renderer::create(const RendererOptions& options) {
   std::unique_ptr<Renderer> r(new Renderer);

@@ -20,6 +20,7 @@ lfm_add_test_suite(lfmformat_tests
     lfmformat/byte_cursor_test.cpp
     lfmformat/crc32_test.cpp
     lfmformat/geometry_codec_test.cpp
+    lfmformat/half_float_test.cpp
     lfmformat/hostile_input_test.cpp
     lfmformat/round_trip_test.cpp
     lfmformat/validate_test.cpp
@@ -27,7 +28,7 @@ lfm_add_test_suite(lfmformat_tests
     lfmformat/lfm_test_files.cpp
     fuzz/fuzz_lfm_reader.cpp
     fuzz/fuzz_regressions_test.cpp
-  LIBS lfmformat ZLIB::ZLIB
+  LIBS lfmformat ZLIB::ZLIB Eigen3::Eigen
   LABELS cpu)
 
 # The renderer's suites (Vulkan on lavapipe) live in their own list.
@@ -41,6 +42,7 @@ lfm_add_test_suite(offline_tests
     offline/camera_test.cpp
     offline/cameras_colmap_test.cpp
     offline/cameras_nerf_test.cpp
+    offline/image_error_test.cpp
     offline/image_test.cpp
     offline/lfminfo_test.cpp
     offline/mesh_cleanup_test.cpp

@@ -7,7 +7,7 @@ add_library(lfm_capture STATIC
   cameras_nerf.cpp
   capture_views.cpp
   image.cpp
-  image_metrics.cpp
+  image_error.cpp
   mesh_cleanup.cpp
   mesh_gltf.cpp
   mesh_gltf_write.cpp

@@ -184,13 +184,20 @@ Status applyMask(const std::string& mask_path, Image* image) {
   return Status::ok();
 }
 
+Rgba8Image toSrgb8(const Image& image) {
+  Rgba8Image encoded{image.width, image.height, std::vector<uint8_t>(image.rgba.size())};
+  for (size_t i = 0; i + 3 < image.rgba.size(); i += 4) {
+    for (size_t c = 0; c < 3; ++c) {
+      encoded.pixels[i + c] = quantise8(linearToSrgb(std::clamp(image.rgba[i + c], 0.0f, 1.0f)));
+    }
+    encoded.pixels[i + 3] = quantise8(image.rgba[i + 3]);
+  }
+  return encoded;
+}
+
 Status writePngSrgb(const std::string& path, const Image& image) {
   LFM_RETURN_IF_ERROR(checkImageForWrite(path, image));
-  std::vector<uint8_t> encoded(image.rgba.size());
-  for (size_t i = 0; i < image.rgba.size(); i += 4) {
-    for (size_t c = 0; c < 3; ++c) encoded[i + c] = quantise8(linearToSrgb(std::clamp(image.rgba[i + c], 0.0f, 1.0f)));
-    encoded[i + 3] = quantise8(image.rgba[i + 3]);
-  }
+  const std::vector<uint8_t> encoded = toSrgb8(image).pixels;
   OIIO::ImageSpec spec(int(image.width), int(image.height), 4, OIIO::TypeDesc::UINT8);
   spec.attribute("oiio:ColorSpace", "sRGB");
   spec.attribute("oiio:UnassociatedAlpha", 1);  // colour is straight already: OIIO must not divide by alpha

@@ -24,6 +24,12 @@ struct Image {
   const float* pixel(uint32_t x, uint32_t y) const { return &rgba[(size_t(y) * width + x) * 4]; }
 };
 
+// 8-bit sRGB RGBA, as PNG files and the renderer's output hold it (alpha straight, not sRGB).
+struct Rgba8Image {
+  uint32_t width = 0, height = 0;
+  std::vector<uint8_t> pixels;  // width × height × 4, rows top to bottom
+};
+
 // The exact piecewise sRGB transfer curve (IEC 61966-2-1), evaluated in double precision:
 // linear = v / 12.92 for v <= 0.04045, else ((v + 0.055) / 1.055)^2.4; linearToSrgb is its
 // inverse (12.92 v for v <= 0.0031308, else 1.055 v^(1/2.4) − 0.055). Values outside [0, 1]
@@ -55,9 +61,12 @@ Result<Image> loadImage(const std::string& path);
 // The mask must have the image's size.
 Status applyMask(const std::string& mask_path, Image* image);
 
+// What a viewer shows of a linear image: colour clamped to [0, 1], sRGB-encoded and rounded to
+// nearest; alpha clamped and rounded, straight. NaN becomes 0.
+Rgba8Image toSrgb8(const Image& image);
+
 // Writes an 8-bit sRGB PNG with alpha (crash-safe: encoded in memory, then written with
-// writeFileAtomically). Colour is clamped to [0, 1], sRGB-encoded and rounded to nearest; alpha
-// is clamped and rounded, stored straight (not premultiplied). NaN is written as 0.
+// writeFileAtomically), encoded by toSrgb8.
 // image.rgba must hold width × height × 4 values, width and height > 0.
 Status writePngSrgb(const std::string& path, const Image& image);
 

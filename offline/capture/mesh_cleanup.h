@@ -9,9 +9,18 @@
 
 #include "lfmformat/status.h"
 #include "offline/capture/mesh.h"
-#include "offline/capture/mesh_loader.h"
 
 namespace lfm {
+
+// What loading and cleanup changed, so the converter can report it.
+struct MeshLoadReport {
+  uint32_t polygons_triangulated = 0;         // faces with more than three corners
+  uint32_t vertices_welded = 0;               // duplicates merged (same position, continuous normal)
+  uint32_t degenerate_triangles_dropped = 0;  // repeated corners or zero area
+  uint32_t unreferenced_vertices_dropped = 0;
+  bool normals_computed = false;  // the file had none; smooth normals were computed
+  uint32_t normals_repaired = 0;  // zero-length or non-finite normals in the file, replaced by smooth ones
+};
 
 struct MeshCleanupOptions {
   // Two vertices at bit-identical positions (and texcoords, when the mesh has any) are welded when

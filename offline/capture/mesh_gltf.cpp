@@ -1,3 +1,4 @@
+// Over 500 lines: glTF's node tree, accessors and Draco extension are one reader sharing its internal types.
 #include "offline/capture/mesh_gltf.h"
 
 #include <tiny_gltf.h>

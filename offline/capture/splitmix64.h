@@ -14,4 +14,7 @@ inline uint64_t splitMix64(uint64_t& state) {
   return z ^ (z >> 31);
 }
 
+// The same mix as a stateless hash of x (the first output of a generator seeded with x).
+inline uint64_t splitMix64Hash(uint64_t x) { return splitMix64(x); }
+
 }  // namespace lfm

@@ -1,6 +1,5 @@
 #include "offline/compress/bc1_encode.h"
 
-#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -9,6 +8,7 @@
 #include <squish.h>
 
 #include "lfmformat/bc1_decode.h"
+#include "lfmformat/half_float.h"
 #include "offline/capture/parallel_for.h"
 
 // stb_dxt compiles clean under -Wall -Wextra -Wshadow (and its directory is a SYSTEM include).
@@ -137,9 +137,7 @@ Status checkInput(const Atlas& a) {
   return Status::ok();
 }
 
-float halfToFloat(const uint8_t* p) {
-  return float(Eigen::numext::bit_cast<Eigen::half>(uint16_t(p[0] | (p[1] << 8))));
-}
+float halfAt(const uint8_t* p) { return halfToFloat(uint16_t(p[0] | (p[1] << 8))); }
 
 // A BC1 region (block-aligned) decoded through the reference decoder: RGBA8, width × height.
 std::vector<uint8_t> decodeBc1Region(const std::vector<uint8_t>& blocks, uint32_t atlas_width, const TileRect& r) {
@@ -161,7 +159,7 @@ std::vector<float> decodeTile(const Atlas& atlas, const TileRect& r, const Scale
       for (int c = 0; c < 3; ++c) {
         const size_t atlas_texel = size_t(r.y0 + y) * atlas.width + (r.x0 + x), tile_texel = size_t(y) * r.width + x;
         float stored = 0;
-        if (atlas.format == TexelFormat::Rgba16f) stored = halfToFloat(&atlas.texels[atlas_texel * 8 + size_t(c) * 2]);
+        if (atlas.format == TexelFormat::Rgba16f) stored = halfAt(&atlas.texels[atlas_texel * 8 + size_t(c) * 2]);
         if (atlas.format == TexelFormat::Rgba8) stored = float(atlas.texels[atlas_texel * 4 + size_t(c)]) / 255.0f;
         if (atlas.format == TexelFormat::Bc1Rgb) stored = float(bc1[tile_texel * 4 + size_t(c)]) / 255.0f;
         values[tile_texel * 3 + size_t(c)] = stored * sb.scale[c] + sb.bias[c];

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "lfmformat/writer.h"
-#include "offline/capture/image_metrics.h"
+#include "offline/capture/image_error.h"
 #include "offline/compress/map_atlas.h"
 #include "offline/compress/map_error.h"
 #include "offline/decode/reference_decoder.h"
@@ -69,18 +69,18 @@ uint64_t rgb8MapBytes(const LightFieldMaps& read_back) {
   return read_back.diffuse.size() + read_back.surface_texels.size() + read_back.view_texels.size();
 }
 
-// Rendered error against the test views, all terms: mean of the per-view PSNR and APE.
+// Rendered error against the test views, all terms, pooled over their foreground pixels
+// (offline/capture/image_error.h: the viewer's benchmark reports the same figure).
 Status measureTestViews(const LfmFile& file, const std::vector<CaptureView>& views, CompressionConfig* config) {
   LFM_ASSIGN_OR_RETURN(ReferenceDecoder decoder, ReferenceDecoder::create(file));
-  double psnr = 0, ape = 0;
+  ImageErrorSums pooled;
   for (const CaptureView& view : views) {
     LFM_ASSIGN_OR_RETURN(Image image, renderReferenceView(decoder, view.camera, decoder.termCount()));
-    const ImageError e = foregroundError(image, view.image);
-    psnr += e.psnr_db;
-    ape += e.ape;
+    LFM_ASSIGN_OR_RETURN(ImageErrorSums sums, foregroundError(image, view.image));
+    pooled += sums;
   }
-  config->test_psnr_db = views.empty() ? 0 : psnr / double(views.size());
-  config->test_ape = views.empty() ? 0 : ape / double(views.size());
+  config->test_psnr_db = views.empty() ? 0 : psnrDb(pooled);
+  config->test_ape = views.empty() ? 0 : averagePixelError(pooled);
   return Status::ok();
 }
 

@@ -10,10 +10,12 @@ double ratio(uint64_t numerator, uint64_t denominator) {
   return denominator ? double(numerator) / double(denominator) : 0.0;
 }
 
+// JSON has no infinity: an error-free figure (PSNR +inf) is written as null.
+nlohmann::json finiteOrNull(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
+
 nlohmann::json errorJson(const ErrorPoint& point) {
   nlohmann::json j = {{"rms", point.rms}};
-  // JSON has no infinity: an exact fit (rms 0) has no finite PSNR.
-  j["psnr_db"] = std::isfinite(point.psnr_db) ? nlohmann::json(point.psnr_db) : nlohmann::json(nullptr);
+  j["psnr_db"] = finiteOrNull(point.psnr_db);
   if (point.terms >= 0) j["terms"] = point.terms;
   return j;
 }
@@ -23,8 +25,6 @@ std::string mib(uint64_t bytes) {
   std::snprintf(text, sizeof text, "%.2f MiB", double(bytes) / (1024.0 * 1024.0));
   return text;
 }
-
-double finiteOrZero(double x) { return std::isfinite(x) ? x : 0.0; }
 
 // Matrix error after compression: the factorisation's and the compression's squared errors
 // added (their cross term neglected), over the factorisation's matrix entries.
@@ -67,7 +67,7 @@ nlohmann::json compressionJson(const ConvertReport& r, bool timings) {
         {"compression_rms", r.matrix_entries > 0 ? std::sqrt(k.compression_energy / r.matrix_entries) : 0.0},
         {"matrix_error", errorJson(e)}};
     if (k.bc1) j["bc1_atlas_psnr_db"] = {{"min", k.bc1_min_psnr_db}, {"median", k.bc1_median_psnr_db}};
-    if (k.test_psnr_db != 0) j["test_views"] = {{"psnr_db", finiteOrZero(k.test_psnr_db)}, {"ape", k.test_ape}};
+    if (k.test_psnr_db != 0) j["test_views"] = {{"psnr_db", finiteOrNull(k.test_psnr_db)}, {"ape", k.test_ape}};
     if (timings) j["seconds"] = k.seconds;
     configs.push_back(j);
   }

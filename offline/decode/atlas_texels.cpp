@@ -1,16 +1,9 @@
 #include "offline/decode/atlas_texels.h"
 
-#include <Eigen/Core>
-
 #include "lfmformat/bc1_decode.h"
+#include "lfmformat/half_float.h"
 
 namespace lfm {
-
-namespace {
-
-float halfToFloat(uint16_t bits) { return float(Eigen::numext::bit_cast<Eigen::half>(bits)); }
-
-}  // namespace
 
 std::vector<float> decodeAtlasRgb(const Atlas& atlas) {
   const size_t texels = size_t(atlas.width) * atlas.height;

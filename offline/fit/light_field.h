@@ -2,7 +2,7 @@
 // The data that flows between lfmconvert's stages (docs/light-field-maps.md has the sampling
 // rules these types encode):
 //   resampling  → VertexLightField   (F = I · W, Eq. 8.3, one vertex, three colour channels)
-//   factorising → VertexFactors      (mean or minimum layer + K terms, per channel)
+//   factorising → ChannelFactors     (mean or minimum layer + K terms, one per colour channel)
 //   packing     → LightFieldMaps     (every map of the object, by triangle corner and vertex)
 //   atlases     → LfmFile            (lfmformat/model.h)
 

@@ -9,6 +9,8 @@
 #include <mutex>
 #include <thread>
 
+#include "offline/capture/splitmix64.h"
+
 namespace lfm {
 
 namespace {
@@ -29,17 +31,10 @@ struct Pcg32 {
   float uniform() { return float(next() >> 8) * (1.0f / 16777216.0f); }  // [0, 1)
 };
 
-uint64_t splitMix64(uint64_t x) {
-  x += 0x9e3779b97f4a7c15ull;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-  return x ^ (x >> 31);
-}
-
 Pcg32 pixelRng(uint64_t seed, uint32_t view, uint64_t pixel) {
-  uint64_t h = splitMix64(splitMix64(splitMix64(seed) ^ view) ^ pixel);
+  uint64_t h = splitMix64Hash(splitMix64Hash(splitMix64Hash(seed) ^ view) ^ pixel);
   Pcg32 rng;
-  rng.increment = (splitMix64(h) << 1u) | 1u;
+  rng.increment = (splitMix64Hash(h) << 1u) | 1u;
   rng.state = h + rng.increment;
   rng.next();
   return rng;

@@ -17,3 +17,6 @@ target_link_libraries(lfmconvert PRIVATE lfm_cli lfm_convert lfm_tools nlohmann_
 
 add_executable(lfmsynth lfmsynth_main.cpp)
 target_link_libraries(lfmsynth PRIVATE lfm_cli lfm_synth lfm_tools lfm_warnings)
+
+# The tools stay where the README, the scripts and users' own scripts have always run them from.
+set_target_properties(lfminfo lfmsample lfmconvert lfmsynth PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/offline)

@@ -14,8 +14,8 @@
 #include <nlohmann/json.hpp>
 
 #include "app/app_test_capture.h"
-#include "app/capture_views.h"
-#include "app/image_error.h"
+#include "app/capture_cameras.h"
+#include "offline/capture/image_error.h"
 #include "app/png_io.h"
 #include "lfmformat/reader.h"
 
@@ -142,7 +142,7 @@ TEST(Benchmark, PsnrEqualsPsnrOfScreenshots) {
   const BenchmarkRun& run = smallBenchmark();
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const auto& capture = smallTestCapture();
-  Result<std::vector<CaptureView>> views = loadCaptureViews(capture.transforms_test);
+  Result<std::vector<CaptureCamera>> views = loadCaptureCameras(capture.transforms_test);
   ASSERT_TRUE(views.isOk()) << views.status().toString();
   // Every format the benchmark measured, with screenshots uploaded the same way (--format).
   std::vector<std::string> formats;

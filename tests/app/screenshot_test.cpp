@@ -8,7 +8,7 @@
 
 #include "app/app_test_capture.h"
 #include "app/bench_orbit.h"
-#include "app/capture_views.h"
+#include "app/capture_cameras.h"
 #include "app/png_io.h"
 #include "lfmformat/reader.h"
 
@@ -40,7 +40,7 @@ size_t coveredPixels(const Rgba8Image& image) {
 }
 
 TEST(Screenshot, CameraSizeBlackBackgroundAlphaIsCoverage) {
-  Result<std::vector<CaptureView>> views = loadCaptureViews(smallTestCapture().transforms_test);
+  Result<std::vector<CaptureCamera>> views = loadCaptureCameras(smallTestCapture().transforms_test);
   ASSERT_TRUE(views.isOk()) << views.status().toString();
   const Rgba8Image shot = screenshot("--camera " + smallTestCapture().transforms_test + " --frame 1 --terms 1");
   ASSERT_EQ(shot.width, views.value()[1].camera.width);

@@ -6,9 +6,8 @@ lfm_add_test_suite(app_tests
     app/bench_orbit_test.cpp
     app/bench_output_test.cpp
     app/bench_plot_test.cpp
-    app/capture_views_test.cpp
+    app/capture_cameras_test.cpp
     app/cli_args_test.cpp
-    app/image_error_test.cpp
     app/orbit_camera_test.cpp
     app/overlay_text_test.cpp
   LIBS lfmview_lib lfm_convert lfm_synth

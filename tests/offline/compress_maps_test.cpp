@@ -11,7 +11,6 @@
 #include <set>
 
 #include "lfmformat/validate.h"
-#include "offline/capture/image_metrics.h"
 #include "offline/compress/map_atlas.h"
 #include "offline/compress/map_error.h"
 #include "offline/compress/map_quantization.h"
@@ -302,21 +301,6 @@ TEST(CompressMaps, SegmentedMapsDecodeLikeTheUnsegmentedOnes) {
         for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], want[c], 1e-4f) << "triangle " << t << " channel " << c;
       }
   }
-}
-
-TEST(ImageMetrics, ForegroundErrorCountsMissedPixelsAndIgnoresBackground) {
-  Image reference, rendered;
-  reference.width = rendered.width = 2;
-  reference.height = rendered.height = 1;
-  reference.rgba = {1, 1, 1, 1, 0.5f, 0.5f, 0.5f, 0};  // pixel 1 is background
-  rendered.rgba = {1, 1, 1, 1, 0, 0, 0, 0};
-  ImageError e = foregroundError(rendered, reference);
-  EXPECT_EQ(e.pixels, 1u);
-  EXPECT_EQ(e.psnr_db, 200.0);
-  rendered.rgba[0] = rendered.rgba[1] = rendered.rgba[2] = 0;  // foreground left black
-  e = foregroundError(rendered, reference);
-  EXPECT_NEAR(e.psnr_db, 0.0, 1e-9);  // MSE 1 on [0, 1] values
-  EXPECT_NEAR(e.ape, 255.0, 1e-9);
 }
 
 }  // namespace

@@ -13,7 +13,7 @@
 #include "lfmformat/validate.h"
 #include "lfmformat/writer.h"
 #include "offline/capture/cameras_nerf.h"
-#include "offline/capture/image_metrics.h"
+#include "offline/capture/image_error.h"
 #include "offline/capture/mesh_loader.h"
 #include "offline/decode/reference_decoder.h"
 #include "offline/decode/reference_render.h"
@@ -68,14 +68,15 @@ const SmallCapture& smallCapture() {
   return capture;
 }
 
-double meanViewPsnr(const ReferenceDecoder& decoder, const std::vector<CaptureView>& views, uint32_t terms) {
-  double total = 0;
+// Pooled over the foreground pixels of all views, like the converter's report.
+double testViewPsnr(const ReferenceDecoder& decoder, const std::vector<CaptureView>& views, uint32_t terms) {
+  ImageErrorSums pooled;
   for (const CaptureView& view : views) {
     Result<Image> image = renderReferenceView(decoder, view.camera, terms);
     EXPECT_TRUE(image.isOk()) << image.status().toString();
-    total += foregroundError(image.value(), view.image).psnr_db;
+    pooled += foregroundError(image.value(), view.image).value();
   }
-  return total / double(views.size());
+  return psnrDb(pooled);
 }
 
 ConvertOptions allTerms(int terms, TermMethod method = TermMethod::Pca) {
@@ -124,7 +125,7 @@ TEST(Convert, DefaultCompressionIsVqBc1AndCostsLittleRenderedError) {
   // The written file decodes to what the report measured: same PSNR from an independent render.
   Result<ReferenceDecoder> decoder = ReferenceDecoder::create(file.value());
   ASSERT_TRUE(decoder.isOk()) << decoder.status().toString();
-  EXPECT_NEAR(meanViewPsnr(decoder.value(), capture.test, decoder.value().termCount()), written.test_psnr_db, 1e-9);
+  EXPECT_NEAR(testViewPsnr(decoder.value(), capture.test, decoder.value().termCount()), written.test_psnr_db, 1e-9);
 }
 
 TEST(Convert, ConstantLightFieldDecodesToItsColourEverywhere) {
@@ -175,10 +176,10 @@ TEST(Convert, PcaErrorFallsWithTermsAndTestViewsDoNotGetWorse) {
   Result<ReferenceDecoder> decoder = ReferenceDecoder::create(file.value());
   ASSERT_TRUE(decoder.isOk()) << decoder.status().toString();
   const std::vector<CaptureView> some_train(capture.train.begin(), capture.train.begin() + 6);
-  const double train0 = meanViewPsnr(decoder.value(), some_train, 0);
-  const double train3 = meanViewPsnr(decoder.value(), some_train, 3);
-  const double test0 = meanViewPsnr(decoder.value(), capture.test, 0);
-  const double test3 = meanViewPsnr(decoder.value(), capture.test, 3);
+  const double train0 = testViewPsnr(decoder.value(), some_train, 0);
+  const double train3 = testViewPsnr(decoder.value(), some_train, 3);
+  const double test0 = testViewPsnr(decoder.value(), capture.test, 0);
+  const double test3 = testViewPsnr(decoder.value(), capture.test, 3);
   std::printf(
       "PSNR diffuse only → 3 terms: matrices %.2f → %.2f dB, training views %.2f → %.2f dB, test views %.2f → %.2f "
       "dB\n",

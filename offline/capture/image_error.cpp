@@ -1,11 +1,11 @@
-#include "app/image_error.h"
+#include "offline/capture/image_error.h"
 
 #include <cmath>
 #include <cstdlib>
 #include <limits>
 #include <string>
 
-namespace lfm::app {
+namespace lfm {
 
 ImageErrorSums& ImageErrorSums::operator+=(const ImageErrorSums& other) {
   foreground_pixels += other.foreground_pixels;
@@ -43,6 +43,10 @@ Result<ImageErrorSums> foregroundError(const Rgba8Image& render, const Rgba8Imag
   return sums;
 }
 
+Result<ImageErrorSums> foregroundError(const Image& render, const Image& reference) {
+  return foregroundError(toSrgb8(render), toSrgb8(reference));
+}
+
 double psnrDb(const ImageErrorSums& sums) {
   if (sums.foreground_pixels == 0) return std::numeric_limits<double>::quiet_NaN();
   if (sums.squared_error == 0) return std::numeric_limits<double>::infinity();
@@ -55,4 +59,4 @@ double averagePixelError(const ImageErrorSums& sums) {
   return sums.absolute_error / (3.0 * double(sums.foreground_pixels));
 }
 
-}  // namespace lfm::app
+}  // namespace lfm

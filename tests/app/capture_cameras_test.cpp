@@ -1,5 +1,5 @@
-// lfmview's transforms.json reader against offline's loadNerfTransforms (the converter's reader):
-// both must give the same cameras, on a generated capture and on hand-written files of each
+// lfmview's capture cameras: the converter's loadNerfTransforms turned into renderer cameras. Both
+// must describe the same cameras, on a generated capture and on hand-written files of each
 // intrinsics style; bad fields are named in the error, lens distortion is rejected.
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "app/capture_views.h"
+#include "app/capture_cameras.h"
 #include "app/png_io.h"
 #include "offline/capture/cameras_nerf.h"
 #include "offline/synth/synth_dataset.h"
@@ -18,7 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class CaptureViewsTest : public ::testing::Test {
+class CaptureCamerasTest : public ::testing::Test {
  protected:
   void SetUp() override {
     folder_ = fs::path(::testing::TempDir()) / ("lfmview_capture_views_" + std::to_string(::getpid()));
@@ -38,12 +38,12 @@ class CaptureViewsTest : public ::testing::Test {
   fs::path folder_;
 };
 
-// Offline stores the polar-decomposition nearest rotation; ours keeps the file's. Files printed
-// with shortest round-trip doubles hold rotations to ~1e-16, so 1e-9 leaves room only for that.
+// The conversion copies the camera; 1e-9 is far below any difference a pixel could show and
+// leaves room for nothing but rounding.
 constexpr double kTolerance = 1e-9;
 
 void expectSameCameras(const std::string& path) {
-  Result<std::vector<CaptureView>> ours = loadCaptureViews(path);
+  Result<std::vector<CaptureCamera>> ours = loadCaptureCameras(path);
   Result<std::vector<CaptureFrame>> offline = loadNerfTransforms(path);
   ASSERT_TRUE(ours.isOk()) << ours.status().toString();
   ASSERT_TRUE(offline.isOk()) << offline.status().toString();
@@ -64,7 +64,7 @@ void expectSameCameras(const std::string& path) {
   }
 }
 
-TEST_F(CaptureViewsTest, GeneratedCaptureMatchesOfflineReader) {
+TEST_F(CaptureCamerasTest, GeneratedCaptureMatchesOfflineReader) {
   SynthDatasetOptions options;
   options.train_views = 2;
   options.test_views = 3;
@@ -76,7 +76,7 @@ TEST_F(CaptureViewsTest, GeneratedCaptureMatchesOfflineReader) {
   Result<SynthDatasetReport> made = writeSynthDataset((folder_ / "synth").string(), options);
   ASSERT_TRUE(made.isOk()) << made.status().toString();
   expectSameCameras((folder_ / "synth" / "transforms_test.json").string());
-  Result<std::vector<CaptureView>> views = loadCaptureViews((folder_ / "synth" / "transforms_test.json").string());
+  Result<std::vector<CaptureCamera>> views = loadCaptureCameras((folder_ / "synth" / "transforms_test.json").string());
   ASSERT_TRUE(views.isOk());
   EXPECT_EQ(views.value().size(), 3u);
   EXPECT_EQ(views.value()[0].camera.width, 24u);
@@ -86,11 +86,11 @@ TEST_F(CaptureViewsTest, GeneratedCaptureMatchesOfflineReader) {
 // A camera at (1, 2, 3) looking down −Z with OpenGL axes: identity rotation.
 const char* kPose = R"("transform_matrix": [[1, 0, 0, 1], [0, 1, 0, 2], [0, 0, 1, 3], [0, 0, 0, 1]])";
 
-TEST_F(CaptureViewsTest, CameraAngleOnlyTakesTheImageSize) {
+TEST_F(CaptureCamerasTest, CameraAngleOnlyTakesTheImageSize) {
   const std::string path =
       write("angle.json", std::string(R"({"camera_angle_x": 0.8, "frames": [{"file_path": "r_0", )") + kPose + "}]}");
   expectSameCameras(path);
-  Result<std::vector<CaptureView>> views = loadCaptureViews(path);
+  Result<std::vector<CaptureCamera>> views = loadCaptureCameras(path);
   ASSERT_TRUE(views.isOk()) << views.status().toString();
   const renderer::ViewCamera& camera = views.value()[0].camera;
   EXPECT_EQ(camera.width, 40u);
@@ -105,32 +105,32 @@ TEST_F(CaptureViewsTest, CameraAngleOnlyTakesTheImageSize) {
   EXPECT_EQ(fs::path(views.value()[0].image_path).filename(), "r_0.png");
 }
 
-TEST_F(CaptureViewsTest, FocalLengthsAndPrincipalPoint) {
+TEST_F(CaptureCamerasTest, FocalLengthsAndPrincipalPoint) {
   const std::string path =
       write("focal.json", std::string(R"({"fl_x": 50, "fl_y": 52, "cx": 19.5, "cy": 14, "w": 40, )") +
                               R"("h": 30, "frames": [{"file_path": "r_0.png", )" + kPose + "}]}");
   expectSameCameras(path);
-  Result<std::vector<CaptureView>> views = loadCaptureViews(path);
+  Result<std::vector<CaptureCamera>> views = loadCaptureCameras(path);
   ASSERT_TRUE(views.isOk());
   EXPECT_DOUBLE_EQ(views.value()[0].camera.fx, 50);
   EXPECT_DOUBLE_EQ(views.value()[0].camera.fy, 52);
   EXPECT_DOUBLE_EQ(views.value()[0].camera.cx, 19.5);
 }
 
-TEST_F(CaptureViewsTest, PerFrameIntrinsicsOverrideTheTopLevel) {
+TEST_F(CaptureCamerasTest, PerFrameIntrinsicsOverrideTheTopLevel) {
   const std::string path =
       write("per_frame.json", std::string(R"({"camera_angle_x": 0.5, "frames": [)") +
                                   R"({"file_path": "r_0.png", "fl_x": 70, "fl_y": 71, "cx": 21, "cy": 16, )" + kPose +
                                   "}, " + R"({"file_path": "r_0.png", )" + kPose + "}]}");
   expectSameCameras(path);
-  Result<std::vector<CaptureView>> views = loadCaptureViews(path);
+  Result<std::vector<CaptureCamera>> views = loadCaptureCameras(path);
   ASSERT_TRUE(views.isOk());
   EXPECT_DOUBLE_EQ(views.value()[0].camera.fx, 70);
   EXPECT_DOUBLE_EQ(views.value()[0].camera.cy, 16);
   EXPECT_NEAR(views.value()[1].camera.fx, 20 / std::tan(0.25), 1e-12);  // the top level's angle
 }
 
-TEST_F(CaptureViewsTest, ErrorsNameTheField) {
+TEST_F(CaptureCamerasTest, ErrorsNameTheField) {
   const std::pair<std::string, std::string> cases[] = {
       {R"({"frames": [{"file_path": "r_0.png", "transform_matrix": [[1,0,0,0],[0,1,0,0],[0,0,1,0]]}], "fl_x": 9})",
        "frames[0].transform_matrix: expected 4 rows of 4 numbers"},
@@ -147,7 +147,7 @@ TEST_F(CaptureViewsTest, ErrorsNameTheField) {
   };
   for (const auto& [text, names] : cases) {
     const std::string path = write("bad.json", text);
-    Result<std::vector<CaptureView>> views = loadCaptureViews(path);
+    Result<std::vector<CaptureCamera>> views = loadCaptureCameras(path);
     ASSERT_FALSE(views.isOk()) << text;
     EXPECT_NE(views.status().message().find(names), std::string::npos)
         << views.status().message() << "\nshould contain: " << names;
@@ -155,14 +155,14 @@ TEST_F(CaptureViewsTest, ErrorsNameTheField) {
   }
 }
 
-TEST_F(CaptureViewsTest, LensDistortionIsRejected) {
+TEST_F(CaptureCamerasTest, LensDistortionIsRejected) {
   for (const char* field : {R"("k1": 0.1)", R"("p2": -0.01)"}) {
     for (bool per_frame : {false, true}) {
       const std::string frame =
           std::string(R"({"file_path": "r_0.png", )") + (per_frame ? std::string(field) + ", " : "") + kPose + "}";
       const std::string text = std::string(R"({"fl_x": 30, )") + (per_frame ? "" : std::string(field) + ", ") +
                                R"("frames": [)" + frame + "]}";
-      Result<std::vector<CaptureView>> views = loadCaptureViews(write("distorted.json", text));
+      Result<std::vector<CaptureCamera>> views = loadCaptureCameras(write("distorted.json", text));
       ASSERT_FALSE(views.isOk()) << text;
       EXPECT_EQ(views.status().code(), StatusCode::Unsupported);
       EXPECT_NE(views.status().message().find(std::string(field).substr(1, 2)), std::string::npos)
@@ -173,11 +173,11 @@ TEST_F(CaptureViewsTest, LensDistortionIsRejected) {
   const std::string zero =
       write("zero.json",
             std::string(R"({"fl_x": 30, "k1": 0, "p1": 0, "frames": [{"file_path": "r_0.png", )") + kPose + "}]}");
-  EXPECT_TRUE(loadCaptureViews(zero).isOk());
+  EXPECT_TRUE(loadCaptureCameras(zero).isOk());
 }
 
-TEST_F(CaptureViewsTest, MissingFileIsAnIoError) {
-  Result<std::vector<CaptureView>> views = loadCaptureViews((folder_ / "absent.json").string());
+TEST_F(CaptureCamerasTest, MissingFileIsAnIoError) {
+  Result<std::vector<CaptureCamera>> views = loadCaptureCameras((folder_ / "absent.json").string());
   ASSERT_FALSE(views.isOk());
   EXPECT_EQ(views.status().code(), StatusCode::IoError);
 }

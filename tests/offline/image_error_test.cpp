@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "app/image_error.h"
+#include "offline/capture/image_error.h"
 
-namespace lfm::app {
+namespace lfm {
 namespace {
 
 Rgba8Image image(uint32_t width, uint32_t height, std::vector<uint8_t> pixels) { return {width, height, pixels}; }
@@ -67,5 +67,32 @@ TEST(ImageError, SizeMismatchIsAnError) {
   EXPECT_NE(sums.status().message().find("1x2"), std::string::npos) << sums.status().message();
 }
 
+TEST(ImageError, LinearImagesAreComparedAsTheirSrgb8Encoding) {
+  // The converter's renders are linear floats: they are compared as a viewer shows them, so
+  // values the 8-bit encoding cannot tell apart are no error, and the units are 8-bit steps.
+  Image reference, rendered;
+  reference.width = rendered.width = 2;
+  reference.height = rendered.height = 1;
+  reference.rgba = {1, 1, 1, 1, 0.5f, 0.5f, 0.5f, 0};  // pixel 1 is background
+  rendered.rgba = {1, 1, 1, 1, 0, 0, 0, 0};
+  Result<ImageErrorSums> sums = foregroundError(rendered, reference);
+  ASSERT_TRUE(sums.isOk());
+  EXPECT_EQ(sums.value().foreground_pixels, 1u);
+  EXPECT_TRUE(std::isinf(psnrDb(sums.value())));
+  rendered.rgba[0] = 1.0001f;  // clamped: still white
+  rendered.rgba[1] = 0.9999f;  // sRGB 254.99: rounds to 255
+  EXPECT_TRUE(std::isinf(psnrDb(foregroundError(rendered, reference).value())));
+  rendered.rgba[0] = rendered.rgba[1] = rendered.rgba[2] = 0;  // foreground left black
+  sums = foregroundError(rendered, reference);
+  EXPECT_NEAR(psnrDb(sums.value()), 0.0, 1e-9);  // MSE 255² in 8-bit units
+  EXPECT_NEAR(averagePixelError(sums.value()), 255.0, 1e-9);
+  // Mid grey: linear 0.2140 is sRGB 128/255 (0.50196), one step off a reference at 127.
+  rendered.rgba[0] = rendered.rgba[1] = rendered.rgba[2] = srgbToLinear(128 / 255.0f);
+  reference.rgba[0] = reference.rgba[1] = reference.rgba[2] = srgbToLinear(127 / 255.0f);
+  sums = foregroundError(rendered, reference);
+  EXPECT_DOUBLE_EQ(averagePixelError(sums.value()), 1.0);
+  EXPECT_NEAR(psnrDb(sums.value()), 10 * std::log10(65025.0), 1e-9);
+}
+
 }  // namespace
-}  // namespace lfm::app
+}  // namespace lfm
