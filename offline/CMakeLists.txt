@@ -8,6 +8,7 @@
 #   fit      → capture                 visibility, resampling, view interpolation, factorisation
 #   capture  → lfmformat               meshes, cameras, images; also linked by app/ (lfmview)
 add_subdirectory(capture)
+add_subdirectory(raytrace)
 add_subdirectory(fit)
 add_subdirectory(decode)
 add_subdirectory(compress)

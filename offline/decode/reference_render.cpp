@@ -1,7 +1,5 @@
 #include "offline/decode/reference_render.h"
 
-#include <embree3/rtcore.h>
-
 #include <algorithm>
 #include <array>
 #include <atomic>
@@ -11,67 +9,11 @@
 #include <thread>
 #include <vector>
 
+#include "offline/raytrace/triangle_scene.h"
+
 namespace lfm {
 
 namespace {
-
-// Collects the first Embree error; Embree reports through a callback, not return values.
-struct EmbreeErrors {
-  std::mutex mutex;
-  std::string first;
-};
-
-void recordEmbreeError(void* user, RTCError code, const char* message) {
-  auto* errors = static_cast<EmbreeErrors*>(user);
-  std::lock_guard<std::mutex> lock(errors->mutex);
-  if (errors->first.empty())
-    errors->first = "Embree error " + std::to_string(int(code)) + ": " + (message ? message : "");
-}
-
-// Device and scene, released in reverse order of creation.
-struct EmbreeScene {
-  RTCDevice device = nullptr;
-  RTCScene scene = nullptr;
-  EmbreeErrors errors;
-
-  EmbreeScene() = default;
-  EmbreeScene(const EmbreeScene&) = delete;
-  EmbreeScene& operator=(const EmbreeScene&) = delete;
-  ~EmbreeScene() {
-    if (scene) rtcReleaseScene(scene);
-    if (device) rtcReleaseDevice(device);
-  }
-
-  Status status(const char* step) {
-    std::lock_guard<std::mutex> lock(errors.mutex);
-    if (errors.first.empty()) return Status::ok();
-    return {StatusCode::Internal, std::string("renderReferenceView: ") + step + ": " + errors.first};
-  }
-};
-
-Status buildScene(const Geometry& geometry, EmbreeScene* out) {
-  out->device = rtcNewDevice("verbose=0");
-  if (!out->device) return {StatusCode::Internal, "renderReferenceView: rtcNewDevice failed"};
-  rtcSetDeviceErrorFunction(out->device, recordEmbreeError, &out->errors);
-  RTCGeometry mesh = rtcNewGeometry(out->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(mesh, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                               3 * sizeof(float), geometry.vertexCount()));
-  auto* indices = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(mesh, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                                 3 * sizeof(uint32_t), geometry.triangleCount()));
-  if (vertices && indices) {
-    std::copy(geometry.positions.begin(), geometry.positions.end(), vertices);
-    std::copy(geometry.indices.begin(), geometry.indices.end(), indices);
-  }
-  rtcCommitGeometry(mesh);
-  out->scene = rtcNewScene(out->device);
-  // Robust traversal: pixel centres that fall exactly on a shared edge must not slip through.
-  rtcSetSceneFlags(out->scene, RTC_SCENE_FLAG_ROBUST);
-  rtcSetSceneBuildQuality(out->scene, RTC_BUILD_QUALITY_HIGH);
-  rtcAttachGeometry(out->scene, mesh);  // geomID 0
-  rtcReleaseGeometry(mesh);
-  rtcCommitScene(out->scene);
-  return out->status("building the scene");
-}
 
 void renderRow(const ReferenceDecoder& decoder, const Camera& camera, uint32_t term_count, RTCScene scene,
                uint32_t row, Image* image) {
@@ -105,9 +47,12 @@ Result<Image> renderReferenceView(const ReferenceDecoder& decoder, const Camera&
   // The camera is the caller's argument, not file contents, so its faults are InvalidArgument.
   const Status intrinsics = checkIntrinsics(camera.intrinsics, "renderReferenceView: camera");
   if (!intrinsics.isOk()) return invalidArgument(intrinsics.message());
-  EmbreeScene embree;
-  LFM_RETURN_IF_ERROR(buildScene(decoder.geometry(), &embree));
-
+  TriangleSceneOptions options;
+  options.robust = true;  // pixel centres that fall exactly on a shared edge must not slip through
+  options.build_quality = RTC_BUILD_QUALITY_HIGH;
+  LFM_ASSIGN_OR_RETURN(std::unique_ptr<TriangleScene> embree,
+                       TriangleScene::create(decoder.geometry().positions, decoder.geometry().indices,
+                                             "renderReferenceView", options));
   Image image;
   image.width = camera.intrinsics.width;
   image.height = camera.intrinsics.height;
@@ -117,14 +62,14 @@ Result<Image> renderReferenceView(const ReferenceDecoder& decoder, const Camera&
   std::atomic<uint32_t> next_row{0};
   auto work = [&] {
     for (uint32_t row = next_row++; row < image.height; row = next_row++)
-      renderRow(decoder, camera, term_count, embree.scene, row, &image);
+      renderRow(decoder, camera, term_count, embree->scene(), row, &image);
   };
   const uint32_t thread_count = std::clamp(std::thread::hardware_concurrency(), 1u, std::max(image.height, 1u));
   std::vector<std::thread> threads;
   for (uint32_t i = 1; i < thread_count; ++i) threads.emplace_back(work);
   work();
   for (std::thread& t : threads) t.join();
-  LFM_RETURN_IF_ERROR(embree.status("tracing"));
+  LFM_RETURN_IF_ERROR(embree->status("tracing"));
   return image;
 }
 

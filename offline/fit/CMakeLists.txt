@@ -12,4 +12,4 @@ add_library(lfm_fit STATIC
   visibility.cpp
 )
 target_include_directories(lfm_fit PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(lfm_fit PUBLIC lfm_capture Eigen3::Eigen lfm_warnings PRIVATE CGAL::CGAL embree)
+target_link_libraries(lfm_fit PUBLIC lfm_capture Eigen3::Eigen lfm_warnings PRIVATE lfm_raytrace CGAL::CGAL)

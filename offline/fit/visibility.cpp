@@ -1,7 +1,5 @@
 #include "offline/fit/visibility.h"
 
-#include <embree3/rtcore.h>
-
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -9,6 +7,7 @@
 #include <string>
 
 #include "offline/capture/parallel_for.h"
+#include "offline/raytrace/triangle_scene.h"
 
 namespace lfm {
 namespace {
@@ -21,40 +20,6 @@ constexpr float kRayShortening = 1e-4f;
 // of testing every node.
 constexpr int kOcclusionGrid = 4;
 constexpr float kPullToCentroid = 0.01f;
-
-struct EmbreeScene {
-  RTCDevice device = nullptr;
-  RTCScene scene = nullptr;
-  ~EmbreeScene() {
-    if (scene) rtcReleaseScene(scene);
-    if (device) rtcReleaseDevice(device);
-  }
-};
-
-Status buildScene(const Geometry& geometry, EmbreeScene* out) {
-  out->device = rtcNewDevice("verbose=0");
-  if (!out->device) return {StatusCode::Internal, "visibility: rtcNewDevice failed"};
-  RTCGeometry mesh = rtcNewGeometry(out->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(mesh, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                               3 * sizeof(float), geometry.vertexCount()));
-  auto* indices = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(mesh, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                                 3 * sizeof(uint32_t), geometry.triangleCount()));
-  if (!vertices || !indices) {
-    rtcReleaseGeometry(mesh);
-    return {StatusCode::Internal, "visibility: Embree could not allocate the mesh buffers"};
-  }
-  std::copy(geometry.positions.begin(), geometry.positions.end(), vertices);
-  std::copy(geometry.indices.begin(), geometry.indices.end(), indices);
-  rtcCommitGeometry(mesh);
-  out->scene = rtcNewScene(out->device);
-  rtcAttachGeometry(out->scene, mesh);
-  rtcReleaseGeometry(mesh);
-  rtcCommitScene(out->scene);
-  if (rtcGetDeviceError(out->device) != RTC_ERROR_NONE) {
-    return {StatusCode::Internal, "visibility: Embree failed to build the scene"};
-  }
-  return Status::ok();
-}
 
 bool occluded(RTCScene scene, const std::array<double, 3>& from, const std::array<double, 3>& to) {
   RTCIntersectContext context;
@@ -142,14 +107,14 @@ Result<TriangleVisibility> computeTriangleVisibility(const ConversionMesh& mesh,
   if (options.surface_resolution < 2) {
     return Status{StatusCode::InvalidArgument, "visibility: surface resolution must be at least 2"};
   }
-  EmbreeScene embree;
-  LFM_RETURN_IF_ERROR(buildScene(mesh.geometry, &embree));
+  LFM_ASSIGN_OR_RETURN(std::unique_ptr<TriangleScene> embree,
+                       TriangleScene::create(mesh.geometry.positions, mesh.geometry.indices, "visibility"));
   TriangleVisibility visibility(uint32_t(views.size()), mesh.triangleCount());
   std::atomic<size_t> done{0};
   std::mutex progress_mutex;
   parallelFor(views.size(), options.threads, [&](size_t view) {
     for (uint32_t t = 0; t < mesh.triangleCount(); ++t) {
-      if (triangleSeenWhole(embree.scene, mesh, views[view], t, options.surface_resolution)) {
+      if (triangleSeenWhole(embree->scene(), mesh, views[view], t, options.surface_resolution)) {
         visibility.set(uint32_t(view), t);  // each view owns its own words of the bit set
       }
     }

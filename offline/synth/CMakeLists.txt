@@ -9,4 +9,4 @@ add_library(lfm_synth STATIC
   synth_scenes.cpp
 )
 target_include_directories(lfm_synth PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(lfm_synth PUBLIC lfm_capture lfm_warnings PRIVATE embree Threads::Threads)
+target_link_libraries(lfm_synth PUBLIC lfm_capture lfm_warnings PRIVATE lfm_raytrace Threads::Threads)

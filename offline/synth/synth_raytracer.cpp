@@ -1,7 +1,5 @@
 #include "offline/synth/synth_raytracer.h"
 
-#include <embree3/rtcore.h>
-
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -10,6 +8,7 @@
 #include <thread>
 
 #include "offline/capture/splitmix64.h"
+#include "offline/raytrace/triangle_scene.h"
 
 namespace lfm {
 
@@ -83,17 +82,10 @@ struct ThreadCounters {
 }  // namespace
 
 struct RayTracer::Impl {
-  RTCDevice device = nullptr;
-  RTCScene scene = nullptr;
+  std::unique_ptr<TriangleScene> embree;
+  RTCScene scene = nullptr;  // embree's, cached for the hot paths
   SynthScene data;
   std::vector<glm::vec3> tangents;  // per vertex, always filled
-  std::mutex error_mutex;
-  std::string embree_error;
-
-  ~Impl() {
-    if (scene) rtcReleaseScene(scene);
-    if (device) rtcReleaseDevice(device);
-  }
 
   bool occluded(const glm::vec3& origin, const glm::vec3& direction, float t_far) const;
   float closestHit(const glm::vec3& origin, const glm::vec3& direction, RTCHit* hit) const;
@@ -106,20 +98,6 @@ struct RayTracer::Impl {
 
 namespace {
 
-void recordEmbreeError(void* user, RTCError code, const char* message) {
-  auto* impl = static_cast<RayTracer::Impl*>(user);
-  std::lock_guard<std::mutex> lock(impl->error_mutex);
-  if (impl->embree_error.empty()) {
-    impl->embree_error = "Embree error " + std::to_string(int(code)) + ": " + (message ? message : "");
-  }
-}
-
-Status embreeStatus(RayTracer::Impl* impl, const char* step) {
-  std::lock_guard<std::mutex> lock(impl->error_mutex);
-  if (impl->embree_error.empty()) return Status::ok();
-  return {StatusCode::Internal, std::string("synth ray tracer: ") + step + ": " + impl->embree_error};
-}
-
 void fillTangents(RayTracer::Impl* impl) {
   const SynthScene& s = impl->data;
   uint32_t n = s.mesh.vertexCount();
@@ -131,26 +109,12 @@ void fillTangents(RayTracer::Impl* impl) {
 }
 
 Status buildEmbreeScene(RayTracer::Impl* impl) {
-  impl->device = rtcNewDevice("verbose=0");
-  if (!impl->device) return {StatusCode::Internal, "synth ray tracer: rtcNewDevice failed"};
-  rtcSetDeviceErrorFunction(impl->device, recordEmbreeError, impl);
   const TriangleMesh& mesh = impl->data.mesh;
-  RTCGeometry geometry = rtcNewGeometry(impl->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                               3 * sizeof(float), mesh.vertexCount()));
-  auto* indices = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                                 3 * sizeof(uint32_t), mesh.triangleCount()));
-  if (vertices && indices) {
-    std::copy(mesh.positions.begin(), mesh.positions.end(), vertices);
-    std::copy(mesh.indices.begin(), mesh.indices.end(), indices);
-  }
-  rtcCommitGeometry(geometry);
-  impl->scene = rtcNewScene(impl->device);
-  rtcSetSceneBuildQuality(impl->scene, RTC_BUILD_QUALITY_HIGH);
-  rtcAttachGeometry(impl->scene, geometry);
-  rtcReleaseGeometry(geometry);
-  rtcCommitScene(impl->scene);
-  return embreeStatus(impl, "building the scene");
+  TriangleSceneOptions options;
+  options.build_quality = RTC_BUILD_QUALITY_HIGH;
+  LFM_ASSIGN_OR_RETURN(impl->embree, TriangleScene::create(mesh.positions, mesh.indices, "synth ray tracer", options));
+  impl->scene = impl->embree->scene();
+  return Status::ok();
 }
 
 }  // namespace
@@ -415,7 +379,7 @@ Result<Image> RayTracer::render(const Camera& camera, const RenderOptions& optio
   for (uint32_t i = 1; i < threads; ++i) pool.emplace_back(worker, i);
   worker(0);
   for (std::thread& t : pool) t.join();
-  LFM_RETURN_IF_ERROR(embreeStatus(impl_.get(), "tracing rays"));
+  LFM_RETURN_IF_ERROR(impl_->embree->status("tracing rays"));
   if (stats) {
     *stats = {};
     for (const ThreadCounters& c : counters) {
