@@ -51,7 +51,8 @@ lfm_add_test_suite(offline_tests
     offline/synth_dataset_test.cpp
     offline/synth_materials_test.cpp
     offline/synth_raytracer_test.cpp
-  LIBS lfm_capture lfm_synth nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO
+    offline/triangle_scene_test.cpp
+  LIBS lfm_capture lfm_raytrace lfm_synth nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO
   LABELS cpu)
 target_compile_definitions(offline_tests PRIVATE
   LFMINFO_PATH="$<TARGET_FILE:lfminfo>" LFMSAMPLE_PATH="$<TARGET_FILE:lfmsample>"
