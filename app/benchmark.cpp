@@ -17,9 +17,6 @@
 namespace lfm::app {
 namespace {
 
-using renderer::RenderErrorCode;
-using renderer::RenderStatus;
-
 constexpr uint32_t kMaxSide = 16384;     // the renderer's targets; larger is a typo
 constexpr uint32_t kCoverageFrames = 4;  // read back to count the pixels each layer shades (see below)
 
@@ -112,14 +109,14 @@ struct FrameTimes {
 };
 
 // `warmup` discarded frames, then `frames` timed ones, along the orbit.
-renderer::RenderResult<FrameTimes> timeFrames(renderer::Renderer& renderer, const BenchOrbit& orbit,
-                                              const BenchmarkOptions& options, renderer::FrameSettings settings) {
+Result<FrameTimes> timeFrames(renderer::Renderer& renderer, const BenchOrbit& orbit, const BenchmarkOptions& options,
+                              renderer::FrameSettings settings) {
   settings.readback = false;  // the copy back is not part of drawing a frame
   FrameTimes times;
   bool gpu = true;
   for (uint32_t i = 0; i < options.warmup + options.frames; ++i) {
     const renderer::ViewCamera camera = orbitCamera(orbit, options.width, options.height, i % kOrbitStops);
-    LFM_RENDER_ASSIGN_OR_RETURN(renderer::FrameImages frame, renderer.render(camera, settings));
+    LFM_ASSIGN_OR_RETURN(renderer::FrameImages frame, renderer.render(camera, settings));
     if (i < options.warmup) continue;
     times.wall_ms.push_back(1000 * frame.seconds);
     gpu = gpu && frame.gpu_seconds >= 0;
@@ -149,10 +146,10 @@ LfmFile withUnitTermMaps(const LfmFile& file) {
   return copy;
 }
 
-renderer::RenderResult<LayerPixels> countLayerPixels(renderer::Renderer& renderer, const LfmFile& file,
-                                                     const BenchOrbit& orbit, const BenchmarkOptions& options) {
+Result<LayerPixels> countLayerPixels(renderer::Renderer& renderer, const LfmFile& file, const BenchOrbit& orbit,
+                                     const BenchmarkOptions& options) {
   renderer.setBc1Upload(renderer::Bc1Upload::DecodeToRgba8);  // every device can; the maps' values do not matter
-  LFM_RENDER_RETURN_IF_ERROR(renderer.loadScene(withUnitTermMaps(file)));
+  LFM_RETURN_IF_ERROR(renderer.loadScene(withUnitTermMaps(file)));
   const uint32_t term_count = renderer.sceneTermCount();
   const uint32_t used = std::min(options.frames, kOrbitStops);
   const uint32_t stops = std::min(kCoverageFrames, used);
@@ -164,7 +161,7 @@ renderer::RenderResult<LayerPixels> countLayerPixels(renderer::Renderer& rendere
     for (uint32_t k = 0; k <= term_count; ++k) {
       renderer::FrameSettings settings;
       settings.term_count = k;
-      LFM_RENDER_ASSIGN_OR_RETURN(renderer::FrameImages frame, renderer.render(camera, settings));
+      LFM_ASSIGN_OR_RETURN(renderer::FrameImages frame, renderer.render(camera, settings));
       const size_t pixel_count = size_t(frame.width) * frame.height;
       for (size_t p = 0; p < pixel_count; ++p) {
         // A corner adds 1 to each channel; half of that tells drawn from not drawn.
@@ -179,15 +176,15 @@ renderer::RenderResult<LayerPixels> countLayerPixels(renderer::Renderer& rendere
 }
 
 // Renders every reference view at its own intrinsics and pools the foreground error.
-renderer::RenderResult<ImageErrorSums> referenceError(renderer::Renderer& renderer, const References& references,
-                                                      renderer::FrameSettings settings) {
+Result<ImageErrorSums> referenceError(renderer::Renderer& renderer, const References& references,
+                                      renderer::FrameSettings settings) {
   settings.readback = true;
   ImageErrorSums pooled;
   for (size_t i = 0; i < references.views.size(); ++i) {
-    LFM_RENDER_ASSIGN_OR_RETURN(renderer::FrameImages frame, renderer.render(references.views[i].camera, settings));
+    LFM_ASSIGN_OR_RETURN(renderer::FrameImages frame, renderer.render(references.views[i].camera, settings));
     const Rgba8Image render{frame.width, frame.height, std::move(frame.output)};
     Result<ImageErrorSums> sums = foregroundError(render, references.images[i]);
-    if (!sums.isOk()) return RenderStatus(RenderErrorCode::Internal, sums.status().message());
+    if (!sums.isOk()) return Status(StatusCode::Internal, sums.status().message());
     pooled += sums.value();
   }
   return pooled;
@@ -200,13 +197,12 @@ struct RowPlan {
   const FormatChoice* format = nullptr;
 };
 
-renderer::RenderResult<BenchmarkRow> measureRow(renderer::Renderer& renderer, const BenchOrbit& orbit,
-                                                const BenchmarkOptions& options, const References* references,
-                                                const LayerPixels& layers, const RowPlan& plan) {
+Result<BenchmarkRow> measureRow(renderer::Renderer& renderer, const BenchOrbit& orbit, const BenchmarkOptions& options,
+                                const References* references, const LayerPixels& layers, const RowPlan& plan) {
   renderer::FrameSettings settings;
   settings.mode = plan.mode;
   settings.term_count = plan.terms;
-  LFM_RENDER_ASSIGN_OR_RETURN(FrameTimes times, timeFrames(renderer, orbit, options, settings));
+  LFM_ASSIGN_OR_RETURN(FrameTimes times, timeFrames(renderer, orbit, options, settings));
   BenchmarkRow row;
   row.terms = plan.terms;
   row.mode = plan.mode_name;
@@ -223,16 +219,24 @@ renderer::RenderResult<BenchmarkRow> measureRow(renderer::Renderer& renderer, co
   row.layer_pixels = plan.terms < layers.pixels.size() ? layers.pixels[plan.terms] : 0;
   row.mpixel_terms_per_s = row.covered_pixels * plan.terms / (row.frame_ms_median / 1000) / 1e6;
   if (references) {
-    LFM_RENDER_ASSIGN_OR_RETURN(ImageErrorSums sums, referenceError(renderer, *references, settings));
+    LFM_ASSIGN_OR_RETURN(ImageErrorSums sums, referenceError(renderer, *references, settings));
     row.psnr_db = psnrDb(sums);
     row.ape = averagePixelError(sums);
   }
   return row;
 }
 
-// A mode the device or file cannot render is skipped with a note; other failures are errors.
-bool isSkippable(const RenderStatus& status) {
-  return status.code() == RenderErrorCode::MissingFeature || status.code() == RenderErrorCode::InvalidInput;
+// A mode the device or file cannot render is skipped with a note (a missing feature, a file with
+// more atlases than the fused mode binds, a size beyond the device's limits); GPU failures are
+// errors.
+bool isSkippable(const Status& status) {
+  switch (status.code()) {
+    case StatusCode::MissingFeature:
+    case StatusCode::Unsupported:
+    case StatusCode::InvalidArgument:
+    case StatusCode::InvalidData: return true;
+    default: return false;
+  }
 }
 
 struct Progress {
@@ -248,9 +252,9 @@ struct Progress {
 };
 
 // Every row of one uploaded format: each mode, 0 … K terms.
-RenderStatus measureFormat(renderer::Renderer& renderer, const BenchOrbit& orbit, const BenchmarkOptions& options,
-                           const References* references, const LayerPixels& layers, const FormatChoice& format,
-                           Progress* progress, BenchmarkReport* report) {
+Status measureFormat(renderer::Renderer& renderer, const BenchOrbit& orbit, const BenchmarkOptions& options,
+                     const References* references, const LayerPixels& layers, const FormatChoice& format,
+                     Progress* progress, BenchmarkReport* report) {
   for (const std::string& mode_name : options.modes) {
     RowPlan plan;
     plan.format = &format;
@@ -258,7 +262,7 @@ RenderStatus measureFormat(renderer::Renderer& renderer, const BenchOrbit& orbit
     plan.mode_name = mode_name == "fused" ? "fused" : "multipass";
     for (uint32_t terms = 0; terms <= renderer.sceneTermCount(); ++terms) {
       plan.terms = terms;
-      renderer::RenderResult<BenchmarkRow> row = measureRow(renderer, orbit, options, references, layers, plan);
+      Result<BenchmarkRow> row = measureRow(renderer, orbit, options, references, layers, plan);
       if (!row.isOk() && terms == 0 && isSkippable(row.status())) {
         report->notes.push_back(format.name + " " + mode_name + " skipped: " + row.status().toString());
         progress->total -= renderer.sceneTermCount() + 1;
@@ -269,45 +273,43 @@ RenderStatus measureFormat(renderer::Renderer& renderer, const BenchOrbit& orbit
       report->rows.push_back(std::move(row).value());
     }
   }
-  return RenderStatus::ok();
+  return Status::ok();
 }
 
-renderer::RenderResult<double> measureBaseline(renderer::Renderer& renderer, const BenchOrbit& orbit,
-                                               const BenchmarkOptions& options) {
+Result<double> measureBaseline(renderer::Renderer& renderer, const BenchOrbit& orbit, const BenchmarkOptions& options) {
   renderer::FrameSettings settings;
   settings.draw_scene = false;
-  LFM_RENDER_ASSIGN_OR_RETURN(FrameTimes times, timeFrames(renderer, orbit, options, settings));
+  LFM_ASSIGN_OR_RETURN(FrameTimes times, timeFrames(renderer, orbit, options, settings));
   return percentile(times.wall_ms, 0.5);
 }
 
-RenderStatus measureAll(renderer::Renderer& renderer, const LfmFile& file, const BenchmarkOptions& options,
-                        const References* references, BenchmarkReport* report) {
+Status measureAll(renderer::Renderer& renderer, const LfmFile& file, const BenchmarkOptions& options,
+                  const References* references, BenchmarkReport* report) {
   const std::vector<FormatChoice> formats = formatChoices(file, options, &report->notes);
   Progress progress{options.common.quiet, 0, formats.size() * options.modes.size() * (file.terms.size() + 1)};
   const BenchOrbit orbit = frameOrbit(file, options.width, options.height);
   report->orbit_distance = orbit.distance;
   report->orbit_coverage = orbit.coverage;
   report->orbit_sphere_fraction = orbit.sphere_fraction;
-  LFM_RENDER_ASSIGN_OR_RETURN(const LayerPixels layers, countLayerPixels(renderer, file, orbit, options));
+  LFM_ASSIGN_OR_RETURN(const LayerPixels layers, countLayerPixels(renderer, file, orbit, options));
   bool baseline_done = false;
   for (const FormatChoice& format : formats) {
     renderer.setBc1Upload(format.upload);
-    const RenderStatus loaded = renderer.loadScene(file);
-    if (!loaded.isOk() && format.upload == renderer::Bc1Upload::Native &&
-        loaded.code() == RenderErrorCode::MissingFeature) {
+    const Status loaded = renderer.loadScene(file);
+    if (!loaded.isOk() && format.upload == renderer::Bc1Upload::Native && loaded.code() == StatusCode::MissingFeature) {
       report->notes.push_back("bc1 skipped: the device cannot sample BC1 (" + loaded.message() + ")");
       progress.total -= options.modes.size() * (file.terms.size() + 1);
       continue;
     }
-    LFM_RENDER_RETURN_IF_ERROR(loaded);
+    LFM_RETURN_IF_ERROR(loaded);
     if (!baseline_done) {
-      LFM_RENDER_ASSIGN_OR_RETURN(report->baseline_ms, measureBaseline(renderer, orbit, options));
+      LFM_ASSIGN_OR_RETURN(report->baseline_ms, measureBaseline(renderer, orbit, options));
       baseline_done = true;
       if (!options.common.quiet) std::fprintf(stderr, "lfmview: baseline %.3f ms median\n", report->baseline_ms);
     }
-    LFM_RENDER_RETURN_IF_ERROR(measureFormat(renderer, orbit, options, references, layers, format, &progress, report));
+    LFM_RETURN_IF_ERROR(measureFormat(renderer, orbit, options, references, layers, format, &progress, report));
   }
-  return RenderStatus::ok();
+  return Status::ok();
 }
 
 Status writeOutputs(const BenchmarkOptions& options, const BenchmarkReport& report) {
@@ -411,16 +413,15 @@ int runBenchmark(const BenchmarkOptions& options) {
         report.reference_foreground_pixels += isForeground(image.pixels[p]);
     }
   }
-  renderer::RenderResult<RenderSession> session = createRenderSession(options.common);
+  Result<RenderSession> session = createRenderSession(options.common);
   if (!session.isOk()) return reportFailure(session.status());
   renderer::Renderer& renderer = *session.value().renderer;
   describeDevice(renderer.device(), &report);
-  const RenderStatus measured =
-      measureAll(renderer, file.value(), options, references ? &*references : nullptr, &report);
+  const Status measured = measureAll(renderer, file.value(), options, references ? &*references : nullptr, &report);
   if (!measured.isOk()) return finishRenderSession(&session.value(), reportFailure(measured));
   if (report.rows.empty()) {
     for (const std::string& note : report.notes) std::fprintf(stderr, "lfmview: %s\n", note.c_str());
-    const RenderStatus nothing(RenderErrorCode::MissingFeature, "no requested mode/format can be rendered");
+    const Status nothing(StatusCode::MissingFeature, "no requested mode/format can be rendered");
     return finishRenderSession(&session.value(), reportFailure(nothing));
   }
   computeLayerCosts(&report);

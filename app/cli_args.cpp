@@ -81,13 +81,13 @@ std::string commonOptionsUsage() {
          "  --quiet               no progress on stderr\n";
 }
 
-renderer::RenderResult<RenderSession> createRenderSession(const CommonOptions& options) {
+Result<RenderSession> createRenderSession(const CommonOptions& options) {
   RenderSession session;
   renderer::RendererOptions renderer_options;
   renderer_options.instance.validation = options.validation;
   renderer_options.instance.messages = session.messages.get();
   renderer_options.device = options.device;
-  LFM_RENDER_ASSIGN_OR_RETURN(session.renderer, renderer::Renderer::create(renderer_options));
+  LFM_ASSIGN_OR_RETURN(session.renderer, renderer::Renderer::create(renderer_options));
   return session;
 }
 
@@ -107,11 +107,6 @@ int reportFailure(const Status& status) {
   return exitCodeFor(status);
 }
 
-int reportFailure(const renderer::RenderStatus& status) {
-  std::fprintf(stderr, "lfmview: %s\n", status.toString().c_str());
-  return renderer::exitCodeFor(status.code());
-}
-
 int listDevices(bool validation) {
   renderer::DebugMessages messages;
   renderer::InstanceOptions options;
@@ -124,7 +119,7 @@ int listDevices(bool validation) {
   renderer::destroyInstance(&instance.value());
   if (lines.empty()) {
     std::fprintf(stderr, "lfmview: no Vulkan device found\n");
-    return renderer::exitCodeFor(renderer::RenderErrorCode::NoDevice);
+    return kExitNoDevice;
   }
   for (const std::string& message : messages.take()) std::fprintf(stderr, "vulkan validation: %s\n", message.c_str());
   return kExitOk;

@@ -58,7 +58,7 @@ struct RenderSession {
   std::unique_ptr<renderer::Renderer> renderer;
 };
 
-renderer::RenderResult<RenderSession> createRenderSession(const CommonOptions& options);
+Result<RenderSession> createRenderSession(const CommonOptions& options);
 
 // Destroys the renderer; when validation is on and the layer reported anything, prints the
 // messages on stderr and turns `exit_code` 0 into kExitInternal. Returns the exit code to use.
@@ -66,7 +66,6 @@ int finishRenderSession(RenderSession* session, int exit_code);
 
 // Prints "lfmview: <message>" on stderr and returns the exit code for it.
 int reportFailure(const Status& status);
-int reportFailure(const renderer::RenderStatus& status);
 
 // `lfmview --list-devices [--validation]`: one line per Vulkan device on stdout.
 int listDevices(bool validation);

@@ -117,17 +117,17 @@ int runScreenshot(const ScreenshotOptions& options) {
   if (!file.isOk()) return reportFailure(file.status());
   Result<renderer::ViewCamera> camera = chooseCamera(options, file.value());
   if (!camera.isOk()) return reportFailure(camera.status());
-  renderer::RenderResult<RenderSession> session = createRenderSession(options.common);
+  Result<RenderSession> session = createRenderSession(options.common);
   if (!session.isOk()) return reportFailure(session.status());
   renderer::Renderer& renderer = *session.value().renderer;
   if (!options.format.empty())
     renderer.setBc1Upload(options.format == "bc1" ? renderer::Bc1Upload::Native : renderer::Bc1Upload::DecodeToRgba8);
-  const renderer::RenderStatus loaded = renderer.loadScene(file.value());
+  const Status loaded = renderer.loadScene(file.value());
   if (!loaded.isOk()) return finishRenderSession(&session.value(), reportFailure(loaded));
   renderer::FrameSettings settings;
   settings.mode = options.fused ? renderer::RenderMode::Fused : renderer::RenderMode::MultiPass;
   settings.term_count = options.terms;
-  renderer::RenderResult<renderer::FrameImages> frame = renderer.render(camera.value(), settings);
+  Result<renderer::FrameImages> frame = renderer.render(camera.value(), settings);
   if (!frame.isOk()) return finishRenderSession(&session.value(), reportFailure(frame.status()));
   const Rgba8Image image{frame.value().width, frame.value().height, std::move(frame.value().output)};
   const Status written = writePng(options.out, image);

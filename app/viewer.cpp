@@ -29,8 +29,8 @@ double nowSeconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-ViewerFailure fromRender(const renderer::RenderStatus& status, const std::string& context) {
-  return {renderer::exitCodeFor(status.code()), "lfmview: " + context + status.toString()};
+ViewerFailure fromRender(const Status& status, const std::string& context) {
+  return {exitCodeFor(status), "lfmview: " + context + status.toString()};
 }
 
 ViewerFailure fromStatus(const Status& status) { return {exitCodeFor(status), "lfmview: " + status.message()}; }
@@ -119,7 +119,7 @@ ViewerFailure Viewer::initialise(const ViewerOptions& options) {
   } else
     uploads_ = {hasBc1Atlases(file_) ? renderer::Bc1Upload::DecodeToRgba8 : renderer::Bc1Upload::Auto};
   renderer_->setBc1Upload(uploads_[0]);
-  const renderer::RenderStatus loaded = renderer_->loadScene(file_);
+  const Status loaded = renderer_->loadScene(file_);
   if (!loaded.isOk()) return fromRender(loaded, options.scene_path + ": ");
   resetView();
   installCallbacks();
@@ -235,7 +235,7 @@ void Viewer::cycleTextureUpload() {
   }
   upload_index_ = (upload_index_ + 1) % uploads_.size();
   renderer_->setBc1Upload(uploads_[upload_index_]);
-  const renderer::RenderStatus loaded = renderer_->loadScene(file_);
+  const Status loaded = renderer_->loadScene(file_);
   if (!loaded.isOk()) fail(loaded);
   note_.clear();
 }
@@ -280,7 +280,7 @@ std::vector<std::string> Viewer::overlayLines() const {
   return lines;
 }
 
-void Viewer::fail(const renderer::RenderStatus& status) { failure_ = fromRender(status, ""); }
+void Viewer::fail(const Status& status) { failure_ = fromRender(status, ""); }
 
 bool Viewer::ensureSwapchain() {
   int width = 0, height = 0;

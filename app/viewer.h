@@ -15,9 +15,6 @@
 
 namespace lfm::app {
 
-// The viewer's exit code beyond lfmformat/exit_codes.h (0 … 4) and the renderer's (10 … 14).
-inline constexpr int kExitNoDisplay = 20;  // no X display to open a window on
-
 struct ViewerOptions {
   std::string scene_path;
   std::string camera_path;  // transforms.json: start from frames[camera_frame]; empty: framed orbit
@@ -102,7 +99,7 @@ class Viewer {
   void leaveCapturedView();  // the first interaction turns the captured camera into an orbit
   void cycleTextureUpload();
   void saveScreenshot();
-  void fail(const renderer::RenderStatus& status);
+  void fail(const Status& status);
 
   static void onKeyEvent(GLFWwindow* window, int key, int scancode, int action, int mods);
   static void onMouseButton(GLFWwindow* window, int button, int action, int mods);

@@ -38,21 +38,21 @@ VkSurfaceFormatKHR chooseFormat(const renderer::Device& device, const std::vecto
   return {};
 }
 
-RenderStatus createSemaphore(const renderer::Device& device, VkSemaphore* semaphore) {
+Status createSemaphore(const renderer::Device& device, VkSemaphore* semaphore) {
   VkSemaphoreCreateInfo info{};
   info.sType = VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO;
   LFM_VK_RETURN_IF_ERROR(vkCreateSemaphore(device.device, &info, nullptr, semaphore));
-  return RenderStatus::ok();
+  return Status::ok();
 }
 
-RenderStatus createSwapchainObjects(const renderer::Device& device, VkSurfaceKHR surface, bool vsync,
-                                    VkSwapchainKHR old, Swapchain* out) {
+Status createSwapchainObjects(const renderer::Device& device, VkSurfaceKHR surface, bool vsync, VkSwapchainKHR old,
+                              Swapchain* out) {
   VkSurfaceCapabilitiesKHR caps;
   LFM_VK_RETURN_IF_ERROR(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(device.physical, surface, &caps));
   out->extent = chooseExtent(caps, out->framebuffer_width, out->framebuffer_height);
-  if (out->extent.width == 0 || out->extent.height == 0) return RenderStatus::ok();  // minimised
+  if (out->extent.width == 0 || out->extent.height == 0) return Status::ok();  // minimised
   if (!(caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_DST_BIT))
-    return {renderer::RenderErrorCode::MissingFeature,
+    return {StatusCode::MissingFeature,
             "the window's swapchain images cannot be transfer destinations, which the renderer copies into"};
   out->can_capture = caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
 
@@ -63,7 +63,7 @@ RenderStatus createSwapchainObjects(const renderer::Device& device, VkSurfaceKHR
   bool found = false;
   const VkSurfaceFormatKHR format = chooseFormat(device, formats, &found);
   if (!found)
-    return {renderer::RenderErrorCode::MissingFeature,
+    return {StatusCode::MissingFeature,
             "the window offers no B8G8R8A8_SRGB, R8G8B8A8_SRGB or R8G8B8A8_UNORM swapchain format the renderer can "
             "present"};
   out->format = format.format;
@@ -96,11 +96,11 @@ RenderStatus createSwapchainObjects(const renderer::Device& device, VkSurfaceKHR
   out->images.resize(count);
   LFM_VK_RETURN_IF_ERROR(vkGetSwapchainImagesKHR(device.device, out->swapchain, &count, out->images.data()));
   out->render_done.assign(count, VK_NULL_HANDLE);
-  for (VkSemaphore& semaphore : out->render_done) LFM_RENDER_RETURN_IF_ERROR(createSemaphore(device, &semaphore));
+  for (VkSemaphore& semaphore : out->render_done) LFM_RETURN_IF_ERROR(createSemaphore(device, &semaphore));
   return createSemaphore(device, &out->acquired);
 }
 
-RenderResult<SwapchainState> stateOf(VkResult result, const char* what) {
+Result<SwapchainState> stateOf(VkResult result, const char* what) {
   switch (result) {
     case VK_SUCCESS: return SwapchainState::Ok;
     case VK_SUBOPTIMAL_KHR: return SwapchainState::Suboptimal;
@@ -151,7 +151,7 @@ std::vector<std::string> requiredInstanceExtensions() {
   return out;
 }
 
-RenderResult<VkSurfaceKHR> createWindowSurface(VkInstance instance, GLFWwindow* window) {
+Result<VkSurfaceKHR> createWindowSurface(VkInstance instance, GLFWwindow* window) {
   VkSurfaceKHR surface = VK_NULL_HANDLE;
   const VkResult result = glfwCreateWindowSurface(instance, window, nullptr, &surface);
   if (result != VK_SUCCESS)
@@ -173,12 +173,11 @@ VkExtent2D chooseExtent(const VkSurfaceCapabilitiesKHR& caps, int framebuffer_wi
           std::clamp(uint32_t(framebuffer_height), caps.minImageExtent.height, caps.maxImageExtent.height)};
 }
 
-RenderResult<Swapchain> createSwapchain(const renderer::Device& device, VkSurfaceKHR surface, GLFWwindow* window,
-                                        bool vsync, Swapchain* old) {
+Result<Swapchain> createSwapchain(const renderer::Device& device, VkSurfaceKHR surface, GLFWwindow* window, bool vsync,
+                                  Swapchain* old) {
   Swapchain out;
   glfwGetFramebufferSize(window, &out.framebuffer_width, &out.framebuffer_height);
-  const RenderStatus status =
-      createSwapchainObjects(device, surface, vsync, old ? old->swapchain : VK_NULL_HANDLE, &out);
+  const Status status = createSwapchainObjects(device, surface, vsync, old ? old->swapchain : VK_NULL_HANDLE, &out);
   if (old) destroySwapchain(device, old);  // retired either way
   if (!status.isOk()) {
     destroySwapchain(device, &out);
@@ -195,18 +194,17 @@ void destroySwapchain(const renderer::Device& device, Swapchain* swapchain) {
   *swapchain = Swapchain{};
 }
 
-RenderResult<SwapchainState> acquireImage(const renderer::Device& device, const Swapchain& swapchain,
-                                          uint64_t timeout_ns, uint32_t* image_index) {
+Result<SwapchainState> acquireImage(const renderer::Device& device, const Swapchain& swapchain, uint64_t timeout_ns,
+                                    uint32_t* image_index) {
   const VkResult result = vkAcquireNextImageKHR(device.device, swapchain.swapchain, timeout_ns, swapchain.acquired,
                                                 VK_NULL_HANDLE, image_index);
   if (result == VK_TIMEOUT || result == VK_NOT_READY)
-    return RenderStatus(renderer::RenderErrorCode::Timeout,
-                        "no swapchain image became available within " + std::to_string(timeout_ns / 1000000) + " ms");
+    return Status(StatusCode::Timeout,
+                  "no swapchain image became available within " + std::to_string(timeout_ns / 1000000) + " ms");
   return stateOf(result, "vkAcquireNextImageKHR");
 }
 
-RenderResult<SwapchainState> presentImage(const renderer::Device& device, const Swapchain& swapchain,
-                                          uint32_t image_index) {
+Result<SwapchainState> presentImage(const renderer::Device& device, const Swapchain& swapchain, uint32_t image_index) {
   VkPresentInfoKHR info{};
   info.sType = VK_STRUCTURE_TYPE_PRESENT_INFO_KHR;
   info.waitSemaphoreCount = 1;

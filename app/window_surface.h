@@ -11,14 +11,11 @@
 
 #include "lfmformat/status.h"
 #include "renderer/device.h"
-#include "renderer/render_status.h"
+#include "renderer/vk_status.h"
 
 struct GLFWwindow;
 
 namespace lfm::app {
-
-using renderer::RenderResult;
-using renderer::RenderStatus;
 
 // glfwInit with an error message a user can act on; "no display" when X11 cannot be opened.
 // Pair with terminateGlfw. Errors: Unsupported (no display, or GLFW without Vulkan support).
@@ -31,7 +28,7 @@ bool glfwFailedForDisplay();
 Result<GLFWwindow*> openWindow(uint32_t width, uint32_t height, const std::string& title);
 // What the instance needs for a surface (glfwGetRequiredInstanceExtensions).
 std::vector<std::string> requiredInstanceExtensions();
-RenderResult<VkSurfaceKHR> createWindowSurface(VkInstance instance, GLFWwindow* window);
+Result<VkSurfaceKHR> createWindowSurface(VkInstance instance, GLFWwindow* window);
 
 struct Swapchain {
   VkSwapchainKHR swapchain = VK_NULL_HANDLE;  // null while the window is minimised (0 × 0)
@@ -55,8 +52,8 @@ VkExtent2D chooseExtent(const VkSurfaceCapabilitiesKHR& caps, int framebuffer_wi
 // destroyed; the device must be idle). A minimised window gives a Swapchain without handle.
 // Errors: MissingFeature (no sRGB 8-bit format the renderer can present, no TRANSFER_DST usage),
 // Vulkan failures.
-RenderResult<Swapchain> createSwapchain(const renderer::Device& device, VkSurfaceKHR surface, GLFWwindow* window,
-                                        bool vsync, Swapchain* old);
+Result<Swapchain> createSwapchain(const renderer::Device& device, VkSurfaceKHR surface, GLFWwindow* window, bool vsync,
+                                  Swapchain* old);
 void destroySwapchain(const renderer::Device& device, Swapchain* swapchain);
 
 enum class SwapchainState {
@@ -67,10 +64,9 @@ enum class SwapchainState {
 
 // Acquires the next image (signalling swapchain.acquired), waiting at most timeout_ns.
 // Errors: Timeout, DeviceLost, Vulkan failures (the state is then meaningless).
-RenderResult<SwapchainState> acquireImage(const renderer::Device& device, const Swapchain& swapchain,
-                                          uint64_t timeout_ns, uint32_t* image_index);
+Result<SwapchainState> acquireImage(const renderer::Device& device, const Swapchain& swapchain, uint64_t timeout_ns,
+                                    uint32_t* image_index);
 // Presents `image_index` once render_done[image_index] is signalled.
-RenderResult<SwapchainState> presentImage(const renderer::Device& device, const Swapchain& swapchain,
-                                          uint32_t image_index);
+Result<SwapchainState> presentImage(const renderer::Device& device, const Swapchain& swapchain, uint32_t image_index);
 
 }  // namespace lfm::app

@@ -3,6 +3,7 @@ add_library(lfmformat STATIC
   atomic_file.cpp
   bc1_decode.cpp
   byte_cursor.cpp
+  check.cpp
   crc32.cpp
   chunk_codecs.cpp
   geometry_codec.cpp

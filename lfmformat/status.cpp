@@ -10,6 +10,11 @@ const char* statusCodeName(StatusCode code) {
     case StatusCode::Unsupported: return "Unsupported";
     case StatusCode::IoError: return "IoError";
     case StatusCode::Internal: return "Internal";
+    case StatusCode::NoDevice: return "NoDevice";
+    case StatusCode::MissingFeature: return "MissingFeature";
+    case StatusCode::OutOfMemory: return "OutOfMemory";
+    case StatusCode::DeviceLost: return "DeviceLost";
+    case StatusCode::Timeout: return "Timeout";
   }
   return "Unknown";
 }

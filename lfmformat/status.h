@@ -1,6 +1,9 @@
 #pragma once
-// Expected-failure channel for the whole project: a Status carries a message a user can act on
-// (what was wrong, where, what was expected). Programmer errors use asserts/check macros instead.
+// Expected-failure channel for the whole project (format library, offline tools, renderer, viewer):
+// a Status carries a message a user can act on (what was wrong, where, what was expected).
+// Programmer errors use LFM_CHECK (lfmformat/check.h) instead. The GPU codes live here too, though
+// lfmformat never touches a GPU, so that a caller tells "no usable GPU" from "a bad file" with one
+// type; their Vulkan translation is the renderer's (renderer/vk_status.h).
 
 #include <optional>
 #include <string>
@@ -15,6 +18,12 @@ enum class StatusCode {
   Unsupported,      // valid, but needs something this build does not do (e.g. a newer major version)
   IoError,          // the operating system refused a read or write
   Internal,         // a bug or an unexpected failure in a library we call
+  // The renderer's failures; process exit codes for all of them: lfmformat/cli/exit_codes.h.
+  NoDevice,        // no Vulkan 1.3 device, or none matches the requested name/index
+  MissingFeature,  // the device lacks a feature or format the renderer needs (the message names it)
+  OutOfMemory,     // host or device memory ran out
+  DeviceLost,      // the driver reported VK_ERROR_DEVICE_LOST; the renderer must be recreated
+  Timeout,         // a fence wait passed its limit (a hung GPU, or a limit set too low)
 };
 
 const char* statusCodeName(StatusCode code);
@@ -28,7 +37,7 @@ class [[nodiscard]] Status {
   bool isOk() const { return code_ == StatusCode::Ok; }
   StatusCode code() const { return code_; }
   const std::string& message() const { return message_; }
-  // "InvalidData: GEOM at offset 4160: vertex_count 0, expected 1 ... 67108864".
+  // "InvalidData: GEOM at offset 4160: vertex_count 0, expected 1 ... 67108864", "MissingFeature: ...".
   std::string toString() const;
 
  private:

@@ -8,11 +8,12 @@ add_library(renderer STATIC
   frame_commands.cpp
   frame_targets.cpp
   gpu_memory.cpp
+  graphics_pipeline.cpp
   gpu_scene.cpp
   instance.cpp
   pipelines.cpp
   present_target.cpp
-  render_status.cpp
+  vk_status.cpp
   renderer.cpp
   scene_tables.cpp
   shader_library.cpp

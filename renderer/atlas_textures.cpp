@@ -20,28 +20,27 @@ bool nativeBc1(const Device& device, Bc1Upload bc1) {
   return bc1 == Bc1Upload::Native || (bc1 == Bc1Upload::Auto && preferredBc1Upload(device) == Bc1Upload::Native);
 }
 
-RenderResult<VkFormat> vulkanFormat(const Device& device, const Atlas& atlas, size_t index, Bc1Upload bc1) {
+Result<VkFormat> vulkanFormat(const Device& device, const Atlas& atlas, size_t index, Bc1Upload bc1) {
   switch (atlas.format) {
     case TexelFormat::Rgba16f: return VK_FORMAT_R16G16B16A16_SFLOAT;
     case TexelFormat::Rgba8: return VK_FORMAT_R8G8B8A8_UNORM;
     case TexelFormat::Bc1Rgb:
       if (!nativeBc1(device, bc1)) return VK_FORMAT_R8G8B8A8_UNORM;
       if (!device.capabilities.bc1_sampling)
-        return RenderStatus(RenderErrorCode::MissingFeature,
-                            std::string("atlas ") + std::to_string(index) + " is BC1 and \"" +
-                                device.properties.deviceName +
-                                "\" cannot sample BC1_RGB_UNORM_BLOCK (textureCompressionBC); upload it decoded");
+        return Status(StatusCode::MissingFeature,
+                      std::string("atlas ") + std::to_string(index) + " is BC1 and \"" + device.properties.deviceName +
+                          "\" cannot sample BC1_RGB_UNORM_BLOCK (textureCompressionBC); upload it decoded");
       return VK_FORMAT_BC1_RGB_UNORM_BLOCK;
   }
-  return RenderStatus(RenderErrorCode::InvalidInput, "atlas " + std::to_string(index) + " has an unknown format");
+  return Status(StatusCode::InvalidData, "atlas " + std::to_string(index) + " has an unknown format");
 }
 
 // Copies texels from a staging buffer into a fresh image and leaves it ready for sampling.
-RenderStatus uploadImage(const Device& device, const CommandContext& commands, const void* texels, VkDeviceSize bytes,
-                         Image* image, uint64_t timeout_ns) {
-  LFM_RENDER_ASSIGN_OR_RETURN(Buffer staging, createBuffer(device, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true));
+Status uploadImage(const Device& device, const CommandContext& commands, const void* texels, VkDeviceSize bytes,
+                   Image* image, uint64_t timeout_ns) {
+  LFM_ASSIGN_OR_RETURN(Buffer staging, createBuffer(device, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true));
   std::memcpy(staging.mapped, texels, bytes);
-  RenderStatus status = beginCommands(device, commands);
+  Status status = beginCommands(device, commands);
   if (status.isOk()) {
     transitionImage(commands.commands, image->image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                     VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
@@ -61,11 +60,11 @@ RenderStatus uploadImage(const Device& device, const CommandContext& commands, c
   return status;
 }
 
-RenderResult<Image> uploadAtlas(const Device& device, const CommandContext& commands, VkFormat format, uint32_t width,
-                                uint32_t height, const void* texels, VkDeviceSize bytes, uint64_t timeout_ns) {
-  LFM_RENDER_ASSIGN_OR_RETURN(Image image, createImage(device, width, height, format,
-                                                       VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT));
-  const RenderStatus status = uploadImage(device, commands, texels, bytes, &image, timeout_ns);
+Result<Image> uploadAtlas(const Device& device, const CommandContext& commands, VkFormat format, uint32_t width,
+                          uint32_t height, const void* texels, VkDeviceSize bytes, uint64_t timeout_ns) {
+  LFM_ASSIGN_OR_RETURN(Image image, createImage(device, width, height, format,
+                                                VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT));
+  const Status status = uploadImage(device, commands, texels, bytes, &image, timeout_ns);
   if (!status.isOk()) {
     destroyImage(device, &image);
     return status;
@@ -75,10 +74,10 @@ RenderResult<Image> uploadAtlas(const Device& device, const CommandContext& comm
 
 }  // namespace
 
-RenderResult<AtlasTextures> uploadAtlases(const Device& device, const CommandContext& commands,
-                                          const std::vector<Atlas>& atlases, Bc1Upload bc1, uint64_t timeout_ns) {
+Result<AtlasTextures> uploadAtlases(const Device& device, const CommandContext& commands,
+                                    const std::vector<Atlas>& atlases, Bc1Upload bc1, uint64_t timeout_ns) {
   AtlasTextures out;
-  auto fail = [&](const RenderStatus& status) {
+  auto fail = [&](const Status& status) {
     destroyAtlasTextures(device, &out);
     return status;
   };
@@ -92,20 +91,20 @@ RenderResult<AtlasTextures> uploadAtlases(const Device& device, const CommandCon
   if (created != VK_SUCCESS) return fail(statusFromVk(created, "vkCreateSampler"));
 
   const uint8_t black[4] = {0, 0, 0, 255};
-  RenderResult<Image> placeholder =
+  Result<Image> placeholder =
       uploadAtlas(device, commands, VK_FORMAT_R8G8B8A8_UNORM, 1, 1, black, sizeof(black), timeout_ns);
   if (!placeholder.isOk()) return fail(placeholder.status());
   out.placeholder = placeholder.value();
   for (size_t i = 0; i < atlases.size(); ++i) {
     const Atlas& atlas = atlases[i];
-    RenderResult<VkFormat> format = vulkanFormat(device, atlas, i, bc1);
+    Result<VkFormat> format = vulkanFormat(device, atlas, i, bc1);
     if (!format.isOk()) return fail(format.status());
     std::vector<uint8_t> decoded;
     if (atlas.format == TexelFormat::Bc1Rgb && format.value() == VK_FORMAT_R8G8B8A8_UNORM)
       decoded = decodeBc1ToRgba8(atlas.texels, atlas.width, atlas.height);
     const std::vector<uint8_t>& texels = decoded.empty() ? atlas.texels : decoded;
-    RenderResult<Image> image = uploadAtlas(device, commands, format.value(), atlas.width, atlas.height, texels.data(),
-                                            texels.size(), timeout_ns);
+    Result<Image> image = uploadAtlas(device, commands, format.value(), atlas.width, atlas.height, texels.data(),
+                                      texels.size(), timeout_ns);
     if (!image.isOk()) return fail(image.status());
     out.atlases.push_back(image.value());
   }
@@ -119,12 +118,12 @@ void destroyAtlasTextures(const Device& device, AtlasTextures* textures) {
   *textures = AtlasTextures{};
 }
 
-RenderResult<Buffer> uploadBuffer(const Device& device, const CommandContext& commands, const void* bytes,
-                                  VkDeviceSize size, VkBufferUsageFlags usage, uint64_t timeout_ns) {
-  LFM_RENDER_ASSIGN_OR_RETURN(Buffer staging, createBuffer(device, size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true));
+Result<Buffer> uploadBuffer(const Device& device, const CommandContext& commands, const void* bytes, VkDeviceSize size,
+                            VkBufferUsageFlags usage, uint64_t timeout_ns) {
+  LFM_ASSIGN_OR_RETURN(Buffer staging, createBuffer(device, size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true));
   std::memcpy(staging.mapped, bytes, size);
-  RenderResult<Buffer> target = createBuffer(device, size, usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
-  RenderStatus status = target.isOk() ? beginCommands(device, commands) : target.status();
+  Result<Buffer> target = createBuffer(device, size, usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
+  Status status = target.isOk() ? beginCommands(device, commands) : target.status();
   if (status.isOk()) {
     const VkBufferCopy region{0, 0, size};
     vkCmdCopyBuffer(commands.commands, staging.buffer, target.value().buffer, 1, &region);

@@ -27,13 +27,13 @@ Bc1Upload preferredBc1Upload(const Device& device);
 
 // RGBA16F → R16G16B16A16_SFLOAT, RGBA8 → R8G8B8A8_UNORM, BC1 per `bc1` (texels as stored; the
 // scale/bias are applied in the shader).
-RenderResult<AtlasTextures> uploadAtlases(const Device& device, const CommandContext& commands,
-                                          const std::vector<Atlas>& atlases, Bc1Upload bc1, uint64_t timeout_ns);
+Result<AtlasTextures> uploadAtlases(const Device& device, const CommandContext& commands,
+                                    const std::vector<Atlas>& atlases, Bc1Upload bc1, uint64_t timeout_ns);
 void destroyAtlasTextures(const Device& device, AtlasTextures* textures);
 
 // Copies `bytes` into a new device-local buffer with `usage` (plus TRANSFER_DST) through a
 // staging buffer, waiting for the copy. size > 0.
-RenderResult<Buffer> uploadBuffer(const Device& device, const CommandContext& commands, const void* bytes,
-                                  VkDeviceSize size, VkBufferUsageFlags usage, uint64_t timeout_ns);
+Result<Buffer> uploadBuffer(const Device& device, const CommandContext& commands, const void* bytes, VkDeviceSize size,
+                            VkBufferUsageFlags usage, uint64_t timeout_ns);
 
 }  // namespace lfm::renderer

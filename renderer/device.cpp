@@ -57,15 +57,15 @@ std::string unusableBecause(VkPhysicalDevice device, const DeviceOptions& option
   return {};
 }
 
-RenderStatus noDevice(VkInstance instance, const std::string& why) {
+Status noDevice(VkInstance instance, const std::string& why) {
   std::string message = why + "; devices:";
   const std::vector<std::string> lines = describePhysicalDevices(instance);
   if (lines.empty()) message += " none (is a Vulkan driver installed? Debian: mesa-vulkan-drivers)";
   for (const std::string& line : lines) message += "\n  " + line;
-  return {RenderErrorCode::NoDevice, message};
+  return {StatusCode::NoDevice, message};
 }
 
-RenderResult<VkPhysicalDevice> choosePhysicalDevice(VkInstance instance, const DeviceOptions& options) {
+Result<VkPhysicalDevice> choosePhysicalDevice(VkInstance instance, const DeviceOptions& options) {
   const std::vector<VkPhysicalDevice> devices = physicalDevices(instance);
   if (options.index >= 0) {
     if (size_t(options.index) >= devices.size())
@@ -77,8 +77,8 @@ RenderResult<VkPhysicalDevice> choosePhysicalDevice(VkInstance instance, const D
                                     options.name + "\"");
     const std::string lacks = unusableBecause(devices[size_t(options.index)], options);
     if (!lacks.empty())
-      return RenderStatus(RenderErrorCode::MissingFeature,
-                          "device " + std::to_string(options.index) + " (\"" + p.deviceName + "\") lacks " + lacks);
+      return Status(StatusCode::MissingFeature,
+                    "device " + std::to_string(options.index) + " (\"" + p.deviceName + "\") lacks " + lacks);
     return devices[size_t(options.index)];
   }
   VkPhysicalDevice best = VK_NULL_HANDLE;
@@ -96,7 +96,7 @@ RenderResult<VkPhysicalDevice> choosePhysicalDevice(VkInstance instance, const D
     if (deviceTypeRank(p.deviceType) > best_rank) best = device, best_rank = deviceTypeRank(p.deviceType);
   }
   if (best == VK_NULL_HANDLE && !options.name.empty() && !last_lack.empty())
-    return RenderStatus(RenderErrorCode::MissingFeature, "device " + last_lack);
+    return Status(StatusCode::MissingFeature, "device " + last_lack);
   if (best == VK_NULL_HANDLE)
     return noDevice(instance,
                     last_lack.empty()
@@ -105,31 +105,30 @@ RenderResult<VkPhysicalDevice> choosePhysicalDevice(VkInstance instance, const D
   return best;
 }
 
-RenderStatus missing(VkPhysicalDevice device, const std::string& what) {
+Status missing(VkPhysicalDevice device, const std::string& what) {
   VkPhysicalDeviceProperties p;
   vkGetPhysicalDeviceProperties(device, &p);
-  return {RenderErrorCode::MissingFeature, std::string("device \"") + p.deviceName + "\" lacks " + what};
+  return {StatusCode::MissingFeature, std::string("device \"") + p.deviceName + "\" lacks " + what};
 }
 
-RenderStatus checkFormat(VkPhysicalDevice device, VkFormat format, VkFormatFeatureFlags needed, const char* what) {
+Status checkFormat(VkPhysicalDevice device, VkFormat format, VkFormatFeatureFlags needed, const char* what) {
   VkFormatProperties props;
   vkGetPhysicalDeviceFormatProperties(device, format, &props);
   if ((props.optimalTilingFeatures & needed) != needed) return missing(device, what);
-  return RenderStatus::ok();
+  return Status::ok();
 }
 
-RenderStatus checkFormats(VkPhysicalDevice device) {
-  LFM_RENDER_RETURN_IF_ERROR(checkFormat(
+Status checkFormats(VkPhysicalDevice device) {
+  LFM_RETURN_IF_ERROR(checkFormat(
       device, VK_FORMAT_R16G16B16A16_SFLOAT,
       VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT |
           VK_FORMAT_FEATURE_TRANSFER_SRC_BIT | VK_FORMAT_FEATURE_TRANSFER_DST_BIT,
       "blending into and linear sampling of R16G16B16A16_SFLOAT (the accumulation attachment and float atlases)"));
-  LFM_RENDER_RETURN_IF_ERROR(checkFormat(device, VK_FORMAT_R8G8B8A8_SRGB,
-                                         VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT,
-                                         "R8G8B8A8_SRGB as colour attachment (the output image)"));
-  LFM_RENDER_RETURN_IF_ERROR(checkFormat(device, VK_FORMAT_R8G8B8A8_UNORM,
-                                         VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT,
-                                         "linear sampling of R8G8B8A8_UNORM (8-bit atlases)"));
+  LFM_RETURN_IF_ERROR(checkFormat(device, VK_FORMAT_R8G8B8A8_SRGB,
+                                  VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT,
+                                  "R8G8B8A8_SRGB as colour attachment (the output image)"));
+  LFM_RETURN_IF_ERROR(checkFormat(device, VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT,
+                                  "linear sampling of R8G8B8A8_UNORM (8-bit atlases)"));
   return checkFormat(device, VK_FORMAT_D32_SFLOAT, VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT,
                      "D32_SFLOAT as depth attachment");
 }
@@ -169,8 +168,8 @@ std::vector<std::string> describePhysicalDevices(VkInstance instance) {
   return lines;
 }
 
-RenderResult<Device> createDevice(VkInstance instance, const DeviceOptions& options) {
-  LFM_RENDER_ASSIGN_OR_RETURN(VkPhysicalDevice physical, choosePhysicalDevice(instance, options));
+Result<Device> createDevice(VkInstance instance, const DeviceOptions& options) {
+  LFM_ASSIGN_OR_RETURN(VkPhysicalDevice physical, choosePhysicalDevice(instance, options));
 
   VkPhysicalDeviceVulkan13Features have13{};
   have13.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES;
@@ -180,7 +179,7 @@ RenderResult<Device> createDevice(VkInstance instance, const DeviceOptions& opti
   vkGetPhysicalDeviceFeatures2(physical, &have);
   if (!have13.dynamicRendering) return missing(physical, "the Vulkan 1.3 feature dynamicRendering");
   if (!have13.synchronization2) return missing(physical, "the Vulkan 1.3 feature synchronization2");
-  LFM_RENDER_RETURN_IF_ERROR(checkFormats(physical));
+  LFM_RETURN_IF_ERROR(checkFormats(physical));
 
   Device out;
   out.physical = physical;

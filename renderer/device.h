@@ -7,7 +7,7 @@
 
 #include <vulkan/vulkan.h>
 
-#include "renderer/render_status.h"
+#include "renderer/vk_status.h"
 
 namespace lfm::renderer {
 
@@ -52,7 +52,7 @@ std::vector<std::string> describePhysicalDevices(VkInstance instance);
 // MissingFeature (the device picked by name or index lacks an extension or cannot present to the
 // surface; dynamic rendering, synchronization2, and the formats: RGBA16F colour attachment with
 // blending and sampling, RGBA8 sRGB colour attachment, RGBA8 linear sampling, D32 depth attachment).
-RenderResult<Device> createDevice(VkInstance instance, const DeviceOptions& options);
+Result<Device> createDevice(VkInstance instance, const DeviceOptions& options);
 void destroyDevice(Device* device);
 
 // "discrete GPU", "integrated GPU", "virtual GPU", "CPU" or "other".

@@ -8,21 +8,18 @@ namespace lfm::renderer {
 
 namespace {
 
-RenderStatus createAll(const Device& device, const Pipelines& pipelines, FrameTargets* t) {
-  LFM_RENDER_ASSIGN_OR_RETURN(
-      t->accumulation,
-      createImage(device, t->width, t->height, kAccumulationFormat,
-                  VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT));
-  LFM_RENDER_ASSIGN_OR_RETURN(
+Status createAll(const Device& device, const Pipelines& pipelines, FrameTargets* t) {
+  LFM_ASSIGN_OR_RETURN(t->accumulation, createImage(device, t->width, t->height, kAccumulationFormat,
+                                                    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
+                                                        VK_IMAGE_USAGE_TRANSFER_SRC_BIT));
+  LFM_ASSIGN_OR_RETURN(
       t->depth, createImage(device, t->width, t->height, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT));
-  LFM_RENDER_ASSIGN_OR_RETURN(t->output,
-                              createImage(device, t->width, t->height, kOutputFormat,
-                                          VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT));
+  LFM_ASSIGN_OR_RETURN(t->output, createImage(device, t->width, t->height, kOutputFormat,
+                                              VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT));
   const VkDeviceSize pixels = VkDeviceSize(t->width) * t->height;
-  LFM_RENDER_ASSIGN_OR_RETURN(t->accumulation_readback,
-                              createBuffer(device, pixels * 8, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true));
-  LFM_RENDER_ASSIGN_OR_RETURN(t->output_readback,
-                              createBuffer(device, pixels * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true));
+  LFM_ASSIGN_OR_RETURN(t->accumulation_readback,
+                       createBuffer(device, pixels * 8, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true));
+  LFM_ASSIGN_OR_RETURN(t->output_readback, createBuffer(device, pixels * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true));
 
   VkSamplerCreateInfo sampler{};
   sampler.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO;
@@ -51,22 +48,21 @@ RenderStatus createAll(const Device& device, const Pipelines& pipelines, FrameTa
   write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
   write.pImageInfo = &image;
   vkUpdateDescriptorSets(device.device, 1, &write, 0, nullptr);
-  return RenderStatus::ok();
+  return Status::ok();
 }
 
 }  // namespace
 
-RenderResult<FrameTargets> createFrameTargets(const Device& device, const Pipelines& pipelines, uint32_t width,
-                                              uint32_t height) {
+Result<FrameTargets> createFrameTargets(const Device& device, const Pipelines& pipelines, uint32_t width,
+                                        uint32_t height) {
   const uint32_t limit = device.properties.limits.maxImageDimension2D;
   if (width == 0 || height == 0 || width > limit || height > limit)
-    return RenderStatus(RenderErrorCode::InvalidInput, "frame size " + std::to_string(width) + "x" +
-                                                           std::to_string(height) + " is outside 1 … " +
-                                                           std::to_string(limit));
+    return Status(StatusCode::InvalidArgument, "frame size " + std::to_string(width) + "x" + std::to_string(height) +
+                                                   " is outside 1 … " + std::to_string(limit));
   FrameTargets t;
   t.width = width;
   t.height = height;
-  const RenderStatus status = createAll(device, pipelines, &t);
+  const Status status = createAll(device, pipelines, &t);
   if (!status.isOk()) {
     destroyFrameTargets(device, &t);
     return status;

@@ -19,9 +19,9 @@ struct FrameTargets {
   VkDescriptorSet resolve_set = VK_NULL_HANDLE;
 };
 
-// width, height: 1 … the device's maxImageDimension2D (InvalidInput otherwise).
-RenderResult<FrameTargets> createFrameTargets(const Device& device, const Pipelines& pipelines, uint32_t width,
-                                              uint32_t height);
+// width, height: 1 … the device's maxImageDimension2D (InvalidArgument otherwise).
+Result<FrameTargets> createFrameTargets(const Device& device, const Pipelines& pipelines, uint32_t width,
+                                        uint32_t height);
 void destroyFrameTargets(const Device& device, FrameTargets* targets);
 
 }  // namespace lfm::renderer

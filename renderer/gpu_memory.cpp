@@ -4,15 +4,14 @@ namespace lfm::renderer {
 
 namespace {
 
-RenderResult<uint32_t> memoryType(const Device& device, uint32_t allowed, VkMemoryPropertyFlags wanted) {
+Result<uint32_t> memoryType(const Device& device, uint32_t allowed, VkMemoryPropertyFlags wanted) {
   for (uint32_t i = 0; i < device.memory.memoryTypeCount; ++i)
     if ((allowed & (1u << i)) && (device.memory.memoryTypes[i].propertyFlags & wanted) == wanted) return i;
-  return RenderStatus(RenderErrorCode::MissingFeature, "no memory type with properties " + std::to_string(wanted));
+  return Status(StatusCode::MissingFeature, "no memory type with properties " + std::to_string(wanted));
 }
 
-RenderResult<VkDeviceMemory> allocate(const Device& device, const VkMemoryRequirements& needs,
-                                      VkMemoryPropertyFlags wanted) {
-  LFM_RENDER_ASSIGN_OR_RETURN(uint32_t type, memoryType(device, needs.memoryTypeBits, wanted));
+Result<VkDeviceMemory> allocate(const Device& device, const VkMemoryRequirements& needs, VkMemoryPropertyFlags wanted) {
+  LFM_ASSIGN_OR_RETURN(uint32_t type, memoryType(device, needs.memoryTypeBits, wanted));
   VkMemoryAllocateInfo info{};
   info.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO;
   info.allocationSize = needs.size;
@@ -26,8 +25,7 @@ bool isDepth(VkFormat format) { return format == VK_FORMAT_D32_SFLOAT; }
 
 }  // namespace
 
-RenderResult<Buffer> createBuffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage,
-                                  bool host_visible) {
+Result<Buffer> createBuffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage, bool host_visible) {
   Buffer out;
   out.size = size;
   VkBufferCreateInfo info{};
@@ -41,7 +39,7 @@ RenderResult<Buffer> createBuffer(const Device& device, VkDeviceSize size, VkBuf
   const VkMemoryPropertyFlags wanted = host_visible
                                            ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
                                            : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
-  RenderResult<VkDeviceMemory> memory = allocate(device, needs, wanted);
+  Result<VkDeviceMemory> memory = allocate(device, needs, wanted);
   if (!memory.isOk()) {
     destroyBuffer(device, &out);
     return memory.status();
@@ -62,8 +60,8 @@ void destroyBuffer(const Device& device, Buffer* buffer) {
   *buffer = Buffer{};
 }
 
-RenderResult<Image> createImage(const Device& device, uint32_t width, uint32_t height, VkFormat format,
-                                VkImageUsageFlags usage) {
+Result<Image> createImage(const Device& device, uint32_t width, uint32_t height, VkFormat format,
+                          VkImageUsageFlags usage) {
   Image out;
   out.format = format;
   out.width = width;
@@ -83,7 +81,7 @@ RenderResult<Image> createImage(const Device& device, uint32_t width, uint32_t h
   LFM_VK_RETURN_IF_ERROR(vkCreateImage(device.device, &info, nullptr, &out.image));
   VkMemoryRequirements needs;
   vkGetImageMemoryRequirements(device.device, out.image, &needs);
-  RenderResult<VkDeviceMemory> memory = allocate(device, needs, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+  Result<VkDeviceMemory> memory = allocate(device, needs, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
   if (!memory.isOk()) {
     destroyImage(device, &out);
     return memory.status();
@@ -116,7 +114,7 @@ void destroyImage(const Device& device, Image* image) {
   *image = Image{};
 }
 
-RenderResult<CommandContext> createCommandContext(const Device& device) {
+Result<CommandContext> createCommandContext(const Device& device) {
   CommandContext out;
   VkCommandPoolCreateInfo pool{};
   pool.sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO;
@@ -147,16 +145,16 @@ void destroyCommandContext(const Device& device, CommandContext* context) {
   *context = CommandContext{};
 }
 
-RenderStatus beginCommands(const Device&, const CommandContext& context) {
+Status beginCommands(const Device&, const CommandContext& context) {
   LFM_VK_RETURN_IF_ERROR(vkResetCommandBuffer(context.commands, 0));
   VkCommandBufferBeginInfo begin{};
   begin.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
   begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
   LFM_VK_RETURN_IF_ERROR(vkBeginCommandBuffer(context.commands, &begin));
-  return RenderStatus::ok();
+  return Status::ok();
 }
 
-RenderStatus submitAndWait(const Device& device, const CommandContext& context, uint64_t timeout_ns) {
+Status submitAndWait(const Device& device, const CommandContext& context, uint64_t timeout_ns) {
   LFM_VK_RETURN_IF_ERROR(vkEndCommandBuffer(context.commands));
   LFM_VK_RETURN_IF_ERROR(vkResetFences(device.device, 1, &context.fence));
   VkCommandBufferSubmitInfo commands{};
@@ -169,10 +167,10 @@ RenderStatus submitAndWait(const Device& device, const CommandContext& context, 
   LFM_VK_RETURN_IF_ERROR(vkQueueSubmit2(device.queue, 1, &submit, context.fence));
   const VkResult waited = vkWaitForFences(device.device, 1, &context.fence, VK_TRUE, timeout_ns);
   if (waited == VK_TIMEOUT)
-    return {RenderErrorCode::Timeout,
+    return {StatusCode::Timeout,
             "the GPU did not finish a submission within " + std::to_string(timeout_ns / 1000000) + " ms"};
   if (waited != VK_SUCCESS) return statusFromVk(waited, "vkWaitForFences");
-  return RenderStatus::ok();
+  return Status::ok();
 }
 
 void hostReadBarrier(VkCommandBuffer commands, VkPipelineStageFlags2 src_stage) {

@@ -7,7 +7,7 @@
 #include <vulkan/vulkan.h>
 
 #include "renderer/device.h"
-#include "renderer/render_status.h"
+#include "renderer/vk_status.h"
 
 namespace lfm::renderer {
 
@@ -19,7 +19,7 @@ struct Buffer {
 };
 
 // host_visible: HOST_VISIBLE | HOST_COHERENT memory, mapped; else DEVICE_LOCAL. size > 0.
-RenderResult<Buffer> createBuffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage, bool host_visible);
+Result<Buffer> createBuffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage, bool host_visible);
 void destroyBuffer(const Device& device, Buffer* buffer);
 
 struct Image {
@@ -33,8 +33,8 @@ struct Image {
 
 // A device-local 2D image with one mip level and layer, and a view of it (colour or depth aspect
 // by format), in layout UNDEFINED.
-RenderResult<Image> createImage(const Device& device, uint32_t width, uint32_t height, VkFormat format,
-                                VkImageUsageFlags usage);
+Result<Image> createImage(const Device& device, uint32_t width, uint32_t height, VkFormat format,
+                          VkImageUsageFlags usage);
 void destroyImage(const Device& device, Image* image);
 
 // A command pool, one primary command buffer and a fence, for recording and waiting on one
@@ -45,14 +45,14 @@ struct CommandContext {
   VkFence fence = VK_NULL_HANDLE;
 };
 
-RenderResult<CommandContext> createCommandContext(const Device& device);
+Result<CommandContext> createCommandContext(const Device& device);
 void destroyCommandContext(const Device& device, CommandContext* context);
 
 // Resets the command buffer and begins recording (one-time submit).
-RenderStatus beginCommands(const Device& device, const CommandContext& context);
+Status beginCommands(const Device& device, const CommandContext& context);
 // Ends recording, submits, and waits for the fence at most timeout_ns (Timeout when it passes,
 // DeviceLost when the driver says so). The fence is reset before the submission.
-RenderStatus submitAndWait(const Device& device, const CommandContext& context, uint64_t timeout_ns);
+Status submitAndWait(const Device& device, const CommandContext& context, uint64_t timeout_ns);
 
 // Makes transfer writes of `src_stage` visible to host reads (after a copy into a readback buffer).
 void hostReadBarrier(VkCommandBuffer commands, VkPipelineStageFlags2 src_stage);

@@ -9,15 +9,15 @@ namespace {
 // Storage buffers cannot be empty (a file without terms has no SREF/VREF), so an empty table
 // uploads one unused element.
 template <typename T>
-RenderResult<Buffer> uploadTable(const Device& device, const CommandContext& commands, const std::vector<T>& table,
-                                 uint64_t timeout_ns) {
+Result<Buffer> uploadTable(const Device& device, const CommandContext& commands, const std::vector<T>& table,
+                           uint64_t timeout_ns) {
   const T unused{};
   const void* bytes = table.empty() ? static_cast<const void*>(&unused) : table.data();
   const VkDeviceSize size = sizeof(T) * std::max<size_t>(table.size(), 1);
   return uploadBuffer(device, commands, bytes, size, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, timeout_ns);
 }
 
-RenderResult<VkDescriptorSet> allocateSet(const Device& device, VkDescriptorPool pool, VkDescriptorSetLayout layout) {
+Result<VkDescriptorSet> allocateSet(const Device& device, VkDescriptorPool pool, VkDescriptorSetLayout layout) {
   VkDescriptorSetAllocateInfo alloc{};
   alloc.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO;
   alloc.descriptorPool = pool;
@@ -45,8 +45,9 @@ VkDescriptorImageInfo atlasImage(const AtlasTextures& textures, uint32_t atlas) 
   return {textures.sampler, image.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
 }
 
-RenderStatus writeSceneSet(const Device& device, GpuScene* scene) {
-  // In binding order, LFM_BINDING_VERTICES … LFM_BINDING_ATLAS_TEXEL_SIZE (pipelines.cpp).
+Status writeSceneSet(const Device& device, GpuScene* scene) {
+  // In binding order, LFM_BINDING_VERTICES … LFM_BINDING_ATLAS_TEXEL_SIZE = 0 … 6 (static_assert in
+  // pipelines.cpp).
   const Buffer* buffers[LFM_SCENE_BINDING_COUNT] = {&scene->vertices,        &scene->triangles, &scene->diffuse_refs,
                                                     &scene->surface_refs,    &scene->view_refs, &scene->draw_triangles,
                                                     &scene->atlas_texel_size};
@@ -63,10 +64,10 @@ RenderStatus writeSceneSet(const Device& device, GpuScene* scene) {
     writes[b].pBufferInfo = &infos[b];
   }
   vkUpdateDescriptorSets(device.device, LFM_SCENE_BINDING_COUNT, writes, 0, nullptr);
-  return RenderStatus::ok();
+  return Status::ok();
 }
 
-RenderStatus createDescriptors(const Device& device, const Pipelines& pipelines, GpuScene* scene) {
+Status createDescriptors(const Device& device, const Pipelines& pipelines, GpuScene* scene) {
   scene->pairs = boundAtlasPairs(scene->tables);
   const bool fused = scene->textures.atlases.size() <= LFM_FUSED_MAX_ATLASES && pipelines.fused != VK_NULL_HANDLE;
   const VkDescriptorPoolSize sizes[] = {
@@ -78,10 +79,10 @@ RenderStatus createDescriptors(const Device& device, const Pipelines& pipelines,
   pool.poolSizeCount = 2;
   pool.pPoolSizes = sizes;
   LFM_VK_RETURN_IF_ERROR(vkCreateDescriptorPool(device.device, &pool, nullptr, &scene->pool));
-  LFM_RENDER_ASSIGN_OR_RETURN(scene->scene_set, allocateSet(device, scene->pool, pipelines.scene_set_layout));
-  LFM_RENDER_RETURN_IF_ERROR(writeSceneSet(device, scene));
+  LFM_ASSIGN_OR_RETURN(scene->scene_set, allocateSet(device, scene->pool, pipelines.scene_set_layout));
+  LFM_RETURN_IF_ERROR(writeSceneSet(device, scene));
   for (const AtlasPair& pair : scene->pairs) {
-    LFM_RENDER_ASSIGN_OR_RETURN(VkDescriptorSet set, allocateSet(device, scene->pool, pipelines.pair_set_layout));
+    LFM_ASSIGN_OR_RETURN(VkDescriptorSet set, allocateSet(device, scene->pool, pipelines.pair_set_layout));
     const VkDescriptorImageInfo images[2] = {atlasImage(scene->textures, pair.surface_atlas),
                                              atlasImage(scene->textures, pair.view_atlas)};
     const VkWriteDescriptorSet writes[2] = {imageWrite(set, LFM_BINDING_SURFACE_ATLAS, 1, &images[0]),
@@ -90,8 +91,7 @@ RenderStatus createDescriptors(const Device& device, const Pipelines& pipelines,
     scene->pair_sets.push_back(set);
   }
   if (fused) {
-    LFM_RENDER_ASSIGN_OR_RETURN(scene->all_atlases_set,
-                                allocateSet(device, scene->pool, pipelines.all_atlases_set_layout));
+    LFM_ASSIGN_OR_RETURN(scene->all_atlases_set, allocateSet(device, scene->pool, pipelines.all_atlases_set_layout));
     // Slots past the file's atlases hold the placeholder; the shader never reads them.
     VkDescriptorImageInfo images[LFM_FUSED_MAX_ATLASES];
     for (uint32_t i = 0; i < LFM_FUSED_MAX_ATLASES; ++i) images[i] = atlasImage(scene->textures, i);
@@ -99,7 +99,7 @@ RenderStatus createDescriptors(const Device& device, const Pipelines& pipelines,
         imageWrite(scene->all_atlases_set, LFM_BINDING_ALL_ATLASES, LFM_FUSED_MAX_ATLASES, images);
     vkUpdateDescriptorSets(device.device, 1, &write, 0, nullptr);
   }
-  return RenderStatus::ok();
+  return Status::ok();
 }
 
 }  // namespace
@@ -112,27 +112,27 @@ VkDescriptorSet pairSet(const GpuScene& scene, const AtlasPair& pair) {
 
 namespace {
 
-RenderStatus uploadAll(const Device& device, const CommandContext& commands, const Pipelines& pipelines,
-                       const LfmFile& file, Bc1Upload bc1, uint64_t timeout_ns, GpuScene* scene) {
+Status uploadAll(const Device& device, const CommandContext& commands, const Pipelines& pipelines, const LfmFile& file,
+                 Bc1Upload bc1, uint64_t timeout_ns, GpuScene* scene) {
   const SceneTables& t = scene->tables;
-  LFM_RENDER_ASSIGN_OR_RETURN(scene->vertices, uploadTable(device, commands, t.vertices, timeout_ns));
-  LFM_RENDER_ASSIGN_OR_RETURN(scene->triangles, uploadTable(device, commands, t.triangles, timeout_ns));
-  LFM_RENDER_ASSIGN_OR_RETURN(scene->diffuse_refs, uploadTable(device, commands, t.diffuse_refs, timeout_ns));
-  LFM_RENDER_ASSIGN_OR_RETURN(scene->surface_refs, uploadTable(device, commands, t.surface_refs, timeout_ns));
-  LFM_RENDER_ASSIGN_OR_RETURN(scene->view_refs, uploadTable(device, commands, t.view_refs, timeout_ns));
-  LFM_RENDER_ASSIGN_OR_RETURN(scene->draw_triangles, uploadTable(device, commands, t.draw_triangles, timeout_ns));
-  LFM_RENDER_ASSIGN_OR_RETURN(scene->atlas_texel_size, uploadTable(device, commands, t.atlas_texel_size, timeout_ns));
-  LFM_RENDER_ASSIGN_OR_RETURN(scene->textures, uploadAtlases(device, commands, file.atlases, bc1, timeout_ns));
+  LFM_ASSIGN_OR_RETURN(scene->vertices, uploadTable(device, commands, t.vertices, timeout_ns));
+  LFM_ASSIGN_OR_RETURN(scene->triangles, uploadTable(device, commands, t.triangles, timeout_ns));
+  LFM_ASSIGN_OR_RETURN(scene->diffuse_refs, uploadTable(device, commands, t.diffuse_refs, timeout_ns));
+  LFM_ASSIGN_OR_RETURN(scene->surface_refs, uploadTable(device, commands, t.surface_refs, timeout_ns));
+  LFM_ASSIGN_OR_RETURN(scene->view_refs, uploadTable(device, commands, t.view_refs, timeout_ns));
+  LFM_ASSIGN_OR_RETURN(scene->draw_triangles, uploadTable(device, commands, t.draw_triangles, timeout_ns));
+  LFM_ASSIGN_OR_RETURN(scene->atlas_texel_size, uploadTable(device, commands, t.atlas_texel_size, timeout_ns));
+  LFM_ASSIGN_OR_RETURN(scene->textures, uploadAtlases(device, commands, file.atlases, bc1, timeout_ns));
   return createDescriptors(device, pipelines, scene);
 }
 
 }  // namespace
 
-RenderResult<GpuScene> uploadScene(const Device& device, const CommandContext& commands, const Pipelines& pipelines,
-                                   const LfmFile& file, Bc1Upload bc1, uint64_t timeout_ns) {
+Result<GpuScene> uploadScene(const Device& device, const CommandContext& commands, const Pipelines& pipelines,
+                             const LfmFile& file, Bc1Upload bc1, uint64_t timeout_ns) {
   GpuScene scene;
-  LFM_RENDER_ASSIGN_OR_RETURN(scene.tables, buildSceneTables(file));
-  const RenderStatus status = uploadAll(device, commands, pipelines, file, bc1, timeout_ns, &scene);
+  LFM_ASSIGN_OR_RETURN(scene.tables, buildSceneTables(file));
+  const Status status = uploadAll(device, commands, pipelines, file, bc1, timeout_ns, &scene);
   if (!status.isOk()) {
     destroyScene(device, &scene);
     return status;

@@ -23,9 +23,9 @@ struct GpuScene {
 // The set binding `pair` (one of scene.pairs).
 VkDescriptorSet pairSet(const GpuScene& scene, const AtlasPair& pair);
 
-// Errors: buildSceneTables' (InvalidInput), uploadAtlases', and Vulkan failures.
-RenderResult<GpuScene> uploadScene(const Device& device, const CommandContext& commands, const Pipelines& pipelines,
-                                   const LfmFile& file, Bc1Upload bc1, uint64_t timeout_ns);
+// Errors: buildSceneTables' (InvalidData), uploadAtlases', and Vulkan failures.
+Result<GpuScene> uploadScene(const Device& device, const CommandContext& commands, const Pipelines& pipelines,
+                             const LfmFile& file, Bc1Upload bc1, uint64_t timeout_ns);
 void destroyScene(const Device& device, GpuScene* scene);
 
 }  // namespace lfm::renderer

@@ -65,21 +65,20 @@ std::vector<std::string> DebugMessages::take() {
   return out;
 }
 
-RenderResult<Instance> createInstance(const InstanceOptions& options) {
+Result<Instance> createInstance(const InstanceOptions& options) {
   uint32_t api = 0;
   if (vkEnumerateInstanceVersion(&api) != VK_SUCCESS || api < VK_API_VERSION_1_3)
-    return RenderStatus(RenderErrorCode::NoDevice, "the Vulkan loader does not offer Vulkan 1.3");
+    return Status(StatusCode::NoDevice, "the Vulkan loader does not offer Vulkan 1.3");
   const bool validation = options.validation || options.synchronization_validation;
   if (validation && !layerAvailable(kValidationLayer))
-    return RenderStatus(RenderErrorCode::MissingFeature,
-                        "validation was requested but VK_LAYER_KHRONOS_validation is not installed "
-                        "(Debian: vulkan-validationlayers)");
+    return Status(StatusCode::MissingFeature,
+                  "validation was requested but VK_LAYER_KHRONOS_validation is not installed "
+                  "(Debian: vulkan-validationlayers)");
 
   for (const std::string& name : options.extensions)
     if (!instanceExtensionAvailable(name))
-      return RenderStatus(RenderErrorCode::MissingFeature,
-                          "the Vulkan loader does not offer the instance extension " + name +
-                              " (a window needs the window system's surface extensions)");
+      return Status(StatusCode::MissingFeature, "the Vulkan loader does not offer the instance extension " + name +
+                                                    " (a window needs the window system's surface extensions)");
 
   Instance out;
   VkApplicationInfo app{};

@@ -8,7 +8,7 @@
 
 #include <vulkan/vulkan.h>
 
-#include "renderer/render_status.h"
+#include "renderer/vk_status.h"
 
 namespace lfm::renderer {
 
@@ -41,7 +41,7 @@ struct Instance {
 
 // Errors: NoDevice when the loader offers no Vulkan 1.3, MissingFeature when validation was asked
 // for and the layer is not installed, or when one of options.extensions is not offered.
-RenderResult<Instance> createInstance(const InstanceOptions& options);
+Result<Instance> createInstance(const InstanceOptions& options);
 void destroyInstance(Instance* instance);
 
 }  // namespace lfm::renderer

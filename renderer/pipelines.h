@@ -5,7 +5,7 @@
 #include <vulkan/vulkan.h>
 
 #include "renderer/device.h"
-#include "renderer/render_status.h"
+#include "renderer/vk_status.h"
 
 namespace lfm::renderer {
 
@@ -27,7 +27,7 @@ struct Pipelines {
   VkPipeline resolve = VK_NULL_HANDLE;  // full-screen, into kOutputFormat
 };
 
-RenderResult<Pipelines> createPipelines(const Device& device);
+Result<Pipelines> createPipelines(const Device& device);
 void destroyPipelines(const Device& device, Pipelines* pipelines);
 
 }  // namespace lfm::renderer

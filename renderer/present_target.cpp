@@ -5,8 +5,8 @@
 #include <cstring>
 #include <string>
 
+#include "renderer/graphics_pipeline.h"
 #include "renderer/pipelines.h"
-#include "renderer/shader_library.h"
 
 namespace lfm::renderer {
 
@@ -34,128 +34,40 @@ bool hasOptimalFeatures(const Device& device, VkFormat format, VkFormatFeatureFl
   return (props.optimalTilingFeatures & needed) == needed;
 }
 
-RenderResult<VkShaderModule> createModule(const Device& device, ShaderId id) {
-  const std::span<const uint32_t> words = shaderSpirv(id);
-  VkShaderModuleCreateInfo info{};
-  info.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO;
-  info.codeSize = words.size_bytes();
-  info.pCode = words.data();
-  VkShaderModule module = VK_NULL_HANDLE;
-  LFM_VK_RETURN_IF_ERROR(vkCreateShaderModule(device.device, &info, nullptr, &module));
-  return module;
-}
-
-// Instance-rate rectangles, alpha blending, no depth, into kOutputFormat (dynamic rendering).
-RenderResult<VkPipeline> createOverlayPipeline(const Device& device, VkPipelineLayout layout, VkShaderModule vertex,
-                                               VkShaderModule fragment) {
-  VkPipelineShaderStageCreateInfo stages[2] = {};
-  stages[0].sType = stages[1].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
-  stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
-  stages[0].module = vertex;
-  stages[0].pName = "main";
-  stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
-  stages[1].module = fragment;
-  stages[1].pName = "main";
-
-  const VkVertexInputBindingDescription binding{0, sizeof(OverlayRect), VK_VERTEX_INPUT_RATE_INSTANCE};
-  const VkVertexInputAttributeDescription attributes[2] = {
-      {0, 0, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(offsetof(OverlayRect, x0))},
-      {1, 0, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(offsetof(OverlayRect, colour))}};
-  VkPipelineVertexInputStateCreateInfo input{};
-  input.sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO;
-  input.vertexBindingDescriptionCount = 1;
-  input.pVertexBindingDescriptions = &binding;
-  input.vertexAttributeDescriptionCount = 2;
-  input.pVertexAttributeDescriptions = attributes;
-  VkPipelineInputAssemblyStateCreateInfo assembly{};
-  assembly.sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO;
-  assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-  VkPipelineViewportStateCreateInfo viewport{};
-  viewport.sType = VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO;
-  viewport.viewportCount = 1;
-  viewport.scissorCount = 1;
-  VkPipelineRasterizationStateCreateInfo raster{};
-  raster.sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO;
-  raster.polygonMode = VK_POLYGON_MODE_FILL;
-  raster.cullMode = VK_CULL_MODE_NONE;
-  raster.lineWidth = 1.0f;
-  VkPipelineMultisampleStateCreateInfo multisample{};
-  multisample.sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO;
-  multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
-  VkPipelineDepthStencilStateCreateInfo depth{};
-  depth.sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO;
-  VkPipelineColorBlendAttachmentState blend{};
-  blend.colorWriteMask =
-      VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
-  blend.blendEnable = VK_TRUE;
-  blend.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
-  blend.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
-  blend.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
-  blend.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
-  blend.colorBlendOp = blend.alphaBlendOp = VK_BLEND_OP_ADD;
-  VkPipelineColorBlendStateCreateInfo colour{};
-  colour.sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO;
-  colour.attachmentCount = 1;
-  colour.pAttachments = &blend;
-  const VkDynamicState dynamic_states[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
-  VkPipelineDynamicStateCreateInfo dynamic{};
-  dynamic.sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO;
-  dynamic.dynamicStateCount = 2;
-  dynamic.pDynamicStates = dynamic_states;
-  const VkFormat output_format = kOutputFormat;
-  VkPipelineRenderingCreateInfo rendering{};
-  rendering.sType = VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO;
-  rendering.colorAttachmentCount = 1;
-  rendering.pColorAttachmentFormats = &output_format;
-
-  VkGraphicsPipelineCreateInfo info{};
-  info.sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO;
-  info.pNext = &rendering;
-  info.stageCount = 2;
-  info.pStages = stages;
-  info.pVertexInputState = &input;
-  info.pInputAssemblyState = &assembly;
-  info.pViewportState = &viewport;
-  info.pRasterizationState = &raster;
-  info.pMultisampleState = &multisample;
-  info.pDepthStencilState = &depth;
-  info.pColorBlendState = &colour;
-  info.pDynamicState = &dynamic;
-  info.layout = layout;
-  VkPipeline pipeline = VK_NULL_HANDLE;
-  LFM_VK_RETURN_IF_ERROR(vkCreateGraphicsPipelines(device.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
-  return pipeline;
-}
-
-RenderStatus createAll(const Device& device, PresentTarget* out) {
+Status createAll(const Device& device, PresentTarget* out) {
   const VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(OverlayPush)};
   VkPipelineLayoutCreateInfo layout{};
   layout.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO;
   layout.pushConstantRangeCount = 1;
   layout.pPushConstantRanges = &push;
   LFM_VK_RETURN_IF_ERROR(vkCreatePipelineLayout(device.device, &layout, nullptr, &out->overlay_layout));
-  LFM_RENDER_ASSIGN_OR_RETURN(VkShaderModule vertex, createModule(device, ShaderId::OverlayVertex));
-  RenderResult<VkShaderModule> fragment = createModule(device, ShaderId::OverlayFragment);
-  RenderResult<VkPipeline> pipeline = fragment.isOk()
-                                          ? createOverlayPipeline(device, out->overlay_layout, vertex, fragment.value())
-                                          : RenderResult<VkPipeline>(fragment.status());
-  if (fragment.isOk()) vkDestroyShaderModule(device.device, fragment.value(), nullptr);
-  vkDestroyShaderModule(device.device, vertex, nullptr);
-  if (!pipeline.isOk()) return pipeline.status();
-  out->overlay = pipeline.value();
-  return RenderStatus::ok();
+  // Instance-rate rectangles, alpha blending, no depth, into kOutputFormat.
+  const VkVertexInputBindingDescription binding{0, sizeof(OverlayRect), VK_VERTEX_INPUT_RATE_INSTANCE};
+  const VkVertexInputAttributeDescription attributes[2] = {
+      {0, 0, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(offsetof(OverlayRect, x0))},
+      {1, 0, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(offsetof(OverlayRect, colour))}};
+  GraphicsPipelineDesc overlay;
+  overlay.vertex = ShaderId::OverlayVertex;
+  overlay.fragment = ShaderId::OverlayFragment;
+  overlay.layout = out->overlay_layout;
+  overlay.colour_format = kOutputFormat;
+  overlay.vertex_bindings = {&binding, 1};
+  overlay.vertex_attributes = attributes;
+  overlay.blend = Blend::Alpha;
+  LFM_ASSIGN_OR_RETURN(out->overlay, createGraphicsPipeline(device, overlay));
+  return Status::ok();
 }
 
 // Replaces `buffer` by a larger one when it holds fewer than `bytes` (doubling, so a growing
 // overlay does not allocate every frame). The caller guarantees the old one is idle.
-RenderStatus ensureHostBuffer(const Device& device, Buffer* buffer, VkDeviceSize bytes, VkDeviceSize minimum,
-                              VkBufferUsageFlags usage) {
-  if (buffer->buffer != VK_NULL_HANDLE && buffer->size >= bytes) return RenderStatus::ok();
+Status ensureHostBuffer(const Device& device, Buffer* buffer, VkDeviceSize bytes, VkDeviceSize minimum,
+                        VkBufferUsageFlags usage) {
+  if (buffer->buffer != VK_NULL_HANDLE && buffer->size >= bytes) return Status::ok();
   VkDeviceSize size = std::max(minimum, buffer->size);
   while (size < bytes) size *= 2;
   destroyBuffer(device, buffer);
-  LFM_RENDER_ASSIGN_OR_RETURN(*buffer, createBuffer(device, size, usage, true));
-  return RenderStatus::ok();
+  LFM_ASSIGN_OR_RETURN(*buffer, createBuffer(device, size, usage, true));
+  return Status::ok();
 }
 
 void recordOverlay(VkCommandBuffer commands, const PresentTarget& target, const FrameTargets& t, uint32_t rects) {
@@ -230,9 +142,9 @@ bool presentFormatSupported(const Device& device, VkFormat format) {
          hasOptimalFeatures(device, format, VK_FORMAT_FEATURE_BLIT_DST_BIT);
 }
 
-RenderResult<PresentTarget> createPresentTarget(const Device& device) {
+Result<PresentTarget> createPresentTarget(const Device& device) {
   PresentTarget out;
-  const RenderStatus status = createAll(device, &out);
+  const Status status = createAll(device, &out);
   if (!status.isOk()) {
     destroyPresentTarget(device, &out);
     return status;
@@ -248,19 +160,18 @@ void destroyPresentTarget(const Device& device, PresentTarget* target) {
   *target = PresentTarget{};
 }
 
-RenderStatus recordPresent(VkCommandBuffer commands, const Device& device, PresentTarget* target, const FrameTargets& t,
-                           const PresentImage& image) {
+Status recordPresent(VkCommandBuffer commands, const Device& device, PresentTarget* target, const FrameTargets& t,
+                     const PresentImage& image) {
   if (!image.overlay.empty()) {
-    LFM_RENDER_RETURN_IF_ERROR(ensureHostBuffer(device, &target->overlay_rects, image.overlay.size_bytes(),
-                                                kMinOverlayRects * sizeof(OverlayRect),
-                                                VK_BUFFER_USAGE_VERTEX_BUFFER_BIT));
+    LFM_RETURN_IF_ERROR(ensureHostBuffer(device, &target->overlay_rects, image.overlay.size_bytes(),
+                                         kMinOverlayRects * sizeof(OverlayRect), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT));
     std::memcpy(target->overlay_rects.mapped, image.overlay.data(), image.overlay.size_bytes());
     recordOverlay(commands, *target, t, uint32_t(image.overlay.size()));
   }
   if (image.capture)
-    LFM_RENDER_RETURN_IF_ERROR(ensureHostBuffer(device, &target->capture,
-                                                VkDeviceSize(image.extent.width) * image.extent.height * 4, 4,
-                                                VK_BUFFER_USAGE_TRANSFER_DST_BIT));
+    LFM_RETURN_IF_ERROR(ensureHostBuffer(device, &target->capture,
+                                         VkDeviceSize(image.extent.width) * image.extent.height * 4, 4,
+                                         VK_BUFFER_USAGE_TRANSFER_DST_BIT));
 
   transitionImage(commands, t.output.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                   VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
@@ -280,11 +191,11 @@ RenderStatus recordPresent(VkCommandBuffer commands, const Device& device, Prese
                   VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
                   image.capture ? VK_ACCESS_2_NONE : VK_ACCESS_2_TRANSFER_WRITE_BIT,
                   VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_NONE);
-  return RenderStatus::ok();
+  return Status::ok();
 }
 
-RenderStatus submitPresent(const Device& device, VkCommandBuffer commands, VkFence fence, const PresentImage& image,
-                           uint64_t timeout_ns) {
+Status submitPresent(const Device& device, VkCommandBuffer commands, VkFence fence, const PresentImage& image,
+                     uint64_t timeout_ns) {
   LFM_VK_RETURN_IF_ERROR(vkEndCommandBuffer(commands));
   LFM_VK_RETURN_IF_ERROR(vkResetFences(device.device, 1, &fence));
   VkCommandBufferSubmitInfo command_info{};
@@ -309,10 +220,10 @@ RenderStatus submitPresent(const Device& device, VkCommandBuffer commands, VkFen
   LFM_VK_RETURN_IF_ERROR(vkQueueSubmit2(device.queue, 1, &submit, fence));
   const VkResult waited = vkWaitForFences(device.device, 1, &fence, VK_TRUE, timeout_ns);
   if (waited == VK_TIMEOUT)
-    return {RenderErrorCode::Timeout,
+    return {StatusCode::Timeout,
             "the GPU did not finish a presented frame within " + std::to_string(timeout_ns / 1000000) + " ms"};
   if (waited != VK_SUCCESS) return statusFromVk(waited, "vkWaitForFences");
-  return RenderStatus::ok();
+  return Status::ok();
 }
 
 void copyCapturedPixels(const PresentTarget& target, const PresentImage& image, uint8_t* rgba) {

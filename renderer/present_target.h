@@ -46,21 +46,21 @@ struct PresentTarget {
   Buffer capture;        // extent × 4 bytes of the last captured image; grows and is kept
 };
 
-RenderResult<PresentTarget> createPresentTarget(const Device& device);
+Result<PresentTarget> createPresentTarget(const Device& device);
 void destroyPresentTarget(const Device& device, PresentTarget* target);
 
 // Records (1)–(4) after recordFrame(readback off), which leaves `targets.output` in
 // COLOR_ATTACHMENT_OPTIMAL; the output ends in TRANSFER_SRC_OPTIMAL, `image.image` in
 // PRESENT_SRC_KHR. Grows the target's buffers first (hence not const), so it must not be called
 // while a previous presented frame is still executing. Errors: Vulkan allocation failures.
-RenderStatus recordPresent(VkCommandBuffer commands, const Device& device, PresentTarget* target,
-                           const FrameTargets& targets, const PresentImage& image);
+Status recordPresent(VkCommandBuffer commands, const Device& device, PresentTarget* target, const FrameTargets& targets,
+                     const PresentImage& image);
 
 // Ends `commands`, submits them waiting on image.wait (at the transfer stage) and signalling
 // image.signal, and waits for `fence` at most timeout_ns. Errors: Timeout, DeviceLost, Vulkan
 // failures.
-RenderStatus submitPresent(const Device& device, VkCommandBuffer commands, VkFence fence, const PresentImage& image,
-                           uint64_t timeout_ns);
+Status submitPresent(const Device& device, VkCommandBuffer commands, VkFence fence, const PresentImage& image,
+                     uint64_t timeout_ns);
 
 // The captured image as RGBA8 rows top to bottom (BGRA formats swizzled); after submitPresent.
 void copyCapturedPixels(const PresentTarget& target, const PresentImage& image, uint8_t* rgba);

@@ -11,18 +11,18 @@
 
 namespace lfm::renderer {
 
-RenderResult<std::unique_ptr<Renderer>> Renderer::create(const RendererOptions& options) {
+Result<std::unique_ptr<Renderer>> Renderer::create(const RendererOptions& options) {
   std::unique_ptr<Renderer> r(new Renderer);
   r->options_ = options;
-  LFM_RENDER_ASSIGN_OR_RETURN(r->instance_, createInstance(options.instance));
+  LFM_ASSIGN_OR_RETURN(r->instance_, createInstance(options.instance));
   DeviceOptions device = options.device;
   if (options.create_surface) {
-    LFM_RENDER_ASSIGN_OR_RETURN(r->surface_, options.create_surface(r->instance_.instance));
+    LFM_ASSIGN_OR_RETURN(r->surface_, options.create_surface(r->instance_.instance));
     device.present_surface = r->surface_;
   }
-  LFM_RENDER_ASSIGN_OR_RETURN(r->device_, createDevice(r->instance_.instance, device));
-  LFM_RENDER_ASSIGN_OR_RETURN(r->commands_, createCommandContext(r->device_));
-  LFM_RENDER_ASSIGN_OR_RETURN(r->pipelines_, createPipelines(r->device_));
+  LFM_ASSIGN_OR_RETURN(r->device_, createDevice(r->instance_.instance, device));
+  LFM_ASSIGN_OR_RETURN(r->commands_, createCommandContext(r->device_));
+  LFM_ASSIGN_OR_RETURN(r->pipelines_, createPipelines(r->device_));
   if (r->device_.timestamp_valid_bits > 0) {
     VkQueryPoolCreateInfo queries{};
     queries.sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO;
@@ -49,15 +49,15 @@ Renderer::~Renderer() {
   destroyInstance(&instance_);
 }
 
-RenderStatus Renderer::loadScene(const LfmFile& file) {
+Status Renderer::loadScene(const LfmFile& file) {
   if (scene_) {
     destroyScene(device_, scene_.get());
     scene_.reset();
   }
-  LFM_RENDER_ASSIGN_OR_RETURN(GpuScene scene, uploadScene(device_, commands_, pipelines_, file, options_.bc1_upload,
-                                                          options_.fence_timeout_ns));
+  LFM_ASSIGN_OR_RETURN(GpuScene scene, uploadScene(device_, commands_, pipelines_, file, options_.bc1_upload,
+                                                   options_.fence_timeout_ns));
   scene_ = std::make_unique<GpuScene>(std::move(scene));
-  return RenderStatus::ok();
+  return Status::ok();
 }
 
 uint32_t Renderer::sceneTermCount() const { return scene_ ? scene_->tables.term_count : 0; }
@@ -89,18 +89,18 @@ uint64_t Renderer::sceneBufferBytes() const {
          scene_->view_refs.size + scene_->draw_triangles.size + scene_->atlas_texel_size.size;
 }
 
-RenderResult<FramePlan> Renderer::plan(const ViewCamera& camera, const FrameSettings& settings) const {
-  if (!scene_) return RenderStatus(RenderErrorCode::InvalidInput, "render: no scene loaded");
+Result<FramePlan> Renderer::plan(const ViewCamera& camera, const FrameSettings& settings) const {
+  if (!scene_) return Status(StatusCode::InvalidArgument, "render: no scene loaded");
   if (camera.width == 0 || camera.height == 0 || !(camera.fx > 0) || !(camera.fy > 0))
-    return RenderStatus(RenderErrorCode::InvalidInput, "render: the camera needs a size and positive focal lengths");
+    return Status(StatusCode::InvalidArgument, "render: the camera needs a size and positive focal lengths");
   if (settings.mode == RenderMode::Fused && !device_.capabilities.fused_mode)
-    return RenderStatus(RenderErrorCode::MissingFeature,
-                        std::string("render: the fused mode binds ") + std::to_string(LFM_FUSED_MAX_ATLASES) +
-                            " samplers per stage, more than \"" + device_.properties.deviceName + "\" allows");
+    return Status(StatusCode::MissingFeature,
+                  std::string("render: the fused mode binds ") + std::to_string(LFM_FUSED_MAX_ATLASES) +
+                      " samplers per stage, more than \"" + device_.properties.deviceName + "\" allows");
   if (settings.mode == RenderMode::Fused && scene_->all_atlases_set == VK_NULL_HANDLE)
-    return RenderStatus(RenderErrorCode::InvalidInput,
-                        "render: the fused mode binds at most " + std::to_string(LFM_FUSED_MAX_ATLASES) +
-                            " atlases; this file has " + std::to_string(scene_->textures.atlases.size()));
+    return Status(StatusCode::Unsupported, "render: the fused mode binds at most " +
+                                               std::to_string(LFM_FUSED_MAX_ATLASES) + " atlases; this file has " +
+                                               std::to_string(scene_->textures.atlases.size()));
   const SceneTables& tables = scene_->tables;
   FramePlan plan;
   plan.mode = settings.mode;
@@ -125,8 +125,8 @@ RenderResult<FramePlan> Renderer::plan(const ViewCamera& camera, const FrameSett
     std::sort(sorted.begin(), sorted.end());
     for (size_t i = 0; i < sorted.size(); ++i)
       if (sorted.size() != tables.segments.size() || sorted[i] != i)
-        return RenderStatus(RenderErrorCode::InvalidInput, "render: segment_order is not a permutation of the " +
-                                                               std::to_string(tables.segments.size()) + " segments");
+        return Status(StatusCode::InvalidArgument, "render: segment_order is not a permutation of the " +
+                                                       std::to_string(tables.segments.size()) + " segments");
     plan.segment_order = settings.segment_order;
   }
   double near_z = 0, far_z = 0;
@@ -139,46 +139,44 @@ RenderResult<FramePlan> Renderer::plan(const ViewCamera& camera, const FrameSett
   return plan;
 }
 
-RenderStatus Renderer::ensureTargets(uint32_t width, uint32_t height) {
-  if (targets_ && targets_->width == width && targets_->height == height) return RenderStatus::ok();
+Status Renderer::ensureTargets(uint32_t width, uint32_t height) {
+  if (targets_ && targets_->width == width && targets_->height == height) return Status::ok();
   if (targets_) destroyFrameTargets(device_, targets_.get());  // idle: every frame waits for its fence
   targets_.reset();
-  LFM_RENDER_ASSIGN_OR_RETURN(FrameTargets targets, createFrameTargets(device_, pipelines_, width, height));
+  LFM_ASSIGN_OR_RETURN(FrameTargets targets, createFrameTargets(device_, pipelines_, width, height));
   targets_ = std::make_unique<FrameTargets>(targets);
-  return RenderStatus::ok();
+  return Status::ok();
 }
 
-RenderResult<FrameImages> Renderer::renderToSwapchainImage(const ViewCamera& camera, const FrameSettings& settings,
-                                                           const PresentImage& image) {
+Result<FrameImages> Renderer::renderToSwapchainImage(const ViewCamera& camera, const FrameSettings& settings,
+                                                     const PresentImage& image) {
   FrameSettings no_readback = settings;
   no_readback.readback = false;
-  LFM_RENDER_ASSIGN_OR_RETURN(FramePlan frame, plan(camera, no_readback));
-  if (image.image == VK_NULL_HANDLE)
-    return RenderStatus(RenderErrorCode::InvalidInput, "renderToSwapchainImage: no image");
+  LFM_ASSIGN_OR_RETURN(FramePlan frame, plan(camera, no_readback));
+  if (image.image == VK_NULL_HANDLE) return Status(StatusCode::InvalidArgument, "renderToSwapchainImage: no image");
   if (image.extent.width != camera.width || image.extent.height != camera.height)
-    return RenderStatus(RenderErrorCode::InvalidInput,
-                        "renderToSwapchainImage: the image is " + std::to_string(image.extent.width) + "x" +
-                            std::to_string(image.extent.height) + ", the camera " + std::to_string(camera.width) + "x" +
-                            std::to_string(camera.height));
+    return Status(StatusCode::InvalidArgument, "renderToSwapchainImage: the image is " +
+                                                   std::to_string(image.extent.width) + "x" +
+                                                   std::to_string(image.extent.height) + ", the camera " +
+                                                   std::to_string(camera.width) + "x" + std::to_string(camera.height));
   if (!presentFormatSupported(device_, image.format))
-    return RenderStatus(RenderErrorCode::MissingFeature,
-                        "renderToSwapchainImage: cannot copy or blit R8G8B8A8_SRGB into format " +
-                            std::to_string(int(image.format)) + " on \"" + device_.properties.deviceName +
-                            "\" (supported: R8G8B8A8_SRGB, R8G8B8A8_UNORM, B8G8R8A8_SRGB with blits)");
-  LFM_RENDER_RETURN_IF_ERROR(ensureTargets(camera.width, camera.height));
+    return Status(StatusCode::MissingFeature,
+                  "renderToSwapchainImage: cannot copy or blit R8G8B8A8_SRGB into format " +
+                      std::to_string(int(image.format)) + " on \"" + device_.properties.deviceName +
+                      "\" (supported: R8G8B8A8_SRGB, R8G8B8A8_UNORM, B8G8R8A8_SRGB with blits)");
+  LFM_RETURN_IF_ERROR(ensureTargets(camera.width, camera.height));
   if (!present_) {
-    LFM_RENDER_ASSIGN_OR_RETURN(PresentTarget target, createPresentTarget(device_));
+    LFM_ASSIGN_OR_RETURN(PresentTarget target, createPresentTarget(device_));
     present_ = std::make_unique<PresentTarget>(target);
   }
-  LFM_RENDER_RETURN_IF_ERROR(beginCommands(device_, commands_));
+  LFM_RETURN_IF_ERROR(beginCommands(device_, commands_));
   FrameImages out;
   out.width = camera.width;
   out.height = camera.height;
   out.draws = recordFrame(commands_.commands, pipelines_, *scene_, *targets_, frame);
-  LFM_RENDER_RETURN_IF_ERROR(recordPresent(commands_.commands, device_, present_.get(), *targets_, image));
+  LFM_RETURN_IF_ERROR(recordPresent(commands_.commands, device_, present_.get(), *targets_, image));
   const auto start = std::chrono::steady_clock::now();
-  LFM_RENDER_RETURN_IF_ERROR(
-      submitPresent(device_, commands_.commands, commands_.fence, image, options_.fence_timeout_ns));
+  LFM_RETURN_IF_ERROR(submitPresent(device_, commands_.commands, commands_.fence, image, options_.fence_timeout_ns));
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (image.capture) {
     out.output.resize(size_t(out.width) * out.height * 4);
@@ -187,10 +185,10 @@ RenderResult<FrameImages> Renderer::renderToSwapchainImage(const ViewCamera& cam
   return out;
 }
 
-RenderResult<FrameImages> Renderer::render(const ViewCamera& camera, const FrameSettings& settings) {
-  LFM_RENDER_ASSIGN_OR_RETURN(FramePlan frame, plan(camera, settings));
-  LFM_RENDER_RETURN_IF_ERROR(ensureTargets(camera.width, camera.height));
-  LFM_RENDER_RETURN_IF_ERROR(beginCommands(device_, commands_));
+Result<FrameImages> Renderer::render(const ViewCamera& camera, const FrameSettings& settings) {
+  LFM_ASSIGN_OR_RETURN(FramePlan frame, plan(camera, settings));
+  LFM_RETURN_IF_ERROR(ensureTargets(camera.width, camera.height));
+  LFM_RETURN_IF_ERROR(beginCommands(device_, commands_));
   FrameImages out;
   out.width = camera.width;
   out.height = camera.height;
@@ -203,7 +201,7 @@ RenderResult<FrameImages> Renderer::render(const ViewCamera& camera, const Frame
   if (timestamps_ != VK_NULL_HANDLE)
     vkCmdWriteTimestamp2(commands_.commands, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, timestamps_, 1);
   const auto start = std::chrono::steady_clock::now();
-  LFM_RENDER_RETURN_IF_ERROR(submitAndWait(device_, commands_, options_.fence_timeout_ns));
+  LFM_RETURN_IF_ERROR(submitAndWait(device_, commands_, options_.fence_timeout_ns));
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (timestamps_ != VK_NULL_HANDLE) {
     uint64_t ticks[2] = {};

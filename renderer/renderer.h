@@ -14,8 +14,8 @@
 #include "renderer/frame_commands.h"
 #include "renderer/instance.h"
 #include "renderer/present_target.h"
-#include "renderer/render_status.h"
 #include "renderer/view_camera.h"
+#include "renderer/vk_status.h"
 
 namespace lfm::renderer {
 
@@ -28,7 +28,7 @@ struct RendererOptions {
   // device is chosen; the surface it returns becomes device.present_surface and is owned by the
   // renderer from then on (destroyed after the device, before the instance), also when create
   // fails later. Empty: offscreen only. An error it returns is create's error.
-  std::function<RenderResult<VkSurfaceKHR>(VkInstance)> create_surface;
+  std::function<Result<VkSurfaceKHR>(VkInstance)> create_surface;
 };
 
 // Axis-aligned bounds of a loaded scene, world space.
@@ -57,30 +57,31 @@ struct FrameImages {
 class Renderer {
  public:
   // Creates instance and device and the pipelines. Errors: createInstance's, createDevice's.
-  static RenderResult<std::unique_ptr<Renderer>> create(const RendererOptions& options);
+  static Result<std::unique_ptr<Renderer>> create(const RendererOptions& options);
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // Uploads `file` (replacing any scene loaded before). Errors: InvalidInput for a file the
-  // renderer cannot draw, MissingFeature for BC1 with Bc1Upload::Native on a device without BC1
-  // sampling, Vulkan failures. The file may be dropped afterwards.
-  RenderStatus loadScene(const LfmFile& file);
+  // Uploads `file` (replacing any scene loaded before). Errors: InvalidData for a file the
+  // renderer cannot draw (exit code of a bad file), MissingFeature for BC1 with Bc1Upload::Native on a device without
+  // BC1 sampling, Vulkan failures. The file may be dropped afterwards.
+  Status loadScene(const LfmFile& file);
 
-  // Renders the loaded scene. Errors: InvalidInput (no scene, a camera without positive focal
-  // lengths or size, a segment_order that is not a permutation), MissingFeature (Fused on a
-  // device without fused_mode), DeviceLost, OutOfMemory, Timeout.
-  RenderResult<FrameImages> render(const ViewCamera& camera, const FrameSettings& settings);
+  // Renders the loaded scene. Errors: InvalidArgument (no scene, a camera without positive
+  // focal lengths or size, a segment_order that is not a permutation), MissingFeature (Fused on a
+  // device without fused_mode), Unsupported (Fused on a file with more atlases than it binds), DeviceLost, OutOfMemory,
+  // Timeout.
+  Result<FrameImages> render(const ViewCamera& camera, const FrameSettings& settings);
 
   // Renders the loaded scene as render() does (settings.readback is ignored: nothing is read
   // back) and puts it into `image` (present_target.h): overlay, copy or blit, PRESENT_SRC_KHR
   // layout; the submission waits on image.wait and signals image.signal, and returns after its
   // fence (one frame in flight). FrameImages: size, draws, seconds; output holds the image's
-  // pixels as RGBA8 when image.capture, else it is empty. Errors: render()'s; InvalidInput when
+  // pixels as RGBA8 when image.capture, else it is empty. Errors: render()'s; InvalidArgument when
   // image.extent differs from the camera's size or image.image is null; MissingFeature for a
   // format presentFormatSupported() rejects.
-  RenderResult<FrameImages> renderToSwapchainImage(const ViewCamera& camera, const FrameSettings& settings,
-                                                   const PresentImage& image);
+  Result<FrameImages> renderToSwapchainImage(const ViewCamera& camera, const FrameSettings& settings,
+                                             const PresentImage& image);
 
   const Device& device() const { return device_; }
   VkInstance instance() const { return instance_.instance; }
@@ -102,8 +103,8 @@ class Renderer {
 
  private:
   Renderer() = default;
-  RenderResult<FramePlan> plan(const ViewCamera& camera, const FrameSettings& settings) const;
-  RenderStatus ensureTargets(uint32_t width, uint32_t height);  // (re)creates targets_ for this size
+  Result<FramePlan> plan(const ViewCamera& camera, const FrameSettings& settings) const;
+  Status ensureTargets(uint32_t width, uint32_t height);  // (re)creates targets_ for this size
 
   RendererOptions options_;
   Instance instance_;

@@ -29,14 +29,14 @@ gpu::GpuMapRef mapRef(const LfmFile& file, const TileRef& ref, float node_scale,
   return out;
 }
 
-RenderStatus checkTile(const LfmFile& file, const TileRef& ref, uint32_t resolution, const char* table) {
-  if (ref.isNone()) return RenderStatus::ok();
+Status checkTile(const LfmFile& file, const TileRef& ref, uint32_t resolution, const char* table) {
+  if (ref.isNone()) return Status::ok();
   const Atlas& a = file.atlases[ref.atlas];
   const uint64_t needed = uint64_t(resolution) + 2ull * a.gutter;
-  if (a.tile_width >= needed && a.tile_height >= needed) return RenderStatus::ok();
-  return {RenderErrorCode::InvalidInput, std::string(table) + " refers to atlas " + std::to_string(ref.atlas) +
-                                             " whose tiles cannot hold a map of resolution " +
-                                             std::to_string(resolution) + " with its gutter"};
+  if (a.tile_width >= needed && a.tile_height >= needed) return Status::ok();
+  return {StatusCode::InvalidData, std::string(table) + " refers to atlas " + std::to_string(ref.atlas) +
+                                       " whose tiles cannot hold a map of resolution " + std::to_string(resolution) +
+                                       " with its gutter"};
 }
 
 void fillGeometry(const LfmFile& file, SceneTables* out) {
@@ -69,7 +69,7 @@ void fillGeometry(const LfmFile& file, SceneTables* out) {
   }
 }
 
-RenderStatus fillTerms(const LfmFile& file, SceneTables* out) {
+Status fillTerms(const LfmFile& file, SceneTables* out) {
   const uint32_t triangles = file.geometry.triangleCount(), vertices = file.geometry.vertexCount();
   out->term_count = uint32_t(file.terms.size());
   for (uint32_t k = 0; k < out->term_count; ++k) {
@@ -77,19 +77,19 @@ RenderStatus fillTerms(const LfmFile& file, SceneTables* out) {
     const float surface_scale = float(term.surface_resolution) - 1.0f;
     const float view_scale = (float(term.view_resolution) - 1.0f) * 0.5f;
     for (uint32_t v = 0; v < vertices; ++v) {
-      LFM_RENDER_RETURN_IF_ERROR(checkTile(file, file.viewRef(k, v), term.view_resolution, "VREF"));
+      LFM_RETURN_IF_ERROR(checkTile(file, file.viewRef(k, v), term.view_resolution, "VREF"));
       out->view_refs.push_back(mapRef(file, file.viewRef(k, v), view_scale, term.view));
     }
     for (uint32_t t = 0; t < triangles; ++t)
       for (uint32_t c = 0; c < 3; ++c) {
         const TileRef& ref = file.surfaceRef(k, t, c);
-        LFM_RENDER_RETURN_IF_ERROR(checkTile(file, ref, term.surface_resolution, "SREF"));
+        LFM_RETURN_IF_ERROR(checkTile(file, ref, term.surface_resolution, "SREF"));
         out->surface_refs.push_back(mapRef(file, ref, surface_scale, term.surface));
         if (!ref.isNone() && !file.viewRef(k, file.geometry.indices[size_t(t) * 3 + c]).isNone())
           out->triangles[t].term_count = k + 1;
       }
   }
-  return RenderStatus::ok();
+  return Status::ok();
 }
 
 // The atlas pair of corner c of triangle t in term k; surface_atlas LFM_NO_ATLAS when either map
@@ -206,14 +206,14 @@ std::vector<AtlasPair> boundAtlasPairs(const SceneTables& tables) {
   return pairs;
 }
 
-RenderResult<SceneTables> buildSceneTables(const LfmFile& file) {
+Result<SceneTables> buildSceneTables(const LfmFile& file) {
   const Status valid = validateModel(file);
-  if (!valid.isOk()) return statusFromLfm(valid);
+  if (!valid.isOk()) return valid;  // InvalidData, naming the field: the exit code of a bad file
   if (file.frames.size() != file.geometry.vertexCount())
-    return RenderStatus(RenderErrorCode::InvalidInput, "the file has no vertex frames (FRAM)");
+    return Status(StatusCode::InvalidData, "the file has no vertex frames (FRAM)");
   SceneTables out;
   fillGeometry(file, &out);
-  LFM_RENDER_RETURN_IF_ERROR(fillTerms(file, &out));
+  LFM_RETURN_IF_ERROR(fillTerms(file, &out));
   fillSegments(file, &out);
   fillDrawLists(file, &out);
   for (const Atlas& atlas : file.atlases)

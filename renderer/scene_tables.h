@@ -8,7 +8,7 @@
 
 #include "lfmformat/model.h"
 #include "renderer/gpu_layout.h"
-#include "renderer/render_status.h"
+#include "renderer/vk_status.h"
 
 namespace lfm::renderer {
 
@@ -62,8 +62,8 @@ struct SceneTables {
 // (LFM_NO_ATLAS, LFM_NO_ATLAS) for segments without diffuse maps; in order of first use.
 std::vector<AtlasPair> boundAtlasPairs(const SceneTables& tables);
 
-// Errors (InvalidInput): what validateModel rejects, a file without frames, a tile too small for
+// Errors (InvalidData): what validateModel rejects, a file without frames, a tile too small for
 // its term's map and gutter (lookups would read a neighbour).
-RenderResult<SceneTables> buildSceneTables(const LfmFile& file);
+Result<SceneTables> buildSceneTables(const LfmFile& file);
 
 }  // namespace lfm::renderer

@@ -18,7 +18,9 @@ lfm_add_test_suite(lfmformat_tests
     lfmformat/atomic_file_test.cpp
     lfmformat/bc1_decode_test.cpp
     lfmformat/byte_cursor_test.cpp
+    lfmformat/check_test.cpp
     lfmformat/crc32_test.cpp
+    lfmformat/exit_codes_test.cpp
     lfmformat/geometry_codec_test.cpp
     lfmformat/half_float_test.cpp
     lfmformat/hostile_input_test.cpp
@@ -28,7 +30,7 @@ lfm_add_test_suite(lfmformat_tests
     lfmformat/lfm_test_files.cpp
     fuzz/fuzz_lfm_reader.cpp
     fuzz/fuzz_regressions_test.cpp
-  LIBS lfmformat ZLIB::ZLIB Eigen3::Eigen
+  LIBS lfmformat lfm_cli ZLIB::ZLIB Eigen3::Eigen
   LABELS cpu)
 
 # The renderer's suites (Vulkan on lavapipe) live in their own list.

@@ -1,15 +1,15 @@
 #include "offline/fit/factor_nmf.h"
 
 #include <algorithm>
-#include <cassert>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numeric>
 #include <vector>
 
-#include "offline/fit/map_precision.h"
+#include "lfmformat/check.h"
 #include "offline/capture/splitmix64.h"
+#include "offline/fit/map_precision.h"
 
 namespace lfm {
 namespace {
@@ -43,9 +43,12 @@ MatrixXd seededPositive(int rows, int cols, double scale, uint64_t& state) {
 float nextHalfDown(float r) {
   const uint16_t bits = Eigen::numext::bit_cast<uint16_t>(Eigen::half(r));
   uint16_t lower;
-  if (bits == 0x0000 || bits == 0x8000) lower = 0x8001;  // ±0 → −(smallest subnormal)
-  else if (bits & 0x8000) lower = bits == 0xFBFF ? bits : uint16_t(bits + 1);
-  else lower = uint16_t(bits - 1);
+  if (bits == 0x0000 || bits == 0x8000)
+    lower = 0x8001;  // ±0 → −(smallest subnormal)
+  else if (bits & 0x8000)
+    lower = bits == 0xFBFF ? bits : uint16_t(bits + 1);
+  else
+    lower = uint16_t(bits - 1);
   return float(Eigen::numext::bit_cast<Eigen::half>(lower));
 }
 
@@ -53,9 +56,8 @@ float nextHalfDown(float r) {
 float roundDown(double value, MapPrecision precision) {
   float r = roundToPrecision(float(value), precision);
   while (double(r) > value) {
-    const float lower = precision == MapPrecision::Float16
-                            ? nextHalfDown(r)
-                            : std::nextafter(r, -std::numeric_limits<float>::infinity());
+    const float lower = precision == MapPrecision::Float16 ? nextHalfDown(r)
+                                                           : std::nextafter(r, -std::numeric_limits<float>::infinity());
     if (!(lower < r)) break;  // saturated at the format's lowest value: nothing lower exists
     r = lower;
   }
@@ -65,9 +67,9 @@ float roundDown(double value, MapPrecision precision) {
 // F' = F − base·1ᵀ = I'·W + base·(s − 1)ᵀ with I' = I − base·1ᵀ and s W's column sums (1 up to
 // float rounding): exact, and never expanded to M × N².
 struct ShiftedField {
-  MatrixXd samples;      // I', M × V
-  VectorXd base;         // M
-  VectorXd sum_error;    // s − 1, N²
+  MatrixXd samples;    // I', M × V
+  VectorXd base;       // M
+  VectorXd sum_error;  // s − 1, N²
   const ViewInterpolation* interpolation = nullptr;
 };
 
@@ -379,7 +381,7 @@ ChannelFactors factorNmf(const Eigen::MatrixXf& samples, const ViewInterpolation
   objective_history.clear();
   const int rows = int(samples.rows());
   const int grid = int(interpolation.columns.size());
-  assert(samples.allFinite() && "factorNmf needs finite samples");
+  LFM_CHECK_MSG(samples.allFinite(), "factorNmf needs finite samples");  // one pass; the fit makes many
   ChannelFactors result;
   result.base = Eigen::VectorXf::Zero(rows);
   result.error_energy = {0.0, 0.0};

@@ -2,12 +2,12 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <vector>
 
-#include "offline/fit/map_precision.h"
+#include "lfmformat/check.h"
 #include "offline/capture/splitmix64.h"
+#include "offline/fit/map_precision.h"
 
 namespace lfm {
 namespace {
@@ -32,8 +32,10 @@ VectorXd seededStart(int size, uint64_t seed, int term) {
   VectorXd x(size);
   for (int i = 0; i < size; ++i) x[i] = double(splitMix64(state) >> 11) * 0x1.0p-52 - 1.0;
   const double norm = x.norm();
-  if (norm > 0) x /= norm;
-  else x.setConstant(1.0 / std::sqrt(double(size)));
+  if (norm > 0)
+    x /= norm;
+  else
+    x.setConstant(1.0 / std::sqrt(double(size)));
   return x;
 }
 
@@ -77,11 +79,11 @@ ViewGram viewGram(const ViewInterpolation& interpolation, int view_count) {
 struct FactoredResidual {
   int view_count = 0;
   const ViewInterpolation* interpolation = nullptr;
-  ViewGram view_gram;   // W Wᵀ
-  MatrixXd left;        // A
-  MatrixXd border;      // N² × (p + 2): the border rows of B, one per column
-  MatrixXd gram_border; // r × (p + 2): B · border, i.e. the columns of B Bᵀ for the border rows
-  double energy = 0;    // ‖R‖²_F
+  ViewGram view_gram;    // W Wᵀ
+  MatrixXd left;         // A
+  MatrixXd border;       // N² × (p + 2): the border rows of B, one per column
+  MatrixXd gram_border;  // r × (p + 2): B · border, i.e. the columns of B Bᵀ for the border rows
+  double energy = 0;     // ‖R‖²_F
 };
 
 int rankOf(const FactoredResidual& r) { return int(r.left.cols()); }
@@ -103,8 +105,8 @@ VectorXd rightTransposeTimes(const FactoredResidual& r, const VectorXd& z) {
   const std::vector<ViewWeights>& columns = r.interpolation->columns;
   for (size_t n = 0; n < columns.size(); ++n) {
     const ViewWeights& c = columns[n];
-    out[n] += double(c.weight[0]) * z[c.view[0]] + double(c.weight[1]) * z[c.view[1]] +
-              double(c.weight[2]) * z[c.view[2]];
+    out[n] +=
+        double(c.weight[0]) * z[c.view[0]] + double(c.weight[1]) * z[c.view[1]] + double(c.weight[2]) * z[c.view[2]];
   }
   return out;
 }
@@ -273,18 +275,16 @@ ChannelFactors factorPca(const Eigen::MatrixXf& samples, const ViewInterpolation
   const int rows = int(samples.rows());
   const int views = int(samples.cols());
   const int grid = int(interpolation.columns.size());
-  assert(samples.allFinite() && "factorPca needs finite samples");
+  LFM_CHECK_MSG(samples.allFinite(), "factorPca needs finite samples");  // one pass; the fit makes many
   ChannelFactors result;
   result.base = Eigen::VectorXf::Zero(rows);
   if (rows == 0 || views == 0 || grid == 0) {
     result.error_energy = {0.0};
     return result;
   }
-#ifndef NDEBUG
-  for (const ViewWeights& c : interpolation.columns) {
-    for (int k = 0; k < 3; ++k) assert(c.weight[k] == 0.0f || (c.view[k] >= 0 && c.view[k] < views));
+  for (const ViewWeights& c : interpolation.columns) {  // grid² columns: nothing next to the fit
+    for (int k = 0; k < 3; ++k) LFM_CHECK(c.weight[k] == 0.0f || (c.view[k] >= 0 && c.view[k] < views));
   }
-#endif
 
   // Mean column m = I·(W·1)/N², exact in double.
   VectorXd mean_weights = VectorXd::Zero(views);

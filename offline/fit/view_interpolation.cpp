@@ -5,11 +5,12 @@
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <limits>
 #include <numeric>
 #include <vector>
+
+#include "lfmformat/check.h"
 
 namespace lfm {
 namespace {
@@ -65,7 +66,7 @@ DistinctViews mergeDuplicates(std::span<const Eigen::Vector2f> points, double di
   std::vector<Vec2> p(count);
   for (int i = 0; i < count; ++i) {
     p[i] = points[i].cast<double>();
-    assert(std::isfinite(p[i].x()) && std::isfinite(p[i].y()) && "caller guarantees finite points");
+    LFM_CHECK_MSG(std::isfinite(p[i].x()) && std::isfinite(p[i].y()), "caller guarantees finite points");
   }
   std::vector<int> by_x(count), rank(count);
   std::iota(by_x.begin(), by_x.end(), 0);
@@ -312,7 +313,7 @@ void fillDelaunay(const Delaunay& dt, const DistinctViews& distinct, ViewInterpo
 
 ViewInterpolation interpolateViews(std::span<const Eigen::Vector2f> points, const ViewInterpolationOptions& options,
                                    ViewSetKind* kind) {
-  assert(options.grid_resolution >= 2);
+  LFM_CHECK(options.grid_resolution >= 2);
   ViewInterpolation out;
   out.view_count = int(points.size());
   out.grid_resolution = std::max(0, options.grid_resolution);

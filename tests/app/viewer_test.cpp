@@ -8,6 +8,7 @@
 #include <string>
 
 #include "app/window_test_support.h"
+#include "lfmformat/cli/exit_codes.h"
 
 namespace lfm::app_testing {
 namespace {
@@ -232,7 +233,7 @@ TEST(ViewerProcess, WithoutADisplaySaysSoAndExitsWithItsCode) {
   std::string output;
   const int code =
       runCommand("env -u DISPLAY " + std::string(LFMVIEW_PATH) + " " + capture.lfm + " --frames 1", &output);
-  EXPECT_EQ(code, app::kExitNoDisplay) << output;
+  EXPECT_EQ(code, kExitNoDisplay) << output;
   EXPECT_NE(output.find("lfmview: no display (set DISPLAY, or use --benchmark / --screenshot"), std::string::npos)
       << output;
 }

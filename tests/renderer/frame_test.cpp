@@ -7,12 +7,14 @@
 #include <cstdio>
 #include <numeric>
 
+#include "lfmformat/cli/exit_codes.h"
 #include "offline/capture/image.h"
 #include "offline/decode/reference_decoder.h"
 #include "offline/decode/reference_render.h"
 #include "renderer/render_compare.h"
 #include "renderer/render_test_scenes.h"
 #include "renderer/renderer.h"
+#include "renderer/vk_status.h"
 #include "renderer/vulkan_test_env.h"
 
 namespace lfm::render_testing {
@@ -20,7 +22,6 @@ namespace {
 
 using renderer::FrameImages;
 using renderer::FrameSettings;
-using renderer::RenderErrorCode;
 using renderer::RenderMode;
 
 constexpr uint32_t kSize = 96;
@@ -76,7 +77,7 @@ TEST_F(VulkanTest, SegmentOrderMustBeAPermutation) {
   settings.segment_order = {0, 1, 1, 3};
   auto frame = renderer_->render(toViewCamera(cameraLookingAtOrigin({0, 0, 4}, 16)), settings);
   ASSERT_FALSE(frame.isOk());
-  EXPECT_EQ(frame.status().code(), RenderErrorCode::InvalidInput);
+  EXPECT_EQ(frame.status().code(), StatusCode::InvalidArgument);
 }
 
 // The fused pass sums in fp32 and rounds to fp16 once; the multi-pass mode rounds the diffuse
@@ -233,8 +234,8 @@ TEST_F(VulkanTest, FenceWaitHasAFiniteTimeout) {
   renderer_->setFenceTimeoutForTesting(0);
   auto frame = renderer_->render(toViewCamera(cameraLookingAtOrigin({0, 0, 4}, 512)), {});
   if (frame.isOk()) GTEST_SKIP() << "the device finished a 512² frame before a zero-length wait returned";
-  EXPECT_EQ(frame.status().code(), RenderErrorCode::Timeout) << frame.status().toString();
-  EXPECT_EQ(renderer::exitCodeFor(frame.status().code()), 14);
+  EXPECT_EQ(frame.status().code(), StatusCode::Timeout) << frame.status().toString();
+  EXPECT_EQ(exitCodeFor(frame.status()), 14);
 }
 
 // Native BC1 sampling and decoding to RGBA8 at upload must render alike (the reference decoder
@@ -258,7 +259,7 @@ TEST_F(VulkanTest, Bc1NativeAndDecodedUploadsRenderAlike) {
   ASSERT_TRUE(std::any_of(file.atlases.begin(), file.atlases.end(),
                           [](const Atlas& a) { return a.format == TexelFormat::Bc1Rgb; }));
   renderer_->setBc1Upload(renderer::Bc1Upload::Native);
-  const renderer::RenderStatus loaded = renderer_->loadScene(file);
+  const Status loaded = renderer_->loadScene(file);
   ASSERT_TRUE(loaded.isOk()) << loaded.toString();
   const FrameImages native = renderOrFail(*renderer_, {2.5, 1.0, 3.0}, {}, 64);
   renderer_->setBc1Upload(renderer::Bc1Upload::DecodeToRgba8);
@@ -327,18 +328,17 @@ TEST_F(VulkanTest, SmoothSurfaceShowsNoSeamsAcrossTriangleEdges) {
   EXPECT_GT(seam, 0.07);
 }
 
-TEST(RenderStatus, ExitCodesAreDistinct) {
+TEST(VkStatus, RenderFailureExitCodesAreDistinct) {
   std::vector<int> codes;
-  for (RenderErrorCode code :
-       {RenderErrorCode::Ok, RenderErrorCode::InvalidInput, RenderErrorCode::NoDevice, RenderErrorCode::MissingFeature,
-        RenderErrorCode::OutOfMemory, RenderErrorCode::DeviceLost, RenderErrorCode::Timeout, RenderErrorCode::Internal})
-    codes.push_back(renderer::exitCodeFor(code));
+  for (StatusCode code : {StatusCode::Ok, StatusCode::InvalidData, StatusCode::NoDevice, StatusCode::MissingFeature,
+                          StatusCode::OutOfMemory, StatusCode::DeviceLost, StatusCode::Timeout, StatusCode::Internal})
+    codes.push_back(exitCodeFor(Status(code, "x")));
   std::vector<int> sorted = codes;
   std::sort(sorted.begin(), sorted.end());
   EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end());
-  EXPECT_EQ(renderer::statusFromVk(VK_ERROR_DEVICE_LOST, "x").code(), RenderErrorCode::DeviceLost);
-  EXPECT_EQ(renderer::statusFromVk(VK_ERROR_OUT_OF_DEVICE_MEMORY, "x").code(), RenderErrorCode::OutOfMemory);
-  EXPECT_EQ(renderer::statusFromVk(VK_TIMEOUT, "x").code(), RenderErrorCode::Timeout);
+  EXPECT_EQ(renderer::statusFromVk(VK_ERROR_DEVICE_LOST, "x").code(), StatusCode::DeviceLost);
+  EXPECT_EQ(renderer::statusFromVk(VK_ERROR_OUT_OF_DEVICE_MEMORY, "x").code(), StatusCode::OutOfMemory);
+  EXPECT_EQ(renderer::statusFromVk(VK_TIMEOUT, "x").code(), StatusCode::Timeout);
 }
 
 }  // namespace

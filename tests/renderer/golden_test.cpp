@@ -139,7 +139,7 @@ class GoldenTest : public VulkanTest, public ::testing::WithParamInterface<Golde
     options.instance.messages = &messages_;
     options.device.name = "llvmpipe";
     auto created = renderer::Renderer::create(options);
-    if (!created.isOk() && created.status().code() == renderer::RenderErrorCode::NoDevice) return;
+    if (!created.isOk() && created.status().code() == StatusCode::NoDevice) return;
     ASSERT_TRUE(created.isOk()) << created.status().toString();
     renderer_ = std::move(created).value();
   }
@@ -153,7 +153,7 @@ TEST_P(GoldenTest, MatchesGoldenImage) {
   Result<LfmFile> file = c.scene();
   ASSERT_TRUE(file.isOk()) << file.status().toString();
   renderer_->setBc1Upload(c.bc1);
-  const renderer::RenderStatus loaded = renderer_->loadScene(file.value());
+  const Status loaded = renderer_->loadScene(file.value());
   ASSERT_TRUE(loaded.isOk()) << loaded.toString();
   Camera camera = cameraLookingAtOrigin(c.eye, kHeight);
   camera.intrinsics.width = kWidth;

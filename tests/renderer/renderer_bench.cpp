@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "lfmformat/cli/exit_codes.h"
 #include "renderer/render_test_scenes.h"
 #include "renderer/renderer.h"
 
@@ -180,7 +181,7 @@ int main(int argc, char** argv) {
   auto created = renderer::Renderer::create(options);
   if (!created.isOk()) {
     std::fprintf(stderr, "%s\n", created.status().toString().c_str());
-    return renderer::exitCodeFor(created.status().code());
+    return exitCodeFor(created.status());
   }
   renderer::Renderer& r = *created.value();
   std::printf("device: %s; 1024x768, median of %d frames, LP_NUM_THREADS=%s\n", r.device().properties.deviceName,
@@ -206,10 +207,10 @@ int main(int argc, char** argv) {
   for (const Variant& v : variants) {
     if (!o.format.empty() && o.format != v.name) continue;
     r.setBc1Upload(v.bc1);
-    const renderer::RenderStatus loaded = r.loadScene(*v.file);
+    const Status loaded = r.loadScene(*v.file);
     if (!loaded.isOk()) {
       std::fprintf(stderr, "%s\n", loaded.toString().c_str());
-      return renderer::exitCodeFor(loaded.code());
+      return exitCodeFor(loaded);
     }
     for (const BenchCamera& cam : kCameras) {
       if (o.camera != "both" && o.camera != cam.name) continue;

@@ -8,6 +8,7 @@
 #include <string>
 #include <utility>
 
+#include "lfmformat/cli/exit_codes.h"
 #include "offline/decode/reference_decoder.h"
 #include "offline/decode/reference_render.h"
 #include "renderer/render_compare.h"
@@ -19,7 +20,6 @@ namespace {
 
 using renderer::FrameImages;
 using renderer::FrameSettings;
-using renderer::RenderErrorCode;
 using renderer::RenderMode;
 
 constexpr uint32_t kSize = 128;
@@ -106,9 +106,9 @@ TEST(DeviceSelection, UnknownNameIsNoDeviceWithTheListOfDevices) {
   options.device.name = "no such GPU";
   auto created = renderer::Renderer::create(options);
   ASSERT_FALSE(created.isOk());
-  EXPECT_EQ(created.status().code(), RenderErrorCode::NoDevice);
+  EXPECT_EQ(created.status().code(), StatusCode::NoDevice);
   EXPECT_NE(created.status().message().find("devices:"), std::string::npos) << created.status().message();
-  EXPECT_EQ(renderer::exitCodeFor(created.status().code()), 10);
+  EXPECT_EQ(exitCodeFor(created.status()), 10);
 }
 
 TEST(DeviceSelection, IndexOutOfRangeIsNoDevice) {
@@ -116,15 +116,15 @@ TEST(DeviceSelection, IndexOutOfRangeIsNoDevice) {
   options.device.index = 1000;
   auto created = renderer::Renderer::create(options);
   ASSERT_FALSE(created.isOk());
-  EXPECT_EQ(created.status().code(), RenderErrorCode::NoDevice);
+  EXPECT_EQ(created.status().code(), StatusCode::NoDevice);
 }
 
-TEST_F(VulkanTest, RenderWithoutSceneIsInvalidInput) {
+TEST_F(VulkanTest, RenderWithoutSceneIsInvalidArgument) {
   createRenderer();
   ASSERT_TRUE(renderer_);
   auto frame = renderer_->render(toViewCamera(cameraLookingAtOrigin({0, 0, 4}, 16)), {});
   ASSERT_FALSE(frame.isOk());
-  EXPECT_EQ(frame.status().code(), RenderErrorCode::InvalidInput);
+  EXPECT_EQ(frame.status().code(), StatusCode::InvalidArgument);
 }
 
 // The GPU frame against renderReferenceView of the same file (same texels, so only rasterisation

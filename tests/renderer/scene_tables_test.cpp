@@ -155,7 +155,7 @@ TEST(SceneTables, RejectsAFileTheValidatorRejects) {
   file.frames.pop_back();
   auto tables = buildSceneTables(file);
   ASSERT_FALSE(tables.isOk());
-  EXPECT_EQ(tables.status().code(), RenderErrorCode::InvalidInput);
+  EXPECT_EQ(tables.status().code(), StatusCode::InvalidData);
 }
 
 TEST(SceneTables, RejectsTilesTooSmallForTheTermsMaps) {
@@ -163,7 +163,7 @@ TEST(SceneTables, RejectsTilesTooSmallForTheTermsMaps) {
   file.terms[0].surface_resolution += 4;  // the tiles were packed for the old S
   auto tables = buildSceneTables(file);
   ASSERT_FALSE(tables.isOk());
-  EXPECT_EQ(tables.status().code(), RenderErrorCode::InvalidInput);
+  EXPECT_EQ(tables.status().code(), StatusCode::InvalidData);
 }
 
 }  // namespace

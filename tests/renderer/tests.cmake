@@ -19,10 +19,10 @@ lfm_add_test_suite(renderer_vulkan_tests
     renderer/render_test_scenes.cpp
     renderer/renderer_test.cpp
     renderer/vulkan_test_env.cpp
-  LIBS renderer lfm_convert lfm_synth
+  LIBS renderer lfm_cli lfm_convert lfm_synth
   LABELS vulkan)
 
 # Hand-run frame timing (not a test): renderer_bench [device name].
 add_executable(renderer_bench renderer/renderer_bench.cpp renderer/render_test_scenes.cpp)
-target_link_libraries(renderer_bench PRIVATE renderer lfm_convert lfm_synth lfm_warnings)
+target_link_libraries(renderer_bench PRIVATE renderer lfm_cli lfm_convert lfm_synth lfm_warnings)
 target_include_directories(renderer_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
