@@ -118,7 +118,4 @@ class Renderer {
   VkQueryPool timestamps_ = VK_NULL_HANDLE;  // 2 queries: frame start, frame end
 };
 
-// IEEE binary16 bits to float (the accumulation readback).
-float halfToFloat(uint16_t bits);
-
 }  // namespace lfm::renderer

@@ -133,7 +133,7 @@ TEST_F(WindowTest, WindowScreenshotEqualsOffscreenRenderOfTheCapturedCamera) {
   ASSERT_TRUE(window.isOk()) << window.status().toString();
   EXPECT_TRUE(viewer_->swapchain().can_capture) << "lavapipe's X11 swapchain should be readable";
 
-  const app::Rgba8Image& shot = window.value();
+  const Rgba8Image& shot = window.value();
   renderer::FrameSettings settings = viewer_->frameSettings();
   settings.readback = true;
   auto offscreen = viewer_->renderer().render(viewer_->cameraFor(shot.width, shot.height), settings);
@@ -159,8 +159,8 @@ TEST_F(WindowTest, OverlayChangesOnlyTheTopLeftCorner) {
   auto plain = viewer_->screenshotFromWindow(false);
   auto with_overlay = viewer_->screenshotFromWindow(true);
   ASSERT_TRUE(plain.isOk() && with_overlay.isOk());
-  const app::Rgba8Image& a = plain.value();
-  const app::Rgba8Image& b = with_overlay.value();
+  const Rgba8Image& a = plain.value();
+  const Rgba8Image& b = with_overlay.value();
   ASSERT_EQ(a.pixels.size(), b.pixels.size());
   size_t changed = 0, changed_outside = 0;
   for (uint32_t y = 0; y < a.height; ++y)

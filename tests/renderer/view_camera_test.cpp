@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "lfmformat/half_float.h"
 #include "renderer/render_test_scenes.h"
 #include "renderer/renderer.h"
 
