@@ -139,10 +139,10 @@ TEST_F(CaptureCamerasTest, ErrorsNameTheField) {
       {std::string(R"({"frames": [{"file_path": "r_0.png", )") + kPose + "}]}", "missing field: none of fl_x"},
       {std::string(R"({"fl_x": 10, "frames": [{)") + kPose + "}]}", "frames[0].file_path: missing field"},
       {R"({"fl_x": 10, "frames": [{"file_path": "r_0.png", "transform_matrix": [[2,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]}]})",
-       "frames[0].transform_matrix: the 3x3 part is not a rotation"},
+       "frames[0].transform_matrix: rotation part is not orthonormal"},
       {R"({"fl_x": 10, "frames": [{"file_path": "r_0.png", "transform_matrix": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,1,1]]}]})",
-       "frames[0].transform_matrix[3]"},
-      {R"({"fl_x": 10, "w": 3.5, "h": 2, "frames": []})", ": w: 3.5"},
+       "frames[0].transform_matrix: last row is 0 0 1 1"},
+      {std::string(R"({"fl_x": 10, "w": 3.5, "h": 2, "frames": [{"file_path": "r_0.png", )") + kPose + "}]}", "w: 3.5"},
       {"{not json", "not valid JSON"},
   };
   for (const auto& [text, names] : cases) {
