@@ -6,6 +6,7 @@
 #include <limits>
 #include <string>
 
+#include "lfmformat/layout.h"
 #include "lfmformat/validate.h"
 
 namespace lfm {
@@ -13,7 +14,6 @@ namespace lfm {
 namespace {
 
 constexpr uint32_t kMaxAtlasSide = 16384;  // ATLS limit in docs/lfm-format.md
-constexpr uint32_t kMaxMapResolution = 4096;
 constexpr uint32_t kMaxTerms = 64;
 constexpr float kHalfMax = 65504.0f;
 constexpr uint16_t kHalfOne = 0x3C00;
@@ -179,10 +179,13 @@ Status checkInputs(const Geometry& geometry, const std::vector<VertexFrame>& fra
     return invalidArgument(where + std::to_string(frames.size()) + " vertex frames, expected one per vertex (" +
                            std::to_string(vertices) + ")");
   const int s = maps.surface_resolution, n = maps.view_resolution, k = maps.term_count;
-  if (s < 2 || s > int(kMaxMapResolution))
-    return invalidArgument(where + "surface_resolution " + std::to_string(s) + ", expected 2 … 4096");
-  if (n < 2 || n > int(kMaxMapResolution))
-    return invalidArgument(where + "view_resolution " + std::to_string(n) + ", expected 2 … 4096");
+  const int max_resolution = int(layout::kMaxMapResolution);
+  if (s < 2 || s > max_resolution)
+    return invalidArgument(where + "surface_resolution " + std::to_string(s) + ", expected 2 … " +
+                           std::to_string(max_resolution));
+  if (n < 2 || n > max_resolution)
+    return invalidArgument(where + "view_resolution " + std::to_string(n) + ", expected 2 … " +
+                           std::to_string(max_resolution));
   if (k < 0 || k > int(kMaxTerms))
     return invalidArgument(where + "term_count " + std::to_string(k) + ", expected 0 … 64");
   const size_t surface_values = size_t(surfaceNodeCount(s)) * 3, view_values = size_t(n) * n * 3;

@@ -1,8 +1,11 @@
-# lfmconvert's pipeline as a library: the stages in order, their timing and the report.
+# lfmconvert's pipeline as a library: the stages in order, their timing and the report, and the
+# whole job (load, convert, write) behind lfmconvert's main.
 add_library(lfm_convert STATIC
   convert.cpp
   convert_report.cpp
+  run_conversion.cpp
+  stage_clock.cpp
 )
 target_include_directories(lfm_convert PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(lfm_convert PUBLIC lfm_compress lfm_fit lfm_capture nlohmann_json::nlohmann_json lfm_warnings
+target_link_libraries(lfm_convert PUBLIC lfm_compress lfm_fit lfm_capture lfmformat nlohmann_json::nlohmann_json lfm_warnings
                       PRIVATE Threads::Threads)

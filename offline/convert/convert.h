@@ -10,10 +10,12 @@
 #include "lfmformat/model.h"
 #include "lfmformat/status.h"
 #include "offline/capture/capture_views.h"
+#include "offline/capture/mesh.h"
 #include "offline/compress/compress_maps.h"
+#include "offline/convert/stage_clock.h"
 #include "offline/fit/conversion_mesh.h"
 #include "offline/fit/light_field.h"
-#include "offline/capture/mesh.h"
+#include "offline/fit/surface_resolution.h"
 #include "offline/fit/view_interpolation.h"
 
 namespace lfm {
@@ -39,12 +41,9 @@ struct ConvertOptions {
   CompressionOptions compression;
   // progress(stage, done, total): called as work completes, from one thread at a time.
   std::function<void(const std::string&, size_t, size_t)> progress;
-};
-
-struct StageReport {
-  std::string name;
-  double seconds = 0;           // wall clock
-  uint64_t peak_rss_bytes = 0;  // process peak resident memory at the end of the stage
+  // warning(text): something the user should know that does not stop the conversion (e.g. masked
+  // NaN pixels, runConversion); called from the calling thread. May be empty.
+  std::function<void(const std::string&)> warning;
 };
 
 struct ErrorPoint {
@@ -88,17 +87,10 @@ struct ConvertReport {
   double resample_cpu_seconds = 0, factor_cpu_seconds = 0, baseline_svd_cpu_seconds = 0;
 };
 
-// Builds the .lfm model (metadata_json left for the caller).
+// Builds the .lfm model (metadata_json left for the caller): mesh preparation, visibility,
+// resampling and factorisation, maps, compression, each timed into report->stages (report may be
+// null). Bad options are InvalidArgument; a mesh with no triangle left, InvalidData.
 Result<LfmFile> convertCapture(const TriangleMesh& mesh, const std::vector<CaptureView>& views,
                                const ConvertOptions& options, ConvertReport* report);
-
-// S from the images' sampling rate: nodes about one pixel apart in the view that sees the median
-// triangle largest (§8.1.1: "proportional to the size of the largest projected view"), within
-// [2, 16]. median_edge_px receives the median of each triangle's longest projected edge.
-int autoSurfaceResolution(const ConversionMesh& mesh, const std::vector<CaptureView>& views, unsigned threads,
-                          double* median_edge_px);
-
-// Process peak resident set size so far, bytes.
-uint64_t peakRssBytes();
 
 }  // namespace lfm

@@ -1,13 +1,18 @@
 # Fitting the vertex light fields: visibility (Embree), surface resampling, view interpolation
-# (CGAL's 2D Delaunay triangulation), PCA / NMF factorisation (Eigen).
+# (CGAL's 2D Delaunay triangulation), PCA / NMF factorisation (Eigen), per-vertex term selection,
+# the unseen-vertex fill and the assembly of the maps.
 add_library(lfm_fit STATIC
   conversion_mesh.cpp
   factor_nmf.cpp
   factor_pca.cpp
   light_field.cpp
+  map_assembly.cpp
   map_precision.cpp
   randomized_svd.cpp
   resample.cpp
+  surface_resolution.cpp
+  unseen_vertices.cpp
+  vertex_fit.cpp
   view_interpolation.cpp
   visibility.cpp
 )

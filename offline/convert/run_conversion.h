@@ -1,0 +1,37 @@
+#pragma once
+// lfmconvert's whole job as one call: load the capture, convert it, write the .lfm and the report.
+
+#include <string>
+
+#include "lfmformat/status.h"
+#include "offline/convert/convert.h"
+#include "offline/convert/convert_report.h"
+
+namespace lfm {
+
+// Paths, as given on lfmconvert's command line. Cameras come either from a NeRF transforms.json
+// (cameras, its images relative to it) or from a COLMAP text model (colmap folder + images folder):
+// exactly one of cameras and colmap is non-empty.
+struct ConvertInputs {
+  std::string mesh;          // .glb/.gltf/.obj/.ply, in the cameras' world frame
+  std::string cameras;       // transforms.json, or empty
+  std::string colmap;        // COLMAP text model folder, or empty
+  std::string images;        // the folder COLMAP's image names are relative to (with colmap)
+  std::string test_cameras;  // held-out views' transforms.json (Table 6.2's rendered PSNR), or empty
+  std::string out;           // the .lfm, replaced atomically
+  std::string report;        // the JSON report (convertReportJson), or empty for none
+};
+
+struct ConvertRun {
+  ConvertReport report;  // stages "load images" … "write .lfm", in order
+  ConvertTotals totals;
+};
+
+// Loads mesh, cameras and images (and the test views), converts them (convertCapture), writes the
+// .lfm with its META (provenance, settings, the report without timings) and, when asked, the JSON
+// report, timing every stage. Progress and warnings go through options.progress and
+// options.warning. Errors carry the failing file's status (InvalidData for a camera file with no
+// frames); nothing is left half-written.
+Result<ConvertRun> runConversion(const ConvertInputs& inputs, const ConvertOptions& options);
+
+}  // namespace lfm
