@@ -9,6 +9,7 @@
 
 #include "lfmformat/atomic_file.h"
 #include "lfmformat/cli/exit_codes.h"
+#include "lfmformat/layout.h"
 #include "lfmformat/writer.h"
 #include "offline/capture/cameras_colmap.h"
 #include "offline/capture/cameras_nerf.h"
@@ -41,7 +42,7 @@ const char* kUsage =
     "                          reach it, so matte regions pay for none. 0 = always K terms\n"
     "  --min-term-gain G       a term must remove this fraction of the vertex's remaining   [0.05]\n"
     "                          error energy, else it is fitting noise and is not added\n"
-    "  --surface-resolution S  nodes along a triangle edge, 2-4094; auto = about one pixel   [auto]\n"
+    "  --surface-resolution S  nodes along a triangle edge, 2-4096; auto = about one pixel   [auto]\n"
     "                          apart in the view that sees a median triangle largest (2-16)\n"
     "  --view-resolution N     view maps are N x N over the XY map, 2-4096                   [32]\n"
     "  --compression C         vq+bc1 | vq | bc1 | none (RGBA16F atlases)                     [vq+bc1]\n"
@@ -64,6 +65,8 @@ const char* kUsage =
     "  --help                  this text\n"
     "\n"
     "Exit codes: 0 ok, 1 internal error, 2 bad arguments, 3 invalid input data, 4 I/O error.\n";
+// kUsage states the surface and view resolution limit as text.
+static_assert(lfm::layout::kMaxMapResolution == 4096);
 
 bool parseUnsigned(const std::string& text, uint64_t max, uint64_t* out) {
   const char* end = text.data() + text.size();
@@ -134,9 +137,9 @@ std::string parseArguments(int argc, char** argv, Arguments* args) {
       o.min_term_gain = x;
     else if (arg == "--surface-resolution" && value == "auto")
       o.surface_resolution = 0;
-    else if (arg == "--surface-resolution" && parseUnsigned(value, 4094, &n) && n >= 2)
+    else if (arg == "--surface-resolution" && parseUnsigned(value, lfm::layout::kMaxMapResolution, &n) && n >= 2)
       o.surface_resolution = int(n);
-    else if (arg == "--view-resolution" && parseUnsigned(value, 4096, &n) && n >= 2)
+    else if (arg == "--view-resolution" && parseUnsigned(value, lfm::layout::kMaxMapResolution, &n) && n >= 2)
       o.view_resolution = int(n);
     else if (arg == "--test-cameras")
       args->test_cameras = value;
