@@ -5,6 +5,7 @@
 
 #include "lfmformat/layout.h"
 #include "offline/fit/map_assembly.h"
+#include "offline/fit/surface_resolution.h"
 #include "offline/fit/unseen_vertices.h"
 #include "offline/fit/vertex_fit.h"
 #include "offline/fit/visibility.h"

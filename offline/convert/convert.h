@@ -15,7 +15,6 @@
 #include "offline/convert/stage_clock.h"
 #include "offline/fit/conversion_mesh.h"
 #include "offline/fit/light_field.h"
-#include "offline/fit/surface_resolution.h"
 #include "offline/fit/view_interpolation.h"
 
 namespace lfm {
