@@ -5,4 +5,4 @@ add_library(lfm_decode STATIC
   reference_render.cpp
 )
 target_include_directories(lfm_decode PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(lfm_decode PUBLIC lfm_capture lfm_warnings PRIVATE embree Threads::Threads)
+target_link_libraries(lfm_decode PUBLIC lfm_capture lfm_warnings PRIVATE Eigen3::Eigen embree Threads::Threads)

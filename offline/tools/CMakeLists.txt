@@ -12,7 +12,7 @@ target_link_libraries(lfminfo PRIVATE lfm_cli lfm_tools lfm_warnings)
 add_executable(lfmsample lfmsample_main.cpp)
 target_link_libraries(lfmsample PRIVATE lfm_cli lfmformat lfm_warnings)
 
-add_executable(lfmconvert lfmconvert_main.cpp)
+add_executable(lfmconvert lfmconvert_main.cpp lfmconvert_args.cpp)
 target_link_libraries(lfmconvert PRIVATE lfm_cli lfm_convert lfm_tools nlohmann_json::nlohmann_json lfm_warnings)
 
 add_executable(lfmsynth lfmsynth_main.cpp)

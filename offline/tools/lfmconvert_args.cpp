@@ -1,0 +1,159 @@
+#include "offline/tools/lfmconvert_args.h"
+
+#include <limits>
+
+namespace lfm::tools {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+const char* kDescription =
+    "usage: lfmconvert --mesh MESH --cameras transforms.json --out scene.lfm [options]\n"
+    "       lfmconvert --mesh MESH --colmap sparse/0 --images images/ --out scene.lfm [options]\n"
+    "\n"
+    "Resamples the photographs onto the mesh (vertex light fields), factorises them into light-field\n"
+    "maps (PCA or NMF), segments the mesh, compresses the maps (VQ codebooks, BC1) and writes a\n"
+    "renderable .lfm. Prints a summary table on stdout; progress goes to stderr. Options take their\n"
+    "value as --opt VALUE or --opt=VALUE; [defaults] in brackets.\n";
+
+const char* kFooter = "Exit codes: 0 ok, 1 internal error, 2 bad arguments, 3 invalid input data, 4 I/O error.\n";
+
+void addInputOptions(CLI::App& app, Arguments* args) {
+  app.add_option("--mesh", args->mesh, ".glb/.gltf/.obj/.ply, same world frame as the cameras (required)")
+      ->option_text("PATH")
+      ->required();
+  app.add_option("--cameras", args->cameras, "NeRF transforms.json (images relative to it)")->option_text("PATH");
+  app.add_option("--colmap", args->colmap, "COLMAP text model folder (cameras.txt, images.txt) ...")
+      ->option_text("DIR");
+  app.add_option("--images", args->images, "... and the folder its image names are relative to")->option_text("DIR");
+  app.add_option("--out", args->out, "the .lfm to write (replaced atomically) (required)")
+      ->option_text("PATH")
+      ->required();
+}
+
+void addFactorOptions(CLI::App& app, ConvertOptions* o) {
+  app.add_option("--terms", o->max_terms, "most terms a vertex may get, 0-64 [3]")
+      ->option_text("K")
+      ->check(cli::wholeNumber(0, 64));
+  app.add_option_function<std::string>(
+         "--method", [o](const std::string& v) { o->method = v == "pca" ? TermMethod::Pca : TermMethod::Nmf; },
+         "factorisation [pca]")
+      ->option_text("pca|nmf")
+      ->check(cli::oneOf({"pca", "nmf"}));
+  app.add_option("--max-error", o->max_error,
+                 "per-vertex RMS target over its light-field matrix, linear radiance\n"
+                 "(0.002 = 54 dB); a vertex gets the fewest terms that reach it, so\n"
+                 "matte regions pay for none. 0 = always K terms [0.002]")
+      ->option_text("E")
+      ->check(cli::realNumber(0, kInf));
+  app.add_option("--min-term-gain", o->min_term_gain,
+                 "a term must remove this fraction (0 <= G < 1) of the vertex's remaining\n"
+                 "error energy, else it is fitting noise and is not added [0.05]")
+      ->option_text("G")
+      ->check(cli::realNumber(0, 1, false, true));
+  app.add_option_function<std::string>(
+         "--surface-resolution", [o](const std::string& v) { o->surface_resolution = v == "auto" ? 0 : std::stoi(v); },
+         "nodes along a triangle edge, 2-4094; auto = about one pixel apart in\n"
+         "the view that sees a median triangle largest (2-16) [auto]")
+      ->option_text("S")
+      ->check(cli::wholeNumber(2, 4094, {"auto"}));
+  app.add_option("--view-resolution", o->view_resolution, "view maps are N x N over the XY map, 2-4096 [32]")
+      ->option_text("N")
+      ->check(cli::wholeNumber(2, 4096));
+}
+
+void addCompressionOptions(CLI::App& app, CompressionOptions* c) {
+  app.add_option_function<std::string>(
+         "--compression",
+         [c](const std::string& v) {
+           c->vq = v == "vq+bc1" || v == "vq";
+           c->bc1 = v == "vq+bc1" || v == "bc1";
+         },
+         "vq+bc1 | vq | bc1 | none (RGBA16F atlases) [vq+bc1]")
+      ->option_text("C")
+      ->check(cli::oneOf({"vq+bc1", "vq", "bc1", "none"}));
+  // The last of --vq-distortion and --vq-ratio wins, so their callbacks run as they are read.
+  app.add_option_function<double>(
+         "--vq-distortion",
+         [c](double x) {
+           c->vq_options.target_rms = x;
+           c->vq_options.ratio = 0;
+         },
+         "VQ by distortion: each codebook (diffuse; per term surface, view) is\n"
+         "the smallest whose RMS error in radiance is <= E (> 0); weaker terms\n"
+         "get smaller codebooks [0.004]")
+      ->option_text("E")
+      ->check(cli::realNumber(0, kInf, true))
+      ->trigger_on_parse();
+  app.add_option_function<double>(
+         "--vq-ratio",
+         [c](double x) {
+           c->vq_options.ratio = x;
+           c->vq_options.target_rms = 0;
+         },
+         "VQ by ratio instead: ceil(maps / R) code vectors per codebook, R >= 1")
+      ->option_text("R")
+      ->check(cli::realNumber(1, kInf))
+      ->trigger_on_parse();
+  app.add_option("--vq-max-codewords", c->vq_options.max_codewords, "largest codebook, 1-65536 [4096]")
+      ->option_text("N")
+      ->check(cli::wholeNumber(1, 65536));
+  app.add_option_function<std::string>(
+         "--bc1-quality",
+         [c](const std::string& v) {
+           c->bc1_quality = v == "cluster" ? Bc1Quality::ClusterFit
+                            : v == "range" ? Bc1Quality::RangeFit
+                                           : Bc1Quality::StbDxt;
+         },
+         "cluster (libsquish cluster fit) | range | stb (faster) [cluster]")
+      ->option_text("Q")
+      ->check(cli::oneOf({"cluster", "range", "stb"}));
+  app.add_option("--max-atlas-size", c->max_atlas_size,
+                 "atlas side in texels, 64-16384; sets the segment budget [2048]")
+      ->option_text("N")
+      ->check(cli::wholeNumber(64, 16384));
+  app.add_flag("--compare-compression", c->compare, "also build maps / VQ / BC1 / VQ+BC1 and report each (Table 6.2)");
+}
+
+void addReportOptions(CLI::App& app, Arguments* args) {
+  ConvertOptions* o = &args->options;
+  app.add_option("--test-cameras", args->test_cameras,
+                 "NeRF transforms of held-out views: report the rendered PSNR of each\n"
+                 "configuration against them (CPU reference renderer)")
+      ->option_text("PATH");
+  app.add_option("--report", args->report, "write the JSON report (stages, sizes, errors per term count)")
+      ->option_text("PATH");
+  app.add_flag("--baseline-svd", o->baseline_svd, "also time a randomised truncated SVD of every matrix (report)");
+  app.add_flag("--compare-methods", o->compare_methods, "also factorise with the other method, for its error curve");
+  app.add_option("--threads", o->threads, "worker threads, 0-1024, 0 = all cores [0]")
+      ->option_text("N")
+      ->check(cli::wholeNumber(0, 1024));
+  app.add_option("--seed", o->seed, "seed of the factorisations' start vectors [1]")
+      ->option_text("S")
+      ->check(cli::wholeNumber(0, UINT64_MAX));
+  app.add_flag("--quiet", args->quiet, "no progress on stderr");
+}
+
+Status checkInputs(const Arguments& args) {
+  if (args.cameras.empty() == args.colmap.empty()) return invalidArgument("give exactly one of --cameras or --colmap");
+  if (!args.colmap.empty() && args.images.empty()) return invalidArgument("--colmap needs --images");
+  if (!args.cameras.empty() && !args.images.empty())
+    return invalidArgument("--images goes with --colmap, not --cameras");
+  return Status::ok();
+}
+
+}  // namespace
+
+Result<cli::Parsed> parseArguments(const std::vector<std::string>& argv, Arguments* args) {
+  CLI::App app("", "lfmconvert");
+  cli::configureApp(&app, cli::versionText("lfmconvert", "writes"), kDescription, kFooter);
+  addInputOptions(app, args);
+  addFactorOptions(app, &args->options);
+  addCompressionOptions(app, &args->options.compression);
+  addReportOptions(app, args);
+  LFM_ASSIGN_OR_RETURN(cli::Parsed parsed, cli::parse(app, argv));
+  if (parsed.request == cli::Request::Run) LFM_RETURN_IF_ERROR(checkInputs(*args));
+  return parsed;
+}
+
+}  // namespace lfm::tools
