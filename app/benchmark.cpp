@@ -317,9 +317,52 @@ Status writeOutputs(const BenchmarkOptions& options, const BenchmarkReport& repo
   return Status::ok();
 }
 
+void addBenchmarkOptions(CLI::App& app, BenchmarkOptions* o) {
+  app.add_option("--reference", o->reference,
+                 "also render every view of this transforms.json at its own size and\n"
+                 "report PSNR/APE over the foreground (alpha > 0.5), pooled over views")
+      ->option_text("PATH");
+  app.add_option("--width", o->width, "timed frame width, 1-16384 [1024]")
+      ->option_text("W")
+      ->check(cli::wholeNumber(1, kMaxSide));
+  app.add_option("--height", o->height, "timed frame height, 1-16384 [768]")
+      ->option_text("H")
+      ->check(cli::wholeNumber(1, kMaxSide));
+  app.add_option("--frames", o->frames, "timed frames per row, 1-10000 [24]")
+      ->option_text("N")
+      ->check(cli::wholeNumber(1, 10000));
+  app.add_option("--warmup", o->warmup, "frames discarded before them (shader compilation), 0-1000 [3]")
+      ->option_text("W")
+      ->check(cli::wholeNumber(0, 1000));
+  app.add_option_function<std::string>(
+         "--modes",
+         [o](const std::string& v) {
+           o->modes = cli::parseNameList("", v, {"multipass", "fused"}).value();
+         },
+         "multipass, fused; one the device or file cannot do is skipped [both]")
+      ->option_text("LIST")
+      ->check(cli::nameList({"multipass", "fused"}));
+  app.add_option_function<std::string>(
+         "--formats",
+         [o](const std::string& v) {
+           o->formats = cli::parseNameList("", v, {"bc1", "rgba8"}).value();
+           o->formats_given = true;
+         },
+         "BC1 files: bc1 (sampled natively), rgba8 (decoded at upload) [both]\n"
+         "other files are measured in their atlas format (e.g. rgba16f)")
+      ->option_text("LIST")
+      ->check(cli::nameList({"bc1", "rgba8"}));
+  app.add_option("--json", o->json_path, "machine-readable rows (JSON: null where a value does not exist)")
+      ->option_text("PATH");
+  app.add_option("--csv", o->csv_path, "the same rows as CSV")->option_text("PATH");
+  app.add_option("--plot", o->plot_path, "PNG of frame time against PSNR (or against terms without reference)")
+      ->option_text("PATH");
+}
+
 }  // namespace
 
 std::string benchmarkUsage() {
+  BenchmarkOptions unused;
   return "lfmview --benchmark scene.lfm [--reference transforms_test.json] [--width 1024 --height 768]\n"
          "        [--frames N] [--warmup W] [--modes multipass,fused] [--formats bc1,rgba8]\n"
          "        [--json bench.json] [--csv bench.csv] [--plot bench.png] [common options]\n"
@@ -328,58 +371,22 @@ std::string benchmarkUsage() {
          "  view, at the distance where the object covers about a third of the frame, but never so close\n"
          "  that it is cut off at any stop). Frame times are\n"
          "  the wall clock around a fenced submit (and GPU timestamps where the device has them),\n"
-         "  median/p10/p90 over the timed frames; a clear + resolve baseline gives each layer's cost.\n"
-         "  --reference        also render every view of this transforms.json at its own size and\n"
-         "                     report PSNR/APE over the foreground (alpha > 0.5), pooled over views\n"
-         "  --width, --height  timed frame size                                        [1024 x 768]\n"
-         "  --frames N         timed frames per row, 1-10000                                    [24]\n"
-         "  --warmup W         frames discarded before them (shader compilation), 0-1000          [3]\n"
-         "  --modes LIST       multipass, fused; one the device or file cannot do is skipped   [both]\n"
-         "  --formats LIST     BC1 files: bc1 (sampled natively), rgba8 (decoded at upload)    [both]\n"
-         "                     other files are measured in their atlas format (e.g. rgba16f)\n"
-         "  --json/--csv PATH  machine-readable rows (JSON: null where a value does not exist)\n"
-         "  --plot PATH        PNG of frame time against PSNR (or against terms without reference)\n";
+         "  median/p10/p90 over the timed frames; a clear + resolve baseline gives each layer's cost.\n" +
+         commandOptionsHelp("Benchmark options", [&](CLI::App& app) { addBenchmarkOptions(app, &unused); });
 }
 
-Result<BenchmarkOptions> parseBenchmarkArguments(ArgCursor args) {
+Result<BenchmarkOptions> parseBenchmarkArguments(const std::vector<std::string>& args) {
   BenchmarkOptions o;
-  while (!args.done()) {
-    const std::string arg = args.next();
-    LFM_ASSIGN_OR_RETURN(bool common, parseCommonOption(arg, &args, &o.common));
-    if (common || arg == "--benchmark") continue;
-    if (!arg.starts_with("--")) {
-      if (!o.scene.empty())
-        return invalidArgument("more than one scene file given: '" + o.scene + "' and '" + arg + "'");
-      o.scene = arg;
-      continue;
-    }
-    LFM_ASSIGN_OR_RETURN(std::string value, args.value(arg));
-    if (arg == "--reference") {
-      o.reference = value;
-    } else if (arg == "--width") {
-      LFM_ASSIGN_OR_RETURN(o.width, parseUnsignedOption(arg, value, 1, kMaxSide));
-    } else if (arg == "--height") {
-      LFM_ASSIGN_OR_RETURN(o.height, parseUnsignedOption(arg, value, 1, kMaxSide));
-    } else if (arg == "--frames") {
-      LFM_ASSIGN_OR_RETURN(o.frames, parseUnsignedOption(arg, value, 1, 10000));
-    } else if (arg == "--warmup") {
-      LFM_ASSIGN_OR_RETURN(o.warmup, parseUnsignedOption(arg, value, 0, 1000));
-    } else if (arg == "--modes") {
-      LFM_ASSIGN_OR_RETURN(o.modes, parseNameList(arg, value, {"multipass", "fused"}));
-    } else if (arg == "--formats") {
-      LFM_ASSIGN_OR_RETURN(o.formats, parseNameList(arg, value, {"bc1", "rgba8"}));
-      o.formats_given = true;
-    } else if (arg == "--json") {
-      o.json_path = value;
-    } else if (arg == "--csv") {
-      o.csv_path = value;
-    } else if (arg == "--plot") {
-      o.plot_path = value;
-    } else {
-      return invalidArgument("unknown option '" + arg + "' for --benchmark (see lfmview --help)");
-    }
-  }
-  if (o.scene.empty()) return invalidArgument("--benchmark needs a scene file (lfmview --benchmark scene.lfm)");
+  std::vector<std::string> scenes;
+  CLI::App app("", "lfmview");
+  configureCommand(&app);
+  app.add_flag_callback("--benchmark", [] {}, "this command");
+  addBenchmarkOptions(app, &o);
+  addCommonOptions(app, &o.common);
+  app.add_option("scene", scenes, "the .lfm");
+  // lfmview's main answers --help and --version before a command parses.
+  LFM_RETURN_IF_ERROR(cli::parse(app, args).status());
+  LFM_RETURN_IF_ERROR(takeScene(scenes, "--benchmark needs a scene file (lfmview --benchmark scene.lfm)", &o.scene));
   return o;
 }
 

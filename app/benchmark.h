@@ -28,7 +28,7 @@ struct BenchmarkOptions {
 
 // The arguments of `lfmview --benchmark ...` with "--benchmark" itself among them. Errors:
 // InvalidArgument naming the option.
-Result<BenchmarkOptions> parseBenchmarkArguments(ArgCursor args);
+Result<BenchmarkOptions> parseBenchmarkArguments(const std::vector<std::string>& args);
 std::string benchmarkUsage();
 
 // Runs the benchmark and writes its outputs; returns the process exit code.

@@ -1,84 +1,64 @@
 #include "app/cli_args.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cstdio>
 
 #include "lfmformat/cli/exit_codes.h"
 
 namespace lfm::app {
 
-ArgCursor::ArgCursor(int argc, char** argv) {
-  for (int i = 1; i < argc; ++i) args_.emplace_back(argv[i]);
+namespace {
+
+bool allDigits(const std::string& text) {
+  return std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
 }
 
-Result<std::string> ArgCursor::value(const std::string& option) {
-  if (done()) return invalidArgument(option + " needs a value");
-  return next();
-}
+}  // namespace
 
-Result<uint32_t> parseUnsignedOption(const std::string& option, const std::string& text, uint32_t min, uint32_t max) {
-  uint64_t number = 0;
-  const char* end = text.data() + text.size();
-  auto [ptr, error] = std::from_chars(text.data(), end, number);
-  if (text.empty() || error != std::errc() || ptr != end || number < min || number > max) {
-    return invalidArgument(option + ": '" + text + "' is not a whole number in " + std::to_string(min) + " ... " +
-                           std::to_string(max));
-  }
-  return uint32_t(number);
-}
-
-Result<std::string> parseChoice(const std::string& option, const std::string& text,
-                                const std::vector<std::string>& allowed) {
-  if (std::find(allowed.begin(), allowed.end(), text) != allowed.end()) return text;
-  std::string list;
-  for (const std::string& name : allowed) list += (list.empty() ? "" : ", ") + name;
-  return invalidArgument(option + ": '" + text + "' is not one of " + list);
-}
-
-Result<std::vector<std::string>> parseNameList(const std::string& option, const std::string& text,
-                                               const std::vector<std::string>& allowed) {
-  std::vector<std::string> names;
-  size_t start = 0;
-  while (start <= text.size()) {
-    const size_t comma = std::min(text.find(',', start), text.size());
-    LFM_ASSIGN_OR_RETURN(std::string name, parseChoice(option, text.substr(start, comma - start), allowed));
-    if (std::find(names.begin(), names.end(), name) != names.end()) {
-      return invalidArgument(option + ": '" + name + "' is listed twice");
-    }
-    names.push_back(name);
-    start = comma + 1;
-  }
-  return names;
-}
-
-Result<bool> parseCommonOption(const std::string& arg, ArgCursor* cursor, CommonOptions* options) {
-  if (arg == "--validation") {
-    options->validation = true;
-    return true;
-  }
-  if (arg == "--quiet") {
-    options->quiet = true;
-    return true;
-  }
-  if (arg != "--device") return false;
-  LFM_ASSIGN_OR_RETURN(std::string value, cursor->value(arg));
-  if (value.empty()) return invalidArgument("--device: expected a device name (substring) or index");
-  // All digits: an index into vkEnumeratePhysicalDevices; anything else: a name substring.
-  if (std::all_of(value.begin(), value.end(), [](char c) { return c >= '0' && c <= '9'; })) {
-    LFM_ASSIGN_OR_RETURN(uint32_t index, parseUnsignedOption(arg, value, 0, 1023));
-    options->device.index = int(index);
-  } else {
-    options->device.name = value;
-  }
-  return true;
+void addCommonOptions(CLI::App& app, CommonOptions* options) {
+  const CLI::Validator device_check(
+      [](std::string& text) -> std::string {
+        if (text.empty()) return "expected a device name (substring) or index";
+        return allDigits(text) ? cli::wholeNumber(0, 1023)(text) : "";
+      },
+      "");
+  app.add_option_function<std::string>(
+         "--device",
+         [options](const std::string& value) {
+           if (allDigits(value))
+             options->device.index = std::stoi(value);
+           else
+             options->device.name = value;
+         },
+         "Vulkan device: a name substring or an index of --list-devices [best]")
+      ->option_text("NAME|INDEX")
+      ->check(device_check);
+  app.add_flag("--validation", options->validation,
+               "Khronos validation layer on; any warning or error it reports fails\nthe command (exit 1)");
+  app.add_flag("--quiet", options->quiet, "no progress on stderr");
 }
 
 std::string commonOptionsUsage() {
-  return "  --device NAME|INDEX   Vulkan device: a name substring or an index of --list-devices [best]\n"
-         "  --validation          Khronos validation layer on; any warning or error it reports fails\n"
-         "                        the command (exit 1)\n"
-         "  --quiet               no progress on stderr\n";
+  CommonOptions unused;
+  return commandOptionsHelp("Common options", [&](CLI::App& app) { addCommonOptions(app, &unused); });
+}
+
+Status takeScene(const std::vector<std::string>& given, const std::string& none_message, std::string* scene) {
+  if (given.empty()) return invalidArgument(none_message);
+  if (given.size() > 1)
+    return invalidArgument("more than one scene file given: '" + given[0] + "' and '" + given[1] + "'");
+  *scene = given[0];
+  return Status::ok();
+}
+
+void configureCommand(CLI::App* app) { cli::configureApp(app, cli::versionText("lfmview", "reads"), "", ""); }
+
+std::string commandOptionsHelp(const std::string& title, const std::function<void(CLI::App&)>& add) {
+  CLI::App app;
+  app.set_help_flag();
+  app.option_defaults()->group(title);
+  add(app);
+  return cli::optionsHelp(app);
 }
 
 renderer::RenderResult<RenderSession> createRenderSession(const CommonOptions& options) {

@@ -1,43 +1,18 @@
 #pragma once
-// lfmview's command-line helpers, shared by its commands: a cursor over the arguments, value
-// parsers whose errors name the option, the options every rendering command takes (--device,
-// --validation, --quiet), and the renderer such a command creates from them.
+// lfmview's command-line helpers, shared by its commands: the options every rendering command
+// takes (--device, --validation, --quiet) on lfm_cli's parser, and the renderer such a command
+// creates from them.
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "lfmformat/cli/args.h"
 #include "lfmformat/status.h"
 #include "renderer/renderer.h"
 
 namespace lfm::app {
-
-// The arguments after the program name (and after any the caller skipped).
-class ArgCursor {
- public:
-  explicit ArgCursor(std::vector<std::string> args) : args_(std::move(args)) {}
-  ArgCursor(int argc, char** argv);  // argv[1 … argc)
-
-  bool done() const { return next_ >= args_.size(); }
-  // The next argument; done() must be false.
-  const std::string& next() { return args_[next_++]; }
-  // The argument after `option`, for options that take a value. Error: InvalidArgument
-  // "--frames needs a value" at the end of the list.
-  Result<std::string> value(const std::string& option);
-
- private:
-  std::vector<std::string> args_;
-  size_t next_ = 0;
-};
-
-// A whole number in [min, max]; the error names the option and the range.
-Result<uint32_t> parseUnsignedOption(const std::string& option, const std::string& text, uint32_t min, uint32_t max);
-// Comma-separated names, each one of `allowed`, no repeats, at least one.
-Result<std::vector<std::string>> parseNameList(const std::string& option, const std::string& text,
-                                               const std::vector<std::string>& allowed);
-// One of `allowed`.
-Result<std::string> parseChoice(const std::string& option, const std::string& text,
-                                const std::vector<std::string>& allowed);
 
 struct CommonOptions {
   renderer::DeviceOptions device;  // --device NAME|INDEX
@@ -45,11 +20,20 @@ struct CommonOptions {
   bool quiet = false;              // --quiet: no progress on stderr
 };
 
-// Consumes `arg` (and its value from `cursor`) when it is a common option: true when it was,
-// false when it is none of them, an error for a bad value.
-Result<bool> parseCommonOption(const std::string& arg, ArgCursor* cursor, CommonOptions* options);
+// Adds the common options to a command's parser (lfm_cli's conventions, see lfmformat/cli/args.h).
+// --device: all digits is an index into vkEnumeratePhysicalDevices (0-1023), anything else a name
+// substring; empty is an error.
+void addCommonOptions(CLI::App& app, CommonOptions* options);
 // Help lines of the common options.
 std::string commonOptionsUsage();
+
+// The one scene file of a command from its positional arguments; none: InvalidArgument(none_message).
+Status takeScene(const std::vector<std::string>& given, const std::string& none_message, std::string* scene);
+
+// A parser for one lfmview command: the house conventions (lfmview --version among them).
+void configureCommand(CLI::App* app);
+// The option list of a command for lfmview --help: `add` fills a fresh parser; no --help lines.
+std::string commandOptionsHelp(const std::string& title, const std::function<void(CLI::App&)>& add);
 
 // A renderer made from CommonOptions, with the validation layer's messages collected. Members are
 // destroyed in reverse order, so `messages` outlives the renderer (leak reports land in it).

@@ -37,60 +37,57 @@ Result<renderer::ViewCamera> chooseCamera(const ScreenshotOptions& options, cons
   return resizedCamera(views[options.frame].camera, options.width, options.height);
 }
 
+void addScreenshotOptions(CLI::App& app, ScreenshotOptions* o) {
+  app.add_option("--screenshot", o->out, "the PNG to write (required)")->option_text("OUT.png")->required();
+  app.add_option("--camera", o->camera,
+                 "NeRF transforms.json: frame i's camera at its own size; without it,\n"
+                 "stop i (0-23) of the benchmark orbit at 1024 x 768")
+      ->option_text("PATH");
+  app.add_option("--frame", o->frame, "which frame (or orbit stop), 0-1048576 [0]")
+      ->option_text("i")
+      ->check(cli::wholeNumber(0, 1u << 20));
+  app.add_option("--terms", o->terms, "terms drawn, 0-1024 (more than K: K) [all, K]")
+      ->option_text("k")
+      ->check(cli::wholeNumber(0, 1024));
+  app.add_option_function<std::string>(
+         "--mode", [o](const std::string& v) { o->fused = v == "fused"; }, "multipass or fused [multipass]")
+      ->option_text("M")
+      ->check(cli::oneOf({"multipass", "fused"}));
+  app.add_option("--format", o->format,
+                 "BC1 files: bc1 (sampled natively) or rgba8 (decoded at upload)\n"
+                 "[the device's faster one: rgba8 on CPU devices, else bc1]")
+      ->option_text("F")
+      ->check(cli::oneOf({"bc1", "rgba8"}));
+  app.add_option("--width", o->width, "output width, 1-16384; the intrinsics are scaled to it")
+      ->option_text("W")
+      ->check(cli::wholeNumber(1, kMaxSide));
+  app.add_option("--height", o->height, "output height, 1-16384 (one side given: the other\nkeeps the aspect ratio)")
+      ->option_text("H")
+      ->check(cli::wholeNumber(1, kMaxSide));
+}
+
 }  // namespace
 
 std::string screenshotUsage() {
+  ScreenshotOptions unused;
   return "lfmview --screenshot out.png scene.lfm [--camera transforms.json] [--frame i] [--terms k]\n"
          "        [--mode multipass|fused] [--width W --height H] [common options]\n"
-         "  Writes one offscreen frame as an sRGB PNG, background black, alpha = coverage.\n"
-         "  --camera PATH      NeRF transforms.json: frame i's camera at its own size; without it,\n"
-         "                     stop i (0-23) of the benchmark orbit at 1024 x 768\n"
-         "  --frame i          which frame (or orbit stop)                                        [0]\n"
-         "  --terms k          terms drawn, 0 ... K                                          [all, K]\n"
-         "  --mode M           multipass or fused                                        [multipass]\n"
-         "  --format F         BC1 files: bc1 (sampled natively) or rgba8 (decoded at upload)\n"
-         "                     [the device's faster one: rgba8 on CPU devices, else bc1]\n"
-         "  --width, --height  output size; the intrinsics are scaled to it (one side given: the\n"
-         "                     other keeps the aspect ratio)\n";
+         "  Writes one offscreen frame as an sRGB PNG, background black, alpha = coverage.\n" +
+         commandOptionsHelp("Screenshot options", [&](CLI::App& app) { addScreenshotOptions(app, &unused); });
 }
 
-Result<ScreenshotOptions> parseScreenshotArguments(ArgCursor args) {
+Result<ScreenshotOptions> parseScreenshotArguments(const std::vector<std::string>& args) {
   ScreenshotOptions o;
-  while (!args.done()) {
-    const std::string arg = args.next();
-    LFM_ASSIGN_OR_RETURN(bool common, parseCommonOption(arg, &args, &o.common));
-    if (common) continue;
-    if (!arg.starts_with("--")) {
-      if (!o.scene.empty())
-        return invalidArgument("more than one scene file given: '" + o.scene + "' and '" + arg + "'");
-      o.scene = arg;
-      continue;
-    }
-    LFM_ASSIGN_OR_RETURN(std::string value, args.value(arg));
-    if (arg == "--screenshot") {
-      o.out = value;
-    } else if (arg == "--camera") {
-      o.camera = value;
-    } else if (arg == "--frame") {
-      LFM_ASSIGN_OR_RETURN(o.frame, parseUnsignedOption(arg, value, 0, 1u << 20));
-    } else if (arg == "--terms") {
-      LFM_ASSIGN_OR_RETURN(o.terms, parseUnsignedOption(arg, value, 0, 1024));
-    } else if (arg == "--mode") {
-      LFM_ASSIGN_OR_RETURN(std::string mode, parseChoice(arg, value, {"multipass", "fused"}));
-      o.fused = mode == "fused";
-    } else if (arg == "--format") {
-      LFM_ASSIGN_OR_RETURN(o.format, parseChoice(arg, value, {"bc1", "rgba8"}));
-    } else if (arg == "--width") {
-      LFM_ASSIGN_OR_RETURN(o.width, parseUnsignedOption(arg, value, 1, kMaxSide));
-    } else if (arg == "--height") {
-      LFM_ASSIGN_OR_RETURN(o.height, parseUnsignedOption(arg, value, 1, kMaxSide));
-    } else {
-      return invalidArgument("unknown option '" + arg + "' for --screenshot (see lfmview --help)");
-    }
-  }
-  if (o.out.empty() || o.out.starts_with("--")) return invalidArgument("--screenshot needs an output PNG path");
-  if (o.scene.empty())
-    return invalidArgument("--screenshot needs a scene file (lfmview --screenshot out.png scene.lfm)");
+  std::vector<std::string> scenes;
+  CLI::App app("", "lfmview");
+  configureCommand(&app);
+  addScreenshotOptions(app, &o);
+  addCommonOptions(app, &o.common);
+  app.add_option("scene", scenes, "the .lfm");
+  // lfmview's main answers --help and --version before a command parses.
+  LFM_RETURN_IF_ERROR(cli::parse(app, args).status());
+  LFM_RETURN_IF_ERROR(
+      takeScene(scenes, "--screenshot needs a scene file (lfmview --screenshot out.png scene.lfm)", &o.scene));
   return o;
 }
 

@@ -24,7 +24,7 @@ struct ScreenshotOptions {
 
 // The arguments of `lfmview --screenshot ...` (with "--screenshot PATH" among them). Errors:
 // InvalidArgument naming the option.
-Result<ScreenshotOptions> parseScreenshotArguments(ArgCursor args);
+Result<ScreenshotOptions> parseScreenshotArguments(const std::vector<std::string>& args);
 std::string screenshotUsage();
 
 // `camera` resized to width × height (0: keep that side, or follow the other side's scale so

@@ -424,46 +424,53 @@ namespace lfm::app {
 
 namespace {
 
+void addViewerOptions(CLI::App& app, ViewerOptions* o) {
+  app.add_option("--camera", o->camera_path, "start from a captured camera (NeRF transforms.json) ...")
+      ->option_text("transforms.json");
+  app.add_option("--frame", o->camera_frame, "... its frames[I] [0]")
+      ->option_text("I")
+      ->check(cli::wholeNumber(0, UINT32_MAX));
+  app.add_option("--width", o->width, "window width, 1-16384 [1024]")
+      ->option_text("W")
+      ->check(cli::wholeNumber(1, 16384));
+  app.add_option("--height", o->height, "window height, 1-16384 [768]")
+      ->option_text("H")
+      ->check(cli::wholeNumber(1, 16384));
+  app.add_option("--terms", o->terms, "initial term count [all; 0 = diffuse only]")
+      ->option_text("N")
+      ->check(cli::wholeNumber(0, UINT32_MAX));
+  app.add_option_function<std::string>(
+         "--mode",
+         [o](const std::string& v) {
+           o->mode = v == "fused" ? renderer::RenderMode::Fused : renderer::RenderMode::MultiPass;
+         },
+         "initial render mode [multipass]")
+      ->option_text("multipass|fused")
+      ->check(cli::oneOf({"multipass", "fused"}));
+  app.add_option("--frames", o->frames, "exit 0 after N presented frames (scripts, tests)")
+      ->option_text("N")
+      ->check(cli::wholeNumber(1, UINT32_MAX));
+  app.add_option("--screenshot-dir", o->screenshot_dir, "where S writes lfmview-<n>.png [current folder]")
+      ->option_text("DIR");
+  app.add_flag_callback(
+      "--no-vsync", [o] { o->vsync = false; }, "MAILBOX or IMMEDIATE presentation instead of FIFO");
+  app.add_flag_callback(
+      "--no-overlay", [o] { o->overlay = false; }, "hide the text overlay");
+}
+
 // Fills *options from the command line (program name excluded). Errors: InvalidArgument naming
 // the option.
-Status parseViewerArguments(ArgCursor cursor, ViewerOptions* options) {
+Status parseViewerArguments(const std::vector<std::string>& args, ViewerOptions* options) {
   CommonOptions common;
-  while (!cursor.done()) {
-    const std::string arg = cursor.next();
-    LFM_ASSIGN_OR_RETURN(const bool was_common, parseCommonOption(arg, &cursor, &common));
-    if (was_common) continue;
-    if (arg == "--camera") {
-      LFM_ASSIGN_OR_RETURN(options->camera_path, cursor.value(arg));
-    } else if (arg == "--frame" || arg == "--terms") {
-      LFM_ASSIGN_OR_RETURN(const std::string text, cursor.value(arg));
-      LFM_ASSIGN_OR_RETURN(const uint32_t n, parseUnsignedOption(arg, text, 0, UINT32_MAX));
-      (arg == "--frame" ? options->camera_frame : options->terms) = n;
-    } else if (arg == "--width" || arg == "--height") {
-      LFM_ASSIGN_OR_RETURN(const std::string text, cursor.value(arg));
-      LFM_ASSIGN_OR_RETURN(const uint32_t n, parseUnsignedOption(arg, text, 1, 16384));
-      (arg == "--width" ? options->width : options->height) = n;
-    } else if (arg == "--frames") {
-      LFM_ASSIGN_OR_RETURN(const std::string text, cursor.value(arg));
-      LFM_ASSIGN_OR_RETURN(options->frames, parseUnsignedOption(arg, text, 1, UINT32_MAX));
-    } else if (arg == "--mode") {
-      LFM_ASSIGN_OR_RETURN(const std::string text, cursor.value(arg));
-      LFM_ASSIGN_OR_RETURN(const std::string mode, parseChoice(arg, text, {"multipass", "fused"}));
-      options->mode = mode == "fused" ? renderer::RenderMode::Fused : renderer::RenderMode::MultiPass;
-    } else if (arg == "--screenshot-dir") {
-      LFM_ASSIGN_OR_RETURN(options->screenshot_dir, cursor.value(arg));
-    } else if (arg == "--no-vsync") {
-      options->vsync = false;
-    } else if (arg == "--no-overlay") {
-      options->overlay = false;
-    } else if (!arg.empty() && arg[0] == '-') {
-      return invalidArgument("unknown option " + arg);
-    } else if (options->scene_path.empty()) {
-      options->scene_path = arg;
-    } else {
-      return invalidArgument("more than one scene file (" + options->scene_path + ", " + arg + ")");
-    }
-  }
-  if (options->scene_path.empty()) return invalidArgument("no scene file given");
+  std::vector<std::string> scenes;
+  CLI::App app("", "lfmview");
+  configureCommand(&app);
+  addViewerOptions(app, options);
+  addCommonOptions(app, &common);
+  app.add_option("scene", scenes, "the .lfm");
+  // lfmview's main answers --help and --version before a command parses.
+  LFM_RETURN_IF_ERROR(cli::parse(app, args).status());
+  LFM_RETURN_IF_ERROR(takeScene(scenes, "no scene file given", &options->scene_path));
   options->device = common.device;
   options->validation = common.validation;
   return Status::ok();
@@ -473,8 +480,8 @@ Status parseViewerArguments(ArgCursor cursor, ViewerOptions* options) {
 
 int runViewerCommand(int argc, char** argv) {
   ViewerOptions options;
-  const Status parsed = parseViewerArguments(ArgCursor(argc, argv), &options);
-  if (!parsed.isOk()) return reportFailure(parsed);
+  const Status parsed = parseViewerArguments(cli::arguments(argc, argv), &options);
+  if (!parsed.isOk()) return cli::usageError("lfmview", parsed);
   renderer::DebugMessages messages;  // outlives the viewer: messages at device destruction count too
   if (options.validation) options.messages = &messages;
   ViewerFailure failure;
@@ -497,21 +504,14 @@ int runViewerCommand(int argc, char** argv) {
 }
 
 std::string viewerUsage() {
+  ViewerOptions unused;
   return "Viewer: lfmview SCENE.lfm [options]\n"
-         "  --camera transforms.json  start from a captured camera (NeRF transforms.json) ...\n"
-         "  --frame I                 ... its frames[I] (default 0)\n"
-         "  --width W --height H      window size (default 1024 x 768)\n"
-         "  --terms N                 initial term count (default: all; 0 = diffuse only)\n"
-         "  --mode multipass|fused    initial render mode (default multipass)\n"
-         "  --frames N                exit 0 after N presented frames (scripts, tests)\n"
-         "  --screenshot-dir DIR      where S writes lfmview-<n>.png (default: current folder)\n"
-         "  --no-vsync                MAILBOX or IMMEDIATE presentation instead of FIFO\n"
-         "  --no-overlay              hide the text overlay\n"
          "  Mouse: left drag rotate, right/middle drag pan, scroll zoom.\n"
          "  Keys: 0-9 term count, M multi-pass/fused, T texture upload (BC1 native / decoded),\n"
          "        F frame the object, R reset the view, S screenshot, Esc quit.\n"
          "  (and the common options). Exit code 0 when the window is closed or --frames are reached;\n"
-         "  20: no display (set DISPLAY, or use --benchmark / --screenshot offscreen).\n";
+         "  20: no display (set DISPLAY, or use --benchmark / --screenshot offscreen).\n" +
+         commandOptionsHelp("Viewer options", [&](CLI::App& app) { addViewerOptions(app, &unused); });
 }
 
 }  // namespace lfm::app

@@ -16,58 +16,63 @@ void expectError(const Status& status, const std::string& names) {
 
 TEST(CliArgs, UnsignedOptionRejectsNonNumbersAndOutOfRange) {
   for (const char* bad : {"", "abc", "-1", "5x", "1.5", " 3", "0", "10001", "99999999999999999999"}) {
-    Result<uint32_t> parsed = parseUnsignedOption("--frames", bad, 1, 10000);
+    Result<uint64_t> parsed = cli::parseWholeNumber("--frames", bad, 1, 10000);
     ASSERT_FALSE(parsed.isOk()) << bad;
     expectError(parsed.status(), "--frames");
   }
-  Result<uint32_t> parsed = parseUnsignedOption("--frames", "10000", 1, 10000);
+  Result<uint64_t> parsed = cli::parseWholeNumber("--frames", "10000", 1, 10000);
   ASSERT_TRUE(parsed.isOk());
   EXPECT_EQ(parsed.value(), 10000u);
 }
 
 TEST(CliArgs, NameListAcceptsKnownNamesOnceEach) {
   const std::vector<std::string> allowed = {"multipass", "fused"};
-  Result<std::vector<std::string>> both = parseNameList("--modes", "fused,multipass", allowed);
+  Result<std::vector<std::string>> both = cli::parseNameList("--modes", "fused,multipass", allowed);
   ASSERT_TRUE(both.isOk());
   EXPECT_EQ(both.value(), (std::vector<std::string>{"fused", "multipass"}));
   for (const char* bad : {"", "fused,", ",fused", "wireframe", "fused,fused", "Fused"}) {
-    Result<std::vector<std::string>> parsed = parseNameList("--modes", bad, allowed);
+    Result<std::vector<std::string>> parsed = cli::parseNameList("--modes", bad, allowed);
     ASSERT_FALSE(parsed.isOk()) << bad;
     expectError(parsed.status(), "--modes");
   }
 }
 
-TEST(CliArgs, CursorReportsAMissingValue) {
-  ArgCursor cursor(std::vector<std::string>{"--frames"});
-  EXPECT_EQ(cursor.next(), "--frames");
-  Result<std::string> value = cursor.value("--frames");
-  ASSERT_FALSE(value.isOk());
-  expectError(value.status(), "--frames needs a value");
+Result<BenchmarkOptions> parseBenchmark(std::vector<std::string> args) {
+  args.insert(args.begin(), "--benchmark");
+  return parseBenchmarkArguments(args);
+}
+
+TEST(CliArgs, ParserReportsAMissingValue) {
+  Result<BenchmarkOptions> parsed = parseBenchmark({"s.lfm", "--frames"});
+  ASSERT_FALSE(parsed.isOk());
+  expectError(parsed.status(), "--frames needs a value");
+}
+
+TEST(CliArgs, ValuesFollowTheOptionOrAnEqualsSign) {
+  Result<BenchmarkOptions> parsed = parseBenchmark({"s.lfm", "--frames=5", "--warmup", "2", "--modes=fused"});
+  ASSERT_TRUE(parsed.isOk()) << parsed.status().toString();
+  EXPECT_EQ(parsed.value().frames, 5u);
+  EXPECT_EQ(parsed.value().warmup, 2u);
+  EXPECT_EQ(parsed.value().modes, std::vector<std::string>{"fused"});
+  Result<BenchmarkOptions> bad = parseBenchmark({"s.lfm", "--frames=0"});
+  ASSERT_FALSE(bad.isOk());
+  EXPECT_EQ(bad.status().message(), "--frames: '0' is not a whole number in 1 ... 10000");
 }
 
 TEST(CliArgs, DeviceIsAnIndexWhenAllDigitsElseAName) {
-  CommonOptions options;
-  ArgCursor index(std::vector<std::string>{"2"});
-  Result<bool> parsed = parseCommonOption("--device", &index, &options);
-  ASSERT_TRUE(parsed.isOk() && parsed.value());
-  EXPECT_EQ(options.device.index, 2);
-  ArgCursor name(std::vector<std::string>{"llvmpipe"});
-  parsed = parseCommonOption("--device", &name, &options);
-  ASSERT_TRUE(parsed.isOk() && parsed.value());
-  EXPECT_EQ(options.device.name, "llvmpipe");
-  ArgCursor empty(std::vector<std::string>{});
-  parsed = parseCommonOption("--device", &empty, &options);
-  ASSERT_FALSE(parsed.isOk());
-  expectError(parsed.status(), "--device");
-  ArgCursor none(std::vector<std::string>{});
-  parsed = parseCommonOption("--frames", &none, &options);
-  ASSERT_TRUE(parsed.isOk());
-  EXPECT_FALSE(parsed.value());
-}
-
-Result<BenchmarkOptions> parseBenchmark(std::vector<std::string> args) {
-  args.insert(args.begin(), "--benchmark");
-  return parseBenchmarkArguments(ArgCursor(std::move(args)));
+  Result<BenchmarkOptions> index = parseBenchmark({"s.lfm", "--device", "2"});
+  ASSERT_TRUE(index.isOk()) << index.status().toString();
+  EXPECT_EQ(index.value().common.device.index, 2);
+  Result<BenchmarkOptions> name = parseBenchmark({"s.lfm", "--device=llvmpipe"});
+  ASSERT_TRUE(name.isOk()) << name.status().toString();
+  EXPECT_EQ(name.value().common.device.name, "llvmpipe");
+  for (const std::vector<std::string>& bad :
+       {std::vector<std::string>{"s.lfm", "--device", ""}, std::vector<std::string>{"s.lfm", "--device"},
+        std::vector<std::string>{"s.lfm", "--device", "1024"}}) {
+    Result<BenchmarkOptions> parsed = parseBenchmark(bad);
+    ASSERT_FALSE(parsed.isOk()) << bad.size();
+    expectError(parsed.status(), "--device");
+  }
 }
 
 TEST(CliArgs, BenchmarkDefaultsFollowTheProtocol) {
@@ -126,8 +131,8 @@ TEST(CliArgs, BenchmarkErrorsNameTheOption) {
 }
 
 TEST(CliArgs, ScreenshotParsesAndRejects) {
-  Result<ScreenshotOptions> parsed = parseScreenshotArguments(ArgCursor(std::vector<std::string>{
-      "--screenshot", "out.png", "s.lfm", "--camera", "t.json", "--frame", "2", "--terms", "1", "--mode", "fused"}));
+  Result<ScreenshotOptions> parsed = parseScreenshotArguments(std::vector<std::string>{
+      "--screenshot", "out.png", "s.lfm", "--camera", "t.json", "--frame", "2", "--terms", "1", "--mode", "fused"});
   ASSERT_TRUE(parsed.isOk()) << parsed.status().toString();
   EXPECT_EQ(parsed.value().out, "out.png");
   EXPECT_EQ(parsed.value().scene, "s.lfm");
@@ -143,7 +148,7 @@ TEST(CliArgs, ScreenshotParsesAndRejects) {
       {{"--screenshot", "o.png", "s.lfm", "--frames", "1"}, "--frames"},
   };
   for (const auto& [args, names] : cases) {
-    Result<ScreenshotOptions> bad = parseScreenshotArguments(ArgCursor(args));
+    Result<ScreenshotOptions> bad = parseScreenshotArguments(args);
     ASSERT_FALSE(bad.isOk()) << names;
     expectError(bad.status(), names);
   }
