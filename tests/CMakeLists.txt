@@ -53,7 +53,7 @@ lfm_add_test_suite(offline_tests
   LABELS cpu)
 target_compile_definitions(offline_tests PRIVATE
   LFMINFO_PATH="$<TARGET_FILE:lfminfo>" LFMSAMPLE_PATH="$<TARGET_FILE:lfmsample>"
-  LFMSYNTH_PATH="$<TARGET_FILE:lfmsynth>")
+  LFMSYNTH_PATH="$<TARGET_FILE:lfmsynth>" LFM_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(offline_tests lfminfo lfmsample lfmsynth)
 
 lfm_add_test_suite(factor_tests
@@ -96,7 +96,8 @@ lfm_add_test_suite(convert_tests
   LIBS lfm_convert lfm_synth nlohmann_json::nlohmann_json
   LABELS cpu)
 target_compile_definitions(convert_tests PRIVATE
-  LFMCONVERT_PATH="$<TARGET_FILE:lfmconvert>" LFMSYNTH_PATH="$<TARGET_FILE:lfmsynth>")
+  LFMCONVERT_PATH="$<TARGET_FILE:lfmconvert>" LFMSYNTH_PATH="$<TARGET_FILE:lfmsynth>"
+  LFM_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(convert_tests lfmconvert lfmsynth)
 
 if(LFM_FUZZ)

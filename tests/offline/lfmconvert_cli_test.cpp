@@ -42,11 +42,33 @@ CliRun run(const std::string& arguments) {
 TEST(LfmconvertCli, HelpListsEveryOptionWithItsDefault) {
   const CliRun r = run("--help");
   EXPECT_EQ(r.exit_code, 0);
-  for (const char* option :
-       {"--mesh", "--cameras", "--colmap", "--images", "--out", "--terms", "--method", "--max-error", "--min-term-gain",
-        "--surface-resolution", "--view-resolution", "--report", "--baseline-svd", "--compare-methods", "--threads",
-        "--seed", "--quiet", "--help", "--compression", "--vq-distortion", "--vq-ratio", "--vq-max-codewords",
-        "--bc1-quality", "--max-atlas-size", "--compare-compression", "--test-cameras", "Exit codes"}) {
+  for (const char* option : {"--mesh",
+                             "--cameras",
+                             "--colmap",
+                             "--images",
+                             "--out",
+                             "--terms",
+                             "--method",
+                             "--max-error",
+                             "--min-term-gain",
+                             "--surface-resolution",
+                             "--view-resolution",
+                             "--report",
+                             "--baseline-svd",
+                             "--compare-methods",
+                             "--threads",
+                             "--seed",
+                             "--quiet",
+                             "--help",
+                             "--compression",
+                             "--vq-distortion",
+                             "--vq-ratio",
+                             "--vq-max-codewords",
+                             "--bc1-quality",
+                             "--max-atlas-size",
+                             "--compare-compression",
+                             "--test-cameras",
+                             "Exit codes"}) {
     EXPECT_NE(r.out.find(option), std::string::npos) << option;
   }
 }
@@ -59,6 +81,31 @@ TEST(LfmconvertCli, BadArgumentsExitTwo) {
   EXPECT_EQ(run("--mesh m.glb --cameras t.json --out x.lfm --max-error -1").exit_code, 2);
   EXPECT_EQ(run("--mesh m.glb --colmap sparse --out x.lfm").exit_code, 2);  // no --images
   EXPECT_EQ(run("--mesh m.glb --cameras t.json --out x.lfm --bogus 1").exit_code, 2);
+}
+
+// An argument error is one line naming the option, the value and what was expected, and a pointer
+// to --help; not the whole usage text.
+TEST(LfmconvertCli, ArgumentErrorIsOneLineAndAPointerToHelp) {
+  for (const char* terms : {"--terms 99", "--terms=99"}) {
+    const CliRun r = run(std::string("--mesh m.glb --cameras t.json --out x.lfm ") + terms);
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(r.out, "lfmconvert: --terms: '99' is not a whole number in 0 ... 64\nsee lfmconvert --help\n");
+  }
+}
+
+TEST(LfmconvertCli, OptionValuesMayFollowAnEqualsSign) {
+  // Every value accepted, so the run gets as far as reading the (missing) mesh: an I/O error.
+  const CliRun r =
+      run("--mesh=/nonexistent/mesh.glb --cameras=t.json --out=x.lfm --terms=2 --method=nmf "
+          "--surface-resolution=auto --compression=vq --seed=18446744073709551615 --quiet");
+  EXPECT_EQ(r.exit_code, 4) << r.out;
+  EXPECT_NE(r.out.find("/nonexistent/mesh.glb"), std::string::npos) << r.out;
+}
+
+TEST(LfmconvertCli, VersionNamesToolProjectAndFormat) {
+  const CliRun r = run("--version");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.out, "lfmconvert " LFM_PROJECT_VERSION " (writes .lfm 1.0)\n");
 }
 
 TEST(LfmconvertCli, MissingInputIsAnIoErrorNamingTheFile) {

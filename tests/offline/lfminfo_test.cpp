@@ -100,6 +100,12 @@ TEST_F(LfmInfoTest, BadArgumentsAndMissingFiles) {
   ProcessResult help = run(std::string(LFMINFO_PATH) + " --help");
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_NE(help.out.find("--validate"), std::string::npos);
+  ProcessResult version = run(std::string(LFMINFO_PATH) + " --version");
+  EXPECT_EQ(version.exit_code, 0);
+  EXPECT_EQ(version.out, "lfminfo " LFM_PROJECT_VERSION " (reads .lfm 1.0)\n");
+  ProcessResult two_files = run(std::string(LFMINFO_PATH) + " " + path_ + " " + path_);
+  EXPECT_EQ(two_files.exit_code, 2);
+  EXPECT_EQ(two_files.err, "lfminfo: unexpected argument '" + path_ + "'\nsee lfminfo --help\n");
   ProcessResult not_lfm = run(std::string(LFMINFO_PATH) + " " + std::string(LFMINFO_PATH));
   EXPECT_EQ(not_lfm.exit_code, 3);
   EXPECT_NE(not_lfm.err.find("bad magic"), std::string::npos) << not_lfm.err;
