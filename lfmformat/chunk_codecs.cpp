@@ -140,24 +140,36 @@ void encodeFrames(const std::vector<VertexFrame>& frames, ByteWriter& out) {
   }
 }
 
-Status decodeSegments(ByteReader& in, const ChunkDecodeContext& ctx, std::vector<Segment>* out) {
+// A table of versioned records: count (1 … max_count), record_size (the size this version
+// writes; larger only in a newer minor version's file), then count records. Each is read by
+// read_record(record) and then skipped to its end, so a newer minor's extra fields are ignored.
+template <typename Record, typename ReadRecord>
+Status readRecordTable(ByteReader& in, const ChunkDecodeContext& ctx, const char* count_field, uint32_t max_count,
+                       uint32_t current_record_size, std::vector<Record>* out, ReadRecord read_record) {
   uint32_t count = 0, record_size = 0;
-  LFM_RETURN_IF_ERROR(readRange(in, "segment_count", 1, layout::kMaxTriangles, &count));
-  LFM_RETURN_IF_ERROR(readRange(in, "record_size", layout::kSegmentRecordSize,
-                                ctx.newer_minor ? 1u << 20 : layout::kSegmentRecordSize, &record_size));
-  LFM_RETURN_IF_ERROR(checkTableSize(in, ctx, "segment_count", count, record_size));
+  LFM_RETURN_IF_ERROR(readRange(in, count_field, 1, max_count, &count));
+  LFM_RETURN_IF_ERROR(readRange(in, "record_size", current_record_size,
+                                ctx.newer_minor ? 1u << 20 : current_record_size, &record_size));
+  LFM_RETURN_IF_ERROR(checkTableSize(in, ctx, count_field, count, record_size));
   out->resize(count);
-  for (Segment& s : *out) {
-    uint64_t start = in.position();
-    LFM_RETURN_IF_ERROR(in.readU32("first_triangle", &s.first_triangle));
-    LFM_RETURN_IF_ERROR(readRange(in, "triangle_count", 1, layout::kMaxTriangles, &s.triangle_count));
-    LFM_RETURN_IF_ERROR(readRange(in, "term_count", 0, layout::kMaxTerms, &s.term_count));
-    LFM_RETURN_IF_ERROR(in.readReservedU32("reserved", ctx.newer_minor));
-    LFM_RETURN_IF_ERROR(readVec3(in, "bounds_min", &s.bounds_min));
-    LFM_RETURN_IF_ERROR(readVec3(in, "bounds_max", &s.bounds_max));
+  for (Record& record : *out) {
+    const uint64_t start = in.position();
+    LFM_RETURN_IF_ERROR(read_record(record));
     LFM_RETURN_IF_ERROR(in.seek("record", start + record_size));
   }
   return expectEnd(in, ctx);
+}
+
+Status decodeSegments(ByteReader& in, const ChunkDecodeContext& ctx, std::vector<Segment>* out) {
+  return readRecordTable(
+      in, ctx, "segment_count", layout::kMaxTriangles, layout::kSegmentRecordSize, out, [&](Segment& s) {
+        LFM_RETURN_IF_ERROR(in.readU32("first_triangle", &s.first_triangle));
+        LFM_RETURN_IF_ERROR(readRange(in, "triangle_count", 1, layout::kMaxTriangles, &s.triangle_count));
+        LFM_RETURN_IF_ERROR(readRange(in, "term_count", 0, layout::kMaxTerms, &s.term_count));
+        LFM_RETURN_IF_ERROR(in.readReservedU32("reserved", ctx.newer_minor));
+        LFM_RETURN_IF_ERROR(readVec3(in, "bounds_min", &s.bounds_min));
+        return readVec3(in, "bounds_max", &s.bounds_max);
+      });
 }
 
 void encodeSegments(const std::vector<Segment>& segments, ByteWriter& out) {
@@ -174,14 +186,7 @@ void encodeSegments(const std::vector<Segment>& segments, ByteWriter& out) {
 }
 
 Status decodeTerms(ByteReader& in, const ChunkDecodeContext& ctx, std::vector<TermRecord>* out) {
-  uint32_t count = 0, record_size = 0;
-  LFM_RETURN_IF_ERROR(readRange(in, "term_count", 1, layout::kMaxTerms, &count));
-  LFM_RETURN_IF_ERROR(readRange(in, "record_size", layout::kTermRecordSize,
-                                ctx.newer_minor ? 1u << 20 : layout::kTermRecordSize, &record_size));
-  LFM_RETURN_IF_ERROR(checkTableSize(in, ctx, "term_count", count, record_size));
-  out->resize(count);
-  for (TermRecord& t : *out) {
-    uint64_t start = in.position();
+  return readRecordTable(in, ctx, "term_count", layout::kMaxTerms, layout::kTermRecordSize, out, [&](TermRecord& t) {
     LFM_RETURN_IF_ERROR(readEnum(in, "method", 0, 2, &t.method));
     LFM_RETURN_IF_ERROR(readEnum(in, "view_parameterisation", 0, 2, &t.view_parameterisation));
     LFM_RETURN_IF_ERROR(readEnum(in, "view_projection", 0, 3, &t.view_projection));
@@ -189,10 +194,8 @@ Status decodeTerms(ByteReader& in, const ChunkDecodeContext& ctx, std::vector<Te
     LFM_RETURN_IF_ERROR(readRange(in, "surface_resolution", 1, layout::kMaxMapResolution, &t.surface_resolution));
     LFM_RETURN_IF_ERROR(in.readReservedU32("reserved", ctx.newer_minor));
     LFM_RETURN_IF_ERROR(readScaleBias(in, "surface scale/bias", &t.surface));
-    LFM_RETURN_IF_ERROR(readScaleBias(in, "view scale/bias", &t.view));
-    LFM_RETURN_IF_ERROR(in.seek("record", start + record_size));
-  }
-  return expectEnd(in, ctx);
+    return readScaleBias(in, "view scale/bias", &t.view);
+  });
 }
 
 void encodeTerms(const std::vector<TermRecord>& terms, ByteWriter& out) {
