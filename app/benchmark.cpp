@@ -9,10 +9,10 @@
 
 #include "app/bench_plot.h"
 #include "app/capture_cameras.h"
-#include "offline/capture/image_error.h"
 #include "app/png_io.h"
 #include "lfmformat/cli/exit_codes.h"
 #include "lfmformat/reader.h"
+#include "offline/capture/image_error.h"
 
 namespace lfm::app {
 namespace {
@@ -382,7 +382,8 @@ Result<BenchmarkOptions> parseBenchmarkArguments(const std::vector<std::string>&
   std::vector<std::string> scenes;
   CLI::App app("", "lfmview");
   configureCommand(&app);
-  app.add_flag_callback("--benchmark", [] {}, "this command");
+  app.add_flag_callback(
+      "--benchmark", [] {}, "this command");
   addBenchmarkOptions(app, &o);
   addCommonOptions(app, &o.common);
   app.add_option("scene", scenes, "the .lfm");

@@ -6,10 +6,12 @@ namespace lfm::app {
 
 Result<renderer::ViewCamera> viewCameraFor(const Camera& camera, const std::string& where) {
   const CameraIntrinsics& k = camera.intrinsics;
-  for (auto [name, value] : {std::pair{"k1", k.k1}, std::pair{"k2", k.k2}, std::pair{"p1", k.p1}, std::pair{"p2", k.p2}}) {
+  for (auto [name, value] :
+       {std::pair{"k1", k.k1}, std::pair{"k2", k.k2}, std::pair{"p1", k.p1}, std::pair{"p2", k.p2}}) {
     if (value != 0) {
-      return Status(StatusCode::Unsupported, where + ": " + name + " = " + std::to_string(value) +
-                                                 ": lens distortion is not supported (the renderer draws a pinhole camera)");
+      return Status(StatusCode::Unsupported,
+                    where + ": " + name + " = " + std::to_string(value) +
+                        ": lens distortion is not supported (the renderer draws a pinhole camera)");
     }
   }
   renderer::ViewCamera view;

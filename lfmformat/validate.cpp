@@ -138,7 +138,8 @@ Status validateTerms(const LfmFile& f, const Place& place) {
       return invalidData(where + ": method, view_parameterisation or view_projection out of range");
     if (t.view_resolution < 1 || t.view_resolution > layout::kMaxMapResolution || t.surface_resolution < 1 ||
         t.surface_resolution > layout::kMaxMapResolution)
-      return invalidData(where + ": view_resolution and surface_resolution must be 1 … 4096");
+      return invalidData(where + ": view_resolution and surface_resolution must be 1 … " +
+                         std::to_string(layout::kMaxMapResolution));
     if (!finiteScaleBias(t.surface) || !finiteScaleBias(t.view))
       return invalidData(where + ": scale/bias must be finite");
   }

@@ -17,7 +17,6 @@ struct CaptureView {
   Image image;
 };
 
-
 struct CaptureLoadStats {
   uint64_t pixels = 0;             // all pixels of all images
   uint64_t foreground_pixels = 0;  // alpha > 0.5

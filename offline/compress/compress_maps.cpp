@@ -8,10 +8,10 @@
 #include "offline/capture/image_error.h"
 #include "offline/compress/map_atlas.h"
 #include "offline/compress/map_error.h"
-#include "offline/decode/reference_decoder.h"
-#include "offline/decode/reference_render.h"
 #include "offline/compress/segment_maps.h"
 #include "offline/compress/segmentation.h"
+#include "offline/decode/reference_decoder.h"
+#include "offline/decode/reference_render.h"
 
 namespace lfm {
 

@@ -14,10 +14,10 @@
 
 #include "lfmformat/model.h"
 #include "lfmformat/status.h"
-#include "offline/compress/bc1_encode.h"
 #include "offline/capture/capture_views.h"
-#include "offline/fit/light_field.h"
+#include "offline/compress/bc1_encode.h"
 #include "offline/compress/map_quantization.h"
+#include "offline/fit/light_field.h"
 
 namespace lfm {
 

@@ -4,8 +4,8 @@
 #include <string>
 
 #include "lfmformat/validate.h"
-#include "offline/decode/atlas_texels.h"
 #include "offline/capture/parallel_for.h"
+#include "offline/decode/atlas_texels.h"
 
 namespace lfm {
 

@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "lfmformat/model.h"
-#include "offline/fit/light_field.h"
 #include "offline/compress/segmentation.h"
+#include "offline/fit/light_field.h"
 
 namespace lfm {
 

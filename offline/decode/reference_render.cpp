@@ -15,8 +15,8 @@ namespace lfm {
 
 namespace {
 
-void renderRow(const ReferenceDecoder& decoder, const Camera& camera, uint32_t term_count, RTCScene scene,
-               uint32_t row, Image* image) {
+void renderRow(const ReferenceDecoder& decoder, const Camera& camera, uint32_t term_count, RTCScene scene, uint32_t row,
+               Image* image) {
   const Vec3 eye{float(camera.position[0]), float(camera.position[1]), float(camera.position[2])};
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
@@ -50,9 +50,9 @@ Result<Image> renderReferenceView(const ReferenceDecoder& decoder, const Camera&
   TriangleSceneOptions options;
   options.robust = true;  // pixel centres that fall exactly on a shared edge must not slip through
   options.build_quality = RTC_BUILD_QUALITY_HIGH;
-  LFM_ASSIGN_OR_RETURN(std::unique_ptr<TriangleScene> embree,
-                       TriangleScene::create(decoder.geometry().positions, decoder.geometry().indices,
-                                             "renderReferenceView", options));
+  LFM_ASSIGN_OR_RETURN(
+      std::unique_ptr<TriangleScene> embree,
+      TriangleScene::create(decoder.geometry().positions, decoder.geometry().indices, "renderReferenceView", options));
   Image image;
   image.width = camera.intrinsics.width;
   image.height = camera.intrinsics.height;

@@ -12,8 +12,8 @@
 #include "lfmformat/status.h"
 #include "offline/capture/camera.h"
 #include "offline/capture/capture_views.h"
-#include "offline/fit/conversion_mesh.h"
 #include "offline/capture/image.h"
+#include "offline/fit/conversion_mesh.h"
 
 namespace lfm {
 

@@ -5,8 +5,7 @@
 namespace lfm {
 
 Result<std::unique_ptr<TriangleScene>> TriangleScene::create(std::span<const float> positions,
-                                                             std::span<const uint32_t> indices,
-                                                             const std::string& who,
+                                                             std::span<const uint32_t> indices, const std::string& who,
                                                              const TriangleSceneOptions& options) {
   std::unique_ptr<TriangleScene> out(new TriangleScene(who));
   out->device_ = rtcNewDevice("verbose=0");

@@ -58,7 +58,7 @@ void addFactorOptions(CLI::App& app, ConvertOptions* o) {
          "--surface-resolution", [o](const std::string& v) { o->surface_resolution = v == "auto" ? 0 : std::stoi(v); },
          "nodes along a triangle edge, 2-" + std::to_string(layout::kMaxMapResolution) +
              "; auto = about one pixel apart in\n"
-         "the view that sees a median triangle largest (2-16) [auto]")
+             "the view that sees a median triangle largest (2-16) [auto]")
       ->option_text("S")
       ->check(cli::wholeNumber(2, layout::kMaxMapResolution, {"auto"}));
   app.add_option("--view-resolution", o->view_resolution,

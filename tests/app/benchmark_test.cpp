@@ -15,9 +15,9 @@
 
 #include "app/app_test_capture.h"
 #include "app/capture_cameras.h"
-#include "offline/capture/image_error.h"
 #include "app/png_io.h"
 #include "lfmformat/reader.h"
+#include "offline/capture/image_error.h"
 
 namespace lfm::app {
 namespace {

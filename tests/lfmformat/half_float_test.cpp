@@ -74,7 +74,7 @@ TEST(HalfFloat, RandomBitPatternsOverflowUnderflowAndNan) {
   EXPECT_EQ(floatToHalf(65504.0f), 0x7BFF);
   EXPECT_EQ(floatToHalf(65520.0f), 0x7C00);  // the first value that rounds past the largest half
   EXPECT_EQ(floatToHalf(-1e30f), 0xFC00);
-  EXPECT_EQ(floatToHalf(std::ldexp(1.0f, -25)), 0);       // a tie between 0 and the least subnormal
+  EXPECT_EQ(floatToHalf(std::ldexp(1.0f, -25)), 0);  // a tie between 0 and the least subnormal
   EXPECT_EQ(floatToHalf(std::ldexp(1.5f, -25)), 1);
   EXPECT_EQ(floatToHalf(-0.0f), 0x8000);
 }

@@ -10,8 +10,8 @@
 #include "lfm_test_files.h"
 #include "lfmformat/layout.h"
 #include "lfmformat/reader.h"
-#include "lfmformat/writer.h"
 #include "lfmformat/sample_file.h"
+#include "lfmformat/writer.h"
 
 namespace {
 

@@ -14,8 +14,8 @@
 #include "offline/compress/map_atlas.h"
 #include "offline/compress/map_error.h"
 #include "offline/compress/map_quantization.h"
-#include "offline/map_test_maps.h"
 #include "offline/decode/reference_decoder.h"
+#include "offline/map_test_maps.h"
 
 namespace lfm {
 namespace {

@@ -5,9 +5,9 @@
 #include <array>
 #include <vector>
 
-#include "offline/synth/camera_layouts.h"
 #include "offline/capture/mesh.h"
 #include "offline/fit/visibility.h"
+#include "offline/synth/camera_layouts.h"
 
 namespace lfm::convert_testing {
 

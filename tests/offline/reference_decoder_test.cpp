@@ -7,9 +7,9 @@
 #include <functional>
 #include <thread>
 
-#include "offline/decode/atlas_texels.h"
-#include "offline/compress/map_atlas.h"
 #include "lfmformat/sample_file.h"
+#include "offline/compress/map_atlas.h"
+#include "offline/decode/atlas_texels.h"
 
 namespace lfm {
 namespace {

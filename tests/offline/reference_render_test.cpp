@@ -162,7 +162,8 @@ TEST(ReferenceRender, PixelsAreTheDecoderAtTheRayHit) {
               0.5f + 0.25f * float(i) - 0.125f * float(j) * float(c + 1) + 0.0625f * float(t);
   for (int b = 0; b < 4; ++b)
     for (int a = 0; a < 4; ++a)
-      for (int c = 0; c < 3; ++c) m.view_texels[size_t(b * 4 + a) * 3 + size_t(c)] = 0.25f * float(a) - 0.125f * float(b);
+      for (int c = 0; c < 3; ++c)
+        m.view_texels[size_t(b * 4 + a) * 3 + size_t(c)] = 0.25f * float(a) - 0.125f * float(b);
   Result<LfmFile> file = packLightFieldMaps(g, frames, m);
   ASSERT_TRUE(file.isOk()) << file.status().toString();
   Result<ReferenceDecoder> decoder = ReferenceDecoder::create(file.value());

@@ -11,8 +11,8 @@
 
 #include "offline/capture/cameras_nerf.h"
 #include "offline/capture/capture_views.h"
-#include "offline/convert/convert.h"
 #include "offline/capture/mesh_loader.h"
+#include "offline/convert/convert.h"
 #include "offline/decode/reference_decoder.h"
 #include "offline/decode/reference_render.h"
 #include "offline/synth/synth_dataset.h"

@@ -7,9 +7,9 @@
 #include <cstring>
 
 #include "offline/compress/bc1_encode.h"
-#include "offline/synth/camera_layouts.h"
-#include "offline/fit/light_field.h"
 #include "offline/compress/map_atlas.h"
+#include "offline/fit/light_field.h"
+#include "offline/synth/camera_layouts.h"
 
 namespace lfm::render_testing {
 
