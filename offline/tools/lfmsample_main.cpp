@@ -1,4 +1,4 @@
-// lfmsample: writes the built-in sample .lfm (see sample_lfm.h), crash-safely.
+// lfmsample: writes the built-in sample .lfm (lfmformat/sample_file.h), crash-safely.
 
 #include <iostream>
 #include <string>
