@@ -11,23 +11,26 @@ Result<std::unique_ptr<TriangleScene>> TriangleScene::create(std::span<const flo
   out->device_ = rtcNewDevice("verbose=0");
   if (!out->device_) return Status(StatusCode::Internal, who + ": rtcNewDevice failed");
   rtcSetDeviceErrorFunction(out->device_, recordError, out.get());
-  RTCGeometry mesh = rtcNewGeometry(out->device_, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(mesh, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                               3 * sizeof(float), positions.size() / 3));
-  auto* corners = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(mesh, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                                 3 * sizeof(uint32_t), indices.size() / 3));
-  if (!vertices || !corners) {
-    rtcReleaseGeometry(mesh);
-    return Status(StatusCode::Internal, who + ": Embree could not allocate the mesh buffers");
-  }
-  std::copy(positions.begin(), positions.end(), vertices);
-  std::copy(indices.begin(), indices.end(), corners);
-  rtcCommitGeometry(mesh);
   out->scene_ = rtcNewScene(out->device_);
   if (options.robust) rtcSetSceneFlags(out->scene_, RTC_SCENE_FLAG_ROBUST);
   rtcSetSceneBuildQuality(out->scene_, options.build_quality);
-  rtcAttachGeometry(out->scene_, mesh);  // geomID 0
-  rtcReleaseGeometry(mesh);
+  // Embree allocates no buffer of zero elements; a scene without triangles is simply empty.
+  if (!indices.empty()) {
+    RTCGeometry mesh = rtcNewGeometry(out->device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+    auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(mesh, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                                 3 * sizeof(float), positions.size() / 3));
+    auto* corners = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(mesh, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                                   3 * sizeof(uint32_t), indices.size() / 3));
+    if (!vertices || !corners) {
+      rtcReleaseGeometry(mesh);
+      return Status(StatusCode::Internal, who + ": Embree could not allocate the mesh buffers");
+    }
+    std::copy(positions.begin(), positions.end(), vertices);
+    std::copy(indices.begin(), indices.end(), corners);
+    rtcCommitGeometry(mesh);
+    rtcAttachGeometry(out->scene_, mesh);  // geomID 0
+    rtcReleaseGeometry(mesh);
+  }
   rtcCommitScene(out->scene_);
   LFM_RETURN_IF_ERROR(out->status("building the scene"));
   return out;
