@@ -15,24 +15,27 @@
 #include "offline/convert/stage_clock.h"
 #include "offline/fit/conversion_mesh.h"
 #include "offline/fit/light_field.h"
+#include "offline/fit/vertex_fit.h"
 #include "offline/fit/view_interpolation.h"
 
 namespace lfm {
 
+// The fitting fields mirror VertexFitOptions (what convertCapture hands the per-vertex fit), and
+// take their defaults from it so that each default is written once.
 struct ConvertOptions {
-  TermMethod method = TermMethod::Pca;
-  int max_terms = 3;  // K: the most terms any vertex gets
+  TermMethod method = VertexFitOptions{}.method;
+  int max_terms = VertexFitOptions{}.max_terms;  // K: the most terms any vertex gets
   // A vertex gets the fewest terms (0 … K) whose RMS error over its light-field matrix (linear
   // radiance, all three channels) is at most max_error, and a term is added only while it
   // removes at least min_term_gain of the vertex's remaining error energy (a term that removes
   // less is fitting noise). max_error 0 and min_term_gain 0: every vertex gets K terms.
-  double max_error = 0.002;
-  double min_term_gain = 0.05;
+  double max_error = VertexFitOptions{}.max_error;
+  double min_term_gain = VertexFitOptions{}.min_term_gain;
   int surface_resolution = 0;  // S; 0 = from the images' sampling rate (autoSurfaceResolution)
-  int view_resolution = 32;    // N
-  MapPrecision precision = MapPrecision::Float16;
+  int view_resolution = VertexFitOptions{}.view_resolution;  // N
+  MapPrecision precision = VertexFitOptions{}.precision;
   unsigned threads = 0;  // 0 = all cores
-  uint64_t seed = 1;
+  uint64_t seed = VertexFitOptions{}.seed;
   bool baseline_svd = false;     // also time a randomised truncated SVD of every dense matrix
   bool compare_methods = false;  // also factorise with the other method, for its error curve only
   // Segmentation, VQ and BC1 (threads and seed are the converter's). BC1 needs even map
