@@ -46,6 +46,7 @@ lfm_add_test_suite(offline_tests
     offline/cameras_nerf_test.cpp
     offline/image_error_test.cpp
     offline/image_test.cpp
+    offline/json_limits_test.cpp
     offline/lfminfo_test.cpp
     offline/mesh_cleanup_test.cpp
     offline/mesh_gltf_test.cpp
@@ -54,7 +55,7 @@ lfm_add_test_suite(offline_tests
     offline/synth_materials_test.cpp
     offline/synth_raytracer_test.cpp
     offline/triangle_scene_test.cpp
-  LIBS lfm_capture lfm_raytrace lfm_synth nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO
+  LIBS lfm_capture lfm_raytrace lfm_synth lfm_tools nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO
   LABELS cpu)
 target_compile_definitions(offline_tests PRIVATE
   LFMINFO_PATH="$<TARGET_FILE:lfminfo>" LFMSAMPLE_PATH="$<TARGET_FILE:lfmsample>"

@@ -8,6 +8,7 @@ add_library(lfm_capture STATIC
   capture_views.cpp
   image.cpp
   image_error.cpp
+  json_limits.cpp
   mesh_cleanup.cpp
   mesh_gltf.cpp
   mesh_gltf_write.cpp
@@ -20,5 +21,5 @@ target_include_directories(lfm_capture PUBLIC ${PROJECT_SOURCE_DIR})
 # TinyGLTF must come before draco on every link line or tinygltf calls bind to Draco's copy
 # (which crashes on corrupt .glb files). tests: MeshGltf.TinygltfSymbolsComeFromLibtinygltf.
 target_link_libraries(lfm_capture
-  PUBLIC lfmformat lfm_warnings Threads::Threads
-  PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO draco::draco)
+  PUBLIC lfmformat lfm_warnings Threads::Threads nlohmann_json::nlohmann_json
+  PRIVATE TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO draco::draco)

@@ -14,6 +14,7 @@
 
 #include "lfmformat/atomic_file.h"
 #include "offline/capture/image.h"
+#include "offline/capture/json_limits.h"
 
 namespace lfm {
 namespace {
@@ -34,13 +35,7 @@ Result<json> parseJsonFile(const std::string& path) {
   std::ostringstream text;
   text << file.rdbuf();
   if (file.bad()) return ioError(path + ": cannot read transforms file");
-  // nlohmann reports errors by exception; they are caught here and never leave this module.
-  try {
-    return json::parse(text.str());
-  } catch (const json::exception& error) {
-    return invalidData(path + ": not valid JSON (NaN, Infinity and out-of-range numbers such as 1e999 cannot be " +
-                       "stored in JSON): " + error.what());
-  }
+  return parseBoundedJson(text.str(), path);
 }
 
 Status readNumber(const json& value, const std::string& where, double* out) {
@@ -75,8 +70,8 @@ Status rejectUnsupportedFields(const json& object, const std::string& where) {
     bool supported = false;
     for (const char* name : kSupported) supported = supported || (model->is_string() && *model == name);
     if (!supported) {
-      return {StatusCode::Unsupported,
-              where + "camera_model: " + model->dump() + " is not supported (OPENCV, PINHOLE, SIMPLE_PINHOLE are)"};
+      return {StatusCode::Unsupported, where + "camera_model: " + jsonExcerpt(*model) +
+                                           " is not supported (OPENCV, PINHOLE, SIMPLE_PINHOLE are)"};
     }
   }
   return Status::ok();
@@ -215,7 +210,7 @@ Result<Camera> readPose(const json& frame, const std::string& where) {
 // extension, or when the name as given does not exist but name + ".png" does ("frame.001").
 Result<std::string> resolveImagePath(const json& value, const fs::path& folder, const std::string& where) {
   if (!value.is_string() || value.get<std::string>().empty()) {
-    return invalidData(where + ": expected a non-empty string, got " + value.dump());
+    return invalidData(where + ": expected a non-empty string, got " + jsonExcerpt(value));
   }
   fs::path path = fs::path(value.get<std::string>());
   if (path.is_relative()) path = folder / path;

@@ -4,7 +4,7 @@ add_library(lfm_tools STATIC
   progress.cpp
 )
 target_include_directories(lfm_tools PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(lfm_tools PUBLIC lfmformat lfm_cli lfm_warnings PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(lfm_tools PUBLIC lfmformat lfm_cli PRIVATE lfm_capture lfm_warnings PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(lfminfo lfminfo_main.cpp)
 target_link_libraries(lfminfo PRIVATE lfm_cli lfm_tools lfm_warnings)

@@ -6,6 +6,7 @@
 
 #include "lfmformat/cli/exit_codes.h"
 #include "lfmformat/reader.h"
+#include "offline/capture/json_limits.h"
 
 namespace lfm {
 namespace {
@@ -74,11 +75,12 @@ int runLfmInfo(const std::string& path, const InfoOptions& options, std::ostream
   Result<std::string> meta_text = readMetadataJson(bytes.value(), dir.value());
   Status failure = meta_text.isOk() ? Status::ok() : meta_text.status();
   if (meta_text.isOk() && !meta_text.value().empty()) {
-    meta = json::parse(meta_text.value(), nullptr, /*allow_exceptions=*/false);
-    if (meta.is_discarded()) {
-      failure = invalidData("chunk META: not well-formed JSON");
-      meta = nullptr;
-    }
+    // Bounded nesting: a META of 200,000 nested '[' passes every checksum, and printing it recurses.
+    Result<json> parsed = parseBoundedJson(meta_text.value(), "chunk META");
+    if (parsed.isOk())
+      meta = std::move(parsed).value();
+    else
+      failure = parsed.status();
   }
   json summary;
   if (options.validate && failure.isOk()) {
