@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "lfmformat/layout.h"
 #include "offline/fit/map_assembly.h"
@@ -30,6 +31,9 @@ Status validateOptions(const ConvertOptions& options, const std::vector<CaptureV
   }
   if (!(options.max_error >= 0) || !(options.min_term_gain >= 0) || !(options.min_term_gain < 1)) {
     return invalidArgument("max error must be ≥ 0 and min term gain in [0, 1)");
+  }
+  if (!(options.min_seen_fraction >= 0 && options.min_seen_fraction <= 1)) {
+    return invalidArgument("min seen fraction must be in [0, 1]");
   }
   if (views.empty()) return invalidArgument("the capture has no views");
   return Status::ok();
@@ -133,6 +137,50 @@ void summariseVertices(const ConversionMesh& mesh, const std::vector<VertexFit>&
   rep->resampled_bytes = uint64_t(3) * mesh.triangleCount() * surfaceNodeCount(s) * grid;
 }
 
+std::string boundsText(const std::array<double, 3>& lo, const std::array<double, 3>& hi) {
+  char text[160];
+  std::snprintf(text, sizeof text, "(%.3g, %.3g, %.3g) to (%.3g, %.3g, %.3g)", lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]);
+  return text;
+}
+
+// Where the mesh and the cameras are, for the message that says they do not meet.
+std::string whereThingsAre(const ConversionMesh& mesh, const std::vector<CaptureView>& views) {
+  std::array<double, 3> mesh_lo{INFINITY, INFINITY, INFINITY}, mesh_hi{-INFINITY, -INFINITY, -INFINITY};
+  const std::vector<float>& positions = mesh.geometry.positions;
+  for (size_t i = 0; i + 2 < positions.size(); i += 3) {
+    for (int a = 0; a < 3; ++a) mesh_lo[a] = std::min(mesh_lo[a], double(positions[i + a]));
+    for (int a = 0; a < 3; ++a) mesh_hi[a] = std::max(mesh_hi[a], double(positions[i + a]));
+  }
+  std::array<double, 3> camera_lo{INFINITY, INFINITY, INFINITY}, camera_hi{-INFINITY, -INFINITY, -INFINITY};
+  for (const CaptureView& view : views) {
+    for (int a = 0; a < 3; ++a) camera_lo[a] = std::min(camera_lo[a], view.camera.position[a]);
+    for (int a = 0; a < 3; ++a) camera_hi[a] = std::max(camera_hi[a], view.camera.position[a]);
+  }
+  return "the mesh spans " + boundsText(mesh_lo, mesh_hi) + ", the camera centres " + boundsText(camera_lo, camera_hi);
+}
+
+// A capture whose views see (almost) none of the mesh gives a black file: refused, not written.
+Status checkSeenFraction(const ConversionMesh& mesh, const std::vector<CaptureView>& views,
+                         const ConvertOptions& options, const ConvertReport& rep) {
+  const uint32_t seen = rep.vertices - rep.vertices_without_views;
+  const double fraction = rep.vertices ? double(seen) / rep.vertices : 0.0;
+  char percent[32];
+  std::snprintf(percent, sizeof percent, "%.1f %%", 100.0 * fraction);
+  const std::string what = std::to_string(seen) + " of " + std::to_string(rep.vertices) + " vertices (" + percent +
+                           ") are seen by any view";
+  if (fraction < options.min_seen_fraction) {
+    char least[32];
+    std::snprintf(least, sizeof least, "%g %%", 100.0 * options.min_seen_fraction);
+    return invalidData("only " + what + ", fewer than the " + least +
+                       " a useful file needs (--min-seen-fraction): are the mesh and the cameras in one world frame? " +
+                       whereThingsAre(mesh, views));
+  }
+  if (fraction < kWarnSeenFraction && options.warning) {
+    options.warning("warning: only " + what + "; the rest get their neighbours' colour or stay black");
+  }
+  return Status::ok();
+}
+
 // Stage 6: unseen vertices filled, then every vertex's factors gathered into map pools.
 LightFieldMaps buildMaps(const ConversionMesh& mesh, std::vector<VertexFit> fits, const ConvertOptions& options, int s,
                          ConvertReport* rep) {
@@ -178,6 +226,7 @@ Result<LfmFile> convertCapture(const TriangleMesh& input_mesh, const std::vector
   rep.baseline_svd_cpu_seconds = cpu.baseline_svd_seconds;
   rep.stages.push_back(clock.lap("resample and factorise"));
   summariseVertices(mesh, fits, options, s, &rep);
+  LFM_RETURN_IF_ERROR(checkSeenFraction(mesh, views, options, rep));
 
   clock.restart();  // 6. Maps (the per-vertex factors are freed once gathered).
   const LightFieldMaps maps = buildMaps(mesh, std::move(fits), options, s, &rep);

@@ -20,6 +20,12 @@
 
 namespace lfm {
 
+// Fewest vertices, as a fraction, that some view must see for a conversion to be of any use: below
+// it the mesh and the cameras cannot be in one frame, and the file would be black. Below the
+// warning fraction the run goes on but says so. The capture sanity checks use the same two.
+inline constexpr double kDefaultMinSeenFraction = 0.05;
+inline constexpr double kWarnSeenFraction = 0.5;
+
 // The fitting fields mirror VertexFitOptions (what convertCapture hands the per-vertex fit), and
 // take their defaults from it so that each default is written once.
 struct ConvertOptions {
@@ -38,6 +44,8 @@ struct ConvertOptions {
   uint64_t seed = VertexFitOptions{}.seed;
   bool baseline_svd = false;     // also time a randomised truncated SVD of every dense matrix
   bool compare_methods = false;  // also factorise with the other method, for its error curve only
+  // Fewer vertices than this fraction seen by any view: InvalidData, nothing written (0 = never).
+  double min_seen_fraction = kDefaultMinSeenFraction;
   // Segmentation, VQ and BC1 (threads and seed are the converter's). BC1 needs even map
   // resolutions: an automatic S is rounded up to even when any configuration uses BC1.
   CompressionOptions compression;

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "lfmformat/atomic_file.h"
+#include "lfmformat/cli/output_paths.h"
 #include "lfmformat/writer.h"
 #include "offline/capture/cameras_colmap.h"
 #include "offline/capture/cameras_nerf.h"
@@ -69,15 +70,35 @@ Result<std::vector<CaptureView>> loadViews(const std::vector<CaptureFrame>& fram
   return views;
 }
 
-Result<std::vector<CaptureView>> loadTestViews(const std::string& test_cameras, unsigned threads) {
-  LFM_ASSIGN_OR_RETURN(std::vector<CaptureFrame> frames, loadNerfTransforms(test_cameras));
-  CaptureLoadStats stats;
-  return loadCaptureViews(frames, threads, &stats);
+std::vector<cli::NamedPath> outputsOf(const ConvertInputs& in) {
+  std::vector<cli::NamedPath> outputs{{"--out", in.out}};
+  if (!in.report.empty()) outputs.push_back({"--report", in.report});
+  return outputs;
 }
 
-Status writeReport(const std::string& path, const ConvertRun& run) {
+// The input files named on the command line (the images come later, from the camera files).
+std::vector<cli::NamedPath> commandLineInputsOf(const ConvertInputs& in) {
+  std::vector<cli::NamedPath> inputs{{"--mesh", in.mesh}};
+  if (!in.cameras.empty()) inputs.push_back({"--cameras", in.cameras});
+  if (!in.test_cameras.empty()) inputs.push_back({"--test-cameras", in.test_cameras});
+  if (!in.colmap.empty()) {
+    for (const char* name : {"cameras.txt", "images.txt", "points3D.txt"})
+      inputs.push_back({"--colmap", (std::filesystem::path(in.colmap) / name).string()});
+  }
+  return inputs;
+}
+
+void appendImagesOf(const std::vector<CaptureFrame>& frames, const std::string& role,
+                    std::vector<cli::NamedPath>* inputs) {
+  for (size_t i = 0; i < frames.size(); ++i) {
+    inputs->push_back({role + " " + std::to_string(i) + "'s image", frames[i].image_path});
+    if (!frames[i].mask_path.empty()) inputs->push_back({role + " " + std::to_string(i) + "'s mask", frames[i].mask_path});
+  }
+}
+
+std::vector<uint8_t> reportBytes(const ConvertRun& run) {
   const std::string text = convertReportJson(run.report, run.totals).dump(2) + "\n";
-  return writeFileAtomically(path, std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
+  return {text.begin(), text.end()};
 }
 
 }  // namespace
@@ -86,14 +107,29 @@ Result<ConvertRun> runConversion(const ConvertInputs& inputs, const ConvertOptio
   const StageClock whole;
   ConvertOptions options = caller_options;
   ConvertRun run;
+  // Every output path is checked before any work, and again against the images once they are known.
+  const std::vector<cli::NamedPath> outputs = outputsOf(inputs);
+  LFM_RETURN_IF_ERROR(cli::checkOutputPaths(outputs, commandLineInputsOf(inputs)));
+  for (const std::string& line : cli::removeOrphanTempsOf(outputs)) {
+    if (options.warning) options.warning(line);
+  }
   LFM_ASSIGN_OR_RETURN(const TriangleMesh mesh, loadMesh(inputs.mesh));
   LFM_ASSIGN_OR_RETURN(const std::vector<CaptureFrame> frames, loadFrames(inputs));
+  std::vector<CaptureFrame> test_frames;
+  if (!inputs.test_cameras.empty()) {
+    LFM_ASSIGN_OR_RETURN(test_frames, loadNerfTransforms(inputs.test_cameras));
+  }
+  std::vector<cli::NamedPath> images;
+  appendImagesOf(frames, "frame", &images);
+  appendImagesOf(test_frames, "test frame", &images);
+  LFM_RETURN_IF_ERROR(cli::checkOutputPaths(outputs, images));
 
   StageClock clock;  // The images, and the test views with them.
   LFM_ASSIGN_OR_RETURN(std::vector<CaptureView> views, loadViews(frames, options, &run.report.load));
   std::vector<CaptureView> test_views;
-  if (!inputs.test_cameras.empty()) {
-    LFM_ASSIGN_OR_RETURN(test_views, loadTestViews(inputs.test_cameras, options.threads));
+  if (!test_frames.empty()) {
+    CaptureLoadStats test_stats;
+    LFM_ASSIGN_OR_RETURN(test_views, loadCaptureViews(test_frames, options.threads, &test_stats));
     options.compression.test_views = &test_views;
   }
   run.report.stages.push_back(clock.lap("load images"));
@@ -101,15 +137,17 @@ Result<ConvertRun> runConversion(const ConvertInputs& inputs, const ConvertOptio
   LFM_ASSIGN_OR_RETURN(LfmFile file, convertCapture(mesh, views, options, &run.report));
   std::vector<CaptureView>().swap(views);  // free the images before writing
 
+  // The .lfm and the report commit together: a failure on either leaves both old files as they were.
   clock.restart();
   file.metadata_json = metadataJson(inputs, options, run.report).dump();
-  LFM_RETURN_IF_ERROR(writeLfmFile(inputs.out, file));
-  std::error_code ec;
-  run.totals.lfm_file_bytes = std::filesystem::file_size(inputs.out, ec);
+  LFM_ASSIGN_OR_RETURN(const std::vector<uint8_t> lfm_bytes, serializeLfm(file));
+  OutputBatch batch(inputs.write_fault);
+  LFM_RETURN_IF_ERROR(batch.add(inputs.out, lfm_bytes));
+  run.totals.lfm_file_bytes = lfm_bytes.size();
   run.report.stages.push_back(clock.lap("write .lfm"));
   run.totals.total_seconds = whole.seconds();
-
-  if (!inputs.report.empty()) LFM_RETURN_IF_ERROR(writeReport(inputs.report, run));
+  if (!inputs.report.empty()) LFM_RETURN_IF_ERROR(batch.add(inputs.report, reportBytes(run)));
+  LFM_RETURN_IF_ERROR(batch.commit());
   return run;
 }
 

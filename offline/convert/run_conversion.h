@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "lfmformat/atomic_file.h"
 #include "lfmformat/status.h"
 #include "offline/convert/convert.h"
 #include "offline/convert/convert_report.h"
@@ -20,6 +21,7 @@ struct ConvertInputs {
   std::string test_cameras;  // held-out views' transforms.json (Table 6.2's rendered PSNR), or empty
   std::string out;           // the .lfm, replaced atomically
   std::string report;        // the JSON report (convertReportJson), or empty for none
+  const WriteFaultInjection* write_fault = nullptr;  // test hook (atomic_file.h): the outputs' write fails
 };
 
 struct ConvertRun {
@@ -31,7 +33,11 @@ struct ConvertRun {
 // .lfm with its META (provenance, settings, the report without timings) and, when asked, the JSON
 // report, timing every stage. Progress and warnings go through options.progress and
 // options.warning. Errors carry the failing file's status (InvalidData for a camera file with no
-// frames); nothing is left half-written.
+// frames).
+// - Output paths are checked before any work (lfmformat/cli/output_paths.h): an output that is an
+//   input (the mesh, a camera file, an image) or the other output is refused, as is one that cannot
+//   be written; temp files of killed earlier runs are removed, each with a warning.
+// - The .lfm and the report commit together (OutputBatch): a failed run leaves both as they were.
 Result<ConvertRun> runConversion(const ConvertInputs& inputs, const ConvertOptions& options);
 
 }  // namespace lfm

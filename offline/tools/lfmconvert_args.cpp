@@ -130,6 +130,11 @@ void addReportOptions(CLI::App& app, Arguments* args) {
       ->option_text("PATH");
   app.add_flag("--baseline-svd", o->baseline_svd, "also time a randomised truncated SVD of every matrix (report)");
   app.add_flag("--compare-methods", o->compare_methods, "also factorise with the other method, for its error curve");
+  app.add_option("--min-seen-fraction", o->min_seen_fraction,
+                 "fail (exit 3, nothing written) when fewer of the vertices than this\n"
+                 "are seen by any view, 0-1; below 0.5 a warning [0.05]")
+      ->option_text("F")
+      ->check(cli::realNumber(0, 1));
   app.add_option("--threads", o->threads, "worker threads, 0-1024, 0 = all cores [0]")
       ->option_text("N")
       ->check(cli::wholeNumber(0, 1024));

@@ -7,6 +7,7 @@
 
 #include "lfmformat/cli/args.h"
 #include "lfmformat/cli/exit_codes.h"
+#include "lfmformat/cli/output_paths.h"
 #include "offline/convert/convert_report.h"
 #include "offline/convert/run_conversion.h"
 #include "offline/tools/lfmconvert_args.h"
@@ -28,7 +29,8 @@ int main(int argc, char** argv) {
                                   .images = args.images,
                                   .test_cameras = args.test_cameras,
                                   .out = args.out,
-                                  .report = args.report};
+                                  .report = args.report,
+                                  .write_fault = lfm::cli::writeFaultFromEnvironment()};
   const lfm::Result<lfm::ConvertRun> run = lfm::runConversion(inputs, args.options);
   if (!run.isOk()) {
     std::cerr << "lfmconvert: " << run.status().toString() << "\n";

@@ -38,7 +38,6 @@ void ProgressPrinter::update(const std::string& stage, size_t done, size_t total
 }
 
 void ProgressPrinter::message(const std::string& text) {
-  if (quiet_) return;
   finishBar();
   std::fprintf(stderr, "%s: %s\n", tool_.c_str(), text.c_str());
 }

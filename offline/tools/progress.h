@@ -1,6 +1,7 @@
 #pragma once
 // Progress of long stages on stderr: a redrawn bar when stderr is a terminal, a plain line per
-// tenth of the work otherwise (logs stay short), nothing when quiet.
+// tenth of the work otherwise (logs stay short), no progress when quiet. Messages (warnings, files
+// removed) are not progress: they print even when quiet.
 
 #include <chrono>
 #include <cstdio>
