@@ -19,6 +19,8 @@ lfm_add_test_suite(lfmformat_tests
     lfmformat/bc1_decode_test.cpp
     lfmformat/byte_cursor_test.cpp
     lfmformat/check_test.cpp
+    lfmformat/cli_validators_test.cpp
+    lfmformat/output_paths_test.cpp
     lfmformat/crc32_test.cpp
     lfmformat/exit_codes_test.cpp
     lfmformat/geometry_codec_test.cpp

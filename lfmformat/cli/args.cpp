@@ -173,7 +173,10 @@ CLI::Validator wholeNumber(uint64_t min, uint64_t max, std::vector<std::string> 
       [=](std::string& text) {
         if (std::find(words.begin(), words.end(), text) != words.end()) return std::string();
         std::string error = wholeNumberError(text, min, max);
-        for (const std::string& word : words) error.replace(error.find(" is not ") + 8, 0, word + " or ");
+        // "'x' is not a whole number …" becomes "'x' is not auto or a whole number …".
+        const size_t at = error.find(" is not ");
+        if (at == std::string::npos) return error;
+        for (auto word = words.rbegin(); word != words.rend(); ++word) error.insert(at + 8, *word + " or ");
         return error;
       },
       "");

@@ -181,5 +181,68 @@ TEST_F(AtomicFileTest, CrashAtEveryStepLeavesOldOrNew) {
   }
 }
 
+// A run's outputs commit together: until the first rename, a failure at any step leaves every target
+// as it was; after the renames, both hold the new bytes. Never a temp file left.
+TEST_F(AtomicFileTest, BatchFailureBeforeTheRenamesLeavesEveryOutputOld) {
+  const fs::path lfm = dir_ / "model.lfm", report = dir_ / "report.json";
+  const std::vector<uint8_t> old_lfm = pattern(3000, 10), old_report = pattern(200, 11);
+  const std::vector<uint8_t> new_lfm = pattern(kMiB + 5, 12), new_report = pattern(300, 13);
+  // create, 2 pieces, fsync, close; create, 1 piece, fsync, close; 2 renames; 2 × (open + fsync folder)
+  const int step_count = (4 + 1) + (3 + 1) + 2 + 2 * 2;
+  const int first_rename = 9;
+  for (int step = 0; step < step_count; ++step) {
+    writePlain(lfm, old_lfm);
+    writePlain(report, old_report);
+    const WriteFaultInjection fault{.fail_at_step = step, .crash = false};
+    Status status;
+    {
+      OutputBatch batch(&fault);
+      status = batch.add(lfm.string(), new_lfm);
+      if (status.isOk()) status = batch.add(report.string(), new_report);
+      if (status.isOk()) status = batch.commit();
+    }
+    ASSERT_FALSE(status.isOk()) << "step " << step;
+    EXPECT_NE(status.message().find("step " + std::to_string(step)), std::string::npos) << status.message();
+    if (step < first_rename) {
+      EXPECT_TRUE(readFile(lfm) == old_lfm) << "step " << step;
+      EXPECT_TRUE(readFile(report) == old_report) << "step " << step;
+    }
+    if (step > first_rename + 1) {
+      EXPECT_TRUE(readFile(lfm) == new_lfm) << "step " << step;
+      EXPECT_TRUE(readFile(report) == new_report) << "step " << step;
+    }
+    EXPECT_TRUE(tempFilesIn(dir_).empty()) << "step " << step << " left " << tempFilesIn(dir_).front();
+  }
+  writePlain(lfm, old_lfm);
+  OutputBatch batch;
+  ASSERT_TRUE(batch.add(lfm.string(), new_lfm).isOk());
+  ASSERT_TRUE(batch.add(report.string(), new_report).isOk());
+  EXPECT_TRUE(readFile(lfm) == old_lfm) << "nothing is renamed before commit";
+  ASSERT_TRUE(batch.commit().isOk());
+  EXPECT_TRUE(readFile(lfm) == new_lfm);
+  EXPECT_TRUE(readFile(report) == new_report);
+  EXPECT_TRUE(tempFilesIn(dir_).empty());
+}
+
+TEST_F(AtomicFileTest, ABatchThatIsNeverCommittedChangesNothing) {
+  const fs::path target = dir_ / "model.lfm";
+  writePlain(target, pattern(100, 14));
+  {
+    OutputBatch batch;
+    ASSERT_TRUE(batch.add(target.string(), pattern(50, 15)).isOk());
+  }
+  EXPECT_TRUE(readFile(target) == pattern(100, 14));
+  EXPECT_TRUE(tempFilesIn(dir_).empty());
+}
+
+TEST_F(AtomicFileTest, TempFilesNameTheirTargetAndWriter) {
+  const fs::path target = dir_ / "model.lfm";
+  OutputBatch batch;
+  ASSERT_TRUE(batch.add(target.string(), pattern(50, 16)).isOk());
+  const std::vector<std::string> temps = tempFilesIn(dir_);
+  ASSERT_EQ(temps.size(), 1u);
+  EXPECT_EQ(temps[0].rfind("model.lfm.tmp." + std::to_string(::getpid()) + ".", 0), 0u) << temps[0];
+}
+
 }  // namespace
 }  // namespace lfm
