@@ -182,6 +182,36 @@ CLI::Validator wholeNumber(uint64_t min, uint64_t max, std::vector<std::string> 
       "");
 }
 
+std::optional<uint64_t> byteSize(const std::string& text) {
+  constexpr uint64_t kMin = uint64_t(1) << 20, kMax = uint64_t(1) << 60;
+  uint64_t number = 0;
+  const char* end = text.data() + text.size();
+  auto [ptr, error] = std::from_chars(text.data(), end, number);
+  if (text.empty() || error != std::errc() || ptr == text.data()) return std::nullopt;
+  int shift = 0;
+  if (ptr != end) {
+    const std::string suffix(ptr, end);
+    if (suffix == "K") shift = 10;
+    else if (suffix == "M") shift = 20;
+    else if (suffix == "G") shift = 30;
+    else if (suffix == "T") shift = 40;
+    else return std::nullopt;
+  }
+  if (number > (kMax >> shift)) return std::nullopt;
+  number <<= shift;
+  if (number < kMin) return std::nullopt;
+  return number;
+}
+
+CLI::Validator byteSizeCheck() {
+  return CLI::Validator(
+      [](std::string& text) {
+        return byteSize(text) ? std::string()
+                              : "'" + text + "' is not a size from 1M to 1048576T (bytes, or with K, M, G, T)";
+      },
+      "");
+}
+
 CLI::Validator realNumber(double min, double max, bool min_open, bool max_open) {
   return CLI::Validator([=](std::string& text) { return realNumberError(text, min, max, min_open, max_open); }, "");
 }

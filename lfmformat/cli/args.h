@@ -64,4 +64,9 @@ CLI::Validator realNumber(double min, double max, bool min_open = false, bool ma
 CLI::Validator oneOf(std::vector<std::string> allowed);
 CLI::Validator nameList(std::vector<std::string> allowed);
 
+// A size in bytes: a whole number with an optional binary suffix K, M, G or T (1024-based; "512M",
+// "24G"), at least 1 MiB and at most 2^60 bytes. nullopt when the text is not such a size.
+std::optional<uint64_t> byteSize(const std::string& text);
+CLI::Validator byteSizeCheck();
+
 }  // namespace lfm::cli

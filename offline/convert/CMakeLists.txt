@@ -3,6 +3,7 @@
 add_library(lfm_convert STATIC
   convert.cpp
   convert_report.cpp
+  resource_estimate.cpp
   run_conversion.cpp
   stage_clock.cpp
 )

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "lfmformat/layout.h"
+#include "offline/convert/resource_estimate.h"
 #include "offline/fit/map_assembly.h"
 #include "offline/fit/surface_resolution.h"
 #include "offline/fit/unseen_vertices.h"
@@ -181,6 +182,22 @@ Status checkSeenFraction(const ConversionMesh& mesh, const std::vector<CaptureVi
   return Status::ok();
 }
 
+// Once S is known and before the long stages: the tiles fit an atlas and the run fits in memory.
+Status checkResources(const ConversionMesh& mesh, const std::vector<CaptureView>& views, const ConvertOptions& options,
+                      int s, ConvertReport* rep) {
+  LFM_RETURN_IF_ERROR(checkTileSizes(options, s));
+  ResourceInputs inputs{.vertices = mesh.vertexCount(), .triangles = mesh.triangleCount(), .surface_resolution = s};
+  for (const CaptureView& view : views) inputs.image_pixels += uint64_t(view.image.width) * view.image.height;
+  if (options.compression.test_views) {
+    for (const CaptureView& view : *options.compression.test_views)
+      inputs.image_pixels += uint64_t(view.image.width) * view.image.height;
+  }
+  const ResourceEstimate estimate = estimateConversion(inputs, options);
+  rep->estimated_peak_bytes = estimate.peak;
+  rep->memory_limit_bytes = memoryLimit(options);
+  return checkMemory(estimate, rep->memory_limit_bytes, "at S = " + std::to_string(s) + ",");
+}
+
 // Stage 6: unseen vertices filled, then every vertex's factors gathered into map pools.
 LightFieldMaps buildMaps(const ConversionMesh& mesh, std::vector<VertexFit> fits, const ConvertOptions& options, int s,
                          ConvertReport* rep) {
@@ -209,6 +226,7 @@ Result<LfmFile> convertCapture(const TriangleMesh& input_mesh, const std::vector
   if (mesh.triangleCount() == 0) return invalidData("the mesh has no triangle left after welding");
   recordInputs(mesh, views, options, &rep);
   LFM_ASSIGN_OR_RETURN(const int s, resolveSurfaceResolution(mesh, views, options, &rep));
+  LFM_RETURN_IF_ERROR(checkResources(mesh, views, options, s, &rep));
   rep.stages.push_back(clock.lap("mesh preparation"));
 
   VisibilityOptions visibility_options;  // 2. Visibility.

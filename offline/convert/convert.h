@@ -46,6 +46,9 @@ struct ConvertOptions {
   bool compare_methods = false;  // also factorise with the other method, for its error curve only
   // Fewer vertices than this fraction seen by any view: InvalidData, nothing written (0 = never).
   double min_seen_fraction = kDefaultMinSeenFraction;
+  // The memory the run may use; a run whose estimate (resource_estimate.h) is above it is refused
+  // before the work. 0 = the machine's memory.
+  uint64_t max_memory_bytes = 0;
   // Segmentation, VQ and BC1 (threads and seed are the converter's). BC1 needs even map
   // resolutions: an automatic S is rounded up to even when any configuration uses BC1.
   CompressionOptions compression;
@@ -78,6 +81,8 @@ struct ConvertReport {
   std::array<uint32_t, 4> view_set_kinds{};  // by ViewSetKind
   double mean_views_per_vertex = 0;
   CaptureLoadStats load;
+  // Memory: the up-front estimate of the peak (resource_estimate.h) and the limit it was checked against.
+  uint64_t estimated_peak_bytes = 0, memory_limit_bytes = 0;
   // Sizes, bytes, in the dissertation's convention of 3 bytes per RGB sample (§6.3).
   uint64_t input_image_bytes = 0;       // every pixel of every image
   uint64_t input_foreground_bytes = 0;  // foreground pixels only ("effective image size")

@@ -130,6 +130,8 @@ nlohmann::json convertReportJson(const ConvertReport& r, const ConvertTotals& to
     }
     j["stages"] = stages;
     j["total_seconds"] = totals.total_seconds;
+    // With the timings: the limit depends on the machine, and META must not.
+    j["memory"] = {{"estimated_peak_bytes", r.estimated_peak_bytes}, {"limit_bytes", r.memory_limit_bytes}};
     j["cpu_seconds"] = {{"resample", r.resample_cpu_seconds},
                         {"factorise", r.factor_cpu_seconds},
                         {"baseline_randomized_svd", r.baseline_svd_cpu_seconds}};
@@ -204,6 +206,8 @@ std::string convertReportTable(const ConvertReport& r, const ConvertTotals& tota
   for (const StageReport& s : r.stages)
     add("%-24s %8.2f   %s\n", s.name.c_str(), s.seconds, mib(s.peak_rss_bytes).c_str());
   add("%-24s %8.2f\n", "total", totals.total_seconds);
+  add("memory: estimated peak %s (worst case the options allow), limit %s\n", mib(r.estimated_peak_bytes).c_str(),
+      mib(r.memory_limit_bytes).c_str());
   add("cpu s: resample %.2f, factorise %.2f", r.resample_cpu_seconds, r.factor_cpu_seconds);
   if (r.baseline_svd_cpu_seconds > 0) {
     add(", randomised SVD baseline %.2f (factorise / baseline = %.2f)", r.baseline_svd_cpu_seconds,

@@ -12,6 +12,7 @@
 #include "offline/capture/cameras_nerf.h"
 #include "offline/capture/capture_views.h"
 #include "offline/capture/mesh_loader.h"
+#include "offline/convert/resource_estimate.h"
 
 namespace lfm {
 namespace {
@@ -96,6 +97,17 @@ void appendImagesOf(const std::vector<CaptureFrame>& frames, const std::string& 
   }
 }
 
+// The images alone, before they are loaded (the whole run is estimated once S is known, in convertCapture).
+Status checkImageMemory(const std::vector<CaptureFrame>& frames, const std::vector<CaptureFrame>& test_frames,
+                        const ConvertOptions& options) {
+  uint64_t pixels = 0;
+  for (const std::vector<CaptureFrame>* list : {&frames, &test_frames}) {
+    for (const CaptureFrame& frame : *list)
+      pixels += uint64_t(frame.camera.intrinsics.width) * frame.camera.intrinsics.height;
+  }
+  return checkMemory(estimateImages(pixels), memoryLimit(options), "before loading the images:");
+}
+
 std::vector<uint8_t> reportBytes(const ConvertRun& run) {
   const std::string text = convertReportJson(run.report, run.totals).dump(2) + "\n";
   return {text.begin(), text.end()};
@@ -110,6 +122,7 @@ Result<ConvertRun> runConversion(const ConvertInputs& inputs, const ConvertOptio
   // Every output path is checked before any work, and again against the images once they are known.
   const std::vector<cli::NamedPath> outputs = outputsOf(inputs);
   LFM_RETURN_IF_ERROR(cli::checkOutputPaths(outputs, commandLineInputsOf(inputs)));
+  LFM_RETURN_IF_ERROR(checkTileSizes(options, options.surface_resolution));
   for (const std::string& line : cli::removeOrphanTempsOf(outputs)) {
     if (options.warning) options.warning(line);
   }
@@ -123,6 +136,7 @@ Result<ConvertRun> runConversion(const ConvertInputs& inputs, const ConvertOptio
   appendImagesOf(frames, "frame", &images);
   appendImagesOf(test_frames, "test frame", &images);
   LFM_RETURN_IF_ERROR(cli::checkOutputPaths(outputs, images));
+  LFM_RETURN_IF_ERROR(checkImageMemory(frames, test_frames, options));
 
   StageClock clock;  // The images, and the test views with them.
   LFM_ASSIGN_OR_RETURN(std::vector<CaptureView> views, loadViews(frames, options, &run.report.load));

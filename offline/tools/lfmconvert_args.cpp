@@ -135,6 +135,12 @@ void addReportOptions(CLI::App& app, Arguments* args) {
                  "are seen by any view, 0-1; below 0.5 a warning [0.05]")
       ->option_text("F")
       ->check(cli::realNumber(0, 1));
+  app.add_option_function<std::string>(
+         "--max-memory", [o](const std::string& v) { o->max_memory_bytes = *cli::byteSize(v); },
+         "refuse (exit 2, before the work) a run whose estimated peak memory is\n"
+         "above SIZE, bytes or with K/M/G/T (512M, 24G) [the machine's memory]")
+      ->option_text("SIZE")
+      ->check(cli::byteSizeCheck());
   app.add_option("--threads", o->threads, "worker threads, 0-1024, 0 = all cores [0]")
       ->option_text("N")
       ->check(cli::wholeNumber(0, 1024));

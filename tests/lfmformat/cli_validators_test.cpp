@@ -41,3 +41,19 @@ TEST(CliValidators, WholeNumberOptionThroughTheParser) {
 
 }  // namespace
 }  // namespace lfm::cli
+
+namespace lfm::cli {
+namespace {
+
+TEST(CliValidators, ByteSizesTakeBinarySuffixes) {
+  EXPECT_EQ(byteSize("1M"), uint64_t(1) << 20);
+  EXPECT_EQ(byteSize("24G"), uint64_t(24) << 30);
+  EXPECT_EQ(byteSize("2T"), uint64_t(2) << 40);
+  EXPECT_EQ(byteSize("1048576"), uint64_t(1) << 20);
+  EXPECT_EQ(byteSize("1024K"), uint64_t(1) << 20);
+  for (const char* bad : {"", "G", "1", "1000K", "12g", "1.5G", "-1G", "1GB", "99999999999T", "18446744073709551616"})
+    EXPECT_FALSE(byteSize(bad).has_value()) << bad;
+}
+
+}  // namespace
+}  // namespace lfm::cli
