@@ -83,5 +83,139 @@ TEST(RunConversion, CameraFileWithoutFramesIsInvalidDataAndWritesNothing) {
   EXPECT_FALSE(fs::exists(inputs.out));
 }
 
+std::string contents(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// The tiny capture's inputs, with an existing good output that every failed run must leave alone.
+struct CaptureRun {
+  fs::path dir = writeTinyCapture();
+  ConvertInputs inputs;
+  std::string good = "a good .lfm from an earlier run";
+  CaptureRun() {
+    inputs.mesh = (dir / "mesh.glb").string();
+    inputs.cameras = (dir / "transforms_train.json").string();
+    inputs.out = (dir / "out.lfm").string();
+    std::ofstream(inputs.out) << good;
+  }
+  bool outUntouched() const { return contents(inputs.out) == good; }
+  size_t filesInFolder() const { return size_t(std::distance(fs::directory_iterator(dir), fs::directory_iterator())); }
+};
+
+TEST(RunConversion, AnOutputThatIsAnInputIsRefusedBeforeAnyWork) {
+  CaptureRun c;
+  const std::string mesh_bytes = contents(c.inputs.mesh), image_bytes = contents(c.dir / "train" / "r_0.png");
+  for (const std::string& out : {c.inputs.mesh, c.inputs.cameras, (c.dir / "train" / ".." / "train" / "r_0.png").string()}) {
+    ConvertInputs inputs = c.inputs;
+    inputs.out = out;
+    Result<ConvertRun> run = runConversion(inputs, ConvertOptions{});
+    ASSERT_FALSE(run.isOk()) << out;
+    EXPECT_EQ(run.status().code(), StatusCode::InvalidArgument) << run.status().toString();
+  }
+  EXPECT_EQ(contents(c.inputs.mesh), mesh_bytes);
+  EXPECT_EQ(contents(c.dir / "train" / "r_0.png"), image_bytes);
+  ConvertInputs same = c.inputs;
+  same.report = c.inputs.out;
+  EXPECT_EQ(runConversion(same, ConvertOptions{}).status().code(), StatusCode::InvalidArgument);
+  EXPECT_TRUE(c.outUntouched());
+}
+
+// Regression: with --report unusable, the .lfm used to be replaced first and the run failed after.
+TEST(RunConversion, AnUnusableReportPathFailsBeforeTheLfmIsTouched) {
+  CaptureRun c;
+  fs::create_directory(c.dir / "folder");
+  for (const fs::path& report : {c.dir / "folder", c.dir / "missing" / "r.json"}) {
+    ConvertInputs inputs = c.inputs;
+    inputs.report = report.string();
+    Result<ConvertRun> run = runConversion(inputs, ConvertOptions{});
+    ASSERT_FALSE(run.isOk());
+    EXPECT_EQ(run.status().code(), StatusCode::IoError) << run.status().toString();
+    EXPECT_TRUE(c.outUntouched());
+  }
+}
+
+// Regression: cameras that see none of the mesh gave an all-black file, exit 0, over the good one.
+TEST(RunConversion, CamerasThatSeeTooLittleOfTheMeshAreInvalidDataAndWriteNothing) {
+  CaptureRun c;
+  std::ifstream in(c.inputs.cameras);
+  nlohmann::json cameras = nlohmann::json::parse(in);
+  for (nlohmann::json& frame : cameras["frames"]) {
+    // Turned round (x and z axes negated, still a rotation): every camera looks away from the mesh.
+    for (int row = 0; row < 3; ++row) {
+      for (int column : {0, 2}) frame["transform_matrix"][row][column] = -double(frame["transform_matrix"][row][column]);
+    }
+  }
+  const fs::path moved = c.dir / "moved.json";
+  std::ofstream(moved) << cameras.dump();
+  ConvertInputs inputs = c.inputs;
+  inputs.cameras = moved.string();
+  inputs.report = (c.dir / "report.json").string();
+  Result<ConvertRun> run = runConversion(inputs, ConvertOptions{});
+  ASSERT_FALSE(run.isOk());
+  EXPECT_EQ(run.status().code(), StatusCode::InvalidData);
+  EXPECT_NE(run.status().message().find("0 of"), std::string::npos) << run.status().message();
+  EXPECT_NE(run.status().message().find("camera centres"), std::string::npos) << run.status().message();
+  EXPECT_TRUE(c.outUntouched());
+  EXPECT_FALSE(fs::exists(inputs.report));
+
+  ConvertOptions anyway;  // the threshold is the user's to lower
+  anyway.min_seen_fraction = 0;
+  const Result<ConvertRun> forced = runConversion(inputs, anyway);
+  EXPECT_TRUE(forced.isOk()) << forced.status().toString();
+}
+
+TEST(RunConversion, ARunAboveTheMemoryLimitIsRefusedWithItsEstimate) {
+  CaptureRun c;
+  ConvertOptions options;
+  options.view_resolution = 1024;
+  options.compression.max_atlas_size = 2048;
+  options.max_memory_bytes = uint64_t(1) << 30;
+  Result<ConvertRun> run = runConversion(c.inputs, options);
+  ASSERT_FALSE(run.isOk());
+  EXPECT_EQ(run.status().code(), StatusCode::InvalidArgument);
+  EXPECT_NE(run.status().message().find("GiB"), std::string::npos) << run.status().message();
+  EXPECT_NE(run.status().message().find("--max-memory"), std::string::npos) << run.status().message();
+  EXPECT_TRUE(c.outUntouched());
+
+  options.max_memory_bytes = uint64_t(1) << 20;  // not even the process and its images fit
+  options.view_resolution = 8;
+  run = runConversion(c.inputs, options);
+  ASSERT_FALSE(run.isOk());
+  EXPECT_NE(run.status().message().find("before loading the images"), std::string::npos) << run.status().message();
+}
+
+TEST(RunConversion, TilesLargerThanAnAtlasAreRefusedBeforeAnythingIsRead) {
+  ConvertInputs inputs;  // nothing exists: the options alone are refused
+  inputs.mesh = "/nonexistent/mesh.glb";
+  inputs.cameras = "/nonexistent/transforms.json";
+  inputs.out = (testing_files::freshTempFolder() / "out.lfm").string();
+  ConvertOptions options;
+  options.view_resolution = 4096;
+  Result<ConvertRun> run = runConversion(inputs, options);
+  EXPECT_EQ(run.status().code(), StatusCode::InvalidArgument) << run.status().toString();
+  EXPECT_NE(run.status().message().find("--max-atlas-size"), std::string::npos) << run.status().message();
+  options.view_resolution = 32;
+  options.surface_resolution = 4094;
+  EXPECT_EQ(runConversion(inputs, options).status().code(), StatusCode::InvalidArgument);
+}
+
+TEST(RunConversion, ASuccessfulRunLeavesNoTempFilesAndRemovesThoseOfKilledRuns) {
+  CaptureRun c;
+  const fs::path orphan = c.dir / ("out.lfm.tmp.999999999.Ab12Cd");  // beyond pid_max: never alive
+  std::ofstream(orphan) << "torn";
+  std::vector<std::string> warnings;
+  ConvertOptions options;
+  options.max_terms = 1;
+  options.warning = [&](const std::string& text) { warnings.push_back(text); };
+  c.inputs.report = (c.dir / "report.json").string();
+  const size_t before = c.filesInFolder();
+  ASSERT_TRUE(runConversion(c.inputs, options).isOk());
+  EXPECT_FALSE(fs::exists(orphan));
+  EXPECT_EQ(c.filesInFolder(), before) << "out.lfm replaced, report.json added, the orphan removed";
+  ASSERT_FALSE(warnings.empty());
+  EXPECT_NE(warnings[0].find(orphan.filename().string()), std::string::npos) << warnings[0];
+}
+
 }  // namespace
 }  // namespace lfm
