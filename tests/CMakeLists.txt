@@ -117,3 +117,13 @@ endif()
 # Hand-run benchmark of the container code (not a test).
 add_executable(lfm_io_bench bench/lfm_io_bench.cpp)
 target_link_libraries(lfm_io_bench PRIVATE lfmformat lfm_warnings)
+
+# The hostile-CLI suite: careless and hostile invocations of the tools, each in its own process.
+lfm_add_test_suite(hostile_cli_tests
+  SOURCES hostile/hostile_cli_test.cpp hostile/tool_run.cpp
+  LIBS lfmformat lfm_capture
+  LABELS cpu)
+target_compile_definitions(hostile_cli_tests PRIVATE
+  LFMCONVERT_PATH="$<TARGET_FILE:lfmconvert>" LFMSYNTH_PATH="$<TARGET_FILE:lfmsynth>"
+  LFMINFO_PATH="$<TARGET_FILE:lfminfo>" LFMVIEW_PATH="$<TARGET_FILE:lfmview>")
+add_dependencies(hostile_cli_tests lfmconvert lfmsynth lfminfo lfmview)

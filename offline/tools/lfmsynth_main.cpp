@@ -2,11 +2,13 @@
 // built-in procedural scene or a mesh file.
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <string>
 
 #include "lfmformat/cli/args.h"
 #include "lfmformat/cli/exit_codes.h"
+#include "lfmformat/cli/output_paths.h"
 #include "offline/synth/synth_dataset.h"
 
 namespace {
@@ -100,11 +102,25 @@ lfm::Result<lfm::cli::Parsed> parseArguments(int argc, char** argv, Arguments* a
   return parsed;
 }
 
+// A mesh given as --scene may sit in the output folder (a capture re-rendered in place): the files
+// lfmsynth writes there must not be it. A folder that does not exist yet holds no input.
+lfm::Status checkOutputsSpareTheMesh(const Arguments& args) {
+  if (!std::filesystem::is_directory(args.out_dir) || !std::filesystem::exists(args.options.scene)) return {};
+  std::vector<lfm::cli::NamedPath> outputs;
+  for (const char* name : {"mesh.glb", "transforms_train.json", "transforms_test.json"})
+    outputs.push_back({"--out", (std::filesystem::path(args.out_dir) / name).string()});
+  return lfm::cli::checkOutputPaths(outputs, {{"--scene", args.options.scene}});
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   Arguments args;
   if (std::optional<int> exit = lfm::cli::answer("lfmsynth", parseArguments(argc, argv, &args))) return *exit;
+  if (lfm::Status status = checkOutputsSpareTheMesh(args); !status.isOk()) {
+    std::cerr << "lfmsynth: " << status.toString() << "\n";
+    return lfm::exitCodeFor(status);
+  }
   lfm::Result<lfm::SynthDatasetReport> report = lfm::writeSynthDataset(args.out_dir, args.options, &std::cerr);
   if (!report.isOk()) {
     std::cerr << "lfmsynth: " << report.status().toString() << "\n";
