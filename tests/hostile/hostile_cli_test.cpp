@@ -15,6 +15,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -260,8 +261,10 @@ bool prepareSpecialFolder(const fs::path& folder, Folder special, bool* as_nobod
   if (special == Folder::Normal) return true;
   const fs::path target = folder / (special == Folder::ReadOnly ? "ro" : "full");
   fs::create_directories(target);
-  const char* options = special == Folder::ReadOnly ? "size=64k,mode=0755" : "size=64k,mode=0755";
-  if (::mount("tmpfs", target.c_str(), "tmpfs", 0, options) == 0) {
+  const char* options = "size=64k,mode=0755";
+  // LFM_HOSTILE_NO_MOUNT=1 tries the fallback on a machine that could mount (to test the suite itself).
+  const bool may_mount = std::getenv("LFM_HOSTILE_NO_MOUNT") == nullptr;
+  if (may_mount && ::mount("tmpfs", target.c_str(), "tmpfs", 0, options) == 0) {
     if (special == Folder::ReadOnly && ::mount(nullptr, target.c_str(), nullptr, MS_REMOUNT | MS_RDONLY, nullptr) != 0) {
       ::umount(target.c_str());
       return false;
@@ -269,8 +272,8 @@ bool prepareSpecialFolder(const fs::path& folder, Folder special, bool* as_nobod
     return true;
   }
   if (special == Folder::Full || ::geteuid() != 0) return special == Folder::ReadOnly && ::chmod(target.c_str(), 0555) == 0;
-  // Root without mounts: run as nobody, for whom a 0555 folder is unwritable; it must reach the rest.
-  for (fs::path p = folder; p != p.parent_path(); p = p.parent_path()) ::chmod(p.c_str(), 0755);
+  // Root without mounts: run as nobody, for whom a 0555 folder is unwritable; it must reach the rest
+  // (the folders above are the test's temp folders, 0755 or /tmp's 1777).
   for (const fs::directory_entry& e : fs::recursive_directory_iterator(folder)) {
     if (e.path().filename() != "ro") ::chmod(e.path().c_str(), e.is_directory() ? 0777 : 0666);
   }
@@ -309,6 +312,8 @@ TEST_P(HostileCli, ExitsCleanlyAndChangesOnlyItsOutputs) {
   const ToolRun run = runTool(tool(c.tool), c.args, inFolder(folder, {}, as_nobody));
   const Snapshot after = snapshotFolder(folder);
   releaseSpecialFolder(folder);
+  if (as_nobody && (run.exit_code == kExitCannotDropPrivileges || run.exit_code == kExitCannotExec))
+    GTEST_SKIP() << c.name << ": user nobody cannot run the tool here (exit " << run.exit_code << ")";
 
   expectNoCrash(run, c.name);
   EXPECT_NE(std::find(c.exits.begin(), c.exits.end(), run.exit_code), c.exits.end())

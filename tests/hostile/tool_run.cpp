@@ -29,12 +29,12 @@ ToolRun runTool(const std::string& tool, const std::vector<std::string>& args, c
     if (null_fd < 0 || err_fd < 0 || ::dup2(null_fd, 1) < 0 || ::dup2(err_fd, 2) < 0) _exit(120);
     if (::chdir(settings.folder.c_str()) != 0) _exit(121);
     for (const std::string& variable : settings.environment) ::putenv(const_cast<char*>(variable.c_str()));
-    if (settings.as_nobody && (::setgroups(0, nullptr) != 0 || ::setgid(65534) != 0 || ::setuid(65534) != 0)) _exit(122);
+    if (settings.as_nobody && (::setgroups(0, nullptr) != 0 || ::setgid(65534) != 0 || ::setuid(65534) != 0)) _exit(kExitCannotDropPrivileges);
     std::vector<char*> argv;
     for (std::string& arg : argv_text) argv.push_back(arg.data());
     argv.push_back(nullptr);
     ::execv(tool.c_str(), argv.data());
-    _exit(123);
+    _exit(kExitCannotExec);
   }
   ToolRun run;
   int status = 0;

@@ -12,6 +12,10 @@
 
 namespace lfm::hostile {
 
+// Exit codes of the child when it could not become the tool (none of the tools uses them).
+inline constexpr int kExitCannotDropPrivileges = 122;
+inline constexpr int kExitCannotExec = 123;
+
 struct ToolRun {
   bool exited = false;     // else killed by a signal, or by the time limit
   int exit_code = -1;      // when exited
