@@ -13,6 +13,14 @@ bool allDigits(const std::string& text) {
   return std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
 }
 
+std::string helpAndExitCodesUsage() {
+  return "  -h,--help               this text\n"
+         "  --version               lfmview's version and the .lfm format version it reads\n"
+         "\nExit codes: 0 ok, 1 internal error (also: a validation message with --validation), 2 bad\n"
+         "arguments, 3 invalid input, 4 I/O error, 10 no Vulkan device, 11 missing device feature,\n"
+         "12 out of memory, 13 device lost, 14 GPU timeout, 20 no display (the viewer).\n";
+}
+
 }  // namespace
 
 void addCommonOptions(CLI::App& app, CommonOptions* options) {
@@ -43,6 +51,14 @@ std::string commonOptionsUsage() {
   return commandOptionsHelp("Common options", [&](CLI::App& app) { addCommonOptions(app, &unused); });
 }
 
+int answerRequest(cli::Request request, const std::string& usage) {
+  if (request == cli::Request::Version)
+    std::printf("%s\n", cli::versionText("lfmview", "reads").c_str());
+  else
+    std::fputs((usage + helpAndExitCodesUsage()).c_str(), stdout);
+  return kExitOk;
+}
+
 Status takeScene(const std::vector<std::string>& given, const std::string& none_message, std::string* scene) {
   if (given.empty()) return invalidArgument(none_message);
   if (given.size() > 1)
@@ -52,6 +68,12 @@ Status takeScene(const std::vector<std::string>& given, const std::string& none_
 }
 
 void configureCommand(CLI::App* app) { cli::configureApp(app, cli::versionText("lfmview", "reads"), "", ""); }
+
+Status parseCommand(CLI::App& app, const std::vector<std::string>& args, CommonOptions* common) {
+  LFM_ASSIGN_OR_RETURN(const cli::Parsed parsed, cli::parse(app, args));
+  common->request = parsed.request;
+  return Status::ok();
+}
 
 std::string commandOptionsHelp(const std::string& title, const std::function<void(CLI::App&)>& add) {
   CLI::App app;

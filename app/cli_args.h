@@ -18,6 +18,8 @@ struct CommonOptions {
   renderer::DeviceOptions device;  // --device NAME|INDEX
   bool validation = false;         // --validation: the Khronos layer, any message fails the command
   bool quiet = false;              // --quiet: no progress on stderr
+  // --help or --version among the command's arguments: answered (answerRequest) instead of running.
+  cli::Request request = cli::Request::Run;
 };
 
 // Adds the common options to a command's parser (lfm_cli's conventions, see lfmformat/cli/args.h).
@@ -26,12 +28,18 @@ struct CommonOptions {
 void addCommonOptions(CLI::App& app, CommonOptions* options);
 // Help lines of the common options.
 std::string commonOptionsUsage();
+// Prints what `request` asks for on stdout: Help: `usage` (a command's own, or all of lfmview's)
+// followed by the -h/--help and --version lines and the exit codes; Version: lfmview's version.
+// Returns kExitOk.
+int answerRequest(cli::Request request, const std::string& usage);
 
 // The one scene file of a command from its positional arguments; none: InvalidArgument(none_message).
 Status takeScene(const std::vector<std::string>& given, const std::string& none_message, std::string* scene);
 
 // A parser for one lfmview command: the house conventions (lfmview --version among them).
 void configureCommand(CLI::App* app);
+// Parses a command's arguments with cli::parse; --help or --version end up in common->request.
+Status parseCommand(CLI::App& app, const std::vector<std::string>& args, CommonOptions* common);
 // The option list of a command for lfmview --help: `add` fills a fresh parser; no --help lines.
 std::string commandOptionsHelp(const std::string& title, const std::function<void(CLI::App&)>& add);
 

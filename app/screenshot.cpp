@@ -84,8 +84,8 @@ Result<ScreenshotOptions> parseScreenshotArguments(const std::vector<std::string
   addScreenshotOptions(app, &o);
   addCommonOptions(app, &o.common);
   app.add_option("scene", scenes, "the .lfm");
-  // lfmview's main answers --help and --version before a command parses.
-  LFM_RETURN_IF_ERROR(cli::parse(app, args).status());
+  LFM_RETURN_IF_ERROR(parseCommand(app, args, &o.common));
+  if (o.common.request != cli::Request::Run) return o;
   LFM_RETURN_IF_ERROR(
       takeScene(scenes, "--screenshot needs a scene file (lfmview --screenshot out.png scene.lfm)", &o.scene));
   return o;

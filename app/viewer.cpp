@@ -459,9 +459,9 @@ void addViewerOptions(CLI::App& app, ViewerOptions* o) {
       "--no-overlay", [o] { o->overlay = false; }, "hide the text overlay");
 }
 
-// Fills *options from the command line (program name excluded). Errors: InvalidArgument naming
-// the option.
-Status parseViewerArguments(const std::vector<std::string>& args, ViewerOptions* options) {
+// Fills *options from the command line (program name excluded); --help or --version go to
+// *request. Errors: InvalidArgument naming the option.
+Status parseViewerArguments(const std::vector<std::string>& args, ViewerOptions* options, cli::Request* request) {
   CommonOptions common;
   std::vector<std::string> scenes;
   CLI::App app("", "lfmview");
@@ -469,8 +469,9 @@ Status parseViewerArguments(const std::vector<std::string>& args, ViewerOptions*
   addViewerOptions(app, options);
   addCommonOptions(app, &common);
   app.add_option("scene", scenes, "the .lfm");
-  // lfmview's main answers --help and --version before a command parses.
-  LFM_RETURN_IF_ERROR(cli::parse(app, args).status());
+  LFM_RETURN_IF_ERROR(parseCommand(app, args, &common));
+  *request = common.request;
+  if (common.request != cli::Request::Run) return Status::ok();
   LFM_RETURN_IF_ERROR(takeScene(scenes, "no scene file given", &options->scene_path));
   options->device = common.device;
   options->validation = common.validation;
@@ -479,10 +480,12 @@ Status parseViewerArguments(const std::vector<std::string>& args, ViewerOptions*
 
 }  // namespace
 
-int runViewerCommand(int argc, char** argv) {
+int runViewerCommand(const std::vector<std::string>& args) {
   ViewerOptions options;
-  const Status parsed = parseViewerArguments(cli::arguments(argc, argv), &options);
+  cli::Request request = cli::Request::Run;
+  const Status parsed = parseViewerArguments(args, &options, &request);
   if (!parsed.isOk()) return cli::usageError("lfmview", parsed);
+  if (request != cli::Request::Run) return answerRequest(request, viewerUsage() + commonOptionsUsage());
   renderer::DebugMessages messages;  // outlives the viewer: messages at device destruction count too
   if (options.validation) options.messages = &messages;
   ViewerFailure failure;

@@ -134,9 +134,9 @@ class Viewer {
   ViewerFailure failure_;
 };
 
-// Runs the viewer with the command line lfmview_main.cpp was given (neither --benchmark nor
-// --screenshot). Returns the process exit code (0 when the window was closed).
-int runViewerCommand(int argc, char** argv);
+// Runs the viewer with lfmview's arguments (program name excluded; the first is not a command
+// such as --benchmark). Returns the process exit code (0 when the window was closed).
+int runViewerCommand(const std::vector<std::string>& args);
 
 // The viewer's part of `lfmview --help`.
 std::string viewerUsage();

@@ -154,6 +154,40 @@ TEST(CliArgs, ScreenshotParsesAndRejects) {
   }
 }
 
+// A value that looks like an option is still the value of the option before it: an output file
+// may be called "--benchmark" (lfmview's main picks the command from the first argument only).
+TEST(CliArgs, ValuesMayLookLikeCommands) {
+  for (const std::vector<std::string>& args : {std::vector<std::string>{"s.lfm", "--json", "--benchmark"},
+                                               std::vector<std::string>{"s.lfm", "--json=--benchmark"}}) {
+    Result<BenchmarkOptions> parsed = parseBenchmark(args);
+    ASSERT_TRUE(parsed.isOk()) << parsed.status().toString();
+    EXPECT_EQ(parsed.value().json_path, "--benchmark");
+    EXPECT_EQ(parsed.value().scene, "s.lfm");
+  }
+  Result<ScreenshotOptions> shot =
+      parseScreenshotArguments(std::vector<std::string>{"--screenshot", "--benchmark", "s.lfm", "--camera=--list-devices"});
+  ASSERT_TRUE(shot.isOk()) << shot.status().toString();
+  EXPECT_EQ(shot.value().out, "--benchmark");
+  EXPECT_EQ(shot.value().camera, "--list-devices");
+  EXPECT_EQ(shot.value().scene, "s.lfm");
+}
+
+// --help and --version after the command are the command's to answer, with no scene needed.
+TEST(CliArgs, HelpAndVersionAfterTheCommandAreRequests) {
+  Result<BenchmarkOptions> help = parseBenchmark({"--help"});
+  ASSERT_TRUE(help.isOk()) << help.status().toString();
+  EXPECT_EQ(help.value().common.request, cli::Request::Help);
+  Result<BenchmarkOptions> version = parseBenchmark({"s.lfm", "--version"});
+  ASSERT_TRUE(version.isOk()) << version.status().toString();
+  EXPECT_EQ(version.value().common.request, cli::Request::Version);
+  Result<ScreenshotOptions> shot = parseScreenshotArguments(std::vector<std::string>{"--screenshot", "o.png", "-h"});
+  ASSERT_TRUE(shot.isOk()) << shot.status().toString();
+  EXPECT_EQ(shot.value().common.request, cli::Request::Help);
+  Result<BenchmarkOptions> run = parseBenchmark({"s.lfm"});
+  ASSERT_TRUE(run.isOk());
+  EXPECT_EQ(run.value().common.request, cli::Request::Run);
+}
+
 TEST(CliArgs, ResizedCameraScalesIntrinsicsPerAxis) {
   renderer::ViewCamera camera;
   camera.width = 100;

@@ -17,6 +17,7 @@ lfm_add_test_suite(app_vulkan_tests
   SOURCES
     app/app_test_capture.cpp
     app/benchmark_test.cpp
+    app/lfmview_cli_test.cpp
     app/screenshot_test.cpp
   LIBS lfmview_lib lfm_convert lfm_synth
   LABELS vulkan)
