@@ -3,12 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <span>
 
 #include <nlohmann/json.hpp>
 
 #include "app/bench_orbit.h"
-#include "lfmformat/atomic_file.h"
 
 namespace lfm::app {
 namespace {
@@ -199,11 +197,6 @@ std::string formatCsv(const BenchmarkReport& report) {
     out += "\n";
   }
   return out;
-}
-
-Status writeTextFile(const std::string& path, const std::string& text) {
-  return writeFileAtomically(path,
-                             std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
 }
 
 }  // namespace lfm::app

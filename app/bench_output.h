@@ -7,8 +7,6 @@
 #include <string>
 #include <vector>
 
-#include "lfmformat/status.h"
-
 namespace lfm::app {
 
 // One measured configuration: a term count, a render mode, a texture format.
@@ -70,8 +68,5 @@ std::string formatTable(const BenchmarkReport& report);
 std::string formatJson(const BenchmarkReport& report);
 // CSV with a header line and the rows' fields; NaN is an empty field, infinity "inf".
 std::string formatCsv(const BenchmarkReport& report);
-
-// Writes text to path atomically; errors name the path.
-Status writeTextFile(const std::string& path, const std::string& text);
 
 }  // namespace lfm::app

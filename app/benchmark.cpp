@@ -10,6 +10,7 @@
 #include "app/bench_plot.h"
 #include "app/capture_cameras.h"
 #include "app/png_io.h"
+#include "lfmformat/atomic_file.h"
 #include "lfmformat/cli/exit_codes.h"
 #include "lfmformat/reader.h"
 #include "offline/capture/image_error.h"
@@ -87,9 +88,18 @@ struct References {
   std::vector<Rgba8Image> images;
 };
 
-Result<References> loadReferences(const std::string& transforms_path) {
+std::vector<cli::NamedPath> imagesOf(const std::vector<CaptureCamera>& views) {
+  std::vector<cli::NamedPath> images;
+  for (size_t i = 0; i < views.size(); ++i)
+    images.push_back({"--reference frame " + std::to_string(i) + "'s image", views[i].image_path});
+  return images;
+}
+
+// `outputs` are checked against the images as soon as their paths are known, before any is read.
+Result<References> loadReferences(const std::string& transforms_path, const std::vector<cli::NamedPath>& outputs) {
   References references;
   LFM_ASSIGN_OR_RETURN(references.views, loadCaptureCameras(transforms_path));
+  LFM_RETURN_IF_ERROR(cli::checkOutputPaths(outputs, imagesOf(references.views)));
   for (size_t i = 0; i < references.views.size(); ++i) {
     const CaptureCamera& view = references.views[i];
     LFM_ASSIGN_OR_RETURN(Rgba8Image image, readImageRgba8(view.image_path));
@@ -312,11 +322,34 @@ Status measureAll(renderer::Renderer& renderer, const LfmFile& file, const Bench
   return Status::ok();
 }
 
+std::vector<cli::NamedPath> outputsOf(const BenchmarkOptions& options) {
+  std::vector<cli::NamedPath> outputs;
+  if (!options.json_path.empty()) outputs.push_back({"--json", options.json_path});
+  if (!options.csv_path.empty()) outputs.push_back({"--csv", options.csv_path});
+  if (!options.plot_path.empty()) outputs.push_back({"--plot", options.plot_path});
+  return outputs;
+}
+
+// The input files named on the command line (the reference images come later, from --reference).
+std::vector<cli::NamedPath> commandLineInputsOf(const BenchmarkOptions& options) {
+  std::vector<cli::NamedPath> inputs{{"the scene", options.scene}};
+  if (!options.reference.empty()) inputs.push_back({"--reference", options.reference});
+  return inputs;
+}
+
+std::vector<uint8_t> bytesOf(const std::string& text) { return {text.begin(), text.end()}; }
+
+// The outputs commit together: a failure on any of them leaves every existing one as it was.
 Status writeOutputs(const BenchmarkOptions& options, const BenchmarkReport& report) {
-  if (!options.json_path.empty()) LFM_RETURN_IF_ERROR(writeTextFile(options.json_path, formatJson(report)));
-  if (!options.csv_path.empty()) LFM_RETURN_IF_ERROR(writeTextFile(options.csv_path, formatCsv(report)));
-  if (!options.plot_path.empty()) LFM_RETURN_IF_ERROR(writePng(options.plot_path, drawBenchmarkPlot(report)));
-  return Status::ok();
+  OutputBatch batch(cli::writeFaultFromEnvironment());
+  if (!options.json_path.empty()) LFM_RETURN_IF_ERROR(batch.add(options.json_path, bytesOf(formatJson(report))));
+  if (!options.csv_path.empty()) LFM_RETURN_IF_ERROR(batch.add(options.csv_path, bytesOf(formatCsv(report))));
+  if (!options.plot_path.empty()) {
+    Result<std::vector<uint8_t>> plot = encodePng(drawBenchmarkPlot(report));
+    if (!plot.isOk()) return Status(plot.status().code(), options.plot_path + ": " + plot.status().message());
+    LFM_RETURN_IF_ERROR(batch.add(options.plot_path, plot.value()));
+  }
+  return batch.commit();
 }
 
 void addBenchmarkOptions(CLI::App& app, BenchmarkOptions* o) {
@@ -394,6 +427,9 @@ Result<BenchmarkOptions> parseBenchmarkArguments(const std::vector<std::string>&
 }
 
 int runBenchmark(const BenchmarkOptions& options) {
+  const std::vector<cli::NamedPath> outputs = outputsOf(options);
+  const Status outputs_checked = prepareOutputs(outputs, commandLineInputsOf(options));
+  if (!outputs_checked.isOk()) return reportFailure(outputs_checked);
   Result<LfmFile> file = readLfmFile(options.scene);
   if (!file.isOk()) return reportFailure(file.status());
   std::error_code error;
@@ -411,7 +447,7 @@ int runBenchmark(const BenchmarkOptions& options) {
   report.path_stops = kOrbitStops;
   std::optional<References> references;
   if (!options.reference.empty()) {
-    Result<References> loaded = loadReferences(options.reference);
+    Result<References> loaded = loadReferences(options.reference, outputs);
     if (!loaded.isOk()) return reportFailure(loaded.status());
     references = std::move(loaded).value();
     report.reference = options.reference;

@@ -67,6 +67,12 @@ Status takeScene(const std::vector<std::string>& given, const std::string& none_
   return Status::ok();
 }
 
+Status prepareOutputs(const std::vector<cli::NamedPath>& outputs, const std::vector<cli::NamedPath>& inputs) {
+  LFM_RETURN_IF_ERROR(cli::checkOutputPaths(outputs, inputs));
+  for (const std::string& line : cli::removeOrphanTempsOf(outputs)) std::fprintf(stderr, "lfmview: %s\n", line.c_str());
+  return Status::ok();
+}
+
 void configureCommand(CLI::App* app) { cli::configureApp(app, cli::versionText("lfmview", "reads"), "", ""); }
 
 Status parseCommand(CLI::App& app, const std::vector<std::string>& args, CommonOptions* common) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "lfmformat/cli/args.h"
+#include "lfmformat/cli/output_paths.h"
 #include "lfmformat/status.h"
 #include "renderer/renderer.h"
 
@@ -35,6 +36,12 @@ int answerRequest(cli::Request request, const std::string& usage);
 
 // The one scene file of a command from its positional arguments; none: InvalidArgument(none_message).
 Status takeScene(const std::vector<std::string>& given, const std::string& none_message, std::string* scene);
+
+// Checks a command's outputs before any work: each names a file in a folder that takes files
+// (IoError), none is an input or another output (InvalidArgument); see cli::checkOutputPaths. Then
+// removes the temps that killed runs left beside them, one "lfmview: removed ..." line each on
+// stderr.
+Status prepareOutputs(const std::vector<cli::NamedPath>& outputs, const std::vector<cli::NamedPath>& inputs);
 
 // A parser for one lfmview command: the house conventions (lfmview --version among them).
 void configureCommand(CLI::App* app);

@@ -64,21 +64,26 @@ Result<Rgba8Image> readImageRgba8(const std::string& path) {
   return image;
 }
 
-Status writePng(const std::string& path, const Rgba8Image& image) {
+Result<std::vector<uint8_t>> encodePng(const Rgba8Image& image) {
   if (image.width == 0 || image.height == 0 || image.width > uint32_t(kMaxImageSide) ||
       image.height > uint32_t(kMaxImageSide) || image.pixels.size() != size_t(image.width) * image.height * 4) {
-    return invalidArgument(path + ": cannot write a " + std::to_string(image.width) + "x" +
-                           std::to_string(image.height) + " image with " + std::to_string(image.pixels.size()) +
-                           " bytes of pixels");
+    return invalidArgument("cannot write a " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                           " image with " + std::to_string(image.pixels.size()) + " bytes of pixels");
   }
-  // Encoded in memory, then written atomically: stbi_write_png's own file output could leave a
-  // torn file behind on a full disk.
   std::vector<uint8_t> encoded;
   if (!stbi_write_png_to_func(appendBytes, &encoded, int(image.width), int(image.height), 4, image.pixels.data(),
                               int(image.width) * 4)) {
-    return Status(StatusCode::Internal, path + ": PNG encoding failed");
+    return Status(StatusCode::Internal, "PNG encoding failed");
   }
-  return writeFileAtomically(path, std::span<const uint8_t>(encoded));
+  return encoded;
+}
+
+Status writePng(const std::string& path, const Rgba8Image& image) {
+  // Encoded in memory, then written atomically: stbi_write_png's own file output could leave a
+  // torn file behind on a full disk.
+  Result<std::vector<uint8_t>> encoded = encodePng(image);
+  if (!encoded.isOk()) return Status(encoded.status().code(), path + ": " + encoded.status().message());
+  return writeFileAtomically(path, std::span<const uint8_t>(encoded.value()));
 }
 
 }  // namespace lfm::app

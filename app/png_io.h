@@ -13,7 +13,11 @@ namespace lfm::app {
 
 // Any 8-bit PNG/JPEG, expanded to RGBA (no alpha channel: alpha 255). Errors name the file.
 Result<Rgba8Image> readImageRgba8(const std::string& path);
+// The bytes of a PNG file holding `image`. Errors: InvalidArgument for an empty or oversized image
+// or one whose pixels do not match its size; Internal when encoding fails.
+Result<std::vector<uint8_t>> encodePng(const Rgba8Image& image);
 // Writes through a temporary file renamed into place, so a failed write leaves no torn file.
+// Errors name the path.
 Status writePng(const std::string& path, const Rgba8Image& image);
 
 }  // namespace lfm::app

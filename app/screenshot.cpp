@@ -6,6 +6,7 @@
 #include "app/benchmark.h"
 #include "app/capture_cameras.h"
 #include "app/png_io.h"
+#include "lfmformat/atomic_file.h"
 #include "lfmformat/cli/exit_codes.h"
 #include "lfmformat/reader.h"
 
@@ -35,6 +36,19 @@ Result<renderer::ViewCamera> chooseCamera(const ScreenshotOptions& options, cons
                            std::to_string(views.size()) + " frames (0 ... " + std::to_string(views.size() - 1) + ")");
   }
   return resizedCamera(views[options.frame].camera, options.width, options.height);
+}
+
+// The files the screenshot reads, which its output must not replace.
+std::vector<cli::NamedPath> inputsOf(const ScreenshotOptions& options) {
+  std::vector<cli::NamedPath> inputs{{"the scene", options.scene}};
+  if (!options.camera.empty()) inputs.push_back({"--camera", options.camera});
+  return inputs;
+}
+
+Status writeScreenshot(const std::string& path, const Rgba8Image& image) {
+  Result<std::vector<uint8_t>> png = encodePng(image);
+  if (!png.isOk()) return Status(png.status().code(), path + ": " + png.status().message());
+  return writeFileAtomically(path, png.value(), cli::writeFaultFromEnvironment());
 }
 
 void addScreenshotOptions(CLI::App& app, ScreenshotOptions* o) {
@@ -110,6 +124,8 @@ renderer::ViewCamera resizedCamera(const renderer::ViewCamera& camera, uint32_t 
 }
 
 int runScreenshot(const ScreenshotOptions& options) {
+  const Status outputs = prepareOutputs({{"--screenshot", options.out}}, inputsOf(options));
+  if (!outputs.isOk()) return reportFailure(outputs);
   Result<LfmFile> file = readLfmFile(options.scene);
   if (!file.isOk()) return reportFailure(file.status());
   Result<renderer::ViewCamera> camera = chooseCamera(options, file.value());
@@ -127,7 +143,7 @@ int runScreenshot(const ScreenshotOptions& options) {
   Result<renderer::FrameImages> frame = renderer.render(camera.value(), settings);
   if (!frame.isOk()) return finishRenderSession(&session.value(), reportFailure(frame.status()));
   const Rgba8Image image{frame.value().width, frame.value().height, std::move(frame.value().output)};
-  const Status written = writePng(options.out, image);
+  const Status written = writeScreenshot(options.out, image);
   if (!written.isOk()) return finishRenderSession(&session.value(), reportFailure(written));
   if (!options.common.quiet) {
     std::fprintf(stderr, "lfmview: wrote %s (%ux%u, %u of %u terms)\n", options.out.c_str(), image.width, image.height,

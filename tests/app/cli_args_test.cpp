@@ -164,8 +164,8 @@ TEST(CliArgs, ValuesMayLookLikeCommands) {
     EXPECT_EQ(parsed.value().json_path, "--benchmark");
     EXPECT_EQ(parsed.value().scene, "s.lfm");
   }
-  Result<ScreenshotOptions> shot =
-      parseScreenshotArguments(std::vector<std::string>{"--screenshot", "--benchmark", "s.lfm", "--camera=--list-devices"});
+  Result<ScreenshotOptions> shot = parseScreenshotArguments(
+      std::vector<std::string>{"--screenshot", "--benchmark", "s.lfm", "--camera=--list-devices"});
   ASSERT_TRUE(shot.isOk()) << shot.status().toString();
   EXPECT_EQ(shot.value().out, "--benchmark");
   EXPECT_EQ(shot.value().camera, "--list-devices");

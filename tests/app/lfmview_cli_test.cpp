@@ -1,11 +1,14 @@
 // lfmview's command line as a process: the command is the first argument only, so later
-// arguments that look like commands are values or the command's own options.
+// arguments that look like commands are values or the command's own options; outputs are checked
+// against the inputs before any work and never replace one.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "app/app_test_capture.h"
 
@@ -33,6 +36,29 @@ std::string readFile(const fs::path& path) {
   std::stringstream text;
   text << file.rdbuf();
   return text.str();
+}
+
+void writeFile(const fs::path& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
+
+// A copy of the test capture (scene.lfm, transforms_test.json and its images) that a test may
+// see destroyed without harming the others.
+fs::path copyOfTestCapture(const std::string& name) {
+  const fs::path folder = scratch(name);
+  fs::copy(smallTestCapture().folder, folder, fs::copy_options::recursive);
+  return folder;
+}
+
+// Runs `arguments` and expects `exit_code` with `message` in the output, and every file in
+// `untouched` as it was before.
+void expectRefused(const std::string& arguments, int exit_code, const std::string& message,
+                   const std::vector<fs::path>& untouched) {
+  std::vector<std::string> before;
+  for (const fs::path& path : untouched) before.push_back(readFile(path));
+  std::string log;
+  EXPECT_EQ(runCommand(kLfmview + arguments, &log), exit_code) << arguments << "\n" << log;
+  EXPECT_NE(log.find(message), std::string::npos) << arguments << "\n" << log;
+  for (size_t i = 0; i < untouched.size(); ++i)
+    EXPECT_TRUE(readFile(untouched[i]) == before[i]) << untouched[i] << " was changed by" << arguments;
 }
 
 TEST(LfmviewCli, OutputFilesMayBeNamedLikeCommands) {
@@ -84,6 +110,78 @@ TEST(LfmviewCli, ACommandAfterTheFirstArgumentIsNotOne) {
   log.clear();
   EXPECT_EQ(runCommand(kLfmview + " --list-devices --benchmark", &log), 2) << log;
   EXPECT_NE(log.find("--list-devices takes only --validation"), std::string::npos) << log;
+}
+
+TEST(LfmviewCli, ScreenshotNeverReplacesAnInput) {
+  const fs::path capture = copyOfTestCapture("screenshot_inputs");
+  const std::string scene = (capture / "scene.lfm").string();
+  const std::string cameras = (capture / "transforms_test.json").string();
+  const std::vector<fs::path> inputs{scene, cameras};
+  expectRefused(" --screenshot " + scene + " " + scene, 2, "is the same file as the scene", inputs);
+  // Another spelling of the same file is the same file.
+  expectRefused(" --screenshot " + (capture / "test" / ".." / "scene.lfm").string() + " " + scene, 2,
+                "is the same file as the scene", inputs);
+  expectRefused(" --screenshot " + cameras + " " + scene + " --camera " + cameras, 2, "is the same file as --camera",
+                inputs);
+}
+
+TEST(LfmviewCli, BenchmarkNeverReplacesAnInput) {
+  const fs::path capture = copyOfTestCapture("benchmark_inputs");
+  const std::string scene = (capture / "scene.lfm").string();
+  const std::string reference = (capture / "transforms_test.json").string();
+  const std::string image = (capture / "test" / "r_1.png").string();
+  const std::vector<fs::path> inputs{scene, reference, image};
+  const std::string run = " --benchmark " + scene + " --reference " + reference + kTinyBenchmark;
+  expectRefused(run + " --json " + scene, 2, "--json '" + scene + "' is the same file as the scene", inputs);
+  expectRefused(run + " --csv " + reference, 2, "--csv '" + reference + "' is the same file as --reference", inputs);
+  // The reference images are known once --reference is read, still before any rendering.
+  expectRefused(run + " --plot " + image, 2, "is the same file as --reference frame 1's image", inputs);
+  const std::string json = (capture / "b.json").string();
+  writeFile(json, "old");
+  expectRefused(run + " --json " + json + " --csv " + json, 2, "--csv '" + json + "' is the same file as --json",
+                {scene, reference, image, json});
+}
+
+// A bad output folder is found before the device is: with a device that does not exist, the exit
+// code is still the output's (4), not "no device" (10).
+TEST(LfmviewCli, OutputPathProblemsAreIoErrorsFoundBeforeAnyWork) {
+  const fs::path folder = scratch("output_paths");
+  const std::string scene = smallTestCapture().lfm;
+  const std::string no_device = " --device no-such-device-anywhere";
+  expectRefused(" --screenshot " + folder.string() + " " + scene + no_device, 4, "is a folder, not a file", {});
+  expectRefused(" --screenshot " + (folder / "absent" / "s.png").string() + " " + scene + no_device, 4,
+                "its folder '" + (folder / "absent").string() + "' does not exist", {});
+  expectRefused(" --benchmark " + scene + " --plot " + (folder / "absent" / "p.png").string() + no_device, 4,
+                "does not exist", {});
+  expectRefused(" --benchmark " + scene + " --csv " + folder.string() + "/" + no_device, 4, "does not name a file", {});
+}
+
+// The benchmark's outputs are one OutputBatch: killed at the first rename (step 8: json and csv
+// each take create, one write, fsync and close first; atomic_file.h), every old output is intact.
+// The next run removes the temps the killed one left and says so.
+TEST(LfmviewCli, BenchmarkOutputsCommitTogether) {
+  const fs::path folder = scratch("commit_together");
+  const fs::path json = folder / "b.json", csv = folder / "b.csv";
+  writeFile(json, "old json");
+  writeFile(csv, "old csv");
+  const std::string run = kLfmview + " --benchmark " + smallTestCapture().lfm + kTinyBenchmark + " --quiet --json " +
+                          json.string() + " --csv " + csv.string();
+  std::string log;
+  EXPECT_NE(runCommand("LFM_TEST_KILL_AT_WRITE_STEP=8 " + run, &log), 0) << log;
+  EXPECT_EQ(readFile(json), "old json");
+  EXPECT_EQ(readFile(csv), "old csv");
+  size_t temps = 0;
+  for (const auto& entry : fs::directory_iterator(folder))
+    temps += entry.path().filename().string().find(".tmp.") != std::string::npos;
+  EXPECT_EQ(temps, 2u) << "a killed run leaves its temps";
+  log.clear();
+  EXPECT_EQ(runCommand(run + " --device no-such-device-anywhere", &log), 10) << log;
+  EXPECT_NE(log.find("lfmview: removed '" + json.string() + ".tmp."), std::string::npos) << log;
+  EXPECT_NE(log.find("lfmview: removed '" + csv.string() + ".tmp."), std::string::npos) << log;
+  size_t left = 0;
+  for (const auto& entry : fs::directory_iterator(folder))
+    left += entry.path().filename().string().find(".tmp.") != std::string::npos;
+  EXPECT_EQ(left, 0u);
 }
 
 }  // namespace
