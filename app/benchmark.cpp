@@ -14,6 +14,7 @@
 #include "lfmformat/cli/exit_codes.h"
 #include "lfmformat/reader.h"
 #include "offline/capture/image_error.h"
+#include "renderer/frame_targets.h"
 
 namespace lfm::app {
 namespace {
@@ -112,6 +113,19 @@ Result<References> loadReferences(const std::string& transforms_path, const std:
     references.images.push_back(std::move(image));
   }
   return references;
+}
+
+// Every frame size the run renders, checked before any work on the device, so that a size the
+// device cannot take is refused at once rather than skipped or timed out after minutes.
+Status checkFrameSizes(const renderer::Device& device, const BenchmarkOptions& options, const References* references) {
+  const Status timed = renderer::checkFrameSize(device, options.width, options.height);
+  if (!timed.isOk()) return Status(timed.code(), "--width/--height: " + timed.message());
+  for (size_t i = 0; references && i < references->views.size(); ++i) {
+    const renderer::ViewCamera& camera = references->views[i].camera;
+    const Status view = renderer::checkFrameSize(device, camera.width, camera.height);
+    if (!view.isOk()) return Status(view.code(), "--reference frames[" + std::to_string(i) + "]: " + view.message());
+  }
+  return Status::ok();
 }
 
 struct FrameTimes {
@@ -461,6 +475,8 @@ int runBenchmark(const BenchmarkOptions& options) {
   if (!session.isOk()) return reportFailure(session.status());
   renderer::Renderer& renderer = *session.value().renderer;
   describeDevice(renderer.device(), &report);
+  const Status fits = checkFrameSizes(renderer.device(), options, references ? &*references : nullptr);
+  if (!fits.isOk()) return finishRenderSession(&session.value(), reportFailure(fits));
   const Status measured = measureAll(renderer, file.value(), options, references ? &*references : nullptr, &report);
   if (!measured.isOk()) return finishRenderSession(&session.value(), reportFailure(measured));
   if (report.rows.empty()) {

@@ -9,6 +9,7 @@
 #include "lfmformat/atomic_file.h"
 #include "lfmformat/cli/exit_codes.h"
 #include "lfmformat/reader.h"
+#include "renderer/frame_targets.h"
 
 namespace lfm::app {
 namespace {
@@ -133,6 +134,8 @@ int runScreenshot(const ScreenshotOptions& options) {
   Result<RenderSession> session = createRenderSession(options.common);
   if (!session.isOk()) return reportFailure(session.status());
   renderer::Renderer& renderer = *session.value().renderer;
+  const Status fits = renderer::checkFrameSize(renderer.device(), camera.value().width, camera.value().height);
+  if (!fits.isOk()) return finishRenderSession(&session.value(), reportFailure(fits));
   if (!options.format.empty())
     renderer.setBc1Upload(options.format == "bc1" ? renderer::Bc1Upload::Native : renderer::Bc1Upload::DecodeToRgba8);
   const Status loaded = renderer.loadScene(file.value());

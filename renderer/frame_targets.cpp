@@ -1,5 +1,7 @@
 #include "renderer/frame_targets.h"
 
+#include <algorithm>
+#include <cstdio>
 #include <string>
 
 #include "renderer/gpu_layout.h"
@@ -7,6 +9,68 @@
 namespace lfm::renderer {
 
 namespace {
+
+// Bytes per texel of the formats the targets use.
+constexpr uint64_t texelBytes(VkFormat format) {
+  switch (format) {
+    case VK_FORMAT_R16G16B16A16_SFLOAT: return 8;
+    case VK_FORMAT_D32_SFLOAT:
+    case VK_FORMAT_R8G8B8A8_SRGB: return 4;
+    default: return 0;
+  }
+}
+static_assert(texelBytes(kAccumulationFormat) && texelBytes(kDepthFormat) && texelBytes(kOutputFormat),
+              "texelBytes must know every target format");
+
+// Images, then the accumulation and output readback buffers.
+constexpr uint64_t kTargetBytesPerPixel = texelBytes(kAccumulationFormat) + texelBytes(kDepthFormat) +
+                                          texelBytes(kOutputFormat) + texelBytes(kAccumulationFormat) +
+                                          texelBytes(kOutputFormat);
+
+std::string gib(uint64_t bytes) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f GiB", double(bytes) / double(1ull << 30));
+  return text;
+}
+
+std::string sizeText(uint32_t width, uint32_t height) { return std::to_string(width) + "x" + std::to_string(height); }
+
+uint64_t largestDeviceLocalHeap(const VkPhysicalDeviceMemoryProperties& memory) {
+  uint64_t largest = 0;
+  for (uint32_t i = 0; i < memory.memoryHeapCount; ++i) {
+    if (memory.memoryHeaps[i].flags & VK_MEMORY_HEAP_DEVICE_LOCAL_BIT)
+      largest = std::max<uint64_t>(largest, memory.memoryHeaps[i].size);
+  }
+  return largest;
+}
+
+Status checkFrameSides(const Device& device, uint32_t width, uint32_t height) {
+  const VkPhysicalDeviceLimits& limits = device.properties.limits;
+  const uint32_t max_width = std::min(limits.maxImageDimension2D, limits.maxFramebufferWidth);
+  const uint32_t max_height = std::min(limits.maxImageDimension2D, limits.maxFramebufferHeight);
+  if (width >= 1 && height >= 1 && width <= max_width && height <= max_height) return Status::ok();
+  return Status(StatusCode::InvalidArgument,
+                "frame size " + sizeText(width, height) + " is outside 1x1 … " + sizeText(max_width, max_height) +
+                    ", the largest image \"" + device.properties.deviceName + "\" renders into (maxImageDimension2D " +
+                    std::to_string(limits.maxImageDimension2D) + ", maxFramebufferWidth " +
+                    std::to_string(limits.maxFramebufferWidth) + ", maxFramebufferHeight " +
+                    std::to_string(limits.maxFramebufferHeight) + ")");
+}
+
+Status checkFrameMemory(const Device& device, uint32_t width, uint32_t height) {
+  const uint64_t heap = largestDeviceLocalHeap(device.memory);
+  const uint64_t share = heap / 2;
+  const uint64_t needed = frameTargetBytes(width, height);
+  if (needed <= share) return Status::ok();
+  const std::string what = std::to_string(kTargetBytesPerPixel) +
+                           " bytes per pixel: RGBA16F accumulation, D32 depth, RGBA8 output and their readback buffers";
+  const std::string limit = "half the largest device-local heap of \"" + std::string(device.properties.deviceName) +
+                            "\" (" + gib(share) + " of " + gib(heap) + "; the scene and the driver need the rest)";
+  const std::string fits = std::to_string(share / kTargetBytesPerPixel / 1000000) + " million pixels";
+  return Status(StatusCode::InvalidArgument, "frame size " + sizeText(width, height) + " needs " + gib(needed) +
+                                                 " of device memory for its targets (" + what + "), more than " +
+                                                 limit + "; at most " + fits + " fit");
+}
 
 Status createAll(const Device& device, const Pipelines& pipelines, FrameTargets* t) {
   LFM_ASSIGN_OR_RETURN(t->accumulation, createImage(device, t->width, t->height, kAccumulationFormat,
@@ -17,9 +81,10 @@ Status createAll(const Device& device, const Pipelines& pipelines, FrameTargets*
   LFM_ASSIGN_OR_RETURN(t->output, createImage(device, t->width, t->height, kOutputFormat,
                                               VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT));
   const VkDeviceSize pixels = VkDeviceSize(t->width) * t->height;
-  LFM_ASSIGN_OR_RETURN(t->accumulation_readback,
-                       createBuffer(device, pixels * 8, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true));
-  LFM_ASSIGN_OR_RETURN(t->output_readback, createBuffer(device, pixels * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true));
+  LFM_ASSIGN_OR_RETURN(t->accumulation_readback, createBuffer(device, pixels * texelBytes(kAccumulationFormat),
+                                                              VK_BUFFER_USAGE_TRANSFER_DST_BIT, true));
+  LFM_ASSIGN_OR_RETURN(t->output_readback, createBuffer(device, pixels * texelBytes(kOutputFormat),
+                                                        VK_BUFFER_USAGE_TRANSFER_DST_BIT, true));
 
   VkSamplerCreateInfo sampler{};
   sampler.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO;
@@ -53,12 +118,16 @@ Status createAll(const Device& device, const Pipelines& pipelines, FrameTargets*
 
 }  // namespace
 
+uint64_t frameTargetBytes(uint32_t width, uint32_t height) { return uint64_t(width) * height * kTargetBytesPerPixel; }
+
+Status checkFrameSize(const Device& device, uint32_t width, uint32_t height) {
+  LFM_RETURN_IF_ERROR(checkFrameSides(device, width, height));
+  return checkFrameMemory(device, width, height);
+}
+
 Result<FrameTargets> createFrameTargets(const Device& device, const Pipelines& pipelines, uint32_t width,
                                         uint32_t height) {
-  const uint32_t limit = device.properties.limits.maxImageDimension2D;
-  if (width == 0 || height == 0 || width > limit || height > limit)
-    return Status(StatusCode::InvalidArgument, "frame size " + std::to_string(width) + "x" + std::to_string(height) +
-                                                   " is outside 1 … " + std::to_string(limit));
+  LFM_RETURN_IF_ERROR(checkFrameSize(device, width, height));
   FrameTargets t;
   t.width = width;
   t.height = height;

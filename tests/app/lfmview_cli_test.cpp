@@ -10,7 +10,10 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "app/app_test_capture.h"
+#include "offline/capture/image.h"
 
 namespace lfm::app {
 namespace {
@@ -182,6 +185,41 @@ TEST(LfmviewCli, BenchmarkOutputsCommitTogether) {
   for (const auto& entry : fs::directory_iterator(folder))
     left += entry.path().filename().string().find(".tmp.") != std::string::npos;
   EXPECT_EQ(left, 0u);
+}
+
+// A 16384 x 16384 frame needs 7 GiB of targets: lavapipe (2 GiB heap) used to run into the GPU
+// timeout after about a minute; such a frame is refused up front (exit 2) with the size and the
+// limit. A device with the memory for it renders it.
+TEST(LfmviewCli, FramesTooLargeForTheDeviceAreRefusedUpFront) {
+  const fs::path folder = scratch("frame_sizes");
+  const std::string scene = smallTestCapture().lfm;
+  std::string log;
+  const int code = runCommand(
+      kLfmview + " --screenshot " + (folder / "big.png").string() + " " + scene + " --width 16384 --height 16384",
+      &log);
+  ASSERT_TRUE(code == 2 || code == 0) << log;
+  if (code == 2) {
+    EXPECT_NE(log.find("frame size 16384x16384 needs 7.00 GiB"), std::string::npos) << log;
+    EXPECT_NE(log.find("device-local heap"), std::string::npos) << log;
+    expectRefused(" --benchmark " + scene + " --width 16384 --height 16384", 2,
+                  "--width/--height: frame size 16384x16384 needs", {});
+  }
+  // A camera may be wider than any device's largest image (32768 at most today; the loader takes
+  // 65536); its photograph must have the same size.
+  const fs::path image = folder / "wide.png";
+  Image wide{40000, 1, std::vector<float>(40000 * 4, 0.5f)};
+  ASSERT_TRUE(writePngSrgb(image.string(), wide).isOk());
+  nlohmann::json cameras = nlohmann::json::parse(readFile(smallTestCapture().transforms_test));
+  cameras["frames"][0]["w"] = 40000;
+  cameras["frames"][0]["h"] = 1;
+  cameras["frames"][0]["cx"] = 20000;
+  cameras["frames"][0]["cy"] = 0.5;
+  cameras["frames"][0]["file_path"] = image.string();
+  cameras["frames"] = nlohmann::json::array({cameras["frames"][0]});
+  const fs::path camera_file = folder / "wide.json";
+  writeFile(camera_file, cameras.dump());
+  expectRefused(" --screenshot " + (folder / "shot.png").string() + " " + scene + " --camera " + camera_file.string(),
+                2, "frame size 40000x1 is outside 1x1", {});
 }
 
 }  // namespace
