@@ -5,6 +5,7 @@
 #include <span>
 
 #include "lfmformat/atomic_file.h"
+#include "offline/capture/input_file.h"
 
 // stb's headers are not warning-clean under -Wall -Wextra -Wshadow; their implementation lives
 // in this one file, so the warnings are silenced here only.
@@ -41,6 +42,7 @@ void appendBytes(void* context, void* data, int size) {
 }  // namespace
 
 Result<Rgba8Image> readImageRgba8(const std::string& path) {
+  LFM_RETURN_IF_ERROR(rejectFolder(path, "an image file"));
   std::error_code error;
   if (!std::filesystem::is_regular_file(path, error)) return ioError(path + ": image file not found");
   int width = 0, height = 0, channels = 0;

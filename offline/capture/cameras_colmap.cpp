@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "offline/capture/image.h"
+#include "offline/capture/input_file.h"
 
 namespace lfm {
 namespace {
@@ -42,6 +43,7 @@ constexpr ModelSpec kModels[] = {
 };
 
 Result<std::vector<Line>> readLines(const std::string& path) {
+  LFM_RETURN_IF_ERROR(rejectFolder(path, "a COLMAP text file"));
   std::ifstream file(path, std::ios::binary);
   if (!file) return ioError(path + ": cannot open file");
   std::vector<Line> lines;

@@ -14,6 +14,7 @@
 
 #include "lfmformat/atomic_file.h"
 #include "offline/capture/image.h"
+#include "offline/capture/input_file.h"
 #include "offline/capture/json_limits.h"
 
 namespace lfm {
@@ -30,6 +31,7 @@ struct IntrinsicFields {
 };
 
 Result<json> parseJsonFile(const std::string& path) {
+  LFM_RETURN_IF_ERROR(rejectFolder(path, "a transforms file (JSON)"));
   std::ifstream file(path, std::ios::binary);
   if (!file) return ioError(path + ": cannot open transforms file");
   std::ostringstream text;
@@ -219,6 +221,7 @@ Result<std::string> resolveImagePath(const json& value, const fs::path& folder, 
   if (!path.has_extension() || (!fs::exists(path, error) && fs::exists(fs::path(path) += ".png", error))) {
     path += ".png";
   }
+  if (fs::is_directory(path, error)) return ioError(where + ": image file " + path.string() + " is a folder");
   if (!fs::is_regular_file(path, error)) {
     return ioError(where + ": image file " + path.string() + " not found");
   }

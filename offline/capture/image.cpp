@@ -10,6 +10,7 @@
 #include <span>
 
 #include "lfmformat/atomic_file.h"
+#include "offline/capture/input_file.h"
 
 namespace lfm {
 namespace {
@@ -43,6 +44,7 @@ Status checkSize(const std::string& path, int64_t width, int64_t height, int dep
 // premultiplies PNG and TIFF colour by alpha on load, which would erase the colour of alpha-0
 // pixels and darken edges.
 Result<std::unique_ptr<OIIO::ImageInput>> openImage(const std::string& path) {
+  LFM_RETURN_IF_ERROR(rejectFolder(path, "an image file"));
   std::error_code error;
   if (!std::filesystem::is_regular_file(path, error)) return ioError(path + ": image file not found");
   OIIO::ImageSpec config;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 
+#include "offline/capture/input_file.h"
 #include "offline/capture/mesh_cleanup.h"
 #include "offline/capture/mesh_gltf.h"
 #include "offline/capture/mesh_obj.h"
@@ -23,6 +24,7 @@ std::string lowerCaseExtension(const std::string& path) {
 }
 
 Result<TriangleMesh> readRawMesh(const std::string& path, MeshLoadReport* report) {
+  LFM_RETURN_IF_ERROR(rejectFolder(path, "a mesh file"));
   const std::string extension = lowerCaseExtension(path);
   if (extension == ".gltf" || extension == ".glb") return readGltf(path);
   if (extension == ".obj") return readObj(path, &report->polygons_triangulated);

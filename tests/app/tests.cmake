@@ -10,6 +10,7 @@ lfm_add_test_suite(app_tests
     app/cli_args_test.cpp
     app/orbit_camera_test.cpp
     app/overlay_text_test.cpp
+    app/png_io_test.cpp
   LIBS lfmview_lib lfm_convert lfm_synth
   LABELS cpu)
 

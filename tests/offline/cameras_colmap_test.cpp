@@ -207,5 +207,17 @@ TEST(ColmapErrors, MissingOrMismatchedImage) {
   EXPECT_EQ(missing.status().code(), StatusCode::IoError);
 }
 
+TEST(ColmapErrors, FoldersAreNamedAsFolders) {
+  const ColmapScene scene = writeScene(kReferenceCameras, referenceImages());
+  fs::remove(scene.model / "images.txt");
+  fs::create_directories(scene.model / "images.txt");
+  Result<std::vector<CaptureFrame>> frames = load(scene);
+  expectError(frames, "images.txt is a folder, not a COLMAP text file");
+  EXPECT_EQ(frames.status().code(), StatusCode::IoError);
+  const ColmapScene image_folder = writeScene(kReferenceCameras, std::string("1 ") + kReferencePose + " 1 dir.png\n\n");
+  fs::create_directories(image_folder.images / "dir.png");
+  expectError(load(image_folder), "dir.png is a folder, not an image file");
+}
+
 }  // namespace
 }  // namespace lfm

@@ -321,6 +321,23 @@ TEST(NerfErrors, UnsupportedDistortionModel) {
   expectError(loadStatus(folder, root), "camera_model: \"OPENCV_FISHEYE\" is not supported");
 }
 
+// A folder opens as an empty stream: it used to read as "not valid JSON ... unexpected end of input".
+TEST(NerfErrors, FoldersAreNamedAsFolders) {
+  fs::path folder = freshTempFolder();
+  const fs::path json_folder = folder / "named" / "transforms.json";
+  fs::create_directories(json_folder);
+  Result<std::vector<CaptureFrame>> frames = loadNerfTransforms(json_folder.string());
+  ASSERT_FALSE(frames.isOk());
+  EXPECT_EQ(frames.status().code(), StatusCode::IoError);
+  expectError(frames.status(), json_folder.string() + " is a folder, not a transforms file");
+  json root = referenceScene(folder);
+  fs::create_directories(folder / "train" / "folder.png");
+  root["frames"][0]["file_path"] = "train/folder.png";
+  const Status image = loadStatus(folder, root);
+  EXPECT_EQ(image.code(), StatusCode::IoError);
+  expectError(image, "frames[0].file_path: image file " + (folder / "train" / "folder.png").string() + " is a folder");
+}
+
 TEST(NerfErrors, MissingJsonFile) {
   Result<std::vector<CaptureFrame>> frames = loadNerfTransforms((freshTempFolder() / "transforms.json").string());
   ASSERT_FALSE(frames.isOk());

@@ -206,6 +206,16 @@ TEST(ImageErrors, MissingAndUnreadableFilesNameThePath) {
   EXPECT_FALSE(readImageSize((folder / "text.png").string()).isOk());
 }
 
+TEST(ImageErrors, AFolderIsNamedAsOne) {
+  fs::path folder = freshTempFolder();
+  fs::create_directories(folder / "dir.png");
+  for (const Status& status :
+       {loadImage((folder / "dir.png").string()).status(), readImageSize((folder / "dir.png").string()).status()}) {
+    EXPECT_EQ(status.code(), StatusCode::IoError);
+    EXPECT_NE(status.message().find("dir.png is a folder, not an image file"), std::string::npos) << status.message();
+  }
+}
+
 TEST(ImageErrors, WritersRejectInconsistentImages) {
   fs::path folder = freshTempFolder();
   Image bad = makeImage(2, 2, std::vector<float>(15, 0));

@@ -308,6 +308,17 @@ TEST(MeshLoader, MissingFileNamesPath) {
   expectMessageHas(mesh.status(), "cannot open " + path);
 }
 
+TEST(MeshLoader, FolderIsNamedAsOne) {
+  const std::string folder = freshTempFolder();
+  for (const std::string name : {"mesh.obj", "mesh.glb", "mesh.ply", "mesh"}) {
+    std::filesystem::create_directories(folder + name);
+    Result<TriangleMesh> mesh = loadMesh(folder + name);
+    ASSERT_FALSE(mesh.isOk()) << name;
+    EXPECT_EQ(mesh.status().code(), StatusCode::IoError) << name;
+    expectMessageHas(mesh.status(), folder + name + " is a folder, not a mesh file");
+  }
+}
+
 TEST(MeshLoader, UnknownExtensionIsRejected) {
   const std::string path = writeFile(freshTempFolder() + "mesh.stl", "solid x\n");
   Result<TriangleMesh> mesh = loadMesh(path);
