@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <string_view>
 #include <unordered_map>
 #include <vector>
@@ -66,10 +67,32 @@ std::string_view nextToken(std::string_view* rest) {
   return token;
 }
 
-bool parseFloat(std::string_view token, float* out) {
+std::string_view withoutPlus(std::string_view token) {
   if (!token.empty() && token.front() == '+') token.remove_prefix(1);  // from_chars takes no '+'
-  const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), *out);
-  return ec == std::errc() && end == token.data() + token.size();
+  return token;
+}
+
+// False for a token that is not a number or is too large for a float (floatOverflows tells which).
+// One too small for a float reads as its nearest float, 0 or subnormal, as strtof gives it.
+bool parseFloat(std::string_view token, float* out) {
+  token = withoutPlus(token);
+  const char* last = token.data() + token.size();
+  const auto [end, ec] = std::from_chars(token.data(), last, *out);
+  if (end != last) return false;
+  if (ec == std::errc()) return true;
+  long double wide = 0;  // its range tells an underflow from an overflow
+  const auto [wide_end, wide_ec] = std::from_chars(token.data(), last, wide);
+  if (wide_ec != std::errc() || !(std::abs(wide) < std::numeric_limits<float>::min())) return false;
+  *out = float(wide);
+  return true;
+}
+
+// A number whose magnitude no float holds ("1e+39").
+bool floatOverflows(std::string_view token) {
+  token = withoutPlus(token);
+  float unused = 0;
+  const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), unused);
+  return ec == std::errc::result_out_of_range && end == token.data() + token.size();
 }
 
 // Reads between min_count and max_count numbers; missing optional ones keep out's values.
@@ -82,8 +105,12 @@ Status parseFloats(const LineContext& ctx, std::string_view rest, const char* re
       return ctx.error(std::string(record) + " record has " + std::to_string(i) + " numbers, expected " +
                        std::to_string(min_count));
     }
-    if (!parseFloat(token, &out[i]))
-      return ctx.error("'" + std::string(token) + "' in " + record + " record is not a number");
+    if (parseFloat(token, &out[i])) continue;
+    if (floatOverflows(token)) {
+      return ctx.error("'" + std::string(token) + "' in " + record +
+                       " record is out of range: a 32-bit float holds magnitudes up to 3.4e38");
+    }
+    return ctx.error("'" + std::string(token) + "' in " + record + " record is not a number");
   }
   return Status::ok();
 }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <functional>
+#include <limits>
 #include <string_view>
 #include <vector>
 
@@ -15,6 +16,9 @@
 
 namespace lfm {
 namespace {
+
+// Doubles from here on round to infinity as a float: the largest float plus half its last place.
+constexpr double kFloat32RoundsToInfinity = double(std::numeric_limits<float>::max()) + 0x1p103;
 
 enum class PlyType { Int8, UInt8, Int16, UInt16, Int32, UInt32, Float32, Float64 };
 enum class PlyFormat { Ascii, BinaryLittleEndian, BinaryBigEndian };
@@ -178,7 +182,7 @@ class PlyBodyReader {
   }
 
   Status read(PlyType type, const std::string& property, double* out) {
-    return isBinary() ? readBinary(type, property, out) : readAscii(property, out);
+    return isBinary() ? readBinary(type, property, out) : readAscii(type, property, out);
   }
 
   // A list's item count, bounded by what the rest of the file can hold.
@@ -208,7 +212,7 @@ class PlyBodyReader {
       return Status::ok();
     }
     double ignored = 0;
-    for (uint64_t i = 0; i < count; ++i) LFM_RETURN_IF_ERROR(readAscii(p.name, &ignored));
+    for (uint64_t i = 0; i < count; ++i) LFM_RETURN_IF_ERROR(readAscii(p.type, p.name, &ignored));
     return Status::ok();
   }
 
@@ -249,7 +253,7 @@ class PlyBodyReader {
     return 0;
   }
 
-  Status readAscii(const std::string& property, double* out) {
+  Status readAscii(PlyType type, const std::string& property, double* out) {
     while (offset_ < bytes_.size() && std::isspace(static_cast<unsigned char>(bytes_[offset_])))
       line_ += bytes_[offset_++] == '\n';
     size_t end = offset_;
@@ -258,8 +262,15 @@ class PlyBodyReader {
     if (token.empty()) return error(property, "file ends; truncated?");
     const char* first = token.data() + (token.front() == '+' ? 1 : 0);
     const auto [stop, ec] = std::from_chars(first, token.data() + token.size(), *out);
-    if (ec != std::errc() || stop != token.data() + token.size())
+    const bool whole_token = stop == token.data() + token.size();
+    if (ec == std::errc::result_out_of_range && whole_token)
+      return error(property,
+                   "'" + std::string(token) + "' is out of range: a 64-bit float holds magnitudes up to 1.8e308");
+    if (ec != std::errc() || !whole_token)
       return error(property, "expected a number, found '" + std::string(token) + "'");
+    if (type == PlyType::Float32 && std::abs(*out) >= kFloat32RoundsToInfinity)
+      return error(property,
+                   "'" + std::string(token) + "' is out of range: a 32-bit float holds magnitudes up to 3.4e38");
     offset_ = end;
     return Status::ok();
   }

@@ -123,6 +123,24 @@ TEST(MeshObj, MalformedNumberNamesLine) {
   expectMessageHas(mesh.status(), "num.obj:2: 'x' in v record is not a number");
 }
 
+// A coordinate beyond a float's range is not "not a number": the message says what is wrong.
+TEST(MeshObj, NumberBeyondFloatRangeIsOutOfRangeNamingLineAndValue) {
+  const std::string path = writeFile(freshTempFolder() + "big.obj", "v 0 0 0\nv 1 0 0\nv 0 1e+39 0\nf 1 2 3\n");
+  Result<TriangleMesh> mesh = readObj(path);
+  ASSERT_FALSE(mesh.isOk());
+  EXPECT_EQ(mesh.status().code(), StatusCode::InvalidData);
+  expectMessageHas(mesh.status(), "big.obj:3: '1e+39' in v record is out of range");
+}
+
+// One too small for a float is its nearest float, as strtof reads it.
+TEST(MeshObj, NumberBelowFloatRangeReadsAsZero) {
+  const std::string path = writeFile(freshTempFolder() + "tiny.obj", "v 0 0 1e-50\nv 1 0 -1e-400\nv 0 1 0\nf 1 2 3\n");
+  Result<TriangleMesh> mesh = readObj(path);
+  ASSERT_TRUE(mesh.isOk()) << mesh.status().toString();
+  EXPECT_EQ(mesh.value().positions[2], 0.0f);  // z of the first vertex
+  EXPECT_EQ(mesh.value().positions[5], 0.0f);
+}
+
 // ---------------------------------------------------------------------------------------------- PLY
 
 // Writes PLY values in one of the three encodings so one test body covers all of them.
@@ -288,6 +306,23 @@ TEST(MeshPly, FaceIndexOutOfRangeNamesLine) {
   ASSERT_FALSE(mesh.isOk());
   expectMessageHas(mesh.status(), "range.ply: element 'face' item 0 property 'vertex_index' at line 13");
   expectMessageHas(mesh.status(), "index 9 out of range (file has 3 vertices)");
+}
+
+TEST(MeshPly, AsciiNumberBeyondItsTypeIsOutOfRangeNamingLine) {
+  const std::string header =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty double z\n"
+      "element face 1\nproperty list uchar int vertex_index\nend_header\n";
+  const std::string faces = "3 0 1 2\n";
+  const std::string folder = freshTempFolder();
+  Result<TriangleMesh> single = readPly(writeFile(folder + "f.ply", header + "0 0 0\n1 0 0\n0 1e+39 0\n" + faces));
+  ASSERT_FALSE(single.isOk());
+  expectMessageHas(single.status(), "f.ply: element 'vertex' item 2 property 'y' at line 12: '1e+39' is out of range");
+  Result<TriangleMesh> wide = readPly(writeFile(folder + "d.ply", header + "0 0 0\n1 0 1e999\n0 1 0\n" + faces));
+  ASSERT_FALSE(wide.isOk());
+  expectMessageHas(wide.status(), "property 'z' at line 11: '1e999' is out of range");
+  // The largest float itself is in range.
+  Result<TriangleMesh> edge = readPly(writeFile(folder + "e.ply", header + "0 0 0\n3.4028235e38 0 0\n0 1 0\n" + faces));
+  EXPECT_TRUE(edge.isOk()) << edge.status().toString();
 }
 
 TEST(MeshPly, BadHeaderNamesLine) {
