@@ -141,13 +141,13 @@ std::vector<HostileCase> cases() {
          writeText(f / "cap/hostile.json", text);
        }},
       {"json", "number_1e999", "lfmconvert", hostileCameras(), {3}, "", camerasWith("fl_x", "1e999")},
-      {"json", "cameras_is_a_folder", "lfmconvert", convert({}, {"--mesh", "cap/mesh.glb", "--cameras", "cap"}), {3, 4},
-       "", nullptr},
+      {"json", "cameras_is_a_folder", "lfmconvert", convert({}, {"--mesh", "cap/mesh.glb", "--cameras", "cap"}), {4},
+       "is a folder", nullptr},
       {"json", "lfminfo_meta_nested_200000", "lfminfo", {"--validate", "deep.lfm"}, {3}, "",
        nullptr},  // deep.lfm: written by the fixture (needs the container writer)
 
       // Hostile meshes.
-      {"mesh", "obj_1e39_coordinate", "lfmconvert", hostileMesh("m.obj"), {3}, "", file("m.obj", "v 0 0 0\nv 1e39 0 0\nv 0 1 0\nf 1 2 3\n")},
+      {"mesh", "obj_1e39_coordinate", "lfmconvert", hostileMesh("m.obj"), {3}, "out of range", file("m.obj", "v 0 0 0\nv 1e39 0 0\nv 0 1 0\nf 1 2 3\n")},
       {"mesh", "obj_nan_coordinate", "lfmconvert", hostileMesh("m.obj"), {3}, "", file("m.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n")},
       {"mesh", "obj_index_out_of_range", "lfmconvert", hostileMesh("m.obj"), {3}, "", file("m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4000000000\n")},
       {"mesh", "obj_no_faces", "lfmconvert", hostileMesh("m.obj"), {3}, "", file("m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n")},
@@ -163,7 +163,7 @@ std::vector<HostileCase> cases() {
       {"mesh", "ply_claims_2e9_vertices", "lfmconvert", hostileMesh("m.ply"), {3}, "",
        file("m.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 2000000000\nproperty float x\nproperty float "
                      "y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n1234")},
-      {"mesh", "mesh_is_a_folder", "lfmconvert", hostileMesh("dir.glb"), {3, 4}, "",
+      {"mesh", "mesh_is_a_folder", "lfmconvert", hostileMesh("dir.glb"), {4}, "is a folder",
        [](const fs::path& f) { fs::create_directory(f / "dir.glb"); }},
       {"mesh", "mesh_missing", "lfmconvert", hostileMesh("none.glb"), {4}, "none.glb", nullptr},
 
@@ -203,6 +203,16 @@ std::vector<HostileCase> cases() {
       {"aliasing", "synth_over_its_own_mesh", "lfmsynth",
        {"--scene", "cap/mesh.glb", "--out", "cap", "--views", "2", "--test-views", "0", "--size", "8x8", "--quiet"}, {2},
        "--scene", nullptr},
+
+      {"aliasing", "screenshot_over_the_scene", "lfmview", {"--screenshot", "out.lfm", "out.lfm"}, {2}, "", nullptr, {"out.lfm"}},
+      {"aliasing", "screenshot_over_the_camera_file", "lfmview",
+       {"--screenshot", "cap/transforms_test.json", "out.lfm", "--camera", "cap/transforms_test.json"}, {2}, "", nullptr,
+       {"cap/transforms_test.json"}},
+      {"aliasing", "benchmark_json_over_the_scene", "lfmview", {"--benchmark", "out.lfm", "--json", "out.lfm"}, {2}, "",
+       nullptr, {"out.lfm"}},
+      {"aliasing", "benchmark_plot_over_a_reference_image", "lfmview",
+       {"--benchmark", "out.lfm", "--reference", "cap/transforms_test.json", "--plot", "cap/test/r_0.png"}, {2}, "",
+       nullptr, {"cap/test/r_0.png"}},
 
       // Unwritable, full and wrong output folders.
       {"folders", "out_in_read_only_folder", "lfmconvert", withOut("ro/out.lfm"), {4}, "ro", nullptr, {"ro/out.lfm", "report.json"}, Folder::ReadOnly},
