@@ -5,6 +5,7 @@
 
 #include "lfmformat/cli/args.h"
 #include "lfmformat/cli/exit_codes.h"
+#include "lfmformat/cli/output_paths.h"
 #include "lfmformat/sample_file.h"
 #include "lfmformat/writer.h"
 
@@ -19,7 +20,9 @@ int main(int argc, char** argv) {
   app.add_option("OUT", out, "the .lfm to write")->type_name("")->required();
   if (std::optional<int> exit = lfm::cli::answer("lfmsample", lfm::cli::parse(app, lfm::cli::arguments(argc, argv))))
     return *exit;
-  lfm::Status status = lfm::writeLfmFile(out, lfm::makeSampleLfm());
+  lfm::Status status = lfm::cli::checkOutputPaths({{"OUT", out}}, {});
+  for (const std::string& line : lfm::cli::removeOrphanTempsOf({{"OUT", out}})) std::cerr << "lfmsample: " << line << "\n";
+  if (status.isOk()) status = lfm::writeLfmFile(out, lfm::makeSampleLfm());
   if (!status.isOk()) {
     std::cerr << "lfmsample: " << status.message() << "\n";
     return lfm::exitCodeFor(status);

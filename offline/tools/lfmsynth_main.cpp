@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <iostream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "lfmformat/cli/args.h"
 #include "lfmformat/cli/exit_codes.h"
@@ -102,6 +104,19 @@ lfm::Result<lfm::cli::Parsed> parseArguments(int argc, char** argv, Arguments* a
   return parsed;
 }
 
+// Every file lfmsynth writes (writeSynthDataset's layout), for removing the temps of killed runs.
+std::vector<lfm::cli::NamedPath> outputsOf(const Arguments& args) {
+  const std::filesystem::path root(args.out_dir);
+  std::vector<lfm::cli::NamedPath> outputs;
+  for (const char* name : {"mesh.glb", "transforms_train.json", "transforms_test.json"})
+    outputs.push_back({"--out", (root / name).string()});
+  for (const auto& [split, count] : {std::pair{"train", args.options.train_views}, {"test", args.options.test_views}}) {
+    for (uint32_t i = 0; i < count; ++i)
+      outputs.push_back({"--out", (root / split / ("r_" + std::to_string(i) + ".png")).string()});
+  }
+  return outputs;
+}
+
 // A mesh given as --scene may sit in the output folder (a capture re-rendered in place): the files
 // lfmsynth writes there must not be it. A folder that does not exist yet holds no input.
 lfm::Status checkOutputsSpareTheMesh(const Arguments& args) {
@@ -121,6 +136,7 @@ int main(int argc, char** argv) {
     std::cerr << "lfmsynth: " << status.toString() << "\n";
     return lfm::exitCodeFor(status);
   }
+  for (const std::string& line : lfm::cli::removeOrphanTempsOf(outputsOf(args))) std::cerr << "lfmsynth: " << line << "\n";
   lfm::Result<lfm::SynthDatasetReport> report = lfm::writeSynthDataset(args.out_dir, args.options, &std::cerr);
   if (!report.isOk()) {
     std::cerr << "lfmsynth: " << report.status().toString() << "\n";
