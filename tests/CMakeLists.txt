@@ -125,5 +125,5 @@ lfm_add_test_suite(hostile_cli_tests
   LABELS cpu)
 target_compile_definitions(hostile_cli_tests PRIVATE
   LFMCONVERT_PATH="$<TARGET_FILE:lfmconvert>" LFMSYNTH_PATH="$<TARGET_FILE:lfmsynth>"
-  LFMINFO_PATH="$<TARGET_FILE:lfminfo>" LFMVIEW_PATH="$<TARGET_FILE:lfmview>")
-add_dependencies(hostile_cli_tests lfmconvert lfmsynth lfminfo lfmview)
+  LFMINFO_PATH="$<TARGET_FILE:lfminfo>" LFMVIEW_PATH="$<TARGET_FILE:lfmview>" LFMSAMPLE_PATH="$<TARGET_FILE:lfmsample>")
+add_dependencies(hostile_cli_tests lfmconvert lfmsynth lfminfo lfmview lfmsample)

@@ -222,6 +222,8 @@ std::vector<HostileCase> cases() {
       {"folders", "report_is_dev_null", "lfmconvert", withOut("out.lfm", "/dev/null"), {4}, "/dev/null", nullptr},
       {"folders", "out_in_missing_folder", "lfmconvert", withOut("missing/out.lfm"), {4}, "missing", nullptr},
       {"folders", "out_names_a_folder", "lfmconvert", withOut("cap"), {4}, "folder", nullptr},
+      {"folders", "sample_over_a_folder", "lfmsample", {"cap"}, {4}, "folder", nullptr, {}},
+      {"folders", "lfminfo_of_a_folder", "lfminfo", {"--validate", "cap"}, {4}, "", nullptr, {}},
       {"folders", "report_names_a_folder", "lfmconvert", withOut("out.lfm", "cap/train"), {4}, "folder", nullptr},
   };
   return c;
@@ -262,6 +264,7 @@ std::string tool(const std::string& name) {
   if (name == "lfmconvert") return LFMCONVERT_PATH;
   if (name == "lfminfo") return LFMINFO_PATH;
   if (name == "lfmsynth") return LFMSYNTH_PATH;
+  if (name == "lfmsample") return LFMSAMPLE_PATH;
   return LFMVIEW_PATH;
 }
 
