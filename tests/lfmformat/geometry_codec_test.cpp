@@ -129,12 +129,12 @@ TEST(GeometryCodec, HeaderQuantisationMustMatchTheStream) {
 
 namespace {
 
-// Found by the fuzzer (tests/fuzz/regressions/quantised_tiny_range.bin): a quantised stream with
+// Found by the fuzzer (tests/fuzz/regressions/lfm_reader/quantised_tiny_range.bin): a quantised stream with
 // positions near 1e-37, which Draco re-encodes 10^4 times off. The reader may accept the file;
 // the writer must notice that it cannot store those positions and refuse.
 TEST(GeometryCodec, WriterRefusesQuantisationDracoCannotHonour) {
   lfm::Result<std::vector<uint8_t>> input =
-      lfm::readFileBytes(std::string(LFM_TEST_DATA_DIR) + "/fuzz/regressions/quantised_tiny_range.bin");
+      lfm::readFileBytes(std::string(LFM_TEST_DATA_DIR) + "/fuzz/regressions/lfm_reader/quantised_tiny_range.bin");
   ASSERT_TRUE(input.isOk()) << input.status().toString();
   lfm::ReadOptions options;
   options.verify_checksums = (input.value()[0] & 1) == 0;  // the harness's mode byte
