@@ -215,8 +215,10 @@ std::vector<Vec3> smoothNormals(const TriangleMesh& m) {
   return sum;
 }
 
-void completeNormals(TriangleMesh* m, MeshLoadReport* report) {
+// Returns how many normals were computed (the file had none there, or a broken one).
+uint32_t completeNormals(TriangleMesh* m, MeshLoadReport* report) {
   const bool had_normals = !m->normals.empty();
+  uint32_t computed = 0;
   if (!had_normals) m->normals.assign(m->positions.size(), 0.0f);
   std::vector<Vec3> smooth;
   for (uint32_t v = 0; v < m->vertexCount(); ++v) {
@@ -225,6 +227,7 @@ void completeNormals(TriangleMesh* m, MeshLoadReport* report) {
       if (smooth.empty()) smooth = smoothNormals(*m);
       const double len = length(smooth[v]);
       for (int k = 0; k < 3; ++k) n[k] = float(smooth[v][k] / len);
+      ++computed;
       if (had_normals && report) ++report->normals_repaired;
       continue;
     }
@@ -234,15 +237,12 @@ void completeNormals(TriangleMesh* m, MeshLoadReport* report) {
       for (int k = 0; k < 3; ++k) n[k] = float(n[k] / len);
   }
   if (!had_normals && report) report->normals_computed = true;
+  return computed;
 }
 
-}  // namespace
-
-Status cleanupMesh(const std::string& source, TriangleMesh* mesh, MeshLoadReport* report,
-                   const MeshCleanupOptions& options) {
-  LFM_RETURN_IF_ERROR(validateSizes(source, *mesh));
-  LFM_RETURN_IF_ERROR(validateValues(source, *mesh));
-  const uint32_t input_triangles = mesh->triangleCount();
+// Welds, then drops degenerate triangles and the vertices no triangle uses; returns how many
+// triangles were dropped.
+uint32_t weldAndCompact(TriangleMesh* mesh, const MeshCleanupOptions& options, MeshLoadReport* report) {
   uint32_t welded = 0;
   const std::vector<uint32_t> target = pickWeldTargets(*mesh, options.weld_normal_angle, &welded);
   const double min_height = double(options.degenerate_height_fraction) * boundingDiagonal(mesh->positions);
@@ -253,10 +253,25 @@ Status cleanupMesh(const std::string& source, TriangleMesh* mesh, MeshLoadReport
     report->degenerate_triangles_dropped += degenerate;
     report->unreferenced_vertices_dropped += unreferenced;
   }
+  return degenerate;
+}
+
+}  // namespace
+
+Status cleanupMesh(const std::string& source, TriangleMesh* mesh, MeshLoadReport* report,
+                   const MeshCleanupOptions& options) {
+  LFM_RETURN_IF_ERROR(validateSizes(source, *mesh));
+  LFM_RETURN_IF_ERROR(validateValues(source, *mesh));
+  const uint32_t input_triangles = mesh->triangleCount();
+  const uint32_t degenerate = weldAndCompact(mesh, options, report);
   if (mesh->indices.empty())
     return invalidData(source + ": no triangles left after cleanup (" + std::to_string(input_triangles) +
                        " in the file, " + std::to_string(degenerate) + " degenerate)");
-  completeNormals(mesh, report);
+  const uint32_t computed = completeNormals(mesh, report);
+  // A vertex without a normal was never welded to one with a normal at its position; the computed
+  // normal may match it, so weld once more, or a second cleanup would (it must change nothing).
+  // That drops no triangle: corners that merge share a position, so their triangles were degenerate.
+  if (computed > 0 && computed < mesh->vertexCount()) weldAndCompact(mesh, options, report);
   return Status::ok();
 }
 

@@ -40,7 +40,8 @@ struct MeshCleanupOptions {
 // (an id must be below it when it is non-empty, else every id must be 0).
 // Steps: validate; weld; drop degenerate triangles; drop unreferenced vertices (surviving vertices
 // and triangles keep their relative order, so results are deterministic); compute area-and-angle
-// weighted smooth normals where missing; normalise normals.
+// weighted smooth normals where missing; normalise normals; weld again when a computed normal
+// lets a vertex merge with one whose normal the file gave.
 // A mesh without normals is taken as smooth: duplicates at one position are welded (texcoords
 // permitting) and get one shared normal. Running cleanup twice changes nothing the second time.
 // Errors: sizes that disagree, a non-finite position or texcoord, an index out of range, a bad

@@ -194,6 +194,25 @@ TEST(MeshCleanup, IsIdempotent) {
   EXPECT_EQ(report.vertices_welded + report.degenerate_triangles_dropped + report.unreferenced_vertices_dropped, 0u);
 }
 
+// Found by the fuzzer (tests/fuzz/regressions/mesh_loader/): a quad in z = 0 whose second
+// triangle has its own copies of the shared corners, without normals. Their computed normals
+// equal the given ones, so the first cleanup must weld them, not leave that to a second one.
+TEST(MeshCleanup, WeldsVerticesWhoseComputedNormalMatchesAGivenOne) {
+  TriangleMesh m;
+  m.positions = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 0, 0, 1, 1, 0, 0, 1, 0};
+  m.normals = {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+  m.indices = {0, 1, 2, 3, 4, 5};
+  MeshLoadReport report;
+  ASSERT_TRUE(cleanupMesh("m", &m, &report).isOk());
+  EXPECT_EQ(m.vertexCount(), 4u);
+  EXPECT_EQ(m.indices, (std::vector<uint32_t>{0, 1, 2, 0, 2, 3}));
+  EXPECT_EQ(report.vertices_welded, 2u);
+  EXPECT_EQ(report.normals_repaired, 3u);
+  TriangleMesh again = m;
+  ASSERT_TRUE(cleanupMesh("m", &again).isOk());
+  EXPECT_EQ(again, m);
+}
+
 TEST(MeshCleanup, AllDegenerateMeshIsAnErrorNamingTheFile) {
   TriangleMesh m;
   m.positions = {0, 0, 0, 1, 1, 1, 2, 2, 2};
