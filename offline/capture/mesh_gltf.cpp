@@ -11,9 +11,11 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <optional>
 #include <string_view>
 #include <tuple>
 
+#include "offline/capture/json_limits.h"
 #include "offline/capture/mesh_file.h"
 
 namespace lfm {
@@ -462,6 +464,16 @@ bool dropDracoIndexReferences(std::string_view json_text, std::string* rewritten
   return changed;
 }
 
+// The JSON chunk of a .glb container; nullopt when the header is too broken to tell (tinygltf
+// reports the broken container).
+std::optional<std::string_view> glbJsonChunk(std::string_view bytes) {
+  if (bytes.size() < 20) return std::nullopt;
+  uint32_t json_length = 0;
+  std::memcpy(&json_length, bytes.data() + 12, 4);
+  if (json_length > bytes.size() - 20) return std::nullopt;
+  return bytes.substr(20, json_length);
+}
+
 // Applies dropDracoIndexReferences to a .gltf text or to the JSON chunk of a .glb container.
 void prepareForTinygltf(std::string* bytes, bool binary) {
   std::string json_text;
@@ -469,12 +481,9 @@ void prepareForTinygltf(std::string* bytes, bool binary) {
     if (dropDracoIndexReferences(*bytes, &json_text)) *bytes = std::move(json_text);
     return;
   }
-  uint32_t json_length = 0;
-  if (bytes->size() < 20) return;  // tinygltf reports the broken container
-  std::memcpy(&json_length, bytes->data() + 12, 4);
-  if (json_length > bytes->size() - 20 ||
-      !dropDracoIndexReferences(std::string_view(*bytes).substr(20, json_length), &json_text))
-    return;
+  const std::optional<std::string_view> chunk = glbJsonChunk(*bytes);
+  if (!chunk || !dropDracoIndexReferences(*chunk, &json_text)) return;
+  const size_t json_length = chunk->size();
   json_text.resize((json_text.size() + 3) / 4 * 4, ' ');  // chunks stay 4-byte aligned
   std::string glb = bytes->substr(0, 12);
   const uint32_t new_length = uint32_t(json_text.size());
@@ -492,6 +501,11 @@ Status loadModel(const std::string& path, tinygltf::Model* model) {
   if (bytes.size() > UINT32_MAX) return {StatusCode::Unsupported, path + ": glTF files over 4 GiB are not supported"};
   // The container is told by its magic, not its extension, so a misnamed .gltf still loads.
   const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+  // tinygltf converts extras and extensions to its own values recursively, and the Draco rewrite
+  // prints the JSON again: text nested deeper than json_limits.h allows would overflow the stack.
+  const std::string_view json_text = binary ? glbJsonChunk(bytes).value_or("") : std::string_view(bytes);
+  if (jsonNestingDepth(json_text) > kMaxJsonDepth)
+    return invalidData(path + ": glTF: nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
   prepareForTinygltf(&bytes, binary);
   tinygltf::TinyGLTF loader;
   std::string error, warning;

@@ -363,6 +363,35 @@ TEST(MeshGltf, MalformedJsonIsAnError) {
   EXPECT_NE(mesh.status().message().find("broken.gltf: glTF:"), std::string::npos) << mesh.status().message();
 }
 
+// A .glb container holding only a JSON chunk (padded to 4 bytes, as the format asks).
+std::string glbWithJsonOnly(std::string text) {
+  text.resize((text.size() + 3) / 4 * 4, ' ');
+  std::string glb = "glTF";
+  auto u32 = [&glb](uint32_t v) { glb.append(reinterpret_cast<const char*>(&v), 4); };
+  u32(2);
+  u32(uint32_t(12 + 8 + text.size()));
+  u32(uint32_t(text.size()));
+  u32(0x4E4F534A);  // "JSON"
+  return glb + text;
+}
+
+// Found through the mesh_loader fuzz harness (tests/fuzz/regressions/mesh_loader/): tinygltf
+// converts extras recursively and the Draco rewrite prints the JSON again, so deep nesting
+// overflowed the stack. It is refused before parsing, in .gltf text and in a .glb's JSON chunk.
+TEST(MeshGltf, DeeplyNestedJsonIsAnErrorNotAStackOverflow) {
+  const std::string text = R"({"asset": {"version": "2.0"}, "extras": )" + std::string(100000, '[') +
+                           std::string(100000, ']') + R"(, "meshes": [{"primitives": [{"attributes": {"POSITION": 0},
+      "indices": 1, "extensions": {"KHR_draco_mesh_compression": {"bufferView": 0, "attributes": {"POSITION": 0}}}}]}]})";
+  const std::string folder = freshTempFolder();
+  for (const std::string& path :
+       {writeFile(folder + "deep.gltf", text), writeFile(folder + "deep.glb", glbWithJsonOnly(text))}) {
+    Result<TriangleMesh> mesh = readGltf(path);
+    ASSERT_FALSE(mesh.isOk()) << path;
+    EXPECT_NE(mesh.status().message().find(path + ": glTF: nested deeper than 64 levels"), std::string::npos)
+        << mesh.status().message();
+  }
+}
+
 TEST(MeshGltf, WriteGlbRejectsMeshWithoutTriangles) {
   TriangleMesh m;
   m.positions = {0, 0, 0};
