@@ -1,0 +1,33 @@
+#pragma once
+// For harnesses of readers that take paths: a folder of this process's own where each input is
+// written to a file, and the checks the capture harnesses share.
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "offline/capture/camera.h"
+
+namespace lfm::fuzz {
+
+// $TMPDIR (or /tmp)/lfm-fuzz-<pid>/<name>, made (empty) when first asked for; the process's folder
+// is removed at exit. Harnesses write inputs under fixed names, so a run leaves one folder behind
+// at most (after a crash), whatever number of inputs it tried.
+std::filesystem::path scratchFolder(const std::string& name);
+
+// Writes size bytes to path, in a folder that exists; aborts when it cannot, since every later
+// input would then test nothing.
+void writeScratchFile(const std::filesystem::path& path, const uint8_t* data, size_t size);
+
+// A width × height grey PNG at path, for camera files to refer to.
+void writeFixturePng(const std::filesystem::path& path, uint32_t width, uint32_t height);
+
+// Aborts unless a loaded frame keeps camera.h's convention: usable intrinsics, a proper rotation,
+// a finite position, and an image (and mask, if any) of the intrinsics' size.
+void requireValidFrame(const CaptureFrame& frame);
+
+// Aborts unless an error message names the file it is about (the readers' contract).
+void requireNamesFile(const std::string& message, const std::string& path);
+
+}  // namespace lfm::fuzz
