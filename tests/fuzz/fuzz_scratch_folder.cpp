@@ -1,20 +1,40 @@
 #include "fuzz_scratch_folder.h"
 
+#include <signal.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <string_view>
 
 #include "offline/capture/image.h"
 
 namespace lfm::fuzz {
 namespace {
 
+constexpr std::string_view kFolderPrefix = "lfm-fuzz-";
+
+// A crash skips the removal at exit: folders of processes that no longer exist go at the next start.
+void removeFoldersOfEndedProcesses(const std::filesystem::path& parent) {
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(parent, error)) {
+    const std::string name = entry.path().filename().string();
+    if (!name.starts_with(kFolderPrefix)) continue;
+    const char* digits = name.c_str() + kFolderPrefix.size();
+    char* end = nullptr;
+    const long pid = std::strtol(digits, &end, 10);
+    if (end == digits || *end != '\0' || pid <= 0) continue;
+    if (::kill(pid_t(pid), 0) != 0 && errno == ESRCH) std::filesystem::remove_all(entry.path(), error);
+  }
+}
+
 std::filesystem::path makeProcessFolder() {
   const char* tmp = std::getenv("TMPDIR");
-  const std::filesystem::path folder =
-      std::filesystem::path(tmp && *tmp ? tmp : "/tmp") / ("lfm-fuzz-" + std::to_string(::getpid()));
+  const std::filesystem::path parent = tmp && *tmp ? tmp : "/tmp";
+  removeFoldersOfEndedProcesses(parent);
+  const std::filesystem::path folder = parent / (std::string(kFolderPrefix) + std::to_string(::getpid()));
   std::filesystem::remove_all(folder);
   std::filesystem::create_directories(folder);
   return folder;

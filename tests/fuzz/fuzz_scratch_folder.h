@@ -12,8 +12,8 @@
 namespace lfm::fuzz {
 
 // $TMPDIR (or /tmp)/lfm-fuzz-<pid>/<name>, made (empty) when first asked for; the process's folder
-// is removed at exit. Harnesses write inputs under fixed names, so a run leaves one folder behind
-// at most (after a crash), whatever number of inputs it tried.
+// is removed at exit, or after a crash by the next process that makes one. Harnesses write inputs
+// under fixed names, so the folder holds one input at a time, whatever number a run tries.
 std::filesystem::path scratchFolder(const std::string& name);
 
 // Writes size bytes to path, in a folder that exists; aborts when it cannot, since every later
