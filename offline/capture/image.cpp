@@ -43,6 +43,10 @@ Status checkSize(const std::string& path, int64_t width, int64_t height, int dep
 // premultiplies PNG and TIFF colour by alpha on load, which would erase the colour of alpha-0
 // pixels and darken edges.
 Result<std::unique_ptr<OIIO::ImageInput>> openImage(const std::string& path) {
+  // The system would open the name up to the NUL while OpenImageIO picks its reader by the
+  // extension after it ("a.png\0.qt" reached FFmpeg, which leaks): such a name is no file's.
+  if (path.find('\0') != std::string::npos)
+    return invalidData(std::string(path.c_str()) + "...: image file name contains a NUL byte");
   std::error_code error;
   if (!std::filesystem::is_regular_file(path, error)) return ioError(path + ": image file not found");
   OIIO::ImageSpec config;

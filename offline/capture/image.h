@@ -46,7 +46,7 @@ struct ImageSize {
 };
 
 // Size of an image file from its header only (no pixels are read). Errors name the path: a
-// missing file, an unreadable header, a size of 0 or beyond the limits above.
+// missing file, a name with a NUL byte, an unreadable header, a size of 0 or beyond the limits above.
 Result<ImageSize> readImageSize(const std::string& path);
 
 // Reads PNG, JPEG, EXR, TIFF (anything OpenImageIO reads). Errors name the path.

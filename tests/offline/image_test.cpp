@@ -206,6 +206,19 @@ TEST(ImageErrors, MissingAndUnreadableFilesNameThePath) {
   EXPECT_FALSE(readImageSize((folder / "text.png").string()).isOk());
 }
 
+// Found by the colmap_text fuzz harness (tests/fuzz/regressions/colmap_text/): the system opened
+// "view.png" while OpenImageIO chose FFmpeg's reader for the ".qt" after the NUL, which leaked.
+TEST(ImageErrors, NameWithNulByteIsAnError) {
+  fs::path folder = freshTempFolder();
+  testing_files::writeGreyPng(folder / "a.png", 2, 2);
+  const std::string path = (folder / "a.png").string() + std::string("\0.qt", 4);
+  for (const Status& status : {readImageSize(path).status(), loadImage(path).status()}) {
+    EXPECT_EQ(status.code(), StatusCode::InvalidData);
+    EXPECT_NE(status.message().find("a.png...: image file name contains a NUL byte"), std::string::npos)
+        << status.message();
+  }
+}
+
 TEST(ImageErrors, WritersRejectInconsistentImages) {
   fs::path folder = freshTempFolder();
   Image bad = makeImage(2, 2, std::vector<float>(15, 0));
