@@ -110,7 +110,8 @@ add_dependencies(convert_tests lfmconvert lfmsynth)
 
 # The capture readers' fuzz harnesses over their stored inputs (tests/fuzz/fuzz_stored_inputs.h).
 # Each harness defines libFuzzer's LLVMFuzzerTestOneInput; here they are renamed apart so that
-# one executable holds all three (the fuzz executables in fuzz/ keep the name).
+# one executable holds all three. Source properties hold in this directory only, so the fuzz
+# executables built in fuzz/ keep libFuzzer's name.
 set_source_files_properties(fuzz/fuzz_nerf_transforms.cpp PROPERTIES COMPILE_DEFINITIONS
   LLVMFuzzerTestOneInput=fuzzNerfTransforms)
 set_source_files_properties(fuzz/fuzz_colmap_text.cpp PROPERTIES COMPILE_DEFINITIONS
