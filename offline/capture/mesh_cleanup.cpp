@@ -134,13 +134,17 @@ std::vector<uint32_t> pickWeldTargets(const TriangleMesh& m, float max_angle, ui
   return target;
 }
 
-double boundingDiagonal(std::span<const float> positions) {
+// Of the corners only: a stray vertex no triangle uses (at 1e30, say) must not make every real
+// triangle look thin.
+double cornerBoundingDiagonal(std::span<const float> positions, std::span<const uint32_t> indices) {
   Vec3 lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
-  for (size_t i = 0; i < positions.size(); ++i) {
-    lo[i % 3] = std::min(lo[i % 3], double(positions[i]));
-    hi[i % 3] = std::max(hi[i % 3], double(positions[i]));
+  for (uint32_t index : indices) {
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], double(positions[size_t(index) * 3 + k]));
+      hi[k] = std::max(hi[k], double(positions[size_t(index) * 3 + k]));
+    }
   }
-  return positions.empty() ? 0.0 : length(sub(hi, lo));
+  return indices.empty() ? 0.0 : length(sub(hi, lo));
 }
 
 bool isDegenerate(std::span<const float> positions, const uint32_t* t, double min_height) {
@@ -245,7 +249,7 @@ uint32_t completeNormals(TriangleMesh* m, MeshLoadReport* report) {
 uint32_t weldAndCompact(TriangleMesh* mesh, const MeshCleanupOptions& options, MeshLoadReport* report) {
   uint32_t welded = 0;
   const std::vector<uint32_t> target = pickWeldTargets(*mesh, options.weld_normal_angle, &welded);
-  const double min_height = double(options.degenerate_height_fraction) * boundingDiagonal(mesh->positions);
+  const double min_height = double(options.degenerate_height_fraction) * cornerBoundingDiagonal(mesh->positions, mesh->indices);
   const uint32_t degenerate = dropDegenerateTriangles(mesh, target, min_height);
   const uint32_t unreferenced = dropUnreferencedVertices(mesh, target);
   if (report) {

@@ -106,6 +106,18 @@ TEST(MeshCleanup, DropsZeroAreaSliversButKeepsThinTriangles) {
   EXPECT_EQ(m.positions[1], 2.0f);  // the survivor is the thin one
 }
 
+// Regression (found while fuzzing): the thinness scale came from every vertex, so one stray vertex
+// at 1e30 that no triangle uses made every real triangle "degenerate" and the mesh failed to load.
+TEST(MeshCleanup, AStrayUnusedVertexFarAwayDoesNotMakeRealTrianglesThin) {
+  TriangleMesh m = singleTriangle();
+  m.positions.insert(m.positions.end(), {1e30f, 1e30f, 1e30f});
+  MeshLoadReport report;
+  ASSERT_TRUE(cleanupMesh("m", &m, &report).isOk());
+  EXPECT_EQ(m.triangleCount(), 1u);
+  EXPECT_EQ(report.degenerate_triangles_dropped, 0u);
+  EXPECT_EQ(report.unreferenced_vertices_dropped, 1u);
+}
+
 TEST(MeshCleanup, DropsUnreferencedVerticesKeepingOrder) {
   TriangleMesh m;
   m.positions = {9, 9, 9, 0, 0, 0, 8, 8, 8, 1, 0, 0, 0, 1, 0, 7, 7, 7};
