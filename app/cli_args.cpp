@@ -68,8 +68,8 @@ Status takeScene(const std::vector<std::string>& given, const std::string& none_
 }
 
 Status prepareOutputs(const std::vector<cli::NamedPath>& outputs, const std::vector<cli::NamedPath>& inputs) {
-  LFM_RETURN_IF_ERROR(cli::checkOutputPaths(outputs, inputs));
-  for (const std::string& line : cli::removeOrphanTempsOf(outputs)) std::fprintf(stderr, "lfmview: %s\n", line.c_str());
+  LFM_ASSIGN_OR_RETURN(const std::vector<std::string> removed, cli::prepareOutputPaths(outputs, inputs));
+  for (const std::string& line : removed) std::fprintf(stderr, "lfmview: %s\n", line.c_str());
   return Status::ok();
 }
 

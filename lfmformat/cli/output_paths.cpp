@@ -58,8 +58,7 @@ Result<Identity> checkOneOutput(const NamedPath& output) {
   std::optional<Identity> identity;
   if (::stat(output.path.c_str(), &info) == 0) {
     if (S_ISDIR(info.st_mode)) return ioError(quoted(output) + " is a folder, not a file");
-    if (!S_ISREG(info.st_mode))
-      return ioError(quoted(output) + " is a device, pipe or socket, not a regular file");
+    if (!S_ISREG(info.st_mode)) return ioError(quoted(output) + " is a device, pipe or socket, not a regular file");
     identity = Identity{.device = info.st_dev, .inode = info.st_ino, .new_name = {}};
   }
   const std::string folder = folderOf(output.path);
@@ -100,10 +99,15 @@ std::vector<std::string> removeOrphanTempsOf(const std::vector<NamedPath>& outpu
   for (const NamedPath& output : outputs) {
     if (output.path.empty()) continue;
     for (const std::string& temp : removeOrphanTemps(output.path))
-      lines.push_back("removed '" + temp + "', left by an earlier run that was killed while writing " +
-                      quoted(output));
+      lines.push_back("removed '" + temp + "', left by an earlier run that was killed while writing " + quoted(output));
   }
   return lines;
+}
+
+Result<std::vector<std::string>> prepareOutputPaths(const std::vector<NamedPath>& outputs,
+                                                    const std::vector<NamedPath>& inputs) {
+  LFM_RETURN_IF_ERROR(checkOutputPaths(outputs, inputs));
+  return removeOrphanTempsOf(outputs);
 }
 
 const WriteFaultInjection* writeFaultFromEnvironment() {

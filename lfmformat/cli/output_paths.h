@@ -32,6 +32,11 @@ Status checkOutputPaths(const std::vector<NamedPath>& outputs, const std::vector
 // line per removal for the tool to print.
 std::vector<std::string> removeOrphanTempsOf(const std::vector<NamedPath>& outputs);
 
+// What a tool does with its outputs before any work: checkOutputPaths, then, when they are usable,
+// removeOrphanTempsOf. Returns the removal lines to print.
+Result<std::vector<std::string>> prepareOutputPaths(const std::vector<NamedPath>& outputs,
+                                                    const std::vector<NamedPath>& inputs);
+
 // The test hook behind the hostile-CLI suite's "kill -9 during the write": when the environment
 // variable LFM_TEST_KILL_AT_WRITE_STEP holds a step number (atomic_file.h numbers them), the write
 // kills its own process with SIGKILL at that step. nullptr when unset or not a number.

@@ -2,6 +2,7 @@
 
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "lfmformat/cli/args.h"
 #include "lfmformat/cli/exit_codes.h"
@@ -20,9 +21,10 @@ int main(int argc, char** argv) {
   app.add_option("OUT", out, "the .lfm to write")->type_name("")->required();
   if (std::optional<int> exit = lfm::cli::answer("lfmsample", lfm::cli::parse(app, lfm::cli::arguments(argc, argv))))
     return *exit;
-  lfm::Status status = lfm::cli::checkOutputPaths({{"OUT", out}}, {});
-  for (const std::string& line : lfm::cli::removeOrphanTempsOf({{"OUT", out}})) std::cerr << "lfmsample: " << line << "\n";
-  if (status.isOk()) status = lfm::writeLfmFile(out, lfm::makeSampleLfm());
+  const lfm::Result<std::vector<std::string>> removed = lfm::cli::prepareOutputPaths({{"OUT", out}}, {});
+  for (const std::string& line : removed.isOk() ? removed.value() : std::vector<std::string>{})
+    std::cerr << "lfmsample: " << line << "\n";
+  lfm::Status status = removed.isOk() ? lfm::writeLfmFile(out, lfm::makeSampleLfm()) : removed.status();
   if (!status.isOk()) {
     std::cerr << "lfmsample: " << status.message() << "\n";
     return lfm::exitCodeFor(status);
