@@ -101,6 +101,7 @@ lfm_add_test_suite(convert_tests
     offline/lfmconvert_cli_test.cpp
     offline/resample_test.cpp
     offline/run_conversion_test.cpp
+    offline/term_allocation_test.cpp
     offline/vertex_fit_test.cpp
     offline/visibility_test.cpp
   LIBS lfm_convert lfm_synth nlohmann_json::nlohmann_json

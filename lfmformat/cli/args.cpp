@@ -182,8 +182,8 @@ CLI::Validator wholeNumber(uint64_t min, uint64_t max, std::vector<std::string> 
       "");
 }
 
-std::optional<uint64_t> byteSize(const std::string& text) {
-  constexpr uint64_t kMin = uint64_t(1) << 20, kMax = uint64_t(1) << 60;
+std::optional<uint64_t> byteSize(const std::string& text, uint64_t min_bytes) {
+  constexpr uint64_t kMax = uint64_t(1) << 60;
   uint64_t number = 0;
   const char* end = text.data() + text.size();
   auto [ptr, error] = std::from_chars(text.data(), end, number);
@@ -199,15 +199,27 @@ std::optional<uint64_t> byteSize(const std::string& text) {
   }
   if (number > (kMax >> shift)) return std::nullopt;
   number <<= shift;
-  if (number < kMin) return std::nullopt;
+  if (number < min_bytes) return std::nullopt;
   return number;
 }
 
-CLI::Validator byteSizeCheck() {
+CLI::Validator byteSizeCheck(uint64_t min_bytes) {
+  const std::string least = min_bytes == kMebibyte ? "1M" : std::to_string(min_bytes);
   return CLI::Validator(
-      [](std::string& text) {
-        return byteSize(text) ? std::string()
-                              : "'" + text + "' is not a size from 1M to 1048576T (bytes, or with K, M, G, T)";
+      [min_bytes, least](std::string& text) {
+        return byteSize(text, min_bytes)
+                   ? std::string()
+                   : "'" + text + "' is not a size from " + least + " to 1048576T (bytes, or with K, M, G, T)";
+      },
+      "");
+}
+
+CLI::Validator realNumberOr(double min, double max, std::vector<std::string> words) {
+  return CLI::Validator(
+      [=](std::string& text) {
+        if (std::find(words.begin(), words.end(), text) != words.end()) return std::string();
+        const std::string error = realNumberError(text, min, max, false, false);
+        return error.empty() ? error : error + " (or " + words.front() + ")";
       },
       "");
 }

@@ -61,12 +61,16 @@ Result<std::vector<std::string>> parseNameList(const std::string& option, const 
 // `words` are accepted besides the numbers ("auto").
 CLI::Validator wholeNumber(uint64_t min, uint64_t max, std::vector<std::string> words = {});
 CLI::Validator realNumber(double min, double max, bool min_open = false, bool max_open = false);
+// A number from min to max (both included), or one of `words` ("off").
+CLI::Validator realNumberOr(double min, double max, std::vector<std::string> words);
 CLI::Validator oneOf(std::vector<std::string> allowed);
 CLI::Validator nameList(std::vector<std::string> allowed);
 
 // A size in bytes: a whole number with an optional binary suffix K, M, G or T (1024-based; "512M",
-// "24G"), at least 1 MiB and at most 2^60 bytes. nullopt when the text is not such a size.
-std::optional<uint64_t> byteSize(const std::string& text);
-CLI::Validator byteSizeCheck();
+// "24G"), at least min_bytes (1 MiB unless said) and at most 2^60 bytes. nullopt when the text
+// is not such a size.
+inline constexpr uint64_t kMebibyte = uint64_t(1) << 20;
+std::optional<uint64_t> byteSize(const std::string& text, uint64_t min_bytes = kMebibyte);
+CLI::Validator byteSizeCheck(uint64_t min_bytes = kMebibyte);
 
 }  // namespace lfm::cli

@@ -9,6 +9,8 @@ add_library(lfm_compress STATIC
   map_atlas.cpp
   map_error.cpp
   map_quantization.cpp
+  rate_distortion.cpp
+  rgba8_encode.cpp
   segment_maps.cpp
   segmentation.cpp
   vector_quantizer.cpp

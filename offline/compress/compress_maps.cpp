@@ -6,6 +6,7 @@
 
 #include "lfmformat/writer.h"
 #include "offline/capture/image_error.h"
+#include "offline/compress/compress_steps.h"
 #include "offline/compress/map_atlas.h"
 #include "offline/compress/map_error.h"
 #include "offline/compress/segment_maps.h"
@@ -58,15 +59,17 @@ Status compressAtlases(LfmFile* file, const CompressionOptions& options, Compres
   return Status::ok();
 }
 
+// The maps' own texels at 24-bit RGB, no gutters: how the dissertation sizes uncompressed maps.
+uint64_t rgb8MapBytes(const LightFieldMaps& read_back) {
+  return read_back.diffuse.size() + read_back.surface_texels.size() + read_back.view_texels.size();
+}
+
+}  // namespace
+
 uint64_t storedAtlasBytes(const LfmFile& file) {
   uint64_t bytes = 0;
   for (const Atlas& a : file.atlases) bytes += a.texels.size() + 24 * a.tile_scale_bias.size();
   return bytes;
-}
-
-// The maps' own texels at 24-bit RGB, no gutters: how the dissertation sizes uncompressed maps.
-uint64_t rgb8MapBytes(const LightFieldMaps& read_back) {
-  return read_back.diffuse.size() + read_back.surface_texels.size() + read_back.view_texels.size();
 }
 
 // Rendered error against the test views, all terms, pooled over their foreground pixels
@@ -84,8 +87,6 @@ Status measureTestViews(const LfmFile& file, const std::vector<CaptureView>& vie
   return Status::ok();
 }
 
-// A mesh within one segment's budget keeps its triangle and vertex order (its .lfm indexes the
-// converter's mesh directly); anything larger is segmented breadth first.
 Result<SegmentedMesh> segmentMeshUnlessItFits(const Geometry& geometry, const SegmentationOptions& options) {
   if (geometry.triangleCount() > options.max_triangles || geometry.vertexCount() > options.max_vertices)
     return segmentMesh(geometry, options);
@@ -100,8 +101,6 @@ Result<SegmentedMesh> segmentMeshUnlessItFits(const Geometry& geometry, const Se
   whole.segments = {segment};  // bounds are filled in by the packer
   return whole;
 }
-
-}  // namespace
 
 SegmentBudget segmentBudget(uint32_t max_atlas_size, int surface_resolution, int view_resolution) {
   const uint64_t surface_columns = max_atlas_size / largestTile(surface_resolution);
@@ -130,6 +129,8 @@ Result<LfmFile> compressLightFieldMaps(const Geometry& geometry, const std::vect
   const uint32_t triangles = geometry.triangleCount(), vertices = geometry.vertexCount();
   // What every configuration's error is measured against: the maps as factorised.
   const LightFieldMaps reference = segmentMaps(maps, segmented, triangles, vertices);
+  if (options.rate.energy_budget > 0)
+    return compressToBudget(segmented, segmented_frames, geometry, maps, reference, options, &rep);
 
   std::vector<CompressionConfig> configs = configurations(options);
   LightFieldMaps quantized;

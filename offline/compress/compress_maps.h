@@ -9,6 +9,7 @@
 //   VQ+BC1:    the codebooks in BC1 (the default)
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,42 @@ struct CompressionOptions {
   // Rendered error against these views (all terms, CPU reference renderer), when not null.
   const std::vector<CaptureView>* test_views = nullptr;
   unsigned threads = 0;
+  // progress(stage, done, total), from the calling thread; may be empty.
+  std::function<void(const std::string&, size_t, size_t)> progress;
+  // Rate–distortion mode (when energy_budget > 0; vq, bc1, vq_options' targets and compare are
+  // then the allocator's): the fewest bytes whose added error, weighted per vertex and summed
+  // over the vertex matrices' entries, is at most energy_budget, and whose serialised model
+  // (without META) is at most max_bytes (0 = no limit; when both cannot hold, the bytes win).
+  // Per map group it chooses the codebook size (a code vector must remove `price` × its bytes
+  // of error), VQ or unquantised, and BC1 or RGBA8 (BC1 when the error it adds costs less than
+  // price × the bytes it saves), and searches the price.
+  struct RateTarget {
+    double energy_budget = 0;
+    uint64_t max_bytes = 0;
+    const std::vector<double>* vertex_weight = nullptr;  // per vertex of the maps' geometry; required
+    double factor_energy = 0;  // the weighted factorisation error, for the PSNR figures
+    double entries = 0;        // Σ of the vertex matrices' entries, for the PSNR figures
+    double start_price = 0;    // the search's first price (0: from the budget)
+  } rate;
+};
+
+// One allocation the rate–distortion search built.
+struct RatePoint {
+  double price = 0;
+  uint64_t file_bytes = 0;      // serialised model without META
+  double added_energy = 0;      // weighted error the compression adds
+  double psnr_db = 0;           // of factorisation + compression, 10·log10(entries / energy)
+  bool meets_quality = false, within_bytes = false;
+};
+
+// The form the allocator chose for one map group.
+struct GroupForm {
+  std::string name;  // "diffuse", "surface k", "view k"
+  bool vq = true;
+  TexelFormat format = TexelFormat::Bc1Rgb;
+  uint32_t codewords = 0, maps = 0;
+  uint64_t atlas_bytes = 0;
+  std::string why;
 };
 
 struct CompressionConfig {
@@ -55,6 +92,10 @@ struct CompressionReport {
   MapVqReport vq;
   double entries = 0;                      // vertex-matrix entries the energies are over
   std::vector<CompressionConfig> configs;  // the written one first
+  // Rate–distortion mode: every allocation tried, in order, and the written one.
+  std::vector<RatePoint> rate_points;
+  int chosen_point = -1;
+  std::vector<GroupForm> forms;
 };
 
 // geometry/frames/maps: the converter's (welded mesh, one frame per vertex). Returns the model

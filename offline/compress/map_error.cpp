@@ -172,7 +172,7 @@ const float* diffuseMap(const LightFieldMaps& m, uint32_t triangle, size_t value
 }  // namespace
 
 MapDifference compareMaps(const Geometry& geometry, const LightFieldMaps& a, const LightFieldMaps& b,
-                          unsigned threads) {
+                          unsigned threads, const std::vector<double>* vertex_weight) {
   MapDifference d;
   const VertexCorners vc = vertexCorners(geometry);
   const uint32_t vertices = geometry.vertexCount(), triangles = geometry.triangleCount();
@@ -182,8 +182,10 @@ MapDifference compareMaps(const Geometry& geometry, const LightFieldMaps& a, con
   if (a.term_count > 0)
     parallelFor(vertices, threads,
                 [&](size_t v) { per_vertex[v] = vertexTermEnergy(geometry, a, b, vc, uint32_t(v)); });
+  auto weight = [&](uint32_t v) { return vertex_weight ? (*vertex_weight)[v] : 1.0; };
   for (uint32_t v = 0; v < vertices; ++v) {
     d.term_energy += per_vertex[v];
+    d.weighted_term_energy += per_vertex[v] * weight(v);
     d.entries += double(vc.offsets[v + 1] - vc.offsets[v]) * double(s_values) * n2 * 3;
   }
   for (uint32_t t = 0; t < triangles; ++t) {
@@ -195,6 +197,8 @@ MapDifference compareMaps(const Geometry& geometry, const LightFieldMaps& a, con
       sum += diff * diff;
     }
     d.diffuse_energy += sum * n2;
+    const uint32_t* corner = &geometry.indices[size_t(t) * 3];
+    d.weighted_diffuse_energy += sum * n2 * (weight(corner[0]) + weight(corner[1]) + weight(corner[2])) / 3.0;
   }
   return d;
 }

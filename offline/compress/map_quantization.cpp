@@ -42,15 +42,109 @@ struct Codebook {
   std::vector<int32_t> code_of_vector;
 };
 
+// Price mode: what one map's squared error (Σ over its components) costs in weighted error
+// energy over the vertex matrices, per vector of the group (a map referenced twice counts twice).
+using VectorWeights = std::vector<double>;
+
+double squaredNorm(const float* values, size_t n) {
+  double sum = 0;
+  for (size_t i = 0; i < n; ++i) sum += double(values[i]) * values[i];
+  return sum;
+}
+
+// The bytes one code vector's tile takes: the map plus the smallest gutter that BC1's 4×4 blocks
+// allow (map_atlas.h), at options.texel_bytes per texel.
+double codewordBytes(int resolution, const MapVqOptions& options) {
+  const double side = double((resolution + 2 + 3) / 4 * 4);
+  return side * side * options.texel_bytes;
+}
+
+// The identity "codebook": every map its own code vector (a group stored unquantised).
+Codebook identityCodebook(const GroupInput& input) {
+  Codebook book;
+  book.code_vectors = input.vectors;
+  book.code_of_vector.resize(input.map_of_vector.size());
+  for (size_t i = 0; i < book.code_of_vector.size(); ++i) book.code_of_vector[i] = int32_t(i);
+  return book;
+}
+
+double weightedError(const GroupInput& input, const Codebook& book, size_t dimension, const VectorWeights& weights) {
+  double energy = 0;
+  for (size_t i = 0; i < input.map_of_vector.size(); ++i) {
+    const float* x = &input.vectors[i * dimension];
+    const float* c = &book.code_vectors[size_t(book.code_of_vector[i]) * dimension];
+    double sum = 0;
+    for (size_t d = 0; d < dimension; ++d) sum += (double(x[d]) - c[d]) * (double(x[d]) - c[d]);
+    energy += sum * weights[i];
+  }
+  return energy;
+}
+
+// Price mode for one group: the codebook the price asks for, or the maps unquantised when the
+// cap stops it short and the error left costs more than the bytes saved.
+Result<Codebook> priceGroup(MapVqGroup& group, const GroupInput& input, size_t dimension, int resolution,
+                            const VectorWeights& weights, const MapVqOptions& options) {
+  double mean_weight = 0;
+  for (const double w : weights) mean_weight += w;
+  group.weight_sum = mean_weight;
+  mean_weight /= double(weights.size());
+  const double bytes = codewordBytes(resolution, options);
+  if (!(mean_weight > 0)) {  // contributes nothing: one code vector
+    group.choice = "1 code vector: the group adds no error wherever it is used";
+    VqOptions one;
+    one.max_codewords = 1;
+    one.seed = options.seed;
+    one.threads = options.threads;
+    LFM_ASSIGN_OR_RETURN(VqResult r, quantizeVectors(input.vectors.data(), group.maps, dimension, one));
+    return Codebook{std::move(r.codebook), std::move(r.assignment)};
+  }
+  VqOptions vq;
+  vq.seed = options.seed;
+  vq.threads = options.threads;
+  vq.max_codewords = std::min(options.max_codewords, group.maps);
+  vq.target_distortion = 0;  // grow until the price rule stops it
+  vq.min_split_gain = options.price * bytes / mean_weight;
+  LFM_ASSIGN_OR_RETURN(VqResult result, quantizeVectors(input.vectors.data(), group.maps, dimension, vq));
+  group.lloyd_iterations = result.lloyd_iterations;
+  group.lloyd_seconds = result.lloyd_seconds;
+  Codebook book{std::move(result.codebook), std::move(result.assignment)};
+  const double energy = weightedError(input, book, dimension, weights);
+  const uint32_t codewords = uint32_t(book.code_vectors.size() / dimension);
+  const bool capped = codewords >= options.max_codewords && codewords < group.maps;
+  const double saved = bytes * double(group.maps - codewords);
+  if (capped && energy > options.price * saved) {
+    group.quantized = false;
+    group.choice = "unquantised: the " + std::to_string(options.max_codewords) +
+                   "-vector cap left more error than the bytes it saves are worth";
+    return identityCodebook(input);
+  }
+  group.weighted_energy = energy;
+  group.choice = capped ? "VQ at the cap (" + std::to_string(options.max_codewords) + "): cheaper than unquantised"
+                        : "VQ: grown while a code vector earned its bytes";
+  return book;
+}
+
 // Quantises one group; `weight_square` converts the maps' squared error into the squared error
 // they contribute to radiance.
 Result<Codebook> quantizeGroup(const std::string& name, const GroupInput& input, size_t dimension, double weight_square,
-                               const MapVqOptions& options, MapVqReport* report) {
+                               int resolution, const VectorWeights& weights, const MapVqOptions& options,
+                               MapVqReport* report) {
   MapVqGroup group;
   group.name = name;
   group.maps = uint32_t(input.map_of_vector.size());
   Codebook book;
   if (group.maps == 0) {
+    report->groups.push_back(group);
+    return book;
+  }
+  if (options.price > 0) {
+    LFM_ASSIGN_OR_RETURN(book, priceGroup(group, input, dimension, resolution, weights, options));
+    group.codewords = uint32_t(book.code_vectors.size() / dimension);
+    double error = 0;
+    const VectorWeights unit(weights.size(), 1.0);
+    error = weightedError(input, book, dimension, unit);
+    group.rms = std::sqrt(error / double(input.vectors.size()));
+    group.weighted_rms = std::sqrt(error * weight_square / double(input.vectors.size()));
     report->groups.push_back(group);
     return book;
   }
@@ -86,19 +180,34 @@ void applyCodebook(const Codebook& book, const GroupInput& input, size_t dimensi
     if (ids[i] >= 0) ids[i] = first + book.code_of_vector[size_t(input.vector_of_map[size_t(ids[i])])];
 }
 
+// Per vector of a group: Σ over the references that use it of weight_of_ref(reference index).
+template <class WeightOfRef>
+VectorWeights referenceWeights(const GroupInput& input, const int32_t* ids, size_t id_count, WeightOfRef weight_of_ref) {
+  VectorWeights weights(input.map_of_vector.size(), 0.0);
+  for (size_t i = 0; i < id_count; ++i)
+    if (ids[i] >= 0) weights[size_t(input.vector_of_map[size_t(ids[i])])] += weight_of_ref(i);
+  return weights;
+}
+
 }  // namespace
 
 Result<LightFieldMaps> quantizeMaps(const LightFieldMaps& maps, uint32_t triangle_count, uint32_t vertex_count,
                                     const MapVqOptions& options, MapVqReport* report) {
-  if (!(options.target_rms > 0) && !(options.ratio >= 1))
+  if (!(options.price > 0) && !(options.target_rms > 0) && !(options.ratio >= 1))
     return invalidArgument("quantizeMaps: give a target RMS > 0 or a ratio ≥ 1");
   if (!std::isfinite(options.target_rms) || !std::isfinite(options.ratio) || options.max_codewords == 0)
     return invalidArgument("quantizeMaps: targets must be finite and max_codewords ≥ 1");
+  if (options.price > 0 && (!std::isfinite(options.price) || !options.indices ||
+                            options.indices->size() != size_t(triangle_count) * 3 ||
+                            (options.vertex_weight && options.vertex_weight->size() != vertex_count)))
+    return invalidArgument("quantizeMaps: price mode needs a finite price, the #T × 3 indices and one weight per vertex");
   const auto start = std::chrono::steady_clock::now();
   MapVqReport local;
   MapVqReport& rep = report ? *report : local;
   const size_t surface_dim = size_t(surfaceNodeCount(maps.surface_resolution)) * 3;
   const size_t view_dim = size_t(maps.view_resolution) * maps.view_resolution * 3;
+  const double n2 = double(maps.view_resolution) * maps.view_resolution;
+  auto weight = [&](uint32_t v) { return options.vertex_weight ? (*options.vertex_weight)[v] : 1.0; };
 
   LightFieldMaps out = maps;
   out.diffuse.clear();
@@ -110,7 +219,14 @@ Result<LightFieldMaps> quantizeMaps(const LightFieldMaps& maps, uint32_t triangl
   }
   {
     const GroupInput input = gatherGroup(maps.diffuse, surface_dim, out.diffuse_map.data(), triangle_count);
-    LFM_ASSIGN_OR_RETURN(Codebook book, quantizeGroup("diffuse", input, surface_dim, 1.0, options, &rep));
+    VectorWeights weights;
+    if (options.price > 0)
+      weights = referenceWeights(input, out.diffuse_map.data(), triangle_count, [&](size_t t) {
+        const uint32_t* corner = &(*options.indices)[t * 3];
+        return n2 * (weight(corner[0]) + weight(corner[1]) + weight(corner[2])) / 3.0;
+      });
+    LFM_ASSIGN_OR_RETURN(Codebook book, quantizeGroup("diffuse", input, surface_dim, 1.0, maps.surface_resolution,
+                                                      weights, options, &rep));
     applyCodebook(book, input, surface_dim, &out.diffuse, out.diffuse_map.data(), triangle_count);
   }
   const size_t surface_ids = size_t(triangle_count) * 3;
@@ -122,10 +238,30 @@ Result<LightFieldMaps> quantizeMaps(const LightFieldMaps& maps, uint32_t triangl
     // Each map's error reaches radiance multiplied by its partner maps.
     const double surface_power = meanSquare(surface_input.vectors), view_power = meanSquare(view_input.vectors);
     const std::string term = std::to_string(k + 1);
+    VectorWeights surface_weights, view_weights;
+    if (options.price > 0) {
+      // A corner's surface-map error reaches its vertex's matrix through that vertex's view map,
+      // and a view map's through the vertex's ring of surface maps (‖δu vᵀ‖² = ‖δu‖²‖v‖², per
+      // channel; a third of the three-channel norms).
+      std::vector<double> ring_power(vertex_count, 0.0);
+      for (size_t i = 0; i < surface_ids; ++i)
+        if (surface[i] >= 0)
+          ring_power[(*options.indices)[i]] += squaredNorm(&maps.surface_texels[size_t(surface[i]) * surface_dim], surface_dim);
+      auto view_norm = [&](uint32_t v) {
+        return view[v] < 0 ? 0.0 : squaredNorm(&maps.view_texels[size_t(view[v]) * view_dim], view_dim);
+      };
+      surface_weights = referenceWeights(surface_input, surface, surface_ids, [&](size_t i) {
+        const uint32_t v = (*options.indices)[i];
+        return weight(v) * view_norm(v) / 3.0;
+      });
+      view_weights = referenceWeights(view_input, view, vertex_count,
+                                      [&](size_t v) { return weight(uint32_t(v)) * ring_power[v] / 3.0; });
+    }
     LFM_ASSIGN_OR_RETURN(Codebook surface_book,
-                         quantizeGroup("surface " + term, surface_input, surface_dim, view_power, options, &rep));
-    LFM_ASSIGN_OR_RETURN(Codebook view_book,
-                         quantizeGroup("view " + term, view_input, view_dim, surface_power, options, &rep));
+                         quantizeGroup("surface " + term, surface_input, surface_dim, view_power, maps.surface_resolution,
+                                       surface_weights, options, &rep));
+    LFM_ASSIGN_OR_RETURN(Codebook view_book, quantizeGroup("view " + term, view_input, view_dim, surface_power,
+                                                           maps.view_resolution, view_weights, options, &rep));
     applyCodebook(surface_book, surface_input, surface_dim, &out.surface_texels, surface, surface_ids);
     applyCodebook(view_book, view_input, view_dim, &out.view_texels, view, vertex_count);
   }

@@ -23,7 +23,17 @@ struct MapVqOptions {
   double target_rms = 0.004;
   // Ratio-driven (when ≥ 1 and target_rms is 0): every group gets ⌈maps / ratio⌉ code vectors.
   double ratio = 0;
-  uint32_t max_codewords = 4096;  // per group, either mode
+  uint32_t max_codewords = 4096;  // per group, every mode
+  // Rate–distortion mode (when price > 0; target_rms and ratio are then ignored): a group's
+  // codebook grows only while each new code vector removes at least `price` × its bytes of
+  // weighted error energy (Σ over the vertex light-field matrices' entries of squared error,
+  // each vertex's weighted by vertex_weight). A group whose codebook reaches max_codewords
+  // while that rule still asks for more is stored unquantised (every map its own code vector)
+  // when the error the cap leaves costs more than price × the bytes that saves.
+  double price = 0;
+  const std::vector<double>* vertex_weight = nullptr;  // per vertex (price mode; null = all 1)
+  const std::vector<uint32_t>* indices = nullptr;      // the maps' triangles (#T × 3; price mode, required)
+  double texel_bytes = 0.5;                            // bytes a code vector's texels are stored with (BC1)
   uint64_t seed = 1;
   unsigned threads = 0;
 };
@@ -36,6 +46,12 @@ struct MapVqGroup {
   double weighted_rms = 0;  // the same, as contributed to radiance (what target_rms bounds)
   int lloyd_iterations = 0;
   double lloyd_seconds = 0;
+  // Price mode: false when the group is stored unquantised; why, in words; and the weighted
+  // error energy its quantisation leaves (as the price counts it).
+  bool quantized = true;
+  std::string choice;
+  double weighted_energy = 0;
+  double weight_sum = 0;  // Σ over the group's maps of what a unit of a map's squared error costs
 };
 
 struct MapVqReport {

@@ -8,6 +8,7 @@
 #include "offline/convert/resource_estimate.h"
 #include "offline/fit/map_assembly.h"
 #include "offline/fit/surface_resolution.h"
+#include "offline/fit/term_allocation.h"
 #include "offline/fit/unseen_vertices.h"
 #include "offline/fit/vertex_fit.h"
 #include "offline/fit/visibility.h"
@@ -32,6 +33,9 @@ Status validateOptions(const ConvertOptions& options, const std::vector<CaptureV
   }
   if (!(options.max_error >= 0) || !(options.min_term_gain >= 0) || !(options.min_term_gain < 1)) {
     return invalidArgument("max error must be ≥ 0 and min term gain in [0, 1)");
+  }
+  if (!(options.quality_db >= 0) || options.quality_db > 200) {
+    return invalidArgument("quality must be 0 (thresholds) or a PSNR up to 200 dB");
   }
   if (!(options.min_seen_fraction >= 0 && options.min_seen_fraction <= 1)) {
     return invalidArgument("min seen fraction must be in [0, 1]");
@@ -66,7 +70,7 @@ Result<int> resolveSurfaceResolution(const ConversionMesh& mesh, const std::vect
   const int automatic = autoSurfaceResolution(mesh, views, options.threads, &median);
   rep->median_projected_edge_px = median;
   if (s == 0) s = automatic;
-  const bool uses_bc1 = options.compression.bc1 || options.compression.compare;
+  const bool uses_bc1 = options.compression.bc1 || options.compression.compare || options.quality_db > 0;
   if (uses_bc1 && s % 2) {
     if (options.surface_resolution != 0)
       return invalidArgument("BC1 needs an even surface resolution (tiles of whole 4×4 blocks), got " +
@@ -93,6 +97,10 @@ VertexFitOptions vertexFitOptions(const ConvertOptions& options, int s) {
   fit.seed = options.seed;
   fit.baseline_svd = options.baseline_svd;
   fit.compare_methods = options.compare_methods;
+  if (options.quality_db > 0) {  // every vertex keeps what the noise guard allows; allocateByRate cuts
+    fit.max_error = 0;
+    fit.keep_alternatives = true;
+  }
   return fit;
 }
 
@@ -198,6 +206,36 @@ Status checkResources(const ConversionMesh& mesh, const std::vector<CaptureView>
   return checkMemory(estimate, rep->memory_limit_bytes, "at S = " + std::to_string(s) + ",");
 }
 
+// Rate–distortion mode: the term counts that spend kTermShareOfBudget of the quality's error
+// budget at the fewest table references, and the compression's target for the rest.
+void allocateByRate(const ConversionMesh& mesh, const ConvertOptions& options, std::vector<VertexFit>* fits,
+                    std::vector<double>* vertex_weight, CompressionOptions* compression, ConvertReport* rep) {
+  double entries = 0;
+  for (const VertexFit& fit : *fits)
+    if (fit.seen) entries += fit.entries;
+  const double budget = entries * std::pow(10.0, -options.quality_db / 10.0);
+  std::vector<uint32_t> ring(mesh.vertexCount());
+  for (uint32_t v = 0; v < mesh.vertexCount(); ++v) ring[v] = mesh.ring_offsets[v + 1] - mesh.ring_offsets[v];
+  const TermAllocation terms = allocateTerms(*fits, ring, kTermShareOfBudget * budget);
+  for (uint32_t v = 0; v < fits->size(); ++v) truncateFit(&(*fits)[v], terms.terms[v], options.view_resolution);
+  vertex_weight->resize(fits->size());
+  for (uint32_t v = 0; v < fits->size(); ++v) (*vertex_weight)[v] = (*fits)[v].srgb_weight;
+  rep->quality_db = options.quality_db;
+  rep->max_bytes = options.max_bytes;
+  rep->weighted_budget = budget;
+  rep->weighted_factor_energy = terms.energy;
+  // Compression gets what the terms left; when they could not meet their share (the quality is
+  // out of reach), a small fraction of their error rather than a lossless file.
+  compression->rate.energy_budget = terms.met ? budget - terms.energy : kCompressionShareOfUnmetError * terms.energy;
+  compression->rate.max_bytes = options.max_bytes;
+  compression->rate.vertex_weight = vertex_weight;
+  compression->rate.factor_energy = terms.energy;
+  compression->rate.entries = entries;
+  // A table reference costs about 1.5 bytes (a 12-bit index): the terms' price in bytes starts
+  // the compression's search where the equal-slope optimum would be.
+  compression->rate.start_price = terms.price / 1.5;
+}
+
 // Stage 6: unseen vertices filled, then every vertex's factors gathered into map pools.
 LightFieldMaps buildMaps(const ConversionMesh& mesh, std::vector<VertexFit> fits, const ConvertOptions& options, int s,
                          ConvertReport* rep) {
@@ -243,6 +281,9 @@ Result<LfmFile> convertCapture(const TriangleMesh& input_mesh, const std::vector
   rep.factor_cpu_seconds = cpu.factor_seconds;
   rep.baseline_svd_cpu_seconds = cpu.baseline_svd_seconds;
   rep.stages.push_back(clock.lap("resample and factorise"));
+  CompressionOptions compression = options.compression;
+  std::vector<double> vertex_weight;
+  if (options.quality_db > 0) allocateByRate(mesh, options, &fits, &vertex_weight, &compression, &rep);
   summariseVertices(mesh, fits, options, s, &rep);
   LFM_RETURN_IF_ERROR(checkSeenFraction(mesh, views, options, rep));
 
@@ -250,9 +291,9 @@ Result<LfmFile> convertCapture(const TriangleMesh& input_mesh, const std::vector
   const LightFieldMaps maps = buildMaps(mesh, std::move(fits), options, s, &rep);
   rep.stages.push_back(clock.lap("maps"));
 
-  CompressionOptions compression = options.compression;  // 7. Segmentation, VQ, BC1.
   compression.threads = options.threads;
-  compression.vq_options.seed = options.seed;
+  compression.vq_options.seed = options.seed;  // 7. Segmentation, VQ, BC1.
+  compression.progress = options.progress;
   LFM_ASSIGN_OR_RETURN(LfmFile file,
                        compressLightFieldMaps(mesh.geometry, mesh.frames, maps, compression, &rep.compression));
   rep.stages.push_back(clock.lap("compression"));

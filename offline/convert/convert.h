@@ -26,9 +26,31 @@ namespace lfm {
 inline constexpr double kDefaultMinSeenFraction = 0.05;
 inline constexpr double kWarnSeenFraction = 0.5;
 
+// The default --quality: PSNR in 8-bit sRGB units of the stored light field against the
+// resampled one (docs/lfmconvert.md "Quality", where its measurement is).
+inline constexpr double kDefaultQualityDb = 38.0;
+// The most terms a vertex may get under --quality unless --terms says otherwise: a cap, not a
+// count — the allocator gives each vertex only the terms the quality needs.
+inline constexpr int kQualityMaxTerms = 8;
+// When the terms cannot meet their share (the cap or the noise guard stops them), compression
+// may still add this fraction of their error (0.5 dB more in all).
+inline constexpr double kCompressionShareOfUnmetError = 0.122;
+// Of the quality's error budget, the share the per-vertex term counts may spend; compression
+// gets the rest.
+inline constexpr double kTermShareOfBudget = 0.5;
+
 // The fitting fields mirror VertexFitOptions (what convertCapture hands the per-vertex fit), and
 // take their defaults from it so that each default is written once.
 struct ConvertOptions {
+  // Rate–distortion mode (quality_db > 0): the stored light field's PSNR against the resampled
+  // one, in 8-bit sRGB units (squared linear errors weighted by the sRGB curve's slope at each
+  // vertex's radiance), at least quality_db at the fewest bytes — term counts, codebooks and
+  // texel formats all chosen by one allocation (max_error, the compression choice and the VQ
+  // targets are then unused; min_term_gain still caps the terms a vertex may get). max_bytes:
+  // the serialised model (without META) at most this; when both cannot hold, bytes win.
+  // quality_db 0: the fixed thresholds below, as before.
+  double quality_db = kDefaultQualityDb;
+  uint64_t max_bytes = 0;
   TermMethod method = VertexFitOptions{}.method;
   int max_terms = VertexFitOptions{}.max_terms;  // K: the most terms any vertex gets
   // A vertex gets the fewest terms (0 … K) whose RMS error over its light-field matrix (linear
@@ -97,6 +119,10 @@ struct ConvertReport {
   std::vector<uint32_t> term_histogram;  // vertices with 0 … K terms
   double factor_error_energy = 0;        // of the chosen term counts, over matrix_entries
   double matrix_entries = 0;
+  // Rate–distortion mode: the target, the sRGB-weighted error budget and what the terms left.
+  double quality_db = 0;
+  uint64_t max_bytes = 0;
+  double weighted_budget = 0, weighted_factor_energy = 0;
   CompressionReport compression;
   // CPU seconds summed over threads.
   double resample_cpu_seconds = 0, factor_cpu_seconds = 0, baseline_svd_cpu_seconds = 0;

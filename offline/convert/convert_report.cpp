@@ -119,6 +119,80 @@ std::string compressionTable(const ConvertReport& r) {
   return out;
 }
 
+const char* formatName(TexelFormat f) {
+  return f == TexelFormat::Bc1Rgb ? "BC1" : f == TexelFormat::Rgba8 ? "RGBA8" : "RGBA16F";
+}
+
+// Rate–distortion mode: the target, every allocation the search built, the chosen one, the
+// form of each map group.
+nlohmann::json rateJson(const ConvertReport& r) {
+  const CompressionReport& c = r.compression;
+  nlohmann::json points = nlohmann::json::array();
+  for (size_t i = 0; i < c.rate_points.size(); ++i) {
+    const RatePoint& p = c.rate_points[i];
+    points.push_back({{"price", p.price},
+                      {"file_bytes_without_meta", p.file_bytes},
+                      {"psnr_db", p.psnr_db},
+                      {"meets_quality", p.meets_quality},
+                      {"within_bytes", p.within_bytes},
+                      {"chosen", int(i) == c.chosen_point}});
+  }
+  nlohmann::json forms = nlohmann::json::array();
+  for (const GroupForm& f : c.forms)
+    forms.push_back({{"name", f.name},
+                     {"vq", f.vq},
+                     {"format", formatName(f.format)},
+                     {"maps", f.maps},
+                     {"codewords", f.codewords},
+                     {"atlas_bytes", f.atlas_bytes},
+                     {"why", f.why}});
+  const RatePoint chosen = c.chosen_point >= 0 ? c.rate_points[size_t(c.chosen_point)] : RatePoint{};
+  nlohmann::json j = {{"quality_db", r.quality_db},
+                      {"psnr_db", chosen.psnr_db},
+                      {"quality_met", chosen.psnr_db >= r.quality_db - 0.1},
+                      {"quality_missed_by_db", std::max(0.0, r.quality_db - chosen.psnr_db)},
+                      {"max_bytes", r.max_bytes},
+                      {"psnr_convention",
+                       "stored light field against the resampled one, 8-bit sRGB units: squared linear errors "
+                       "weighted by the sRGB curve's slope at each vertex's mean radiance, factorisation and "
+                       "compression errors added"},
+                      {"term_psnr_db", r.weighted_factor_energy > 0 && r.matrix_entries > 0
+                                           ? nlohmann::json(10 * std::log10(r.matrix_entries / r.weighted_factor_energy))
+                                           : nlohmann::json(nullptr)},
+                      {"curve", points},
+                      {"groups", forms}};
+  return j;
+}
+
+std::string rateTable(const ConvertReport& r) {
+  const CompressionReport& c = r.compression;
+  std::string out;
+  char line[400];
+  auto add = [&](const char* format, auto... values) {
+    std::snprintf(line, sizeof line, format, values...);
+    out += line;
+  };
+  const RatePoint chosen = c.chosen_point >= 0 ? c.rate_points[size_t(c.chosen_point)] : RatePoint{};
+  add("\nquality: target %.1f dB (8-bit sRGB, against the resampled light field), reached %.2f dB in %s", r.quality_db,
+      chosen.psnr_db, mib(chosen.file_bytes).c_str());
+  if (r.max_bytes) add(" (budget %s)", mib(r.max_bytes).c_str());
+  out += "\n";
+  if (chosen.psnr_db < r.quality_db - 0.1)
+    add("warning: the quality is missed by %.2f dB%s\n", r.quality_db - chosen.psnr_db,
+        chosen.within_bytes && r.max_bytes ? ": the byte budget wins" : "");
+  out += "rate-distortion: allocations considered (bytes without META, PSNR dB)\n";
+  for (size_t i = 0; i < c.rate_points.size(); ++i) {
+    const RatePoint& p = c.rate_points[i];
+    add("  %-11s  %6.2f%s%s\n", mib(p.file_bytes).c_str(), p.psnr_db, int(i) == c.chosen_point ? "  <- chosen" : "",
+        !p.within_bytes ? "  (over the budget)" : "");
+  }
+  out += "map groups: form, code vectors, atlas bytes, why\n";
+  for (const GroupForm& f : c.forms)
+    add("  %-10s %-3s %-5s %5u/%-6u %9llu  %s\n", f.name.c_str(), f.vq ? "VQ" : "-", formatName(f.format), f.codewords,
+        f.maps, (unsigned long long)f.atlas_bytes, f.why.c_str());
+  return out;
+}
+
 }  // namespace
 
 nlohmann::json convertReportJson(const ConvertReport& r, const ConvertTotals& totals, bool timings) {
@@ -180,6 +254,7 @@ nlohmann::json convertReportJson(const ConvertReport& r, const ConvertTotals& to
     j["errors"]["other_method_every_vertex_k_terms"] = other;
   }
   j["term_histogram"] = r.term_histogram;
+  if (r.quality_db > 0) j["rate_distortion"] = rateJson(r);
   if (!r.compression.configs.empty()) j["compression"] = compressionJson(r, timings);
   return j;
 }
@@ -234,6 +309,7 @@ std::string convertReportTable(const ConvertReport& r, const ConvertTotals& tota
   add(".lfm file           %s  = %.1f:1 of resampled, %.1f:1 of images\n", mib(totals.lfm_file_bytes).c_str(),
       ratio(r.resampled_bytes, totals.lfm_file_bytes), ratio(r.input_image_bytes, totals.lfm_file_bytes));
   if (!r.compression.configs.empty()) out += compressionTable(r);
+  if (r.quality_db > 0) out += rateTable(r);
   return out;
 }
 

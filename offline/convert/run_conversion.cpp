@@ -20,6 +20,8 @@ namespace {
 // The options as lfmconvert names them: the META chunk's "settings".
 nlohmann::json settingsJson(const ConvertOptions& o) {
   return {
+      {"quality_db", o.quality_db},
+      {"max_bytes", o.max_bytes},
       {"method", o.method == TermMethod::Pca ? "pca" : "nmf"},
       {"terms", o.max_terms},
       {"max_error", o.max_error},

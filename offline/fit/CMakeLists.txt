@@ -11,6 +11,7 @@ add_library(lfm_fit STATIC
   randomized_svd.cpp
   resample.cpp
   surface_resolution.cpp
+  term_allocation.cpp
   unseen_vertices.cpp
   vertex_fit.cpp
   view_interpolation.cpp

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <cmath>
 #include <mutex>
 
 #include "offline/capture/parallel_for.h"
@@ -118,6 +119,19 @@ void factorAndSelect(const VertexLightField& field, uint32_t vertex, const Verte
   // PCA is progressive: its one K-term set serves every k. NMF has one set per k ≥ 1.
   const ChannelSet& kept = options.method == TermMethod::Pca ? sets[0] : sets[std::max(0, chosen - 1)];
   storeFactors(kept, chosen, grid, result);
+  if (options.method == TermMethod::Nmf && options.keep_alternatives) {
+    for (int k = 1; k < chosen; ++k) {
+      VertexFit fewer;
+      fewer.rows = result->rows;
+      storeFactors(sets[size_t(k - 1)], k, grid, &fewer);
+      result->alternatives.push_back({std::move(fewer.base), std::move(fewer.u), std::move(fewer.v)});
+    }
+    // 0 terms: the base layer, the same for every k (the row minimum).
+    result->alternatives.insert(result->alternatives.begin(), {result->base, {}, {}});
+  }
+  double slope = 0;
+  for (const float x : result->base) slope += srgbSlopeSquared(x);
+  result->srgb_weight = result->base.empty() ? 1.0 : slope / double(result->base.size());
 }
 
 // The baseline's cost only: a randomised truncated SVD of each channel's dense, centred matrix.
@@ -169,6 +183,29 @@ VertexFit fitVertex(const ConversionMesh& mesh, const std::vector<CaptureView>& 
 }
 
 }  // namespace
+
+double srgbSlopeSquared(double x) {
+  x = std::clamp(x, 0.0, 1.0);
+  // The curve's linear segment ends at 0.0031308; above, 1.055 · x^(1/2.4) − 0.055.
+  const double slope = x <= 0.0031308 ? 12.92 : 1.055 / 2.4 * std::pow(x, 1.0 / 2.4 - 1.0);
+  return slope * slope;
+}
+
+void truncateFit(VertexFit* fit, int terms, int view_resolution) {
+  terms = std::clamp(terms, 0, fit->terms);
+  if (terms == fit->terms) return;
+  if (!fit->alternatives.empty()) {
+    VertexFit::Factors& alternative = fit->alternatives[size_t(terms)];
+    fit->base = std::move(alternative.base);
+    fit->u = std::move(alternative.u);
+    fit->v = std::move(alternative.v);
+    fit->alternatives.clear();
+  } else {
+    fit->u.resize(size_t(terms) * fit->rows * 3);
+    fit->v.resize(size_t(terms) * view_resolution * view_resolution * 3);
+  }
+  fit->terms = terms;
+}
 
 int chooseTermCount(const std::vector<double>& energy, double entries, double max_error, double min_term_gain) {
   const double target_energy = max_error * max_error * entries;

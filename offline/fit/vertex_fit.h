@@ -30,6 +30,9 @@ struct VertexFitOptions {
   uint64_t seed = 1;             // of the factorisations' start vectors, mixed with vertex and channel
   bool baseline_svd = false;     // also time a randomised truncated SVD of every dense matrix
   bool compare_methods = false;  // also factorise with the other method, for its energies only
+  // Keep NMF's factors for every smaller term count too (VertexFit::alternatives), for a term
+  // allocation that is made after every vertex is fitted (truncateFit).
+  bool keep_alternatives = false;
 };
 
 // One vertex's factors, colour channels interleaved (RGB). rows = ring triangles × S(S+1)/2.
@@ -46,6 +49,17 @@ struct VertexFit {
   bool seen = false;
   ViewSetKind view_set = ViewSetKind::Empty;
   size_t view_count = 0;  // usable views
+  // Mean over the base layer's entries of the squared slope of the sRGB curve at its radiance
+  // (srgbSlopeSquared): turns this vertex's linear error energy into 8-bit sRGB units, as a
+  // viewer sees it (1 for an unseen vertex, which has no error).
+  double srgb_weight = 1;
+  // NMF with keep_alternatives: the factors with 1 … terms − 1 terms (each its own
+  // factorisation), so that truncateFit can go back to fewer terms. Empty for PCA, which is
+  // progressive (fewer terms are a prefix).
+  struct Factors {
+    std::vector<float> base, u, v;
+  };
+  std::vector<Factors> alternatives;
 };
 
 // CPU seconds summed over threads.
@@ -56,6 +70,14 @@ struct VertexFitCpu {
 // The fewest terms k whose error energy (energy[k], k = 0 … K) is at most max_error² · entries,
 // adding term k + 1 only while it removes more than min_term_gain of energy[k].
 int chooseTermCount(const std::vector<double>& energy, double entries, double max_error, double min_term_gain);
+
+// d(sRGB encode)/d(linear)² at x, x clamped to [0, 1]: 12.92² in the linear segment. The weight
+// that converts a squared linear error near x into a squared error in sRGB units (first order).
+double srgbSlopeSquared(double x);
+
+// Cuts a fit to `terms` ≤ fit->terms terms: a prefix for PCA; for NMF the stored alternative
+// (which needs keep_alternatives). The energies are kept (they describe every term count).
+void truncateFit(VertexFit* fit, int terms, int view_resolution);
 
 // Fits every vertex of mesh, in parallel; results are the same at any thread count. progress(done,
 // total) is called every 64 vertices and at the end, from one thread at a time; it may be empty.

@@ -1,5 +1,6 @@
 #include "offline/tools/lfmconvert_args.h"
 
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -34,8 +35,56 @@ void addInputOptions(CLI::App& app, Arguments* args) {
       ->required();
 }
 
+// The options that choose by fixed thresholds instead of --quality.
+const char* const kThresholdOptions[] = {"--max-error", "--compression", "--vq-distortion", "--vq-ratio",
+                                         "--compare-compression"};
+
+void addQualityOptions(CLI::App& app, ConvertOptions* o) {
+  char quality_default[16];
+  std::snprintf(quality_default, sizeof quality_default, "%g", kDefaultQualityDb);
+  app.add_option_function<std::string>(
+         "--quality", [o](const std::string& v) { o->quality_db = v == "off" ? 0.0 : std::stod(v); },
+         std::string("target PSNR in dB, 8-bit sRGB units, of the stored light field\n"
+                     "against the resampled one (what the converter fits, so noise and\n"
+                     "resampling cannot make it unreachable); the fewest bytes that reach\n"
+                     "it: terms per vertex, codebooks and BC1/RGBA8 chosen together. 10-80,\n"
+                     "or off for the fixed thresholds (--max-error, --compression,\n"
+                     "--vq-distortion; giving one of those implies off) [") +
+             quality_default + "]")
+      ->option_text("DB")
+      ->check(cli::realNumberOr(10, 80, {"off"}));
+  app.add_option_function<std::string>(
+         "--max-bytes", [o](const std::string& v) { o->max_bytes = *cli::byteSize(v, 1024); },
+         "size budget of the .lfm without its META chunk, bytes or with K/M/G\n"
+         "(500K, 2M); with --quality, the smallest file that meets the quality\n"
+         "within it, else the budget wins and the report says by how much the\n"
+         "quality is missed [none]")
+      ->option_text("SIZE")
+      ->check(cli::byteSizeCheck(1024));
+}
+
+// --quality (on by default) and the fixed thresholds exclude each other: naming a threshold
+// option turns the default off; naming both is an error.
+Status resolveQualityMode(const CLI::App& app, ConvertOptions* o) {
+  std::string named;
+  for (const char* option : kThresholdOptions)
+    if (app.count(option) > 0) named = option;
+  if (named.empty()) {
+    if (o->quality_db > 0 && app.count("--terms") == 0) o->max_terms = kQualityMaxTerms;
+    return Status::ok();
+  }
+  if (app.count("--quality") > 0 && o->quality_db > 0)
+    return invalidArgument("--quality chooses what " + named + " sets by threshold: give one of them (or --quality off)");
+  if (app.count("--max-bytes") > 0)
+    return invalidArgument("--max-bytes needs --quality; " + named + " selects the fixed thresholds");
+  o->quality_db = 0;
+  return Status::ok();
+}
+
 void addFactorOptions(CLI::App& app, ConvertOptions* o) {
-  app.add_option("--terms", o->max_terms, "most terms a vertex may get, 0-64 [3]")
+  app.add_option("--terms", o->max_terms,
+                 "most terms a vertex may get, 0-64; --quality gives each vertex only\n"
+                 "what it needs [" + std::to_string(kQualityMaxTerms) + "; 3 with the fixed thresholds]")
       ->option_text("K")
       ->check(cli::wholeNumber(0, 64));
   app.add_option_function<std::string>(
@@ -164,11 +213,15 @@ Result<cli::Parsed> parseArguments(const std::vector<std::string>& argv, Argumen
   CLI::App app("", "lfmconvert");
   cli::configureApp(&app, cli::versionText("lfmconvert", "writes"), kDescription, kFooter);
   addInputOptions(app, args);
+  addQualityOptions(app, &args->options);
   addFactorOptions(app, &args->options);
   addCompressionOptions(app, &args->options.compression);
   addReportOptions(app, args);
   LFM_ASSIGN_OR_RETURN(cli::Parsed parsed, cli::parse(app, argv));
-  if (parsed.request == cli::Request::Run) LFM_RETURN_IF_ERROR(checkInputs(*args));
+  if (parsed.request == cli::Request::Run) {
+    LFM_RETURN_IF_ERROR(checkInputs(*args));
+    LFM_RETURN_IF_ERROR(resolveQualityMode(app, &args->options));
+  }
   return parsed;
 }
 
