@@ -12,6 +12,7 @@ add_library(lfm_compress STATIC
   segment_maps.cpp
   segmentation.cpp
   vector_quantizer.cpp
+  vq_projection.cpp
 )
 target_include_directories(lfm_compress PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(lfm_compress SYSTEM PRIVATE ${SQUISH_INCLUDE_DIR} ${STB_INCLUDE_DIR})

@@ -4,18 +4,24 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numeric>
 #include <string>
 
 #include "offline/capture/parallel_for.h"
 #include "offline/capture/splitmix64.h"
+#include "offline/compress/vq_projection.h"
 
 namespace lfm {
 namespace {
 
 constexpr size_t kBlockVectors = 256;   // vectors per distance GEMM; fixed, so results ignore the thread count
-constexpr int kTrainingIterations = 6;  // Lloyd iterations on the training set after each growth round
+// Lloyd iterations after each growth round that is not the last: on the training set, then over
+// all vectors. Two go most of the way (measured: tests/bench/vq_bench.cpp; six cost 2–3× the
+// time for ~1 % in distortion); the last round over all vectors runs Lloyd to convergence.
+constexpr int kTrainingIterations = 2;
+constexpr int kRoundIterations = 2;
 constexpr int kPowerIterations = 6;     // for a cell's principal direction; a split needs no more precision
 constexpr int kMaxGrowthRounds = 64;    // over all vectors, a bound only: a distortion-driven round meets its target
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -26,9 +32,41 @@ struct VectorSet {  // count × dim row-major floats, not owned
   const float* row(size_t i) const { return data + i * dim; }
 };
 
+constexpr double kUnit = 0x1p-24;      // float unit roundoff
+constexpr double kCentring = 0x1p-23;  // ‖fl(x − mean) − (x − mean)‖ ≤ 2⁻²⁴‖x − mean‖, doubled for room
+
+// The projected bound's terms in float, margins folded in: lb = offset_x + offset_k − 2 z_x·z_k + R²
+// (R from the residual bounds) under-estimates ‖z_x − z_k‖² + R² by more than the GEMM's
+// worst-case error γ_d(‖z_x‖² + ‖z_k‖²) plus the float arithmetic of lb itself; shift is the
+// vector's rounding terms (‖z − P̃y‖ bound plus the centring's).
+struct BoundSide {
+  Eigen::ArrayXf offset, residual_low, residual_high, shift;
+};
+
+BoundSide boundSide(const ProjectedSet& s, size_t rank) {
+  const double g = double(2 * rank + 32) * kUnit;
+  const size_t n = s.norm.size();
+  BoundSide b;
+  b.offset.resize(Eigen::Index(n)), b.residual_low.resize(Eigen::Index(n)), b.residual_high.resize(Eigen::Index(n));
+  b.shift.resize(Eigen::Index(n));
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Index e = Eigen::Index(i);
+    const double rh = s.residual_high[i];
+    // Rounded to float downwards in effect: the margins are many ulps wide.
+    b.offset[e] = s.finite[i] ? float((1 - g) * s.z_norm2[i] - 8 * kUnit * rh * rh) : -std::numeric_limits<float>::infinity();
+    b.residual_low[e] = float(s.residual_low[i] * (1 - 2 * kUnit));
+    b.residual_high[e] = float(rh * (1 + 2 * kUnit));
+    b.shift[e] = float((s.error[i] + kCentring * s.norm[i]) * (1 + 4 * kUnit));
+  }
+  return b;
+}
+
 struct Context {
   VectorSet vs;
   std::vector<float> mean;  // the distance GEMM works on vectors centred here, where float loses fewest digits
+  VqProjection projection;  // rank 0: search with the full-dimension distance GEMM
+  ProjectedSet projected;   // the vectors' projections, when it has a rank
+  BoundSide bound;          // and their bound terms
   unsigned threads = 0;
   int reseeded = 0;
 };
@@ -39,6 +77,11 @@ struct Quantization {
   std::vector<float> codebook;
   std::vector<int32_t> assignment;
   std::vector<double> error;
+  // Per vector, a lower bound on its distance (not squared) to every code vector but its own, as
+  // the last search left it (Hamerly's bound): a vector whose own code vector, after the code
+  // vectors moved by at most `drift`, is still closer than lower − drift cannot change cell, and
+  // skips the search. 0 = unknown; cleared whenever code vectors are added.
+  std::vector<double> lower;
 };
 
 struct Cells {  // members of every cell, each list ascending
@@ -47,14 +90,11 @@ struct Cells {  // members of every cell, each list ascending
   const size_t* begin(size_t k) const { return members.data() + offset[k]; }
 };
 
-// In double, with four partial sums in a fixed order: exact enough to judge what the GEMM cannot.
+// In double (Eigen's fixed-order vectorised sum): exact enough to judge what the GEMM cannot.
 double squaredDistance(const float* a, const float* b, size_t dim) {
-  double s[4] = {0, 0, 0, 0};
-  size_t i = 0;
-  for (; i + 4 <= dim; i += 4)
-    for (size_t j = 0; j < 4; ++j) s[j] += (double(a[i + j]) - b[i + j]) * (double(a[i + j]) - b[i + j]);
-  for (; i < dim; ++i) s[0] += (double(a[i]) - b[i]) * (double(a[i]) - b[i]);
-  return (s[0] + s[1]) + (s[2] + s[3]);
+  using Map = Eigen::Map<const Eigen::VectorXf>;
+  const Eigen::Index n = Eigen::Index(dim);
+  return (Map(a, n).cast<double>() - Map(b, n).cast<double>()).squaredNorm();
 }
 
 double totalError(const std::vector<double>& error) {  // serial: a fixed order keeps it deterministic
@@ -66,13 +106,11 @@ double totalError(const std::vector<double>& error) {  // serial: a fixed order 
 size_t codewordCount(const Quantization& q, size_t dim) { return q.codebook.size() / dim; }
 
 std::vector<float> meanVector(const VectorSet& vs, const size_t* members, size_t n) {
-  std::vector<double> sum(vs.dim, 0.0);
-  for (size_t m = 0; m < n; ++m) {
-    const float* x = vs.row(members ? members[m] : m);
-    for (size_t i = 0; i < vs.dim; ++i) sum[i] += x[i];
-  }
+  const Eigen::Index dim = Eigen::Index(vs.dim);
+  Eigen::VectorXd sum = Eigen::VectorXd::Zero(dim);
+  for (size_t m = 0; m < n; ++m) sum += Eigen::Map<const Eigen::VectorXf>(vs.row(members ? members[m] : m), dim).cast<double>();
   std::vector<float> mean(vs.dim);
-  for (size_t i = 0; i < vs.dim; ++i) mean[i] = float(sum[i] / double(n));
+  Eigen::Map<Eigen::VectorXf>(mean.data(), dim) = (sum / double(n)).cast<float>();
   return mean;
 }
 
@@ -137,9 +175,102 @@ void assignBlock(const Context& ctx, const Eigen::Map<const Eigen::MatrixXf>& co
   }
 }
 
+// The exact-distance search shared by both bounds: vector v moves only for a strictly smaller
+// exact distance, or an equal one at a lower index, so distortion cannot rise whatever the
+// GEMM's rounding, and the result is the lowest-index nearest code vector.
+struct Nearest {
+  int32_t index;
+  double error;
+  void consider(const Context& ctx, const Quantization& q, size_t v, size_t k) {
+    const double e = squaredDistance(ctx.vs.row(v), &q.codebook[k * ctx.vs.dim], ctx.vs.dim);
+    if (e < error || (e == error && int32_t(k) < index)) index = int32_t(k), error = e;
+  }
+};
+
+Nearest currentCell(const Context& ctx, const Quantization& q, size_t v) {
+  const int32_t a = q.assignment[v];
+  return {a, a >= 0 ? squaredDistance(ctx.vs.row(v), &q.codebook[size_t(a) * ctx.vs.dim], ctx.vs.dim) : kInf};
+}
+
+// One block of assignNearest with the projected lower bound (vq_projection.h). Code vector k
+// needs its exact distance only when lb_k ≤ (T + shift_k)², T = √best + the vector's shift:
+// otherwise ‖x − c_k‖ > √best for certain. The candidate with the smallest lb is tried first
+// (when the vector has no cell yet) so that `best` is tight early.
+void assignBlockProjected(const Context& ctx, const BoundSide& xs, const ProjectedSet& cs, const BoundSide& codes,
+                          float max_shift, const size_t* vectors, size_t n, Quantization& q) {
+  const size_t k_count = size_t(cs.z.cols()), d = ctx.projection.rank();
+  Eigen::MatrixXf zx(static_cast<Eigen::Index>(d), static_cast<Eigen::Index>(n));
+  for (size_t j = 0; j < n; ++j) zx.col(Eigen::Index(j)) = ctx.projected.z.col(Eigen::Index(vectors[j]));
+  const Eigen::MatrixXf dots = cs.z.transpose() * zx;  // K × n
+  Eigen::ArrayXf lb(static_cast<Eigen::Index>(k_count));
+  const float widen = float(1 + 8 * kUnit);
+  for (size_t j = 0; j < n; ++j) {
+    const size_t v = vectors[j];
+    const Eigen::Index e = Eigen::Index(v);
+    Nearest best = currentCell(ctx, q, v);
+    if (!ctx.projected.finite[v]) {  // float overflowed: no bound, every code vector is judged exactly
+      for (size_t k = 0; k < k_count; ++k) best.consider(ctx, q, v, k);
+      q.assignment[v] = best.index, q.error[v] = best.error, q.lower[v] = 0;
+      continue;
+    }
+    const Eigen::Map<const Eigen::ArrayXf> dot(dots.data() + j * k_count, Eigen::Index(k_count));
+    const Eigen::ArrayXf r = (xs.residual_low[e] - codes.residual_high).max(codes.residual_low - xs.residual_high[e]).max(0.0f);
+    lb = (xs.offset[e] + codes.offset) - 2.0f * dot + r * r;
+    if (best.index < 0) {
+      Eigen::Index arg = 0;
+      lb.minCoeff(&arg);
+      best.consider(ctx, q, v, size_t(arg));
+    }
+    const double own = double(xs.shift[e]);
+    float t = float((std::sqrt(best.error) * (1 + 1e-12) + own) * (1 + 2 * kUnit));
+    for (size_t k = 0; k < k_count; ++k) {
+      const float bound = t + codes.shift[Eigen::Index(k)];
+      if (lb[Eigen::Index(k)] > bound * bound * widen || int32_t(k) == best.index) continue;  // NaN is judged exactly
+      const int32_t before = best.index;
+      best.consider(ctx, q, v, k);
+      if (best.index != before) t = float((std::sqrt(best.error) * (1 + 1e-12) + own) * (1 + 2 * kUnit));
+    }
+    q.assignment[v] = best.index, q.error[v] = best.error;
+    // ‖x − c_k‖ ≥ √lb_k − own − shift_k for every k (the bound above, solved for the distance).
+    lb[Eigen::Index(best.index)] = std::numeric_limits<float>::infinity();
+    const double second = k_count > 1 ? double(lb.minCoeff()) : kInf;  // NaN-free: NaN compares false in min
+    const double lower = (std::sqrt(std::max(0.0, second) / double(widen)) - own - double(max_shift)) * (1 - 1e-6);
+    q.lower[v] = std::isfinite(lower) && lower > 0 ? lower : 0;
+  }
+}
+
 // Moves every vector to its nearest code vector (ties: lowest index); assignment −1 = none yet.
-void assignNearest(const Context& ctx, Quantization& q) {
+void assignNearest(const Context& ctx, Quantization& q, double drift = kInf) {
   const size_t dim = ctx.vs.dim, k_count = codewordCount(q, dim);
+  q.lower.resize(ctx.vs.count, 0.0);
+  if (ctx.projection.rank() > 0) {
+    // Hamerly's test first: a vector whose code vector is still nearer than the bound on all
+    // others keeps its cell (strictly nearer, so no tie to break) and only refreshes its error.
+    std::vector<uint8_t> search(ctx.vs.count, 1);
+    if (std::isfinite(drift))
+      forEachBlock(ctx, [&](size_t first, size_t last) {
+        for (size_t v = first; v < last; ++v) {
+          if (q.assignment[v] < 0 || !(q.lower[v] > 0)) continue;
+          const double e = squaredDistance(ctx.vs.row(v), &q.codebook[size_t(q.assignment[v]) * dim], dim);
+          const double lower = q.lower[v] - drift;
+          if (std::sqrt(e) * (1 + 1e-9) < lower) {
+            search[v] = 0, q.error[v] = e, q.lower[v] = lower;
+          }
+        }
+      });
+    std::vector<size_t> todo;
+    for (size_t v = 0; v < ctx.vs.count; ++v)
+      if (search[v]) todo.push_back(v);
+    const ProjectedSet cs = ctx.projection.project(q.codebook.data(), k_count, ctx.mean.data());
+    const BoundSide codes = boundSide(cs, ctx.projection.rank());
+    const float max_shift = codes.shift.size() ? codes.shift.maxCoeff() : 0.0f;
+    const size_t blocks = (todo.size() + kBlockVectors - 1) / kBlockVectors;
+    parallelFor(blocks, ctx.threads, [&](size_t b) {
+      const size_t first = b * kBlockVectors, n = std::min(todo.size(), first + kBlockVectors) - first;
+      assignBlockProjected(ctx, ctx.bound, cs, codes, max_shift, todo.data() + first, n, q);
+    });
+    return;
+  }
   std::vector<float> centred(q.codebook.size());
   for (size_t k = 0; k < k_count; ++k)
     for (size_t i = 0; i < dim; ++i) centred[k * dim + i] = q.codebook[k * dim + i] - ctx.mean[i];
@@ -179,6 +310,7 @@ int reseedEmptyCells(const Context& ctx, Quantization& q) {
   std::vector<size_t> sizes = cellSizes(q, k_count);
   if (firstEmptyCell(sizes) == k_count) return 0;
   refreshErrors(ctx, q);
+  q.lower.assign(q.assignment.size(), 0.0);  // vectors change cells here, past their bounds' reach
   int reseeded = 0;
   // Taking vectors over can empty another cell; distortion falls strictly each time, so this ends.
   for (size_t attempt = 0; attempt < 2 * k_count; ++attempt) {
@@ -200,9 +332,13 @@ int reseedEmptyCells(const Context& ctx, Quantization& q) {
 }
 
 double lloydIteration(Context& ctx, Quantization& q) {
+  const std::vector<float> before = q.codebook;
   updateCentroids(ctx, q);
   ctx.reseeded += reseedEmptyCells(ctx, q);
-  assignNearest(ctx, q);
+  double drift = 0;
+  for (size_t k = 0; k < before.size() / ctx.vs.dim; ++k)
+    drift = std::max(drift, squaredDistance(&before[k * ctx.vs.dim], &q.codebook[k * ctx.vs.dim], ctx.vs.dim));
+  assignNearest(ctx, q, std::sqrt(drift) * (1 + 1e-9));
   return totalError(q.error);
 }
 
@@ -261,9 +397,13 @@ CellSplit splitCell(const VectorSet& vs, const size_t* members, size_t n, double
 // One growth round. Splits cells in order of gain: every cell whose gain is at least half the
 // best (a cell holding two clusters before one that holds one), but no fewer than a quarter of
 // the codebook (so rounds, each followed by Lloyd iterations, stay few); never past
-// max_codewords, and in distortion-driven mode only until the summed error would meet
-// target_sum (< 0: none). Returns how many cells it split.
-size_t growCodebook(const Context& ctx, Quantization& q, size_t max_codewords, double target_sum) {
+// max_codewords, never a cell whose gain is below min_gain (summed squared error), and in
+// distortion-driven mode only until the summed error would meet target_sum (< 0: none).
+struct Growth {
+  size_t splits = 0;     // cells split
+  double best_gain = 0;  // the largest gain any cell offered (split or not)
+};
+Growth growCodebook(const Context& ctx, Quantization& q, size_t max_codewords, double target_sum, double min_gain) {
   const size_t dim = ctx.vs.dim, k_count = codewordCount(q, dim);
   const Cells cells = cellMembers(q.assignment, k_count);
   std::vector<CellSplit> splits(k_count);
@@ -275,12 +415,16 @@ size_t growCodebook(const Context& ctx, Quantization& q, size_t max_codewords, d
   std::vector<size_t> order(k_count);
   std::iota(order.begin(), order.end(), size_t(0));
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return splits[a].gain > splits[b].gain; });
+  q.lower.assign(q.assignment.size(), 0.0);  // the new code vectors are not under the bounds
   double total = totalError(q.error);
   const size_t min_splits = (k_count + 3) / 4;
-  size_t done = 0;
+  Growth growth;
+  growth.best_gain = k_count ? splits[order[0]].gain : 0;
+  size_t& done = growth.splits;
   for (const size_t k : order) {
     const CellSplit& s = splits[k];
-    if (!(s.gain > 0) || k_count + done >= max_codewords || (target_sum >= 0 && total <= target_sum)) break;
+    if (!(s.gain > 0) || s.gain < min_gain || k_count + done >= max_codewords || (target_sum >= 0 && total <= target_sum))
+      break;
     if (done >= min_splits && s.gain < 0.5 * splits[order[0]].gain) break;
     const int32_t high = int32_t(k_count + done);
     std::copy(s.low.begin(), s.low.end(), q.codebook.begin() + std::ptrdiff_t(k * dim));
@@ -293,30 +437,54 @@ size_t growCodebook(const Context& ctx, Quantization& q, size_t max_codewords, d
     total -= s.gain;
     ++done;
   }
-  return done;
+  return growth;
 }
 
-Context makeContext(VectorSet vs, unsigned threads) {
+Context makeContext(VectorSet vs, unsigned threads, uint64_t seed) {
   Context ctx;
   ctx.vs = vs;
   ctx.mean = meanVector(vs, nullptr, vs.count);
   ctx.threads = threads;
+  ctx.projection = principalProjection(vs.data, vs.count, vs.dim, ctx.mean.data(), seed);
+  if (ctx.projection.rank() > 0) {
+    ctx.projected = ctx.projection.project(vs.data, vs.count, ctx.mean.data());
+    ctx.bound = boundSide(ctx.projected, ctx.projection.rank());
+  }
   return ctx;
 }
 
+// Reports progress in steps (growth rounds and Lloyd iterations); `total` is an estimate that
+// grows when the work outlasts it, so done ≤ total always and they meet at the end.
+struct Progress {
+  const std::function<void(size_t, size_t)>* callback = nullptr;
+  size_t done = 0, total = 0;
+  void step() {
+    ++done;
+    if (done >= total) total = done + std::max<size_t>(8, total / 4);
+    if (callback && *callback) (*callback)(done, total);
+  }
+  void finish() {
+    total = done;
+    if (callback && *callback) (*callback)(done, total);
+  }
+};
+
 // Split (LBG) initialisation: from the centroid, growth rounds each followed by a few Lloyd
-// iterations on the training set.
-std::vector<float> initialCodebook(Context& training, const VqOptions& options) {
+// iterations on the training set. min_gain is min_split_gain scaled to the training set's share
+// of the vectors (its gains are a sample of the full data's).
+std::vector<float> initialCodebook(Context& training, const VqOptions& options, double min_gain, Progress& progress) {
   Quantization q;
   q.codebook = training.mean;
   q.assignment.assign(training.vs.count, 0);
   q.error.resize(training.vs.count);
   refreshErrors(training, q);
   const double target_sum = options.target_distortion * double(training.vs.count * training.vs.dim);
-  while (growCodebook(training, q, options.max_codewords, target_sum) > 0) {
+  while (growCodebook(training, q, options.max_codewords, target_sum, min_gain).splits > 0) {
+    progress.step();
     double sum = totalError(q.error);
     for (int it = 0; it < kTrainingIterations; ++it) {
       const double next = lloydIteration(training, q);
+      progress.step();
       const bool converged = sum - next <= options.relative_tolerance * sum;
       sum = next;
       if (converged) break;
@@ -325,39 +493,92 @@ std::vector<float> initialCodebook(Context& training, const VqOptions& options) 
   return std::move(q.codebook);
 }
 
-// Generalised Lloyd over all vectors. When it converges short of its goal and may grow, it
-// splits cells over all vectors and iterates again.
-void lloydOverAll(Context& ctx, Quantization& q, const VqOptions& options, bool may_grow, VqResult& result) {
-  const double scale = 1.0 / double(ctx.vs.count * ctx.vs.dim);
-  const double target_sum = options.target_distortion / scale;
-  q.assignment.assign(ctx.vs.count, -1);
-  q.error.assign(ctx.vs.count, kInf);
-  assignNearest(ctx, q);
-  double sum = totalError(q.error);
-  result.distortion_history.push_back(sum * scale);
-  const auto start = std::chrono::steady_clock::now();
-  for (int round = 0;; ++round) {
-    for (int it = 0; it < options.max_iterations && sum > 0; ++it) {
+// Generalised Lloyd over all vectors, in rounds. A round that may not be the last runs
+// kRoundIterations; when the goal is then still unmet (above the target, below max_codewords
+// without a target, or a split still earning min_split_gain) the codebook grows over all
+// vectors and the next round starts. The last round runs to convergence (max_iterations), and
+// the min_split_gain rule is checked once more on its converged codebook.
+struct Rounds {
+  Context& ctx;
+  Quantization& q;
+  const VqOptions& options;
+  VqResult& result;
+  Progress& progress;
+  double scale, sum;
+
+  bool targetAsksForMore() const { return options.target_distortion < 0 || sum > options.target_distortion / scale; }
+  size_t codewords() const { return codewordCount(q, ctx.vs.dim); }
+
+  // Up to `limit` Lloyd iterations; true when converged (or nothing left to lower).
+  bool iterate(int limit) {
+    for (int it = 0; it < limit; ++it) {
+      if (!(sum > 0)) return true;
       Quantization previous = q;
       const double next = lloydIteration(ctx, q);
+      progress.step();
       if (next > sum) {  // only rounding can do this, at convergence: keep the better state
         q = std::move(previous);
-        break;
+        return true;
       }
-      const std::vector<size_t> sizes = cellSizes(q, codewordCount(q, ctx.vs.dim));
+      const std::vector<size_t> sizes = cellSizes(q, codewords());
       const bool converged = sum - next <= options.relative_tolerance * sum && firstEmptyCell(sizes) == sizes.size();
       sum = next;
       result.distortion_history.push_back(sum * scale);
       ++result.lloyd_iterations;
-      if (converged) break;
+      if (converged) return true;
     }
-    const size_t k_count = codewordCount(q, ctx.vs.dim);
-    const bool short_of_goal = k_count < options.max_codewords && (options.target_distortion < 0 || sum > target_sum);
-    if (!may_grow || options.max_iterations == 0 || round >= kMaxGrowthRounds || !short_of_goal) break;
-    if (growCodebook(ctx, q, options.max_codewords, options.target_distortion < 0 ? -1 : target_sum) == 0) break;
+    return !(sum > 0);
   }
+
+  // Grows when the goal asks for more and max_codewords allows; notes `capped` when only the
+  // cap stops it. True when it grew.
+  bool grow(int round) {
+    if (round >= kMaxGrowthRounds || !targetAsksForMore()) return false;
+    const bool gain_rule = options.min_split_gain > 0;
+    if (codewords() >= options.max_codewords) {
+      // Target (if any) unmet, or: does some split still earn min_split_gain?
+      const bool has_target = options.target_distortion >= 0;
+      if (has_target || gain_rule)
+        result.capped = !gain_rule || growCodebook(ctx, q, codewords(), -1, 0).best_gain >= options.min_split_gain;
+      return false;
+    }
+    const double target_sum = options.target_distortion < 0 ? -1 : options.target_distortion / scale;
+    const Growth g = growCodebook(ctx, q, options.max_codewords, target_sum, options.min_split_gain);
+    progress.step();
+    return g.splits > 0;
+  }
+
+  void run(bool may_grow) {
+    q.assignment.assign(ctx.vs.count, -1);
+    q.error.assign(ctx.vs.count, kInf);
+    assignNearest(ctx, q);
+    sum = totalError(q.error);
+    result.distortion_history.push_back(sum * scale);
+    may_grow = may_grow && options.max_iterations > 0;
+    for (int round = 0;; ++round) {
+      bool converged = iterate(may_grow ? std::min(kRoundIterations, options.max_iterations) : options.max_iterations);
+      if (may_grow && codewords() < options.max_codewords && targetAsksForMore()) {
+        result.size_curve.emplace_back(uint32_t(codewords()), sum * scale);
+        if (grow(round)) continue;
+      }
+      // The last round: to convergence, then the gain rule once more on the converged codebook.
+      if (!converged) converged = iterate(options.max_iterations - std::min(kRoundIterations, options.max_iterations));
+      if (result.size_curve.empty() || result.size_curve.back().first != codewords() ||
+          result.size_curve.back().second != sum * scale)
+        result.size_curve.emplace_back(uint32_t(codewords()), sum * scale);
+      if (may_grow && grow(round)) continue;
+      break;
+    }
+    result.distortion = sum * scale;
+  }
+};
+
+void lloydOverAll(Context& ctx, Quantization& q, const VqOptions& options, bool may_grow, VqResult& result,
+                  Progress& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  Rounds rounds{ctx, q, options, result, progress, 1.0 / double(ctx.vs.count * ctx.vs.dim), 0};
+  rounds.run(may_grow);
   result.lloyd_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  result.distortion = sum * scale;
 }
 
 Status validate(const char* who, const float* data, size_t count, size_t dimension, const char* what) {
@@ -386,6 +607,8 @@ Status validateOptions(const char* who, const VqOptions& o) {
   if (o.max_iterations < 0) return fail("max_iterations", std::to_string(o.max_iterations), "≥ 0");
   if (!(o.relative_tolerance >= 0) || !std::isfinite(o.relative_tolerance))
     return fail("relative_tolerance", std::to_string(o.relative_tolerance), "a finite value ≥ 0");
+  if (!(o.min_split_gain >= 0) || !std::isfinite(o.min_split_gain))
+    return fail("min_split_gain", std::to_string(o.min_split_gain), "a finite value ≥ 0");
   return Status::ok();
 }
 
@@ -419,23 +642,34 @@ VqResult finish(Quantization& q, size_t dim, VqResult result, int reseeded) {
   return result;
 }
 
+// Steps a run is expected to take: growth rounds (a codebook grows by ¼ to 2× a round) each
+// with its Lloyd iterations, then the last round's iterations over all vectors.
+size_t progressEstimate(const VqOptions& options, size_t count) {
+  const double codewords = double(std::max<size_t>(2, std::min<size_t>(options.max_codewords, count)));
+  const size_t rounds = size_t(std::ceil(std::log(codewords) / std::log(1.5)));
+  return rounds * size_t(kTrainingIterations + 1) + size_t(options.max_iterations) + size_t(kRoundIterations) + 2;
+}
+
 }  // namespace
 
 Result<VqResult> quantizeVectors(const float* vectors, size_t count, size_t dimension, const VqOptions& options) {
   LFM_RETURN_IF_ERROR(validate("quantizeVectors", vectors, count, dimension, "vector"));
   LFM_RETURN_IF_ERROR(validateOptions("quantizeVectors", options));
-  Context ctx = makeContext({vectors, count, dimension}, options.threads);
+  Context ctx = makeContext({vectors, count, dimension}, options.threads, options.seed);
   Quantization q;
+  Progress progress{&options.progress, 0, progressEstimate(options, count)};
   if (options.training_vectors >= count) {
-    q.codebook = initialCodebook(ctx, options);
+    q.codebook = initialCodebook(ctx, options, options.min_split_gain, progress);
   } else {
     const std::vector<float> subset = trainingSubset(ctx.vs, options.training_vectors, options.seed);
-    Context training = makeContext({subset.data(), options.training_vectors, dimension}, options.threads);
-    q.codebook = initialCodebook(training, options);
+    Context training = makeContext({subset.data(), options.training_vectors, dimension}, options.threads, options.seed);
+    q.codebook = initialCodebook(training, options,
+                                 options.min_split_gain * double(options.training_vectors) / double(count), progress);
     ctx.reseeded = training.reseeded;
   }
   VqResult result;
-  lloydOverAll(ctx, q, options, true, result);
+  lloydOverAll(ctx, q, options, true, result, progress);
+  progress.finish();
   return finish(q, dimension, std::move(result), ctx.reseeded);
 }
 
@@ -446,11 +680,13 @@ Result<VqResult> refineCodebook(const float* vectors, size_t count, size_t dimen
   VqOptions fixed = options;
   fixed.max_codewords = codewords;  // only validated: refinement never grows
   LFM_RETURN_IF_ERROR(validateOptions("refineCodebook", fixed));
-  Context ctx = makeContext({vectors, count, dimension}, options.threads);
+  Context ctx = makeContext({vectors, count, dimension}, options.threads, options.seed);
   Quantization q;
   q.codebook.assign(codebook, codebook + size_t(codewords) * dimension);
   VqResult result;
-  lloydOverAll(ctx, q, options, false, result);
+  Progress progress{&options.progress, 0, size_t(options.max_iterations) + 1};
+  lloydOverAll(ctx, q, options, false, result, progress);
+  progress.finish();
   return finish(q, dimension, std::move(result), ctx.reseeded);
 }
 

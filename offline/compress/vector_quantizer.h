@@ -3,10 +3,15 @@
 // for every input vector, the index of the code vector that replaces it.
 //
 // Initialisation: the split (LBG) algorithm on a deterministic training subset; then the
-// generalised Lloyd algorithm over all vectors with squared Euclidean distance.
+// generalised Lloyd algorithm over all vectors with squared Euclidean distance, growing the
+// codebook over all vectors in rounds while the goal is unmet. The nearest-code-vector search
+// prunes with lower bounds from a few principal directions and Hamerly's bound
+// (vq_projection.h); every decision is by exact distance, so pruning changes no result.
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
+#include <utility>
 #include <vector>
 
 #include "lfmformat/status.h"
@@ -26,15 +31,28 @@ struct VqOptions {
   double target_distortion = -1;
   // Vectors the split initialisation runs on (a seeded random subset; all when fewer). ≥ 1.
   size_t training_vectors = 16384;
-  // Generalised Lloyd iterations over all vectors (≥ 0) per growth round. When they end
-  // (converged or run out) short of the goal — above the target, or below max_codewords because
-  // the training subset lacked distinct vectors — the codebook grows over all vectors and Lloyd
-  // runs again. 0: the initial assignment only, no growth over all vectors.
+  // Growth also stops when no split would lower the summed squared error (Σ over all vectors and
+  // components, unweighted) by at least this: every code vector added earns at least that much.
+  // A split's gain is judged as the split makes it (the cell cut through its mean across its
+  // principal direction, each half at its mean), before Lloyd improves it further. Applied on
+  // all vectors in every round over all vectors, the last one after it converged; during the
+  // training-subset initialisation scaled by the subset's share of the vectors. Whichever of
+  // target_distortion, max_codewords and this stops growth first wins. 0: no such rule; ≥ 0.
+  double min_split_gain = 0;
+  // Generalised Lloyd iterations over all vectors (≥ 0) in the last round. When the codebook
+  // is short of the goal — above the target, short of min_split_gain's stopping point, or below
+  // max_codewords because the training subset lacked distinct vectors — it grows over all
+  // vectors in rounds of a couple of Lloyd iterations each, and the last round runs up to this
+  // many. 0: the initial assignment only, no growth over all vectors.
   int max_iterations = 30;
   // Stop when an iteration lowers distortion by at most this fraction (≥ 0).
   double relative_tolerance = 1e-4;
   uint64_t seed = 1;
   unsigned threads = 0;  // 0 = all cores; the result does not depend on it
+  // Called on the calling thread after each growth round and Lloyd iteration with done ≤ total,
+  // done rising by 1 each call; total is an estimate that may rise, and equals done at the last
+  // call. Does not affect the result. Empty: none.
+  std::function<void(size_t done, size_t total)> progress;
 };
 
 struct VqResult {
@@ -48,6 +66,14 @@ struct VqResult {
   int lloyd_iterations = 0;
   double lloyd_seconds = 0;  // wall time of the Lloyd iterations (and growth) over all vectors
   int reseeded_cells = 0;    // empty cells given a new code vector, training included (diagnostic)
+  // True when max_codewords stopped growth while the goal still asked for more: the target is
+  // unmet (and, with min_split_gain, a split would still earn it), or without a target a split
+  // would still earn min_split_gain. False in plain fixed-size mode (no target, no gain rule).
+  bool capped = false;
+  // (codewords, distortion over all vectors) at the end of each round over all vectors, in
+  // order: before each growth over all vectors and after the last round (whose distortion is
+  // `distortion`). Not at every size: rounds add many code vectors at once.
+  std::vector<std::pair<uint32_t, double>> size_curve;
 
   uint32_t codewords() const { return dimension ? uint32_t(codebook.size() / dimension) : 0; }
 };
