@@ -22,9 +22,10 @@ constexpr size_t kBlockVectors = 256;   // vectors per distance GEMM; fixed, so 
 // time for ~1 % in distortion); the last round over all vectors runs Lloyd to convergence.
 constexpr int kTrainingIterations = 2;
 constexpr int kRoundIterations = 2;
-constexpr int kPowerIterations = 6;     // for a cell's principal direction; a split needs no more precision
+constexpr int kPowerIterations = 3;     // for a cell's principal direction; a split needs no more precision
 constexpr int kMaxGrowthRounds = 64;    // over all vectors, a bound only: a distortion-driven round meets its target
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kMinCapturedEnergy = 0.5;  // of the centred data's, by the principal directions
 
 struct VectorSet {  // count × dim row-major floats, not owned
   const float* data = nullptr;
@@ -403,30 +404,75 @@ struct Growth {
   size_t splits = 0;     // cells split
   double best_gain = 0;  // the largest gain any cell offered (split or not)
 };
+// The cells growCodebook splits, in order, from the splits evaluated so far (cells by_error[0 …
+// evaluated), the rest having gain ≤ bound). Empty optional: undecidable without evaluating
+// more, because a cell not yet evaluated could rank before the one the decision hinges on.
+struct Selection {
+  bool decided = false;
+  std::vector<size_t> cells;
+  double best_gain = 0;
+};
+Selection selectSplits(const std::vector<CellSplit>& splits, const std::vector<size_t>& by_error, size_t evaluated,
+                       double bound, size_t k_count, size_t max_codewords, double total, double target_sum,
+                       double min_gain) {
+  Selection sel;
+  const bool all = evaluated == by_error.size();
+  std::vector<size_t> order(by_error.begin(), by_error.begin() + std::ptrdiff_t(evaluated));
+  // Gain descending, ties by index: the order a stable sort of all cells by gain gives.
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return splits[a].gain > splits[b].gain || (splits[a].gain == splits[b].gain && a < b);
+  });
+  if (order.empty() || (!all && !(splits[order[0]].gain > bound))) return sel;
+  sel.best_gain = splits[order[0]].gain;
+  const size_t min_splits = (k_count + 3) / 4;
+  for (const size_t k : order) {
+    const CellSplit& s = splits[k];
+    if (k_count + sel.cells.size() >= max_codewords || (target_sum >= 0 && total <= target_sum)) break;
+    if (!all && !(s.gain > bound)) return sel;  // an unevaluated cell may come first
+    if (!(s.gain > 0) || s.gain < min_gain) break;
+    if (sel.cells.size() >= min_splits && s.gain < 0.5 * sel.best_gain) break;
+    sel.cells.push_back(k);
+    total -= s.gain;
+  }
+  if (!all && sel.cells.size() == order.size()) return sel;  // ran out of evaluated cells
+  sel.decided = true;
+  return sel;
+}
+
 Growth growCodebook(const Context& ctx, Quantization& q, size_t max_codewords, double target_sum, double min_gain) {
   const size_t dim = ctx.vs.dim, k_count = codewordCount(q, dim);
   const Cells cells = cellMembers(q.assignment, k_count);
-  std::vector<CellSplit> splits(k_count);
+  std::vector<double> cell_error(k_count, 0.0);
   parallelFor(k_count, ctx.threads, [&](size_t k) {
-    double cell_error = 0;
-    for (size_t m = 0; m < cells.size(k); ++m) cell_error += q.error[cells.begin(k)[m]];
-    if (cell_error > 0) splits[k] = splitCell(ctx.vs, cells.begin(k), cells.size(k), cell_error);
+    for (size_t m = 0; m < cells.size(k); ++m) cell_error[k] += q.error[cells.begin(k)[m]];
   });
-  std::vector<size_t> order(k_count);
-  std::iota(order.begin(), order.end(), size_t(0));
-  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return splits[a].gain > splits[b].gain; });
+  // A split's gain is at most its cell's error, so splits are evaluated lazily, in batches of
+  // the cells with the largest errors, until the selection cannot change; the outcome is that
+  // of evaluating every cell.
+  std::vector<size_t> by_error(k_count);
+  std::iota(by_error.begin(), by_error.end(), size_t(0));
+  std::stable_sort(by_error.begin(), by_error.end(), [&](size_t a, size_t b) { return cell_error[a] > cell_error[b]; });
+  std::vector<CellSplit> splits(k_count);
+  const double total = totalError(q.error);
+  Selection sel;
+  for (size_t evaluated = 0; !sel.decided;) {
+    const size_t next = std::min(k_count, std::max(2 * evaluated, (k_count + 3) / 2 + 16));
+    parallelFor(next - evaluated, ctx.threads, [&](size_t i) {
+      const size_t k = by_error[evaluated + i];
+      if (cell_error[k] > 0) splits[k] = splitCell(ctx.vs, cells.begin(k), cells.size(k), cell_error[k]);
+    });
+    evaluated = next;
+    const double bound = evaluated < k_count ? cell_error[by_error[evaluated]] : -kInf;
+    sel = selectSplits(splits, by_error, evaluated, bound, k_count, max_codewords, total, target_sum, min_gain);
+  }
   q.lower.assign(q.assignment.size(), 0.0);  // the new code vectors are not under the bounds
-  double total = totalError(q.error);
-  const size_t min_splits = (k_count + 3) / 4;
   Growth growth;
-  growth.best_gain = k_count ? splits[order[0]].gain : 0;
-  size_t& done = growth.splits;
-  for (const size_t k : order) {
+  growth.best_gain = sel.best_gain;
+  growth.splits = sel.cells.size();
+  for (size_t i = 0; i < sel.cells.size(); ++i) {
+    const size_t k = sel.cells[i];
     const CellSplit& s = splits[k];
-    if (!(s.gain > 0) || s.gain < min_gain || k_count + done >= max_codewords || (target_sum >= 0 && total <= target_sum))
-      break;
-    if (done >= min_splits && s.gain < 0.5 * splits[order[0]].gain) break;
-    const int32_t high = int32_t(k_count + done);
+    const int32_t high = int32_t(k_count + i);
     std::copy(s.low.begin(), s.low.end(), q.codebook.begin() + std::ptrdiff_t(k * dim));
     q.codebook.insert(q.codebook.end(), s.high.begin(), s.high.end());
     for (size_t m = 0; m < cells.size(k); ++m) {
@@ -434,8 +480,6 @@ Growth growCodebook(const Context& ctx, Quantization& q, size_t max_codewords, d
       if (s.in_high[m]) q.assignment[v] = high;
       q.error[v] = s.error[m];
     }
-    total -= s.gain;
-    ++done;
   }
   return growth;
 }
@@ -448,7 +492,16 @@ Context makeContext(VectorSet vs, unsigned threads, uint64_t seed) {
   ctx.projection = principalProjection(vs.data, vs.count, vs.dim, ctx.mean.data(), seed);
   if (ctx.projection.rank() > 0) {
     ctx.projected = ctx.projection.project(vs.data, vs.count, ctx.mean.data());
-    ctx.bound = boundSide(ctx.projected, ctx.projection.rank());
+    // The bound prunes only where the directions hold most of the energy (smooth maps: > 90 %);
+    // on data without such structure (noise-like) the full-dimension GEMM prunes better.
+    double captured = 0, energy = 0;
+    for (size_t v = 0; v < vs.count; ++v) captured += ctx.projected.z_norm2[v], energy += ctx.projected.norm[v] * ctx.projected.norm[v];
+    if (!(captured >= kMinCapturedEnergy * energy)) {
+      ctx.projection = VqProjection{};
+      ctx.projected = ProjectedSet{};
+    } else {
+      ctx.bound = boundSide(ctx.projected, ctx.projection.rank());
+    }
   }
   return ctx;
 }

@@ -112,6 +112,9 @@ Sample runOnce(const std::vector<float>& data, size_t dim, uint32_t codewords, d
   options.max_codewords = codewords;
   options.target_distortion = target;
   options.threads = threads;
+  // Overrides for trying defaults: VQ_TRAINING (training_vectors), VQ_TOL (relative_tolerance).
+  if (const char* t = std::getenv("VQ_TRAINING")) options.training_vectors = size_t(std::atol(t));
+  if (const char* t = std::getenv("VQ_TOL")) options.relative_tolerance = std::atof(t);
   const auto start = std::chrono::steady_clock::now();
   const lfm::Result<lfm::VqResult> r = lfm::quantizeVectors(data.data(), data.size() / dim, dim, options);
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

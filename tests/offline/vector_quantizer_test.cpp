@@ -506,8 +506,261 @@ TEST(VectorQuantizer, RejectsBadInput) {
   o = {};
   o.training_vectors = 0;
   expectError(quantizeVectors(good.data(), 4, 2, o), "training_vectors");
+  o = {};
+  o.min_split_gain = -1;
+  expectError(quantizeVectors(good.data(), 4, 2, o), "min_split_gain");
+  o.min_split_gain = std::numeric_limits<double>::infinity();
+  expectError(quantizeVectors(good.data(), 4, 2, o), "min_split_gain");
   expectError(refineCodebook(good.data(), 4, 2, good.data(), 0, {}), "code vector count is 0");
   expectError(refineCodebook(good.data(), 4, 2, bad.data(), 4, {}), "code vector 3 component 1");
+}
+
+// Smooth fields (low-frequency cosines over 64 nodes × 3 channels = 192 components, the shape
+// of light-field maps) of 12 "materials" with per-vector variation, log-normal magnitudes and
+// white noise: dimension ≥ 64, so the search runs on the principal-direction bound.
+std::vector<float> smoothMaps(size_t count, uint64_t seed, size_t nodes = 64) {
+  Rng rng{seed};
+  const size_t basis = 10, dim = nodes * 3;
+  std::vector<double> proto(12 * basis * 3);
+  for (double& p : proto) p = rng.normal();
+  std::vector<float> data(count * dim);
+  for (size_t v = 0; v < count; ++v) {
+    const size_t m = rng.next() % 12;
+    const double magnitude = std::exp(rng.normal());
+    std::vector<double> coef(basis * 3);
+    for (size_t j = 0; j < coef.size(); ++j) coef[j] = proto[m * basis * 3 + j] + 0.3 * rng.normal();
+    for (size_t n = 0; n < nodes; ++n)
+      for (size_t c = 0; c < 3; ++c) {
+        double x = 0;
+        for (size_t j = 0; j < basis; ++j) x += coef[j * 3 + c] * std::cos(3.14159 * double(j) * double(n) / double(nodes)) / double(1 + j);
+        data[v * dim + n * 3 + c] = float(magnitude * (x + 0.02 * rng.normal()));
+      }
+  }
+  return data;
+}
+
+TEST(VectorQuantizer, BoundedSearchFindsTheNearestCodeVectorInHighDimension) {
+  // Brute force checks every vector's code vector is a nearest one (expectValidResult): the
+  // pruning must never skip a closer code vector, in both modes and from a given codebook.
+  const size_t dim = 192;
+  const std::vector<float> data = smoothMaps(1500, 31);
+  for (double target : {-1.0, 0.02}) {
+    SCOPED_TRACE("target " + std::to_string(target));
+    VqOptions options;
+    options.max_codewords = target < 0 ? 200 : 4096;
+    options.target_distortion = target;
+    options.training_vectors = 1000;
+    const VqResult r = quantize(data, dim, options);
+    expectValidResult(r, data, dim);
+    if (target >= 0) {
+      EXPECT_LE(r.distortion, target);
+      EXPECT_FALSE(r.capped);
+    }
+  }
+  const Result<VqResult> refined = refineCodebook(data.data(), 1500, dim, data.data(), 150, {});
+  ASSERT_TRUE(refined.isOk()) << refined.status().toString();
+  expectValidResult(refined.value(), data, dim);
+}
+
+TEST(VectorQuantizer, HighDimensionResultIsTheSameOnOneTwoAndThreeThreads) {
+  const size_t dim = 192;
+  const std::vector<float> data = smoothMaps(2500, 32);
+  for (double target : {-1.0, 0.01}) {
+    SCOPED_TRACE("target " + std::to_string(target));
+    VqOptions options;
+    options.max_codewords = target < 0 ? 200 : 4096;
+    options.target_distortion = target;
+    options.training_vectors = 800;  // growth over all vectors too
+    options.threads = 1;
+    const VqResult one = quantize(data, dim, options);
+    expectValidResult(one, data, dim, false);
+    for (unsigned threads : {2u, 3u}) {
+      SCOPED_TRACE("threads " + std::to_string(threads));
+      options.threads = threads;
+      const VqResult other = quantize(data, dim, options);
+      expectBitwiseEqual(one, other);
+      EXPECT_EQ(one.size_curve, other.size_curve);
+      EXPECT_EQ(one.capped, other.capped);
+    }
+  }
+}
+
+TEST(VectorQuantizer, HugeDynamicRangeInHighDimension) {
+  const size_t dim = 96;
+  const DynamicRangeData d = hugeDynamicRange(dim);
+  VqOptions options;
+  options.max_codewords = 64;
+  options.threads = 1;
+  const VqResult r = quantize(d.data, dim, options);
+  expectValidResult(r, d.data, dim);
+  EXPECT_EQ(r.codewords(), 64u);
+  options.threads = 3;
+  expectBitwiseEqual(r, quantize(d.data, dim, options));
+  const Result<VqResult> refined = refineCodebook(d.data.data(), 3000, dim, d.centres.data(), 48, options);
+  ASSERT_TRUE(refined.isOk()) << refined.status().toString();
+  expectValidResult(refined.value(), d.data, dim);
+  EXPECT_EQ(refined.value().codewords(), 48u);
+}
+
+TEST(VectorQuantizer, HardCasesInHighDimension) {
+  const size_t dim = 408;
+  {  // all equal
+    std::vector<float> data;
+    for (int v = 0; v < 500; ++v)
+      for (size_t i = 0; i < dim; ++i) data.push_back(float(i) * 0.01f - 1);
+    VqOptions options;
+    options.max_codewords = 64;
+    const VqResult r = quantize(data, dim, options);
+    expectValidResult(r, data, dim);
+    EXPECT_EQ(r.codewords(), 1u);
+    EXPECT_EQ(r.distortion, 0.0);
+    EXPECT_FALSE(r.capped);
+  }
+  {  // five distinct vectors, 64 code vectors allowed, with and without a target
+    const std::vector<float> distinct = smoothMaps(5, 33, dim / 3);
+    std::vector<float> data;
+    for (int v = 0; v < 2000; ++v) {
+      const size_t which = size_t(v * 7 % 5);
+      data.insert(data.end(), distinct.begin() + long(which * dim), distinct.begin() + long((which + 1) * dim));
+    }
+    for (double target : {-1.0, 0.0}) {
+      VqOptions options;
+      options.max_codewords = 64;
+      options.target_distortion = target;
+      options.training_vectors = 100;
+      const VqResult r = quantize(data, dim, options);
+      expectValidResult(r, data, dim);
+      EXPECT_EQ(r.codewords(), 5u);
+      EXPECT_EQ(r.distortion, 0.0);
+    }
+  }
+}
+
+TEST(VectorQuantizer, DimensionOne) {
+  Rng rng{34};
+  std::vector<float> data;
+  for (int v = 0; v < 3000; ++v) data.push_back(float(int(rng.next() % 10) * 10) + float(rng.normal()));
+  VqOptions options;
+  options.max_codewords = 10;
+  const VqResult r = quantize(data, 1, options);
+  expectValidResult(r, data, 1);
+  EXPECT_EQ(r.codewords(), 10u);
+  EXPECT_LT(r.distortion, 1.5);  // one code vector per integer cluster of variance 1
+}
+
+// Seven tight clusters (σ = 0.5 in 6 dimensions: within-cluster summed error ≈ 300 × 6 × 0.25
+// = 450 each, and splitting one lowers it by ≈ 2/π of that, < 300), centres ≥ 8 apart (a merged
+// pair costs ≥ 300 × 16 / 2 · … ≫ 1000): a gain floor of 1000 keeps exactly the seven.
+TEST(VectorQuantizer, MinSplitGainStopsGrowthWhenSplitsEarnTooLittle) {
+  const Clusters c = gaussianClusters(7, 300, 6, 10.0, 8.0, 0.5, 4);
+  for (size_t training : {size_t(16384), size_t(400)}) {
+    SCOPED_TRACE("training " + std::to_string(training));
+    VqOptions options;
+    options.max_codewords = 64;
+    options.training_vectors = training;
+    options.min_split_gain = 1000;
+    const VqResult r = quantize(c.data, c.dim, options);
+    expectValidResult(r, c.data, c.dim);
+    EXPECT_EQ(r.codewords(), 7u);
+    EXPECT_FALSE(r.capped);
+    // With a target met earlier, the target stops it first.
+    VqOptions loose = options;
+    loose.target_distortion = 1e9;
+    EXPECT_EQ(quantize(c.data, c.dim, loose).codewords(), 1u);
+    // A cap below seven: capped, since splits still earn more than the floor.
+    VqOptions capped = options;
+    capped.max_codewords = 4;
+    const VqResult rc = quantize(c.data, c.dim, capped);
+    EXPECT_EQ(rc.codewords(), 4u);
+    EXPECT_TRUE(rc.capped);
+    // A floor above any split's gain: a single code vector.
+    VqOptions huge = options;
+    huge.min_split_gain = 1e12;
+    EXPECT_EQ(quantize(c.data, c.dim, huge).codewords(), 1u);
+  }
+}
+
+TEST(VectorQuantizer, ZeroMinSplitGainChangesNothing) {
+  const std::vector<float> data = smoothMaps(1200, 35);
+  for (double target : {-1.0, 0.02}) {
+    VqOptions options;
+    options.max_codewords = target < 0 ? 100 : 4096;
+    options.target_distortion = target;
+    options.training_vectors = 400;
+    const VqResult plain = quantize(data, 192, options);
+    options.min_split_gain = 0;
+    expectBitwiseEqual(plain, quantize(data, 192, options));
+    // The floor applies over all vectors: every split it allows must have earned it, so a floor
+    // at 0+ (the smallest positive) changes nothing either on data with no exact duplicates.
+    options.min_split_gain = std::numeric_limits<double>::denorm_min();
+    EXPECT_EQ(quantize(data, 192, options).codewords(), plain.codewords());
+  }
+}
+
+TEST(VectorQuantizer, CappedSaysWhetherTheCapStoppedGrowth) {
+  const std::vector<float> data = uniformData(2000, 4, 13);
+  VqOptions options;
+  options.max_codewords = 16;
+  EXPECT_FALSE(quantize(data, 4, options).capped) << "fixed-size mode has no goal beyond the cap";
+  options.target_distortion = 0;  // unreachable
+  const VqResult r = quantize(data, 4, options);
+  EXPECT_TRUE(r.capped);
+  EXPECT_EQ(r.codewords(), 16u);
+  options.target_distortion = 1.0;  // met by one code vector (variance 1/12)
+  EXPECT_FALSE(quantize(data, 4, options).capped);
+  options.target_distortion = -1;
+  options.min_split_gain = 1e-6;  // every split earns that: the cap stops growth
+  EXPECT_TRUE(quantize(data, 4, options).capped);
+}
+
+TEST(VectorQuantizer, SizeCurveEndsAtTheResult) {
+  const std::vector<float> data = smoothMaps(3000, 36);
+  VqOptions options;
+  options.target_distortion = 0.01;
+  options.max_codewords = 4096;
+  options.training_vectors = 500;  // too few: growth over all vectors, several rounds
+  const VqResult r = quantize(data, 192, options);
+  expectValidResult(r, data, 192, false);
+  ASSERT_FALSE(r.size_curve.empty());
+  EXPECT_EQ(r.size_curve.back().first, r.codewords());
+  EXPECT_EQ(r.size_curve.back().second, r.distortion);
+  for (size_t i = 1; i < r.size_curve.size(); ++i) {
+    EXPECT_GT(r.size_curve[i].first, r.size_curve[i - 1].first);
+    EXPECT_LT(r.size_curve[i].second, r.size_curve[i - 1].second);
+  }
+  EXPECT_GE(r.size_curve.size(), 2u) << "500 training vectors should not have met the target on all";
+}
+
+TEST(VectorQuantizer, ProgressIsMonotoneEndsAtTotalAndChangesNothing) {
+  const std::vector<float> data = smoothMaps(2000, 37);
+  VqOptions options;
+  options.target_distortion = 0.02;
+  options.max_codewords = 4096;
+  options.training_vectors = 600;
+  const VqResult plain = quantize(data, 192, options);
+  std::vector<std::pair<size_t, size_t>> calls;
+  const std::thread::id caller = std::this_thread::get_id();
+  bool same_thread = true;
+  options.progress = [&](size_t done, size_t total) {
+    calls.emplace_back(done, total);
+    same_thread = same_thread && std::this_thread::get_id() == caller;
+  };
+  options.threads = 2;
+  expectBitwiseEqual(plain, quantize(data, 192, options));
+  EXPECT_TRUE(same_thread);
+  ASSERT_GE(calls.size(), 3u);
+  for (size_t i = 0; i < calls.size(); ++i) {
+    EXPECT_LE(calls[i].first, calls[i].second);
+    if (i > 0) {
+      EXPECT_GE(calls[i].first, calls[i - 1].first);
+    }
+  }
+  EXPECT_EQ(calls.back().first, calls.back().second);
+  calls.clear();
+  const Result<VqResult> refined = refineCodebook(data.data(), 2000, 192, plain.codebook.data(), plain.codewords(), options);
+  ASSERT_TRUE(refined.isOk());
+  ASSERT_FALSE(calls.empty());
+  EXPECT_EQ(calls.back().first, calls.back().second);
 }
 
 #if defined(__SANITIZE_ADDRESS__)
