@@ -18,6 +18,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -115,16 +116,18 @@ Sample runOnce(const std::vector<float>& data, size_t dim, uint32_t codewords, d
   // Overrides for trying defaults: VQ_TRAINING (training_vectors), VQ_TOL (relative_tolerance).
   if (const char* t = std::getenv("VQ_TRAINING")) options.training_vectors = size_t(std::atol(t));
   if (const char* t = std::getenv("VQ_TOL")) options.relative_tolerance = std::atof(t);
+  const std::clock_t cpu_start = std::clock();
   const auto start = std::chrono::steady_clock::now();
   const lfm::Result<lfm::VqResult> r = lfm::quantizeVectors(data.data(), data.size() / dim, dim, options);
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double cpu = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;  // all threads: steadier on a shared machine
   if (!r.isOk()) {
     std::printf("error: %s\n", r.status().toString().c_str());
     std::exit(1);
   }
   const lfm::VqResult& v = r.value();
-  std::printf("  %-8s %6zu × %4zu  K %4u (max %4u, target %.4g): %.2f s, Lloyd %d it in %.2f s, distortion %.5g",
-              label, data.size() / dim, dim, v.codewords(), codewords, target, total, v.lloyd_iterations,
+  std::printf("  %-8s %6zu × %4zu  K %4u (max %4u, target %.4g): %.2f s (CPU %.2f s), Lloyd %d it in %.2f s, distortion %.5g",
+              label, data.size() / dim, dim, v.codewords(), codewords, target, total, cpu, v.lloyd_iterations,
               v.lloyd_seconds, v.distortion);
 #ifndef LFM_VQ_BENCH_OLD
   std::printf(", capped %d, %zu rounds", int(v.capped), v.size_curve.size());
