@@ -89,6 +89,7 @@ lfm_add_test_suite(maps_tests
   SOURCES
     offline/compress_maps_test.cpp
     offline/map_atlas_test.cpp
+    offline/rate_distortion_test.cpp
     offline/reference_decoder_test.cpp
     offline/reference_render_test.cpp
   LIBS lfm_compress lfm_decode lfm_synth

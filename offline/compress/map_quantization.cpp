@@ -107,10 +107,10 @@ Result<Codebook> priceGroup(MapVqGroup& group, const GroupInput& input, size_t d
   LFM_ASSIGN_OR_RETURN(VqResult result, quantizeVectors(input.vectors.data(), group.maps, dimension, vq));
   group.lloyd_iterations = result.lloyd_iterations;
   group.lloyd_seconds = result.lloyd_seconds;
+  const bool capped = result.capped;
   Codebook book{std::move(result.codebook), std::move(result.assignment)};
   const double energy = weightedError(input, book, dimension, weights);
   const uint32_t codewords = uint32_t(book.code_vectors.size() / dimension);
-  const bool capped = codewords >= options.max_codewords && codewords < group.maps;
   const double saved = bytes * double(group.maps - codewords);
   if (capped && energy > options.price * saved) {
     group.quantized = false;

@@ -19,9 +19,10 @@ namespace lfm {
 
 namespace {
 
-constexpr int kMaxEvaluations = 8;   // allocations built per search (each a VQ, pack and BC1 run)
-constexpr double kPriceStep = 8.0;   // the bracketing step before bisection, in price
-constexpr double kCloseEnough = 0.9; // an allocation using ≥ 90 % of the budget ends the search
+constexpr int kMaxEvaluations = 6;    // allocations built per search (each a VQ, pack and BC1 run)
+constexpr double kPriceStep = 8.0;    // the bracketing step before bisection, in price
+constexpr double kCloseEnough = 0.8;  // an allocation using ≥ 80 % of the budget (≤ 1 dB of slack) ends it
+constexpr double kBracketEnd = 1.5;   // … as does a bracket this narrow in price
 
 struct Candidate {
   LfmFile file;
@@ -184,9 +185,16 @@ Result<LfmFile> compressToBudget(const SegmentedMesh& segmented, const std::vect
   double price = options.rate.start_price > 0 ? options.rate.start_price : budget / 1e6;
   double lower = 0, upper = 0;
   std::optional<Candidate> best;
-  for (int i = 0; i < kMaxEvaluations; ++i) {
+  // The byte limit is never exceeded: past kMaxEvaluations the search goes on raising the price
+  // while no allocation fits it, up to kMaxEvaluations + kMaxByteSteps in all.
+  constexpr int kMaxByteSteps = 12;
+  for (int i = 0;; ++i) {
+    const bool any_within = best && best->point.within_bytes;
+    if (i >= kMaxEvaluations + (any_within ? 0 : kMaxByteSteps)) break;
+    if (i >= kMaxEvaluations) price = std::max(price, lower) * kPriceStep;
     LFM_ASSIGN_OR_RETURN(Candidate c, evaluate(in, price));
-    if (options.progress) options.progress("rate-distortion search", size_t(i + 1), size_t(kMaxEvaluations));
+    if (options.progress)
+      options.progress("rate-distortion search", size_t(i + 1), size_t(std::max(i + 1, kMaxEvaluations)));
     const RatePoint point = c.point;
     report->rate_points.push_back(point);
     if (!best || better(point, best->point)) {
@@ -197,16 +205,21 @@ Result<LfmFile> compressToBudget(const SegmentedMesh& segmented, const std::vect
       lower = std::max(lower, price);
     else
       upper = upper > 0 ? std::min(upper, price) : price;
+    const bool settled = best->point.within_bytes;
     if (point.within_bytes && point.meets_quality && point.added_energy >= kCloseEnough * budget) break;
-    if (lower > 0 && upper > 0 && upper / lower < 1.2) break;
+    if (settled && lower > 0 && upper > 0 && upper / lower < kBracketEnd) break;
     // The same allocation twice: the price no longer changes anything (everything is as small,
     // or as exact, as it gets).
     if (report->rate_points.size() >= 2) {
       const RatePoint& before = report->rate_points[report->rate_points.size() - 2];
-      if (before.file_bytes == point.file_bytes && before.added_energy == point.added_energy) break;
+      if (settled && before.file_bytes == point.file_bytes && before.added_energy == point.added_energy) break;
     }
     price = lower > 0 && upper > 0 ? std::sqrt(lower * upper) : upper > 0 ? upper / kPriceStep : lower * kPriceStep;
   }
+  if (!best->point.within_bytes)
+    return invalidArgument("--max-bytes " + std::to_string(options.rate.max_bytes) +
+                           " is below the smallest file this capture makes (" + std::to_string(best->point.file_bytes) +
+                           " bytes without META, every map group at one code vector)");
   report->forms = best->forms;
   report->vq = best->vq;
   CompressionConfig config;

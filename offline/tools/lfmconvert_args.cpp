@@ -71,6 +71,9 @@ Status resolveQualityMode(const CLI::App& app, ConvertOptions* o) {
     if (app.count(option) > 0) named = option;
   if (named.empty()) {
     if (o->quality_db > 0 && app.count("--terms") == 0) o->max_terms = kQualityMaxTerms;
+    // The allocator encodes every atlas with BC1 once per allocation it tries; cluster fit is
+    // ~45× slower than stb_dxt for ~1 dB on the atlases (tests/bench/bc1_bench.cpp).
+    if (o->quality_db > 0 && app.count("--bc1-quality") == 0) o->compression.bc1_quality = Bc1Quality::StbDxt;
     return Status::ok();
   }
   if (app.count("--quality") > 0 && o->quality_db > 0)
@@ -159,7 +162,8 @@ void addCompressionOptions(CLI::App& app, CompressionOptions* c) {
                             : v == "range" ? Bc1Quality::RangeFit
                                            : Bc1Quality::StbDxt;
          },
-         "cluster (libsquish cluster fit) | range | stb (faster) [cluster]")
+         "cluster (libsquish cluster fit) | range | stb (~45x faster, ~1 dB\n"
+         "lower on the atlases) [stb with --quality; cluster with the fixed thresholds]")
       ->option_text("Q")
       ->check(cli::oneOf({"cluster", "range", "stb"}));
   app.add_option("--max-atlas-size", c->max_atlas_size,

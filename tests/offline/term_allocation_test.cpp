@@ -20,12 +20,17 @@ VertexFit fitWithEnergies(std::vector<double> energy, double weight = 1.0) {
   return fit;
 }
 
+// IEC 61966-2-1's encoding curve, in double.
+double srgbEncode(double x) { return x <= 0.0031308 ? 12.92 * x : 1.055 * std::pow(x, 1 / 2.4) - 0.055; }
+
 TEST(SrgbSlope, MatchesTheCurvesDerivative) {
   for (const double x : {0.001, 0.01, 0.05, 0.2, 0.5, 0.9}) {
-    const double h = 1e-6 * x;
-    const double numeric = (double(linearToSrgb(float(x + h))) - double(linearToSrgb(float(x - h)))) / (2 * h);
-    // Float evaluation of the curve limits the finite difference to ~1e-3 relative.
-    EXPECT_NEAR(std::sqrt(srgbSlopeSquared(x)), numeric, 2e-2 * numeric) << x;
+    const double h = 1e-7 * x;
+    const double numeric = (srgbEncode(x + h) - srgbEncode(x - h)) / (2 * h);
+    // A central difference in double: truncation error ~h², rounding ~1e-16 / h.
+    EXPECT_NEAR(std::sqrt(srgbSlopeSquared(x)), numeric, 1e-6 * numeric) << x;
+    // The project's float curve agrees to float precision.
+    EXPECT_NEAR(double(linearToSrgb(float(x))), srgbEncode(x), 1e-6);
   }
   EXPECT_DOUBLE_EQ(srgbSlopeSquared(0.0), 12.92 * 12.92);
   EXPECT_DOUBLE_EQ(srgbSlopeSquared(-5.0), 12.92 * 12.92);  // negative PCA bases: clamped, bounded
