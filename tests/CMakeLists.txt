@@ -53,6 +53,7 @@ lfm_add_test_suite(offline_tests
     offline/mesh_cleanup_test.cpp
     offline/mesh_gltf_test.cpp
     offline/mesh_loader_test.cpp
+    offline/synth_capture_test.cpp
     offline/synth_dataset_test.cpp
     offline/synth_materials_test.cpp
     offline/synth_raytracer_test.cpp

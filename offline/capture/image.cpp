@@ -210,6 +210,22 @@ Status writePngSrgb(const std::string& path, const Image& image) {
   return encodeAndWrite(path, "png", spec, OIIO::TypeDesc::UINT8, encoded.data());
 }
 
+Status writeJpegSrgb(const std::string& path, const Image& image, int quality) {
+  LFM_RETURN_IF_ERROR(checkImageForWrite(path, image));
+  if (quality < 1 || quality > 100) {
+    return invalidArgument(path + ": JPEG quality " + std::to_string(quality) + ", expected 1 … 100");
+  }
+  const std::vector<uint8_t> rgba = toSrgb8(image).pixels;
+  std::vector<uint8_t> rgb(size_t(image.width) * image.height * 3);
+  for (size_t p = 0; p < size_t(image.width) * image.height; ++p) {
+    for (int c = 0; c < 3; ++c) rgb[3 * p + c] = rgba[4 * p + c];
+  }
+  OIIO::ImageSpec spec(int(image.width), int(image.height), 3, OIIO::TypeDesc::UINT8);
+  spec.attribute("oiio:ColorSpace", "sRGB");
+  spec.attribute("compression", "jpeg:" + std::to_string(quality));
+  return encodeAndWrite(path, "jpeg", spec, OIIO::TypeDesc::UINT8, rgb.data());
+}
+
 Status writeExr(const std::string& path, const Image& image) { return writeExr(path, image, ExrPixelType::Float); }
 
 Status writeExr(const std::string& path, const Image& image, ExrPixelType pixel_type) {

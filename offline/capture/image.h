@@ -70,6 +70,10 @@ Rgba8Image toSrgb8(const Image& image);
 // image.rgba must hold width × height × 4 values, width and height > 0.
 Status writePngSrgb(const std::string& path, const Image& image);
 
+// Writes an 8-bit sRGB baseline JPEG (RGB: alpha is dropped, JPEG has none) at quality
+// 1 … 100, encoded by toSrgb8 first (crash-safe, as writePngSrgb).
+Status writeJpegSrgb(const std::string& path, const Image& image, int quality);
+
 enum class ExrPixelType {
   Float,  // 32-bit: lossless for every float
   Half,   // 16-bit: half the size; exact for values representable in half precision

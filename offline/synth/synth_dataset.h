@@ -2,11 +2,19 @@
 // Writes a synthetic ground-truth capture in the NeRF-synthetic layout:
 //   DIR/mesh.glb               the scene's mesh and metallic-roughness materials (writeGlb)
 //   DIR/train/r_<i>.png        RGBA 8-bit sRGB, alpha = pixel coverage, i = 0 … train_views − 1
+//                              (r_<i>.jpg with ImageFormat::Jpeg; alpha 1 with background)
 //   DIR/transforms_train.json  writeNerfTransforms (file_path "train/r_<i>.png")
 //   DIR/test/r_<i>.png         novel views, none coinciding with a training view
 //   DIR/transforms_test.json
 // DIR and its subfolders are created when missing; existing files of the same names are
 // replaced (each atomically).
+//
+// Training views are the capture: rendered at samples_per_pixel, then optionally given an
+// opaque background, sensor noise and JPEG coding, like photographs. Test views are the
+// held-out references: always PNG, alpha = coverage (the converter's held-out error is over
+// the reference's foreground), no added noise, rendered at test_samples_per_pixel (far more
+// than training) and test size, so that held-out PSNR measures the light field, not the
+// references' own noise.
 
 #include <cstdint>
 #include <ostream>
@@ -19,12 +27,29 @@
 
 namespace lfm {
 
+enum class ImageFormat { Png, Jpeg };
+
+// Quality of JPEG training views (OpenImageIO's 1 … 100 scale): visible but mild artefacts.
+constexpr int kSynthJpegQuality = 90;
+// Default test_samples_per_pixel: the held-out references' noise is then about 20 dB below the
+// 16-spp training views' (measured; see the option).
+constexpr uint32_t kDefaultTestSamplesPerPixel = 1024;
+
 struct SynthDatasetOptions {
-  std::string scene = "chess";  // "chess", "sphere", "torus" or a mesh path (makeNamedScene)
+  std::string scene = "chess";  // a makeNamedScene name or a mesh path
   uint32_t train_views = 64;
   uint32_t test_views = 8;
   uint32_t width = 128, height = 128;
-  uint32_t samples_per_pixel = 16;  // 4 × 4 jittered
+  uint32_t samples_per_pixel = 16;  // 4 × 4 jittered; training views
+  uint32_t test_samples_per_pixel = kDefaultTestSamplesPerPixel;  // test views
+  uint32_t test_width = 0, test_height = 0;                       // test views; 0 = width × height
+  float albedo_scale = 1.0f;  // scaleAlbedo on the scene (built-in or mesh file) before rendering
+  bool background = false;    // training views: the environment behind the object, alpha 1
+  // Training views: Gaussian noise of this standard deviation in 8-bit sRGB code values (0 … 255
+  // scale, added to the sRGB-encoded value before rounding, clamped), independent per pixel and
+  // channel, seeded by (seed, view). Pixels with alpha 0 get none. 0 = none.
+  float noise_sigma = 0.0f;
+  ImageFormat format = ImageFormat::Png;  // training views; Jpeg needs background (JPEG has no alpha)
   uint64_t seed = 1;
   SceneDetail detail;                              // tessellation of the built-in scenes (ignored for mesh files)
   CameraLayout layout = CameraLayout::Hemisphere;  // test views are drawn from the same region
@@ -50,7 +75,17 @@ Result<SynthDatasetReport> writeSynthDatasetForScene(const std::string& out_dir,
                                                      const SynthDatasetOptions& options,
                                                      std::ostream* progress = nullptr);
 
-// The rig every synthetic capture of scene uses (target = bounding-sphere centre).
+// The rig every synthetic capture of scene uses (target = bounding-sphere centre), at the
+// training size.
 CameraRig synthCameraRig(const SynthScene& scene, const SynthDatasetOptions& options);
+
+// The options a scene's capture starts from: SynthDatasetOptions{} with scene set, except
+// "photo", the photo-like capture: 10 training views at 2832 × 2128, 4 spp, background,
+// noise 2, JPEG; 4 test views at 708 × 532, 256 spp (their noise measured about 44 dB below
+// peak: fewer samples than the other scenes' references, as 708 × 532 views cost 23 × more).
+SynthDatasetOptions sceneCaptureDefaults(const std::string& scene);
+
+// "png" or "jpg": the training images' file extension.
+const char* imageExtension(ImageFormat format);
 
 }  // namespace lfm

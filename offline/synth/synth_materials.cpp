@@ -224,6 +224,12 @@ float patternWeight(const SurfaceMaterial& material, const glm::vec3& position) 
     }
     case MaterialPattern::Noise: return std::clamp((2.0f * valueNoise(p) + valueNoise(3.1f * p)) / 3.0f, 0.0f, 1.0f);
     case MaterialPattern::Gradient: return std::clamp(glm::dot(p, material.axis), 0.0f, 1.0f);
+    case MaterialPattern::Multiscale: {
+      glm::vec3 c = glm::floor(p);
+      float checker = float((int64_t(c.x) + int64_t(c.y) + int64_t(c.z)) & 1);
+      float stripes = 0.5f + 0.5f * std::sin(2.0f * kPi * 4.0f * glm::dot(p, material.axis));
+      return std::clamp(0.5f * checker + 0.25f * stripes + 0.25f * valueNoise(16.0f * p), 0.0f, 1.0f);
+    }
   }
   return 0.0f;
 }

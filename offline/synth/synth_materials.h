@@ -82,6 +82,9 @@ enum class MaterialPattern {
   Checker,   // 3D checker of cell size 1 / frequency
   Noise,     // smooth value noise (two octaves) of feature size 1 / frequency
   Gradient,  // linear in dot(position − origin, axis) over [0, 1 / frequency]: `a` at 0, `b` at the end
+  // High-frequency texture at three scales: 0.5 · checker (cell 1 / frequency) + 0.25 · stripes
+  // along `axis` (period 1 / (4 frequency)) + 0.25 · value noise (feature 1 / (16 frequency)).
+  Multiscale,
 };
 
 struct SurfaceMaterial {

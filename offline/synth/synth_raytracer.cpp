@@ -330,7 +330,7 @@ void RayTracer::Impl::renderPixel(const Camera& camera, const RenderOptions& opt
   stratifiedJitter(options.samples_per_pixel, rng, &jitter);
   const auto& r = camera.rotation;
   glm::vec3 eye(float(camera.position[0]), float(camera.position[1]), float(camera.position[2]));
-  glm::vec3 radiance(0.0f);
+  glm::vec3 radiance(0.0f), background(0.0f);
   uint32_t hits = 0;
   for (const glm::vec2& j : jitter) {
     // Same mapping as pixelRayDirection (camera.h): camera ray ((u − cx)/fx, (v − cy)/fy, 1).
@@ -340,11 +340,20 @@ void RayTracer::Impl::renderPixel(const Camera& camera, const RenderOptions& opt
     ++counters.camera;
     RTCHit hit;
     float t = closestHit(eye, dir, &hit);
-    if (t == kInfinity) continue;
+    if (t == kInfinity) {
+      const Environment& env = data.lights.environment;
+      if (options.background && !env.empty()) background += environmentRadiance(env, dir);
+      continue;
+    }
     ++hits;
     SurfacePoint sp = surfacePoint(hit, dir, t);
     glm::vec3 l = directLight(sp, -dir, rng, counters) + bsdfSampledLight(sp, -dir, rng, counters);
     if (std::isfinite(l.x) && std::isfinite(l.y) && std::isfinite(l.z)) radiance += l;
+  }
+  if (options.background) {  // every sample counts: misses see the environment (black without one)
+    radiance = (radiance + background) / float(options.samples_per_pixel);
+    out[0] = radiance.r, out[1] = radiance.g, out[2] = radiance.b, out[3] = 1.0f;
+    return;
   }
   if (hits == 0) return;  // out already (0, 0, 0, 0)
   radiance /= float(hits);

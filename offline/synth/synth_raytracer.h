@@ -9,7 +9,9 @@
 //
 // Output pixel: alpha = coverage (fraction of the pixel's samples that hit the object);
 // RGB = mean radiance of the samples that hit (straight, not premultiplied, as PNG stores
-// it); pixels no sample hits are (0, 0, 0, 0). Deterministic for a given (seed, view_index)
+// it); pixels no sample hits are (0, 0, 0, 0). With RenderOptions::background, camera rays
+// that miss see the environment instead (direct view, no lights): RGB = mean over all samples,
+// alpha = 1 everywhere, as in a photograph. Deterministic for a given (seed, view_index)
 // whatever the thread count: each pixel draws from its own RNG seeded by hash(seed, view, pixel).
 
 #include <cstdint>
@@ -42,6 +44,7 @@ struct RenderOptions {
   uint64_t seed = 1;
   uint32_t view_index = 0;  // part of the per-pixel RNG seed, so views get independent noise
   uint32_t threads = 0;     // 0 = std::thread::hardware_concurrency()
+  bool background = false;  // misses show the environment, alpha 1 (see above)
 };
 
 struct RenderStats {

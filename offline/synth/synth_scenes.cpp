@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "offline/capture/mesh_loader.h"
 
@@ -113,6 +114,57 @@ SynthScene finishScene(SynthScene scene) {
   fitBounds(&scene);
   scene.lights = defaultLights(scene.bounds_centre, scene.bounds_radius);
   return scene;
+}
+
+// Flips every triangle when the mesh encloses negative volume, so windings face outward
+// whatever orientation a generator's parametrisation happened to give.
+void orientOutward(TriangleMesh* mesh) {
+  double volume6 = 0;
+  auto position = [&](uint32_t v) {
+    return glm::dvec3(mesh->positions[3 * v], mesh->positions[3 * v + 1], mesh->positions[3 * v + 2]);
+  };
+  for (uint32_t t = 0; t < mesh->triangleCount(); ++t) {
+    const uint32_t* tri = &mesh->indices[size_t(t) * 3];
+    volume6 += glm::dot(position(tri[0]), glm::cross(position(tri[1]), position(tri[2])));
+  }
+  if (volume6 >= 0) return;
+  for (uint32_t t = 0; t < mesh->triangleCount(); ++t) std::swap(mesh->indices[3 * t + 1], mesh->indices[3 * t + 2]);
+}
+
+// Unit sphere pushed out by a smooth sum of low-frequency bumps (radius 0.8 … 1.2), latitude
+// bands × segments; closed, welded, normals from the triangles.
+TriangleMesh bumpyBlob(uint32_t segments, uint32_t rings) {
+  std::vector<ProfilePoint> profile;
+  for (uint32_t k = 0; k <= rings; ++k) {
+    float polar = kPi * float(k) / float(rings);
+    profile.push_back({std::sin(polar), -std::cos(polar)});
+  }
+  profile.front().r = profile.back().r = 0.0f;
+  TriangleMesh mesh = revolveProfile(profile, segments);
+  for (uint32_t v = 0; v < mesh.vertexCount(); ++v) {
+    const float* q = &mesh.positions[3 * v];
+    glm::vec3 d = glm::normalize(glm::vec3(q[0], q[1], q[2]));
+    float bumps = 0.10f * std::sin(3.0f * d.x + 1.0f) * std::sin(4.0f * d.y + 2.0f) * std::sin(5.0f * d.z + 0.5f) +
+                  0.06f * std::sin(7.0f * d.x - 2.0f * d.z) * std::cos(6.0f * d.y + 1.5f) +
+                  0.04f * std::sin(11.0f * d.z + 3.0f * d.x);
+    glm::vec3 p = d * (1.0f + bumps);
+    mesh.positions[3 * v] = p.x, mesh.positions[3 * v + 1] = p.y, mesh.positions[3 * v + 2] = p.z;
+  }
+  computeSmoothNormals(&mesh);
+  return mesh;
+}
+
+// The multi-scale texture of the textured and photo scenes: warm stone and dark slate.
+SurfaceMaterial multiscaleTexture(float frequency) {
+  SurfaceMaterial m;
+  m.a.base_color = {0.78f, 0.70f, 0.55f};
+  m.a.roughness = 0.55f;
+  m.b.base_color = {0.08f, 0.10f, 0.16f};
+  m.b.roughness = 0.7f;
+  m.pattern = MaterialPattern::Multiscale;
+  m.frequency = frequency;
+  m.axis = glm::normalize(glm::vec3(0.3f, 0.2f, 1.0f));
+  return m;
 }
 
 }  // namespace
@@ -243,6 +295,84 @@ SynthScene makeTorusScene(const SceneDetail& detail) {
   return finishScene(std::move(scene));
 }
 
+SynthScene makeRoughScene(const SceneDetail& detail) {
+  // Trefoil c(t) = (sin t + 2 sin 2t, cos t − 2 cos 2t, −sin 3t) / 3: its xy speed is ≥ 3 / 3 and
+  // its z speed ≤ 3 / 3 with equality nowhere together, so the tangent is never vertical and
+  // cross(tangent, z) gives a frame that closes up around the loop without a twist.
+  const float kScale = 1.0f / 3.0f, kTube = 0.4f / 3.0f;
+  uint32_t nu = 3 * detail.segments, nv = std::max(8u, detail.rings * 3 / 4);
+  SynthScene scene;
+  scene.name = "rough";
+  for (uint32_t i = 0; i < nu; ++i) {
+    float t = 2.0f * kPi * float(i) / float(nu);
+    glm::vec3 c =
+        kScale * glm::vec3(std::sin(t) + 2 * std::sin(2 * t), std::cos(t) - 2 * std::cos(2 * t), -std::sin(3 * t));
+    glm::vec3 tangent = glm::normalize(glm::vec3(std::cos(t) + 4 * std::cos(2 * t), -std::sin(t) + 4 * std::sin(2 * t),
+                                                 -3 * std::cos(3 * t)));
+    glm::vec3 side = glm::normalize(glm::cross(tangent, glm::vec3(0, 0, 1)));
+    glm::vec3 up = glm::cross(side, tangent);
+    for (uint32_t j = 0; j < nv; ++j) {
+      float theta = 2.0f * kPi * float(j) / float(nv);
+      glm::vec3 n = std::cos(theta) * side + std::sin(theta) * up;
+      addVertex(&scene.mesh, c + kTube * n);
+      scene.mesh.normals.insert(scene.mesh.normals.end(), {n.x, n.y, n.z});
+      scene.tangents.insert(scene.tangents.end(), {tangent.x, tangent.y, tangent.z});
+    }
+  }
+  addWrappedGrid(&scene.mesh, nu, nv);
+  orientOutward(&scene.mesh);
+  SurfaceMaterial rubber;
+  rubber.a.base_color = {0.048f, 0.045f, 0.042f};
+  rubber.a.roughness = 0.85f;
+  rubber.a.specular = 0.5f;  // F0 0.02: a faint, broad sheen of reflection
+  addMaterial(&scene, "rough_dark_rubber", rubber);
+  return finishScene(std::move(scene));
+}
+
+SynthScene makeTexturedScene(const SceneDetail& detail) {
+  SynthScene scene;
+  scene.name = "textured";
+  scene.mesh = bumpyBlob(detail.segments, detail.rings);
+  addMaterial(&scene, "textured_multiscale_stone", multiscaleTexture(4.0f));
+  return finishScene(std::move(scene));
+}
+
+SynthScene makePhotoScene(const SceneDetail& detail) {
+  SynthScene scene;
+  scene.name = "photo";
+  scene.mesh = bumpyBlob(2 * detail.segments, detail.rings * 15 / 8);
+  addMaterial(&scene, "photo_multiscale_stone", multiscaleTexture(4.0f));
+  return finishScene(std::move(scene));
+}
+
+Status scaleAlbedo(SynthScene* scene, float scale) {
+  if (!(scale > 0) || !std::isfinite(scale)) {
+    return invalidArgument("albedo scale " + std::to_string(scale) + ", expected a positive number");
+  }
+  float brightest = 0;
+  for (const SurfaceMaterial& m : scene->materials) {
+    for (const BsdfParams* p : {&m.a, &m.b}) {
+      brightest = std::max({brightest, p->base_color.r, p->base_color.g, p->base_color.b});
+      if (m.pattern == MaterialPattern::Uniform) break;  // `b` is unused
+    }
+  }
+  if (brightest * scale > 1.0f) {
+    char text[320];
+    std::snprintf(text, sizeof text,
+                  "albedo scale %g: %s's brightest albedo %.3g would become %.3g, above 1 (not physical); the "
+                  "largest scale for this scene is %.4g",
+                  double(scale), scene->name.c_str(), double(brightest), double(brightest * scale),
+                  double(1.0f / brightest));
+    return invalidArgument(text);
+  }
+  if (scale == 1.0f) return Status::ok();
+  for (SurfaceMaterial& m : scene->materials) m.a.base_color *= scale, m.b.base_color *= scale;
+  for (MeshMaterial& m : scene->mesh.materials) {
+    for (float& c : m.base_color) c = std::min(c * scale, 1.0f);
+  }
+  return Status::ok();
+}
+
 Result<SynthScene> makeSceneFromMeshFile(const std::string& path) {
   SynthScene scene;
   scene.name = path;
@@ -265,6 +395,9 @@ Result<SynthScene> makeNamedScene(const std::string& name_or_path, const SceneDe
   if (name_or_path == "chess") return makeChessScene(detail);
   if (name_or_path == "sphere") return makeSphereScene(detail);
   if (name_or_path == "torus") return makeTorusScene(detail);
+  if (name_or_path == "rough") return makeRoughScene(detail);
+  if (name_or_path == "textured") return makeTexturedScene(detail);
+  if (name_or_path == "photo") return makePhotoScene(detail);
   return makeSceneFromMeshFile(name_or_path);
 }
 
