@@ -32,9 +32,6 @@ Status checkOptions(const SynthDatasetOptions& o) {
   }
   if (o.train_views == 0) return invalidArgument("synth dataset: train_views is 0, expected at least 1");
   if (o.samples_per_pixel == 0) return invalidArgument("synth dataset: samples_per_pixel is 0, expected at least 1");
-  if (o.test_samples_per_pixel == 0) {
-    return invalidArgument("synth dataset: test_samples_per_pixel is 0, expected at least 1");
-  }
   if ((o.test_width == 0) != (o.test_height == 0) || o.test_width > kMaxImageSide || o.test_height > kMaxImageSide) {
     return invalidArgument("synth dataset: test image size " + std::to_string(o.test_width) + "x" +
                            std::to_string(o.test_height) + ", expected 1 … " + std::to_string(kMaxImageSide) +
@@ -189,7 +186,7 @@ Result<SynthDatasetReport> writeSynthDatasetForScene(const std::string& out_dir,
   CameraRig test_rig = rig;
   if (options.test_width > 0) test_rig.width = options.test_width, test_rig.height = options.test_height;
   SplitJob test{"test", randomNovelCameras(test_rig, novel, train.cameras), options.train_views,
-                options.test_samples_per_pixel};
+                options.test_samples_per_pixel ? options.test_samples_per_pixel : options.samples_per_pixel};
   SynthDatasetReport report;
   SplitContext ctx{tracer.get(), &options, progress, start, &report};
   LFM_RETURN_IF_ERROR(writeSplit(root, train, ctx));
@@ -208,6 +205,7 @@ Result<SynthDatasetReport> writeSynthDataset(const std::string& out_dir, const S
 SynthDatasetOptions sceneCaptureDefaults(const std::string& scene) {
   SynthDatasetOptions o;
   o.scene = scene;
+  o.test_samples_per_pixel = kDefaultTestSamplesPerPixel;
   if (scene == "photo") {
     o.train_views = 10;
     o.width = 2832, o.height = 2128;

@@ -31,8 +31,9 @@ enum class ImageFormat { Png, Jpeg };
 
 // Quality of JPEG training views (OpenImageIO's 1 … 100 scale): visible but mild artefacts.
 constexpr int kSynthJpegQuality = 90;
-// Default test_samples_per_pixel: the held-out references' noise is then about 20 dB below the
-// 16-spp training views' (measured; see the option).
+// lfmsynth's test_samples_per_pixel (sceneCaptureDefaults): a 1024-spp test view is 47.5 dB
+// (chess), 47.1 (sphere), 44.8 (torus), 53.2 (rough), 49.2 (textured) from a 4096-spp render of
+// the same view, where 16 spp is 31 dB from it.
 constexpr uint32_t kDefaultTestSamplesPerPixel = 1024;
 
 struct SynthDatasetOptions {
@@ -41,8 +42,8 @@ struct SynthDatasetOptions {
   uint32_t test_views = 8;
   uint32_t width = 128, height = 128;
   uint32_t samples_per_pixel = 16;  // 4 × 4 jittered; training views
-  uint32_t test_samples_per_pixel = kDefaultTestSamplesPerPixel;  // test views
-  uint32_t test_width = 0, test_height = 0;                       // test views; 0 = width × height
+  uint32_t test_samples_per_pixel = 0;       // test views; 0 = samples_per_pixel (lfmsynth: 1024)
+  uint32_t test_width = 0, test_height = 0;  // test views; 0 = width × height
   float albedo_scale = 1.0f;  // scaleAlbedo on the scene (built-in or mesh file) before rendering
   bool background = false;    // training views: the environment behind the object, alpha 1
   // Training views: Gaussian noise of this standard deviation in 8-bit sRGB code values (0 … 255
@@ -79,10 +80,12 @@ Result<SynthDatasetReport> writeSynthDatasetForScene(const std::string& out_dir,
 // training size.
 CameraRig synthCameraRig(const SynthScene& scene, const SynthDatasetOptions& options);
 
-// The options a scene's capture starts from: SynthDatasetOptions{} with scene set, except
-// "photo", the photo-like capture: 10 training views at 2832 × 2128, 4 spp, background,
-// noise 2, JPEG; 4 test views at 708 × 532, 256 spp (their noise measured about 44 dB below
-// peak: fewer samples than the other scenes' references, as 708 × 532 views cost 23 × more).
+// The options lfmsynth starts a scene's capture from: SynthDatasetOptions{} with scene set and
+// test_samples_per_pixel = kDefaultTestSamplesPerPixel, except "photo", the photo-like
+// capture: 10 training views at 2832 × 2128, 4 spp, background, noise 2, JPEG; 4 test views at
+// 708 × 532, 256 spp (fewer samples than the other scenes' references, as a 708 × 532 view
+// costs 23 × a 128 × 128 one; 128 spp measured 40.6 dB from 1024 spp, so 256 is about 43.5).
+// The library's own SynthDatasetOptions{} renders test views at the training spp.
 SynthDatasetOptions sceneCaptureDefaults(const std::string& scene);
 
 // "png" or "jpg": the training images' file extension.

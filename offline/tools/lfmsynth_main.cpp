@@ -200,6 +200,7 @@ lfm::Status checkOutputsSpareTheMesh(const Arguments& args) {
 
 int main(int argc, char** argv) {
   Arguments args;
+  args.options = lfm::sceneCaptureDefaults(args.options.scene);
   if (std::optional<int> exit = lfm::cli::answer("lfmsynth", parseArguments(argc, argv, &args))) return *exit;
   if (lfm::Status status = checkOutputsSpareTheMesh(args); !status.isOk()) {
     std::cerr << "lfmsynth: " << status.toString() << "\n";
@@ -219,7 +220,8 @@ int main(int argc, char** argv) {
       "lfmsynth: %s: %u views (%u train %ux%u at %u spp, %u test %ux%u at %u spp) in %.2f s, %.1f M rays, "
       "%.2f Mrays/s -> %s\n",
       o.scene.c_str(), r.views, o.train_views, o.width, o.height, o.samples_per_pixel, r.views - o.train_views,
-      o.test_width ? o.test_width : o.width, o.test_width ? o.test_height : o.height, o.test_samples_per_pixel,
+      o.test_width ? o.test_width : o.width, o.test_width ? o.test_height : o.height,
+      o.test_samples_per_pixel ? o.test_samples_per_pixel : o.samples_per_pixel,
       r.seconds, double(r.rays.totalRays()) * 1e-6, r.megaRaysPerSecond(), args.out_dir.c_str());
   std::cout << line;
   return lfm::kExitOk;

@@ -30,7 +30,8 @@ const TestCapture& smallTestCapture() {
   std::filesystem::remove_all(folder);
   std::string log;
   const std::string synth = std::string(LFMSYNTH_PATH) +
-                            " --scene chess --segments 16 --views 32 --test-views 3 --size 96x96 --spp 4 --quiet"
+                            " --scene chess --segments 16 --views 32 --test-views 3 --size 96x96 --spp 4"
+                            " --test-spp 4 --quiet"  // the references this suite was written against
                             " --out " +
                             folder.string();
   if (runCommand(synth, &log) != 0) {

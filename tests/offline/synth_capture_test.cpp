@@ -306,9 +306,12 @@ TEST(SynthCapture, PhotoDefaultsDescribeThePhotoLikeCapture) {
   EXPECT_TRUE(photo.background);
   EXPECT_GT(photo.noise_sigma, 0.0f);
   EXPECT_EQ(photo.format, ImageFormat::Jpeg);
+  EXPECT_EQ(photo.test_views, 4u);
   SynthDatasetOptions chess = sceneCaptureDefaults("chess"), plain;
   EXPECT_EQ(chess.width, plain.width);
-  EXPECT_EQ(chess.test_samples_per_pixel, plain.test_samples_per_pixel);
+  EXPECT_EQ(chess.samples_per_pixel, plain.samples_per_pixel);
+  EXPECT_EQ(chess.test_samples_per_pixel, kDefaultTestSamplesPerPixel);
+  EXPECT_EQ(plain.test_samples_per_pixel, 0u);  // the library's default: the training spp
   EXPECT_FALSE(chess.background);
 }
 
