@@ -13,8 +13,12 @@ namespace lfm {
 
 // newer_minor: the file's minor version is above this reader's, so reserved fields and trailing
 // bytes may carry meaning and are tolerated.
+// expected_*: the counts of GEOM and TERM, known when the 1.1 compact chunks are decoded (after
+// every other chunk); 0 while unknown.
 struct ChunkDecodeContext {
   bool newer_minor = false;
+  bool compact_tables = false;  // the file is 1.1 or later: FRMC, DIFC, SRFC, VRFC may appear
+  uint32_t expected_vertices = 0, expected_triangles = 0, expected_terms = 0;
 };
 
 Status decodeMeta(ByteReader& in, const ChunkDecodeContext& ctx, std::string* out);
@@ -39,6 +43,7 @@ struct TileRefTableShape {
   const char* first_count;
   const char* second_count;  // nullptr for DIFF, whose second u32 is reserved
   uint64_t refs_per_unit;    // DIFF 1 per triangle, SREF 3 per (term, triangle), VREF 1 per (term, vertex)
+  const char* chunk = "";    // for errors: "SRFC"
 };
 Status decodeTileRefTable(ByteReader& in, const ChunkDecodeContext& ctx, const TileRefTableShape& shape,
                           uint32_t* first, uint32_t* second, std::vector<TileRef>* out);

@@ -198,4 +198,22 @@ Status decodeGeometry(ByteReader& in, const ChunkDecodeContext& ctx, Geometry* o
   return fromDracoMesh(*mesh, in, vertex_count, triangle_count, bits, out);
 }
 
+Result<Geometry> storedGeometry(const Geometry& geometry) {
+  if (geometry.position_quantization_bits == 0) return geometry;
+  Geometry current = geometry;
+  // Draco derives its grid from the positions' minimum and range; on the grid's own points the
+  // range can come out an ulp different, so a pass or two may move them once more.
+  for (int pass = 0; pass < 8; ++pass) {
+    ByteWriter body;
+    LFM_RETURN_IF_ERROR(encodeGeometry(current, body));
+    Geometry decoded;
+    ByteReader in(body.buffer(), 0, "GEOM");
+    LFM_RETURN_IF_ERROR(decodeGeometry(in, {}, &decoded));
+    if (decoded == current) return current;
+    current = std::move(decoded);
+  }
+  return Status{StatusCode::Unsupported, "GEOM: Draco's " + std::to_string(geometry.position_quantization_bits) +
+                                             "-bit grid has no fixed point for these positions"};
+}
+
 }  // namespace lfm

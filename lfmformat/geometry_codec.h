@@ -16,3 +16,15 @@ Status encodeGeometry(const Geometry& geometry, ByteWriter& out);
 Status decodeGeometry(ByteReader& in, const ChunkDecodeContext& ctx, Geometry* out);
 
 }  // namespace lfm
+
+namespace lfm {
+
+// The geometry a reader gets back from a GEOM chunk written for `geometry` (at its
+// position_quantization_bits): for 0 bits the same, else positions on Draco's grid. It is a
+// fixed point: writing the result and reading it back gives it again bit for bit, so whoever
+// fits maps to these positions (the converter) fits exactly what the renderer will draw, and
+// re-writing a read file keeps its bytes. Fails (Unsupported) when Draco cannot hold the
+// positions at that precision or no fixed point is reached.
+Result<Geometry> storedGeometry(const Geometry& geometry);
+
+}  // namespace lfm

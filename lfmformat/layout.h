@@ -1,5 +1,5 @@
 #pragma once
-// On-disk layout constants of .lfm 1.0 (docs/lfm-format.md): the one place where byte offsets,
+// On-disk layout constants of .lfm 1.1 (docs/lfm-format.md; 1.0's encodings are still read): the one place where byte offsets,
 // sizes, tags and limits live. Reader, writer and tests all use these names.
 
 #include <array>
@@ -10,7 +10,8 @@ namespace lfm::layout {
 
 inline constexpr std::array<uint8_t, 8> kMagic = {0x89, 'L', 'F', 'M', 0x0D, 0x0A, 0x1A, 0x0A};
 inline constexpr uint16_t kMajorVersion = 1;
-inline constexpr uint16_t kMinorVersion = 0;
+inline constexpr uint16_t kMinorVersion = 1;
+
 
 inline constexpr uint32_t kChunkAlignment = 64;
 
@@ -54,6 +55,12 @@ inline constexpr uint32_t kTagAtlas = tag("ATLS");
 inline constexpr uint32_t kTagDiffuse = tag("DIFF");
 inline constexpr uint32_t kTagSurfaceRefs = tag("SREF");
 inline constexpr uint32_t kTagViewRefs = tag("VREF");
+// 1.1: the same tables in compact encodings (new types, so a 1.0 reader rejects them cleanly as
+// unknown required chunks instead of misreading them). A file has a table in one form or the other.
+inline constexpr uint32_t kTagFramesCompact = tag("FRMC");
+inline constexpr uint32_t kTagDiffuseCompact = tag("DIFC");
+inline constexpr uint32_t kTagSurfaceRefsCompact = tag("SRFC");
+inline constexpr uint32_t kTagViewRefsCompact = tag("VRFC");
 
 // Chunk bodies.
 inline constexpr uint32_t kGeometryHeaderSize = 32;
@@ -74,5 +81,15 @@ inline constexpr uint32_t kScaleBiasSize = 24;
 inline constexpr uint32_t kTileRefSize = 8;
 inline constexpr uint32_t kTableHeaderSize = 8;  // DIFF, SREF, VREF, FRAM: two u32 counts
 inline constexpr float kFrameTolerance = 1e-3f;
+
+// 1.1 compact chunks (FRMC, DIFC, SRFC, VRFC): a 32-byte header, then one zstd frame.
+inline constexpr uint32_t kCompactHeaderSize = 32;
+inline constexpr uint32_t kFrameEncodingOctahedral16 = 1;  // FRMC: normal 2 × u16 octahedral, tangent u16 diamond
+inline constexpr uint32_t kFrameCodeBytes = 6;             // per vertex, in three u16 planes
+inline constexpr uint32_t kTileRefEncodingBitPlanes = 1;   // DIFC/SRFC/VRFC: atlas and tile bit planes
+// Widest planes a valid file can need: atlas code = atlas + 1 ≤ 65536 (the chunk limit) fits
+// 17 bits; a tile index < (16384 / 1)² = 2^28 fits 28.
+inline constexpr uint32_t kMaxAtlasCodeBits = 17;
+inline constexpr uint32_t kMaxTileCodeBits = 28;
 
 }  // namespace lfm::layout

@@ -8,8 +8,10 @@
 #include "lfmformat/byte_cursor.h"
 #include "lfmformat/chunk_codecs.h"
 #include "lfmformat/crc32.h"
+#include "lfmformat/frame_codec.h"
 #include "lfmformat/geometry_codec.h"
 #include "lfmformat/layout.h"
+#include "lfmformat/tile_ref_codec.h"
 #include "lfmformat/validate.h"
 
 namespace lfm {
@@ -119,7 +121,25 @@ struct Decoded {
   ChunkOffsets offsets;
   std::set<uint32_t> seen;
   DeclaredCounts diffuse, surface_refs, view_refs;
+  // 1.1 compact chunks, decoded once GEOM and TERM are in (their counts bound the allocation).
+  std::vector<std::pair<ChunkEntry, std::span<const uint8_t>>> compact;
 };
+
+bool isCompactTag(uint32_t type) {
+  return type == layout::kTagFramesCompact || type == layout::kTagDiffuseCompact ||
+         type == layout::kTagSurfaceRefsCompact || type == layout::kTagViewRefsCompact;
+}
+
+// A table's 1.0 form and its 1.1 compact form are one table: at most one of them per file.
+uint32_t tableOf(uint32_t type) {
+  switch (type) {
+    case layout::kTagFramesCompact: return layout::kTagFrames;
+    case layout::kTagDiffuseCompact: return layout::kTagDiffuse;
+    case layout::kTagSurfaceRefsCompact: return layout::kTagSurfaceRefs;
+    case layout::kTagViewRefsCompact: return layout::kTagViewRefs;
+    default: return type;
+  }
+}
 
 Status expectCount(const char* chunk, uint64_t offset, const char* field, uint32_t declared, uint64_t expected) {
   if (declared == expected) return Status::ok();
@@ -147,8 +167,14 @@ Status checkDeclaredCounts(const Decoded& d) {
 Status decodeChunk(const ChunkEntry& e, std::span<const uint8_t> payload, const ChunkDecodeContext& ctx, Decoded* d) {
   ByteReader in(payload, e.offset, e.typeName());
   LfmFile& f = d->file;
-  if (e.type != layout::kTagAtlas && !d->seen.insert(e.type).second)
-    return in.error("type", "chunk " + e.typeName() + " appears twice; expected at most once");
+  if (e.type != layout::kTagAtlas && !d->seen.insert(tableOf(e.type)).second)
+    return in.error("type", "chunk " + e.typeName() + " appears twice (or with its 1.0 or 1.1 twin); expected once");
+  if (isCompactTag(e.type)) {
+    if (!ctx.compact_tables)
+      return in.error("type", "chunk " + e.typeName() + " is an .lfm 1.1 encoding, but the file says 1.0");
+    d->compact.emplace_back(e, payload);
+    return Status::ok();
+  }
   switch (e.type) {
     case layout::kTagMeta: return decodeMeta(in, ctx, &f.metadata_json);
     case layout::kTagGeometry: d->offsets.geometry = e.offset; return decodeGeometry(in, ctx, &f.geometry);
@@ -174,9 +200,48 @@ Status decodeChunk(const ChunkEntry& e, std::span<const uint8_t> payload, const 
     default:
       if (e.required())
         return {StatusCode::Unsupported, "chunk " + e.typeName() + " at offset " + std::to_string(e.offset) +
-                                             " is marked required, but this reader (.lfm 1.0) does not know it"};
+                                             " is marked required, but this reader (.lfm 1.1) does not know it"};
       return Status::ok();  // unknown optional chunk: skipped
   }
+}
+
+// The compact chunks, with the counts of GEOM and TERM: a declared count that differs is refused
+// before the chunk's zstd frame is sized, so a tiny chunk cannot claim a huge table.
+Status decodeCompactChunks(ChunkDecodeContext ctx, Decoded* d) {
+  LfmFile& f = d->file;
+  ctx.expected_vertices = f.geometry.vertexCount();
+  ctx.expected_triangles = f.geometry.triangleCount();
+  ctx.expected_terms = uint32_t(f.terms.size());
+  const uint32_t terms = ctx.expected_terms, triangles = ctx.expected_triangles, vertices = ctx.expected_vertices;
+  for (const auto& [e, payload] : d->compact) {
+    ByteReader in(payload, e.offset, e.typeName());
+    switch (e.type) {
+      case layout::kTagFramesCompact:
+        d->offsets.frames = e.offset;
+        LFM_RETURN_IF_ERROR(decodeFramesCompact(in, ctx, &f.frames));
+        break;
+      case layout::kTagDiffuseCompact:
+        d->offsets.diffuse = e.offset;
+        d->diffuse = {triangles, 1};
+        LFM_RETURN_IF_ERROR(decodeTileRefTableCompact(in, ctx, {"triangle_count", nullptr, 1, "DIFC"}, triangles, 0,
+                                                      &f.diffuse));
+        break;
+      case layout::kTagSurfaceRefsCompact:
+        d->offsets.surface_refs = e.offset;
+        d->surface_refs = {terms, triangles};
+        LFM_RETURN_IF_ERROR(decodeTileRefTableCompact(in, ctx, {"term_count", "triangle_count", 3, "SRFC"}, terms,
+                                                      triangles, &f.surface_refs));
+        break;
+      case layout::kTagViewRefsCompact:
+        d->offsets.view_refs = e.offset;
+        d->view_refs = {terms, vertices};
+        LFM_RETURN_IF_ERROR(decodeTileRefTableCompact(in, ctx, {"term_count", "vertex_count", 1, "VRFC"}, terms,
+                                                      vertices, &f.view_refs));
+        break;
+      default: break;
+    }
+  }
+  return Status::ok();
 }
 
 }  // namespace
@@ -207,7 +272,9 @@ Result<FileDirectory> readDirectory(std::span<const uint8_t> file, const ReadOpt
 
 Result<LfmFile> readLfm(std::span<const uint8_t> file, const ReadOptions& options) {
   LFM_ASSIGN_OR_RETURN(FileDirectory dir, readDirectory(file, options));
-  const ChunkDecodeContext ctx{dir.minor_version > layout::kMinorVersion};
+  ChunkDecodeContext ctx;
+  ctx.newer_minor = dir.minor_version > layout::kMinorVersion;
+  ctx.compact_tables = dir.minor_version >= 1;
   Decoded d;
   d.offsets.from_file = true;
   for (const ChunkEntry& e : dir.chunks) {
@@ -218,6 +285,7 @@ Result<LfmFile> readLfm(std::span<const uint8_t> file, const ReadOptions& option
     LFM_RETURN_IF_ERROR(decodeChunk(e, payload, ctx, &d));
   }
   if (!d.seen.count(layout::kTagGeometry)) return invalidData("file has no GEOM chunk; every .lfm needs geometry");
+  LFM_RETURN_IF_ERROR(decodeCompactChunks(ctx, &d));
   LFM_RETURN_IF_ERROR(checkDeclaredCounts(d));
   LFM_RETURN_IF_ERROR(validateModel(d.file, d.offsets));
   return std::move(d.file);

@@ -1,5 +1,6 @@
 #include "lfmformat/sample_file.h"
 
+#include "lfmformat/frame_codec.h"
 #include "lfmformat/half_float.h"
 
 #include <algorithm>
@@ -15,12 +16,13 @@ Vec3 normalize(Vec3 v) {
 }
 Vec3 cross(Vec3 a, Vec3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
 
-// Normal = direction from the centre; tangent from the world axis least aligned with it.
+// Normal = direction from the centre; tangent from the world axis least aligned with it. As
+// the file stores it (storedFrame), so that the sample reads back as it was made.
 VertexFrame frameFor(Vec3 p) {
   Vec3 n = normalize(p);
   Vec3 up = std::fabs(n.z) < 0.9f ? Vec3{0, 0, 1} : Vec3{1, 0, 0};
   Vec3 x = normalize(cross(up, n));
-  return {x, cross(n, x), n};
+  return storedFrame({x, cross(n, x), n});
 }
 
 Atlas makeAtlas(AtlasUsage usage, TexelFormat format, uint32_t size, uint32_t tile, uint32_t tiles) {

@@ -1,10 +1,14 @@
 #include "lfmformat/writer.h"
 
+#include <algorithm>
+
 #include "lfmformat/byte_cursor.h"
 #include "lfmformat/chunk_codecs.h"
 #include "lfmformat/crc32.h"
+#include "lfmformat/frame_codec.h"
 #include "lfmformat/geometry_codec.h"
 #include "lfmformat/layout.h"
+#include "lfmformat/tile_ref_codec.h"
 #include "lfmformat/validate.h"
 
 namespace lfm {
@@ -25,7 +29,7 @@ void addChunk(std::vector<PendingChunk>& chunks, uint32_t type, bool required, E
 
 // Chunk order puts what a viewer needs first (geometry, diffuse) ahead of term data, so a
 // progressive loader can show the object early.
-Status encodeChunks(const LfmFile& f, std::vector<PendingChunk>* chunks) {
+Status encodeChunks(const LfmFile& f, bool legacy, std::vector<PendingChunk>* chunks) {
   const uint32_t terms = uint32_t(f.terms.size()), vertices = f.geometry.vertexCount();
   const uint32_t triangles = f.geometry.triangleCount();
   if (!f.metadata_json.empty())
@@ -33,18 +37,31 @@ Status encodeChunks(const LfmFile& f, std::vector<PendingChunk>* chunks) {
   ByteWriter geometry;
   LFM_RETURN_IF_ERROR(encodeGeometry(f.geometry, geometry));
   chunks->push_back({layout::kTagGeometry, true, std::move(geometry.buffer())});
-  if (!f.frames.empty()) addChunk(*chunks, layout::kTagFrames, true, [&](ByteWriter& w) { encodeFrames(f.frames, w); });
+  // The tables in 1.1's compact encodings, or (legacy) 1.0's.
+  auto table = [&](uint32_t tag_1_0, uint32_t tag_1_1, uint32_t first, uint32_t second,
+                   const std::vector<TileRef>& refs) {
+    if (legacy)
+      addChunk(*chunks, tag_1_0, true, [&](ByteWriter& w) { encodeTileRefTable(first, second, refs, w); });
+    else
+      addChunk(*chunks, tag_1_1, true, [&](ByteWriter& w) { encodeTileRefTableCompact(first, second, refs, w); });
+  };
+  if (!f.frames.empty()) {
+    // FRMC only when it holds every frame exactly, so that writing never changes a model: frames
+    // from the converter are stored frames already; others (a 1.0 file's) stay f32.
+    const bool exact = std::all_of(f.frames.begin(), f.frames.end(),
+                                   [](const VertexFrame& frame) { return storedFrame(frame) == frame; });
+    if (legacy || !exact)
+      addChunk(*chunks, layout::kTagFrames, true, [&](ByteWriter& w) { encodeFrames(f.frames, w); });
+    else
+      addChunk(*chunks, layout::kTagFramesCompact, true, [&](ByteWriter& w) { encodeFramesCompact(f.frames, w); });
+  }
   if (!f.segments.empty())
     addChunk(*chunks, layout::kTagSegments, true, [&](ByteWriter& w) { encodeSegments(f.segments, w); });
-  if (!f.diffuse.empty())
-    addChunk(*chunks, layout::kTagDiffuse, true,
-             [&](ByteWriter& w) { encodeTileRefTable(triangles, 0, f.diffuse, w); });
+  if (!f.diffuse.empty()) table(layout::kTagDiffuse, layout::kTagDiffuseCompact, triangles, 0, f.diffuse);
   if (!f.terms.empty()) {
     addChunk(*chunks, layout::kTagTerms, true, [&](ByteWriter& w) { encodeTerms(f.terms, w); });
-    addChunk(*chunks, layout::kTagSurfaceRefs, true,
-             [&](ByteWriter& w) { encodeTileRefTable(terms, triangles, f.surface_refs, w); });
-    addChunk(*chunks, layout::kTagViewRefs, true,
-             [&](ByteWriter& w) { encodeTileRefTable(terms, vertices, f.view_refs, w); });
+    table(layout::kTagSurfaceRefs, layout::kTagSurfaceRefsCompact, terms, triangles, f.surface_refs);
+    table(layout::kTagViewRefs, layout::kTagViewRefsCompact, terms, vertices, f.view_refs);
   }
   for (const Atlas& a : f.atlases)
     addChunk(*chunks, layout::kTagAtlas, true, [&](ByteWriter& w) { encodeAtlas(a, w); });
@@ -60,7 +77,7 @@ uint64_t alignUp(uint64_t v) {
 Result<std::vector<uint8_t>> serializeLfm(const LfmFile& file, const WriteOptions& options) {
   LFM_RETURN_IF_ERROR(validateModel(file));
   std::vector<PendingChunk> chunks;
-  LFM_RETURN_IF_ERROR(encodeChunks(file, &chunks));
+  LFM_RETURN_IF_ERROR(encodeChunks(file, options.legacy_1_0, &chunks));
   for (const ExtraChunk& extra : options.extra_chunks) chunks.push_back({extra.type, extra.required, extra.payload});
   if (chunks.size() > layout::kMaxChunkCount) return invalidArgument("more than 65536 chunks");
 
@@ -83,7 +100,9 @@ Result<std::vector<uint8_t>> serializeLfm(const LfmFile& file, const WriteOption
     std::copy(chunks[i].payload.begin(), chunks[i].payload.end(), out.begin() + offsets[i]);
   }
   std::copy(layout::kMagic.begin(), layout::kMagic.end(), out.begin());
-  const uint16_t minor = options.minor_version_override ? options.minor_version_override : layout::kMinorVersion;
+  const uint16_t minor = options.minor_version_override ? options.minor_version_override
+                         : options.legacy_1_0           ? uint16_t(0)
+                                                        : layout::kMinorVersion;
   const uint32_t versions = uint32_t(layout::kMajorVersion) | uint32_t(minor) << 16;
   storeU32(&out[layout::kOffMajor], versions);
   storeU32(&out[layout::kOffHeaderSize], layout::kHeaderSize);

@@ -3,6 +3,10 @@
 // disk crash-safely (see atomic_file.h): afterwards the path holds the old file or the new one.
 // Both refuse a model that validateModel rejects, so the writer never makes a file the reader
 // would turn down.
+//
+// Reading a written file gives back the model exactly. A 1.1 file holds frames in FRMC's compact
+// form (frame_codec.h) when every frame is one it stores exactly (storedFrame(f) == f, as the
+// converter's are), else in FRAM's f32 form; the reference tables are always compact.
 
 #include <cstdint>
 #include <string>
@@ -25,6 +29,9 @@ struct ExtraChunk {
 struct WriteOptions {
   std::vector<ExtraChunk> extra_chunks;
   uint16_t minor_version_override = 0;  // 0: this library's minor version; tests write "future" files
+  // Writes a 1.0 file: FRAM, DIFF, SREF and VREF in their 1.0 encodings (f32 frames, 8-byte
+  // references), minor version 0. For tests and for readers that predate 1.1.
+  bool legacy_1_0 = false;
 };
 
 Result<std::vector<uint8_t>> serializeLfm(const LfmFile& file, const WriteOptions& options = {});

@@ -7,7 +7,7 @@ packages=(
   # build
   build-essential cmake ninja-build pkg-config git
   # container (lfmformat) and tools (libcli11-dev: the command lines, lfm_cli)
-  libdraco-dev nlohmann-json3-dev zlib1g-dev libcli11-dev
+  libdraco-dev libzstd-dev nlohmann-json3-dev zlib1g-dev libcli11-dev
   # shaders and Vulkan (renderer, app, tests on lavapipe)
   glslang-tools glslang-dev spirv-tools libvulkan-dev vulkan-validationlayers mesa-vulkan-drivers
   libglfw3-dev libglm-dev xvfb

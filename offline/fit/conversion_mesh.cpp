@@ -6,6 +6,9 @@
 #include <cstring>
 #include <unordered_map>
 
+#include "lfmformat/frame_codec.h"
+#include "lfmformat/geometry_codec.h"
+
 namespace lfm {
 namespace {
 
@@ -43,38 +46,31 @@ double cornerAngle(const float* at, const float* b, const float* c) {
 
 }  // namespace
 
-VertexFrame frameFromNormal(const Vec3& z) {
-  const float sign = std::copysign(1.0f, z.z);
-  const float a = -1.0f / (sign + z.z);
-  const float b = z.x * z.y * a;
-  VertexFrame frame;
-  frame.tangent = {1.0f + sign * z.x * z.x * a, sign * b, -sign * z.x};
-  frame.bitangent = {b, sign + z.y * z.y * a, -z.y};
-  frame.normal = z;
-  return frame;
-}
+VertexFrame frameFromNormal(const Vec3& z) { return referenceFrame(z); }
 
-ConversionMesh prepareConversionMesh(const TriangleMesh& mesh) {
-  ConversionMesh out;
-  const uint32_t input_vertices = mesh.vertexCount();
+namespace {
 
+// Welds vertices at bit-identical positions, drops the triangles welding collapsed and the
+// vertices no triangle uses; survivors keep their relative order.
+void weld(const std::vector<float>& positions, const std::vector<uint32_t>& indices, ConversionMesh* out) {
+  const uint32_t input_vertices = uint32_t(positions.size() / 3);
   // Weld: the first vertex at a position represents it.
   std::unordered_map<std::array<uint32_t, 3>, uint32_t, PositionHash> first_at;
   first_at.reserve(input_vertices);
   std::vector<uint32_t> representative(input_vertices);
   for (uint32_t v = 0; v < input_vertices; ++v) {
-    auto [it, inserted] = first_at.emplace(positionKey(&mesh.positions[size_t(v) * 3]), v);
+    auto [it, inserted] = first_at.emplace(positionKey(&positions[size_t(v) * 3]), v);
     representative[v] = it->second;
-    if (!inserted) ++out.vertices_welded;
+    if (!inserted) ++out->vertices_welded;
   }
 
   std::vector<uint32_t> kept_indices;
-  kept_indices.reserve(mesh.indices.size());
-  for (size_t t = 0; t < mesh.indices.size(); t += 3) {
-    const uint32_t a = representative[mesh.indices[t]], b = representative[mesh.indices[t + 1]],
-                   c = representative[mesh.indices[t + 2]];
+  kept_indices.reserve(indices.size());
+  for (size_t t = 0; t < indices.size(); t += 3) {
+    const uint32_t a = representative[indices[t]], b = representative[indices[t + 1]],
+                   c = representative[indices[t + 2]];
     if (a == b || b == c || a == c) {
-      ++out.triangles_dropped;
+      ++out->triangles_dropped;
       continue;
     }
     kept_indices.insert(kept_indices.end(), {a, b, c});
@@ -87,13 +83,44 @@ ConversionMesh prepareConversionMesh(const TriangleMesh& mesh) {
   for (uint32_t v = 0; v < input_vertices; ++v) {
     if (new_id[v] == 0) new_id[v] = vertex_count++;
   }
-  out.geometry.positions.resize(size_t(vertex_count) * 3);
+  std::vector<float> kept_positions(size_t(vertex_count) * 3);
   for (uint32_t v = 0; v < input_vertices; ++v) {
     if (new_id[v] == UINT32_MAX) continue;
-    std::copy_n(&mesh.positions[size_t(v) * 3], 3, &out.geometry.positions[size_t(new_id[v]) * 3]);
+    std::copy_n(&positions[size_t(v) * 3], 3, &kept_positions[size_t(new_id[v]) * 3]);
   }
-  out.geometry.indices.resize(kept_indices.size());
-  for (size_t i = 0; i < kept_indices.size(); ++i) out.geometry.indices[i] = new_id[kept_indices[i]];
+  out->geometry.positions = std::move(kept_positions);
+  out->geometry.indices.resize(kept_indices.size());
+  for (size_t i = 0; i < kept_indices.size(); ++i) out->geometry.indices[i] = new_id[kept_indices[i]];
+}
+
+// Moves the welded vertices onto the grid the .lfm file stores (storedGeometry), so that the
+// fit sees the positions the renderer will draw. Snapping can bring two vertices together;
+// they are welded again and the result snapped again, until nothing moves. Without a grid
+// Draco can hold (degenerate or extreme ranges) the positions stay lossless.
+void snapToStoredGrid(uint32_t position_bits, ConversionMesh* out) {
+  if (position_bits == 0 || out->geometry.positions.empty()) return;
+  for (int pass = 0; pass < 4; ++pass) {
+    Geometry quantised = out->geometry;
+    quantised.position_quantization_bits = position_bits;
+    Result<Geometry> stored = storedGeometry(quantised);
+    if (!stored.isOk()) break;
+    if (stored.value().positions == out->geometry.positions) {
+      out->geometry.position_quantization_bits = position_bits;
+      return;
+    }
+    weld(stored.value().positions, stored.value().indices, out);
+  }
+  // No fixed point after welding: keep the last positions, stored lossless (they are exact).
+  out->geometry.position_quantization_bits = 0;
+}
+
+}  // namespace
+
+ConversionMesh prepareConversionMesh(const TriangleMesh& mesh, uint32_t position_bits) {
+  ConversionMesh out;
+  weld(mesh.positions, mesh.indices, &out);
+  snapToStoredGrid(position_bits, &out);
+  const uint32_t vertex_count = out.geometry.vertexCount();
 
   const uint32_t triangle_count = out.geometry.triangleCount();
   const float* p = out.geometry.positions.data();
@@ -122,7 +149,8 @@ ConversionMesh prepareConversionMesh(const TriangleMesh& mesh) {
     const Vec3 z = length > 1e-12 ? Vec3{float(vertex_normal[v][0] / length), float(vertex_normal[v][1] / length),
                                          float(vertex_normal[v][2] / length)}
                                   : Vec3{0, 0, 1};
-    out.frames[v] = frameFromNormal(z);
+    // The frame the file stores (FRMC is lossy): the maps are fitted in exactly that frame.
+    out.frames[v] = storedFrame(frameFromNormal(z));
   }
 
   // Rings, in triangle order.

@@ -29,10 +29,21 @@ struct ConversionMesh {
   uint32_t triangleCount() const { return geometry.triangleCount(); }
 };
 
+// Draco position quantisation of the converter's GEOM chunks. Draco's grid spans the mesh's
+// bounding box: its step is the box's largest side / (2^bits − 1), so at 16 bits a vertex moves
+// by at most 0.87 × side / 65535 ≈ 1.3e-5 × side. The finest surface-map texel of the built-in
+// scenes is ≥ 4e-3 × side (their shortest triangle edges over 8 texels), so this is ≤ 1/300 of
+// a texel — and the converter fits to the snapped positions anyway (below), so nothing drawn
+// differs from what was fitted. 0 = lossless float32 positions.
+inline constexpr uint32_t kConversionPositionBits = 16;
+
 // Welds vertices at bit-identical positions (normals and texture coordinates ignored), drops
-// triangles that welding collapsed and vertices no triangle uses, and builds frames and rings.
-// The surviving vertices and triangles keep their relative input order (deterministic).
-ConversionMesh prepareConversionMesh(const TriangleMesh& mesh);
+// triangles that welding collapsed and vertices no triangle uses, snaps the positions to the
+// grid the .lfm file will store at position_bits (geometry.position_quantization_bits says what
+// was used: 0 when Draco cannot hold them), and builds frames — the frames the file will store
+// (storedFrame) — and rings. The surviving vertices and triangles keep their relative input
+// order (deterministic).
+ConversionMesh prepareConversionMesh(const TriangleMesh& mesh, uint32_t position_bits = kConversionPositionBits);
 
 // The frame rule of docs/light-field-maps.md for a unit normal z (Duff et al. 2017).
 VertexFrame frameFromNormal(const Vec3& z);

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 
+#include "lfmformat/chunk_describe.h"
 #include "lfmformat/cli/exit_codes.h"
 #include "lfmformat/reader.h"
 #include "offline/capture/json_limits.h"
@@ -19,14 +20,20 @@ std::string hex32(uint32_t v) {
   return buffer;
 }
 
-json chunkTable(const FileDirectory& dir) {
+// readDirectory has checked that every chunk lies inside the file.
+std::string encodingOf(std::span<const uint8_t> file, const ChunkEntry& e) {
+  return describeChunkEncoding(e.type, file.subspan(e.offset, e.size));
+}
+
+json chunkTable(std::span<const uint8_t> file, const FileDirectory& dir) {
   json chunks = json::array();
   for (const ChunkEntry& e : dir.chunks)
     chunks.push_back({{"type", e.typeName()},
                       {"required", e.required()},
                       {"offset", e.offset},
                       {"size", e.size},
-                      {"crc32", hex32(e.crc32)}});
+                      {"crc32", hex32(e.crc32)},
+                      {"encoding", encodingOf(file, e)}});
   return chunks;
 }
 
@@ -42,17 +49,19 @@ json modelSummary(const LfmFile& f) {
           {"has_diffuse", !f.diffuse.empty()}};
 }
 
-void printText(const std::string& path, const FileDirectory& dir, const json& meta, std::ostream& out) {
+void printText(const std::string& path, std::span<const uint8_t> file, const FileDirectory& dir, const json& meta,
+               std::ostream& out) {
   out << path << ": .lfm " << dir.major_version << "." << dir.minor_version << ", " << dir.file_size << " bytes, "
       << dir.chunks.size() << " chunks\n";
   char line[160];
-  std::snprintf(line, sizeof line, "  %-4s %-6s %-9s %12s %12s  %s\n", "#", "type", "flags", "offset", "size", "crc32");
+  std::snprintf(line, sizeof line, "  %-4s %-6s %-9s %12s %12s  %-10s  %s\n", "#", "type", "flags", "offset", "size",
+                "crc32", "encoding");
   out << line;
   for (size_t i = 0; i < dir.chunks.size(); ++i) {
     const ChunkEntry& e = dir.chunks[i];
-    std::snprintf(line, sizeof line, "  %-4zu %-6s %-9s %12llu %12llu  %s\n", i, e.typeName().c_str(),
+    std::snprintf(line, sizeof line, "  %-4zu %-6s %-9s %12llu %12llu  %-10s  %s\n", i, e.typeName().c_str(),
                   e.required() ? "required" : "optional", static_cast<unsigned long long>(e.offset),
-                  static_cast<unsigned long long>(e.size), hex32(e.crc32).c_str());
+                  static_cast<unsigned long long>(e.size), hex32(e.crc32).c_str(), encodingOf(file, e).c_str());
     out << line;
   }
   if (!meta.is_null()) out << "metadata:\n" << meta.dump(2) << "\n";
@@ -94,7 +103,7 @@ int runLfmInfo(const std::string& path, const InfoOptions& options, std::ostream
     json report = {{"file", path},
                    {"version", {{"major", dir.value().major_version}, {"minor", dir.value().minor_version}}},
                    {"bytes", dir.value().file_size},
-                   {"chunks", chunkTable(dir.value())},
+                   {"chunks", chunkTable(bytes.value(), dir.value())},
                    {"metadata", meta}};
     if (options.validate) {
       report["valid"] = failure.isOk();
@@ -105,7 +114,7 @@ int runLfmInfo(const std::string& path, const InfoOptions& options, std::ostream
     }
     out << report.dump(2) << "\n";
   } else {
-    printText(path, dir.value(), meta, out);
+    printText(path, bytes.value(), dir.value(), meta, out);
     if (options.validate && failure.isOk()) out << "valid: " << summary.dump() << "\n";
   }
   if (!failure.isOk()) {

@@ -77,12 +77,21 @@ AllocationReport readTracked(const std::vector<uint8_t>& bytes) {
   return {ok, g_largest.load(), g_total.load()};
 }
 
+// 1.1 files (compact FRMC, DIFC, SRFC, VRFC) and the sample as a 1.0 file (FRAM, DIFF, SREF, VREF).
 std::vector<std::vector<uint8_t>> referenceFiles() {
   lfm::LfmFile no_terms = lfm::makeSampleLfm();
   no_terms.terms.clear(), no_terms.surface_refs.clear(), no_terms.view_refs.clear();
   for (lfm::Segment& s : no_terms.segments) s.term_count = 0;
+  lfm::WriteOptions legacy;
+  legacy.legacy_1_0 = true;
   return {lfm::test::bytesOf(lfm::makeSampleLfm()), lfm::test::bytesOf(lfm::test::minimalLfm()),
-          lfm::test::bytesOf(no_terms)};
+          lfm::test::bytesOf(no_terms), lfm::test::bytesOf(lfm::makeSampleLfm(), legacy)};
+}
+
+std::vector<uint8_t> legacySample() {
+  lfm::WriteOptions legacy;
+  legacy.legacy_1_0 = true;
+  return lfm::test::bytesOf(lfm::makeSampleLfm(), legacy);
 }
 
 TEST(HostileInput, EveryTruncationIsRejected) {
@@ -133,12 +142,22 @@ TEST(HostileInput, CorruptionMessagesNameChunkAndOffset) {
 
 // Table headers whose counts multiply to the right size but name the wrong shape are caught.
 TEST(HostileInput, TableCountsMustMatchGeometryAndTerms) {
-  const std::vector<uint8_t> file = lfm::test::bytesOf(lfm::makeSampleLfm());
+  const std::vector<uint8_t> legacy = legacySample(), compact = lfm::test::bytesOf(lfm::makeSampleLfm());
   struct Case {
     uint32_t type, first, second;
-  } cases[] = {{kTagSurfaceRefs, 8, 2}, {kTagViewRefs, 6, 2}, {kTagViewRefs, 1, 12}};
+  } cases[] = {{kTagSurfaceRefs, 8, 2},
+               {kTagViewRefs, 6, 2},
+               {kTagViewRefs, 1, 12},
+               {lfm::layout::kTagSurfaceRefsCompact, 8, 2},
+               {lfm::layout::kTagSurfaceRefsCompact, 2, 9},
+               {lfm::layout::kTagViewRefsCompact, 6, 2},
+               {lfm::layout::kTagViewRefsCompact, 1, 12},
+               {lfm::layout::kTagDiffuseCompact, 9, 0},
+               {lfm::layout::kTagFramesCompact, 7, 0}};
   for (const Case& c : cases) {
-    std::vector<uint8_t> bad = file;
+    const bool is_compact = c.type == lfm::layout::kTagSurfaceRefsCompact || c.type == lfm::layout::kTagViewRefsCompact ||
+                            c.type == lfm::layout::kTagDiffuseCompact || c.type == lfm::layout::kTagFramesCompact;
+    std::vector<uint8_t> bad = is_compact ? compact : legacy;
     const lfm::test::RawChunk chunk = lfm::test::rawChunk(bad, c.type);
     lfm::test::patchU32(bad, chunk.offset, c.first);
     lfm::test::patchU32(bad, chunk.offset + 4, c.second);
@@ -177,6 +196,16 @@ std::vector<Field> sizeFields(const std::vector<uint8_t>& file) {
       case kTagDiffuse: body("diffuse triangle_count", 0); break;
       case kTagSurfaceRefs: body("sref term_count", 0), body("sref triangle_count", 4); break;
       case kTagViewRefs: body("vref term_count", 0), body("vref vertex_count", 4); break;
+      case lfm::layout::kTagFramesCompact:
+      case lfm::layout::kTagDiffuseCompact:
+      case lfm::layout::kTagSurfaceRefsCompact:
+      case lfm::layout::kTagViewRefsCompact:
+        // Counts, the plane widths (one u32 of parameters), the decompressed and compressed sizes,
+        // and the zstd frame header's content size (its first bytes after the magic).
+        body("compact first count", 0), body("compact second count", 4), body("compact parameters", 12);
+        body("compact packed_size", 16, true), body("compact compressed_size", 24, true);
+        body("zstd frame header", 32 + 4);
+        break;
       case kTagAtlas:
         body("width", 8), body("height", 12), body("tile_width", 16), body("tile_height", 20);
         body("tile_count", 24), body("scale_bias_count", 32);
@@ -188,8 +217,7 @@ std::vector<Field> sizeFields(const std::vector<uint8_t>& file) {
   return fields;
 }
 
-TEST(HostileInput, HostileSizesAreRejectedBeforeAllocating) {
-  const std::vector<uint8_t> file = lfm::test::bytesOf(lfm::makeSampleLfm());
+void expectHostileSizesRejected(const std::vector<uint8_t>& file) {
   const AllocationReport baseline = readTracked(file);
   ASSERT_TRUE(baseline.ok);
   const uint64_t values[] = {0, 1, (1ull << 31) - 1, (1ull << 32) - 1, (1ull << 63) - 1};
@@ -218,6 +246,11 @@ TEST(HostileInput, HostileSizesAreRejectedBeforeAllocating) {
     }
   }
   EXPECT_GT(cases, 150u);
+}
+
+TEST(HostileInput, HostileSizesAreRejectedBeforeAllocating) {
+  expectHostileSizesRejected(lfm::test::bytesOf(lfm::makeSampleLfm()));
+  expectHostileSizesRejected(legacySample());
 }
 
 // Random byte changes behind valid checksums reach every decoder. Whatever the reader accepts

@@ -50,9 +50,12 @@ class LfmInfoTest : public testing::Test {
 TEST_F(LfmInfoTest, PrintsVersionChunksAndMetadata) {
   ProcessResult r = run(std::string(LFMINFO_PATH) + " " + path_);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find(".lfm 1.0"), std::string::npos) << r.out;
-  for (const char* type : {"META", "GEOM", "FRAM", "SEGM", "DIFF", "TERM", "SREF", "VREF", "ATLS"})
+  EXPECT_NE(r.out.find(".lfm 1.1"), std::string::npos) << r.out;
+  for (const char* type : {"META", "GEOM", "FRMC", "SEGM", "DIFC", "TERM", "SRFC", "VRFC", "ATLS"})
     EXPECT_NE(r.out.find(type), std::string::npos) << type;
+  // The encoding column names how each table is stored.
+  for (const char* encoding : {"Draco sequential", "octahedral u16 x 3, zstd", "bit planes", "BC1"})
+    EXPECT_NE(r.out.find(encoding), std::string::npos) << encoding << "\n" << r.out;
   EXPECT_NE(r.out.find("\"provenance\""), std::string::npos) << r.out;
 }
 
@@ -76,7 +79,7 @@ TEST_F(LfmInfoTest, ValidateRejectsCorruptChunkNamingChunkAndOffset) {
   ASSERT_TRUE(dir.isOk());
   uint64_t sref_offset = 0;
   for (const lfm::ChunkEntry& e : dir.value().chunks)
-    if (e.type == lfm::layout::kTagSurfaceRefs) sref_offset = e.offset;
+    if (e.type == lfm::layout::kTagSurfaceRefsCompact) sref_offset = e.offset;
   ASSERT_NE(sref_offset, 0u);
   {
     std::fstream f(path_, std::ios::in | std::ios::out | std::ios::binary);
@@ -87,7 +90,7 @@ TEST_F(LfmInfoTest, ValidateRejectsCorruptChunkNamingChunkAndOffset) {
   EXPECT_EQ(plain.exit_code, 0) << "without --validate only the header and directory are checked";
   ProcessResult r = run(std::string(LFMINFO_PATH) + " --validate " + path_);
   EXPECT_EQ(r.exit_code, 3);
-  EXPECT_NE(r.err.find("SREF at offset " + std::to_string(sref_offset)), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("SRFC at offset " + std::to_string(sref_offset)), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("crc32"), std::string::npos) << r.err;
 }
 
@@ -102,7 +105,7 @@ TEST_F(LfmInfoTest, BadArgumentsAndMissingFiles) {
   EXPECT_NE(help.out.find("--validate"), std::string::npos);
   ProcessResult version = run(std::string(LFMINFO_PATH) + " --version");
   EXPECT_EQ(version.exit_code, 0);
-  EXPECT_EQ(version.out, "lfminfo " LFM_PROJECT_VERSION " (reads .lfm 1.0)\n");
+  EXPECT_EQ(version.out, "lfminfo " LFM_PROJECT_VERSION " (reads .lfm 1.1)\n");
   ProcessResult two_files = run(std::string(LFMINFO_PATH) + " " + path_ + " " + path_);
   EXPECT_EQ(two_files.exit_code, 2);
   EXPECT_EQ(two_files.err, "lfminfo: unexpected argument '" + path_ + "'\nsee lfminfo --help\n");
