@@ -23,7 +23,9 @@ lfm_add_test_suite(lfmformat_tests
     lfmformat/output_paths_test.cpp
     lfmformat/crc32_test.cpp
     lfmformat/exit_codes_test.cpp
+    lfmformat/frame_codec_test.cpp
     lfmformat/geometry_codec_test.cpp
+    lfmformat/tile_ref_codec_test.cpp
     lfmformat/half_float_test.cpp
     lfmformat/hostile_input_test.cpp
     lfmformat/round_trip_test.cpp

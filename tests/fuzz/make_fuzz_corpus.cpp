@@ -1,5 +1,8 @@
-// make_fuzz_corpus DIR: writes the fuzzer's seed files, each reference .lfm in both modes.
+// make_fuzz_corpus DIR: writes the fuzzer's seed files, each reference .lfm in both modes: the
+// reference models as 1.1 files (compact FRMC, DIFC, SRFC, VRFC), the sample as a 1.0 file, and
+// the sample with a frame FRMC cannot hold (a 1.1 file with an f32 FRAM).
 
+#include <cmath>
 #include <fstream>
 #include <iostream>
 
@@ -14,10 +17,16 @@ int main(int argc, char** argv) {
   lfm::LfmFile no_terms = lfm::makeSampleLfm();
   no_terms.terms.clear(), no_terms.surface_refs.clear(), no_terms.view_refs.clear();
   for (lfm::Segment& s : no_terms.segments) s.term_count = 0;
-  const lfm::LfmFile models[] = {lfm::makeSampleLfm(), lfm::test::minimalLfm(), no_terms};
+  lfm::LfmFile f32_frames = lfm::makeSampleLfm();
+  f32_frames.frames[0].tangent.x = std::nextafter(f32_frames.frames[0].tangent.x, 2.0f);
+  lfm::WriteOptions legacy;
+  legacy.legacy_1_0 = true;
+  const std::vector<uint8_t> files[] = {
+      lfm::test::bytesOf(lfm::makeSampleLfm()),         lfm::test::bytesOf(lfm::test::minimalLfm()),
+      lfm::test::bytesOf(no_terms),                     lfm::test::bytesOf(lfm::makeSampleLfm(), legacy),
+      lfm::test::bytesOf(f32_frames)};
   int n = 0;
-  for (const lfm::LfmFile& model : models) {
-    std::vector<uint8_t> bytes = lfm::test::bytesOf(model);
+  for (const std::vector<uint8_t>& bytes : files) {
     for (uint8_t mode : {0, 1}) {
       std::ofstream out(std::string(argv[1]) + "/seed" + std::to_string(n++) + ".bin", std::ios::binary);
       out.put(char(mode));
