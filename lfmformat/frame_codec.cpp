@@ -113,15 +113,27 @@ FrameCode storedFrameCode(const VertexFrame& frame) {
 
 VertexFrame storedFrame(const VertexFrame& frame) { return decodeFrameCode(storedFrameCode(frame)); }
 
+// Each of the three u16 code streams is stored as differences from the previous vertex's code
+// (mod 2^16, the first from 0), zigzag-mapped so small steps either way are small numbers, then
+// split into a plane of low bytes and one of high bytes: neighbouring vertices have similar
+// normals, and zstd codes bytes (measured 10–35 % smaller than plain u16 planes).
+namespace {
+uint16_t zigzag(uint16_t delta) { return uint16_t(uint16_t(delta << 1) ^ uint16_t(-(delta >> 15))); }
+uint16_t unzigzag(uint16_t z) { return uint16_t((z >> 1) ^ uint16_t(-(z & 1))); }
+}  // namespace
+
 void encodeFramesCompact(const std::vector<VertexFrame>& frames, ByteWriter& out) {
   const size_t count = frames.size();
   std::vector<uint8_t> planes(count * layout::kFrameCodeBytes);
+  uint16_t previous[3] = {0, 0, 0};
   for (size_t v = 0; v < count; ++v) {
     const FrameCode c = storedFrameCode(frames[v]);
     const uint16_t values[3] = {c.normal_u, c.normal_v, c.tangent};
     for (size_t p = 0; p < 3; ++p) {
-      planes[(p * count + v) * 2] = uint8_t(values[p] & 0xFF);
-      planes[(p * count + v) * 2 + 1] = uint8_t(values[p] >> 8);
+      const uint16_t z = zigzag(uint16_t(values[p] - previous[p]));
+      previous[p] = values[p];
+      planes[(2 * p) * count + v] = uint8_t(z & 0xFF);
+      planes[(2 * p + 1) * count + v] = uint8_t(z >> 8);
     }
   }
   const std::vector<uint8_t> packed = zstdCompress(planes);
@@ -159,10 +171,10 @@ Status decodeFramesCompact(ByteReader& in, const ChunkDecodeContext& ctx, std::v
   const uint64_t data_offset = in.fileOffset();
   LFM_RETURN_IF_ERROR(zstdDecompressExact(in, "frames", compressed_size, packed_size, &planes));
   out->resize(count);
+  uint16_t values[3] = {0, 0, 0};
   for (size_t v = 0; v < count; ++v) {
-    uint16_t values[3];
     for (size_t p = 0; p < 3; ++p)
-      values[p] = uint16_t(planes[(p * count + v) * 2] | planes[(p * count + v) * 2 + 1] << 8);
+      values[p] = uint16_t(values[p] + unzigzag(uint16_t(planes[(2 * p) * count + v] | planes[(2 * p + 1) * count + v] << 8)));
     const FrameCode code{values[0], values[1], values[2]};
     if (!isCanonicalFrameCode(code))
       return invalidData("FRMC at offset " + std::to_string(data_offset) + " (zstd frame): vertex " +

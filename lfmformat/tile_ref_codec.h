@@ -1,8 +1,8 @@
 #pragma once
 // The compact tile-reference tables of .lfm 1.1 (DIFC, SRFC, VRFC): the same references as DIFF,
 // SREF and VREF, split into an atlas plane (0 = no map, else atlas + 1) and a tile plane (the
-// tile index, 0 for no map), each bit-packed to the fewest bits its largest value needs, the two
-// planes then compressed as one zstd frame.
+// tile index, 0 for no map), each as the fewest whole bytes its largest value needs, stored as
+// byte planes (all low bytes, then the next), the planes then compressed as one zstd frame.
 //
 // Decoding needs the table's counts from GEOM and TERM first (the reader decodes these chunks
 // after all others): a compressed table's size says nothing about its counts, so the counts it

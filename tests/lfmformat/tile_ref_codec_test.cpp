@@ -77,31 +77,28 @@ TEST(TileRefCodec, CountsOtherThanTheTrustedOnesAreRefusedBeforeAllocating) {
 
 TEST(TileRefCodec, MalformedTablesAreRefused) {
   std::vector<TileRef> out;
-  // 6 references, atlas codes 1 (1 bit), tile codes 1 (1 bit): planes of 1 byte each.
-  const std::vector<uint8_t> good = handMade(1, 2, 1, 1, {0x3F, 0x3F});
+  // 6 references, atlas codes 1 (1 bit), tile codes 1 (1 bit): one byte plane each.
+  const std::vector<uint8_t> good = handMade(1, 2, 1, 1, {1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1});
   ASSERT_TRUE(decode(good, 1, 2, &out).isOk());
   struct Case {
     const char* what;
     std::vector<uint8_t> body;
   } cases[] = {
-      {"wider atlas plane than needed", handMade(1, 2, 2, 1, {0x55, 0x05, 0x3F})},
-      {"wider tile plane than needed", handMade(1, 2, 1, 2, {0x3F, 0x55, 0x05})},
-      {"padding bits set", handMade(1, 2, 1, 1, {0x7F, 0x3F})},
-      {"no-map with a tile code", handMade(1, 2, 1, 1, {0x3E, 0x3F})},
-      {"atlas_bits over 17", handMade(1, 2, 18, 1, std::vector<uint8_t>(15, 0))},
-      {"tile_bits over 28", handMade(1, 2, 1, 29, std::vector<uint8_t>(24, 0))},
-      {"packed_size off by one", [&] {
-         std::vector<uint8_t> b = handMade(1, 2, 1, 1, {0x3F, 0x3F, 0});
-         return b;
-       }()},
+      {"wider atlas plane than needed", handMade(1, 2, 2, 1, {1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1})},
+      {"wider tile plane than needed", handMade(1, 2, 1, 9, {1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0, 0, 0, 0, 0})},
+      {"value wider than its plane", handMade(1, 2, 1, 1, {1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 3})},
+      {"no-map with a tile code", handMade(1, 2, 1, 1, {0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1})},
+      {"atlas_bits over 17", handMade(1, 2, 18, 1, std::vector<uint8_t>(24, 0))},
+      {"tile_bits over 28", handMade(1, 2, 1, 29, std::vector<uint8_t>(30, 0))},
+      {"packed_size off by one", handMade(1, 2, 1, 1, std::vector<uint8_t>(13, 1))},
   };
   for (const Case& c : cases) {
     out.clear();
     EXPECT_FALSE(decode(c.body, 1, 2, &out).isOk()) << c.what;
   }
   // The frame declares a content size other than packed_size.
-  std::vector<uint8_t> lying = handMade(1, 2, 1, 1, {0x3F, 0x3F, 0x00});
-  lying[16] = 2;  // packed_size 2 (right for the counts), frame content 3
+  std::vector<uint8_t> lying = handMade(1, 2, 1, 1, std::vector<uint8_t>(13, 1));
+  lying[16] = 12;  // packed_size 12 (right for the counts), frame content 13
   EXPECT_FALSE(decode(lying, 1, 2, &out).isOk());
   // Trailing bytes after the frame, with compressed_size covering them or not.
   std::vector<uint8_t> trailing = good;
@@ -125,10 +122,11 @@ TEST(TileRefCodec, MalformedTablesAreRefused) {
 // A frame without a declared content size (streaming zstd) is refused: the size must be known
 // before decompressing.
 TEST(TileRefCodec, FrameWithoutContentSizeIsRefused) {
-  std::vector<uint8_t> body = handMade(1, 2, 1, 1, {0x3F, 0x3F});
+  std::vector<uint8_t> body = handMade(1, 2, 1, 1, std::vector<uint8_t>(12, 1));
   // Hand-made frame: magic, descriptor 0x00 (no content size, window descriptor follows),
-  // window 0x00, one last raw block of 2 bytes.
-  const std::vector<uint8_t> frame = {0x28, 0xB5, 0x2F, 0xFD, 0x00, 0x00, 0x11, 0x00, 0x00, 0x3F, 0x3F};
+  // window 0x00, one last raw block of 12 bytes (header 1 | 12 << 3).
+  std::vector<uint8_t> frame = {0x28, 0xB5, 0x2F, 0xFD, 0x00, 0x00, 0x61, 0x00, 0x00};
+  frame.insert(frame.end(), 12, 1);
   body.resize(32);
   lfm::storeU64(&body[24], frame.size());
   body.insert(body.end(), frame.begin(), frame.end());
