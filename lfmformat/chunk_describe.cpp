@@ -40,7 +40,7 @@ std::string describeChunkEncoding(uint32_t type, std::span<const uint8_t> p) {
     case layout::kTagSurfaceRefsCompact:
     case layout::kTagViewRefsCompact:
       if (p.size() < layout::kCompactHeaderSize) return "?";
-      return "bit planes " + std::to_string(p[12]) + "+" + std::to_string(p[13]) + " bits, " + zstdSizes(p);
+      return "byte planes " + std::to_string(p[12]) + "+" + std::to_string(p[13]) + " bits, " + zstdSizes(p);
     default: return "unknown";
   }
 }

@@ -1,6 +1,6 @@
 #pragma once
 // One line on how a chunk's payload is encoded, for lfminfo ("Draco, 16-bit positions",
-// "bit planes 2+13 bits, zstd 4.1 KB → 1.9 KB"). Reads only the chunk's fixed header fields,
+// "byte planes 2+13 bits, zstd 26112 B -> 4180 B"). Reads only the chunk's fixed header fields,
 // bounds-checked, and checks nothing else: a damaged chunk gets "?" where its fields don't fit.
 
 #include <cstdint>

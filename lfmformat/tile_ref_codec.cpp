@@ -49,7 +49,7 @@ void encodeTileRefTableCompact(uint32_t first, uint32_t second, const std::vecto
   const std::vector<uint8_t> packed = zstdCompress(planes);
   out.u32(first);
   out.u32(second);
-  out.u32(layout::kTileRefEncodingBitPlanes);
+  out.u32(layout::kTileRefEncodingBytePlanes);
   out.u32(atlas_bits | tile_bits << 8);  // u8 atlas_bits, u8 tile_bits, u8[2] reserved
   out.u64(planes.size());
   out.u64(packed.size());
@@ -71,8 +71,8 @@ Status decodeTileRefTableCompact(ByteReader& in, const ChunkDecodeContext& ctx, 
     LFM_RETURN_IF_ERROR(in.readReservedU32("reserved", ctx.newer_minor));
   }
   LFM_RETURN_IF_ERROR(in.readU32("encoding", &encoding));
-  if (encoding != layout::kTileRefEncodingBitPlanes)
-    return in.error("encoding", std::to_string(encoding) + ", expected 1 (bit planes, zstd)");
+  if (encoding != layout::kTileRefEncodingBytePlanes)
+    return in.error("encoding", std::to_string(encoding) + ", expected 1 (byte planes, zstd)");
   std::span<const uint8_t> widths;
   LFM_RETURN_IF_ERROR(in.readBytes("atlas_bits", 4, &widths));
   const uint32_t atlas_bits = widths[0], tile_bits = widths[1];

@@ -35,7 +35,7 @@ std::vector<uint8_t> handMade(uint32_t terms, uint32_t triangles, uint32_t atlas
   lfm::ByteWriter w;
   w.u32(terms);
   w.u32(triangles);
-  w.u32(lfm::layout::kTileRefEncodingBitPlanes);
+  w.u32(lfm::layout::kTileRefEncodingBytePlanes);
   w.u32(atlas_bits | tile_bits << 8);
   w.u64(planes.size());
   w.u64(z.size());

@@ -2,10 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
 #include "convert_test_scenes.h"
+#include "lfmformat/frame_codec.h"
+#include "lfmformat/geometry_codec.h"
 
 namespace lfm {
 namespace {
@@ -90,6 +93,44 @@ TEST(ConversionMesh, RingsListEveryCornerOnce) {
     }
   }
   for (int count : seen) EXPECT_EQ(count, 1);
+}
+
+// The converter fits to the positions and frames the .lfm file will hand back: its positions are
+// on Draco's grid at kConversionPositionBits and a fixed point of it (Draco decodes them bit for
+// bit, also after the triangles are reordered and border vertices duplicated, as segmentation
+// does), and its frames are stored frames.
+TEST(ConversionMesh, PositionsAndFramesAreWhatTheFileStores) {
+  TriangleMesh mesh = convert_testing::planeGrid(12);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> jitter(-0.013f, 0.017f);
+  for (float& p : mesh.positions) p = p * 1.37f + jitter(rng) + 0.3f;  // irregular, off the origin
+  const ConversionMesh m = prepareConversionMesh(mesh);
+  ASSERT_EQ(m.geometry.position_quantization_bits, kConversionPositionBits);
+  Result<Geometry> stored = storedGeometry(m.geometry);
+  ASSERT_TRUE(stored.isOk()) << stored.status().toString();
+  EXPECT_TRUE(stored.value() == m.geometry);
+  // Moved by at most half a grid step along each axis (plus float rounding).
+  const float step = positionExtent(m.geometry) / float((1u << kConversionPositionBits) - 1);
+  float worst = 0;
+  for (size_t i = 0; i < m.geometry.positions.size(); ++i)
+    worst = std::max(worst, std::fabs(m.geometry.positions[i] - mesh.positions[i]));
+  EXPECT_LE(worst, 0.5f * step * 1.01f);
+  // Reversed triangles and a duplicated vertex: the grid and so every position stay.
+  Geometry shuffled = m.geometry;
+  std::reverse(shuffled.indices.begin(), shuffled.indices.end());
+  shuffled.positions.insert(shuffled.positions.end(), m.geometry.positions.begin(), m.geometry.positions.begin() + 3);
+  shuffled.indices[0] = shuffled.vertexCount() - 1;
+  Result<Geometry> again = storedGeometry(shuffled);
+  ASSERT_TRUE(again.isOk()) << again.status().toString();
+  EXPECT_TRUE(again.value().positions == shuffled.positions);
+  for (const VertexFrame& f : m.frames) EXPECT_TRUE(storedFrame(f) == f);
+}
+
+TEST(ConversionMesh, LosslessPositionsOnRequest) {
+  const TriangleMesh mesh = convert_testing::planeGrid(3);
+  const ConversionMesh m = prepareConversionMesh(mesh, 0);
+  EXPECT_EQ(m.geometry.position_quantization_bits, 0u);
+  EXPECT_TRUE(m.geometry.positions == mesh.positions);
 }
 
 }  // namespace

@@ -54,7 +54,7 @@ TEST_F(LfmInfoTest, PrintsVersionChunksAndMetadata) {
   for (const char* type : {"META", "GEOM", "FRMC", "SEGM", "DIFC", "TERM", "SRFC", "VRFC", "ATLS"})
     EXPECT_NE(r.out.find(type), std::string::npos) << type;
   // The encoding column names how each table is stored.
-  for (const char* encoding : {"Draco sequential", "octahedral u16 x 3, zstd", "bit planes", "BC1"})
+  for (const char* encoding : {"Draco sequential", "octahedral u16 x 3, zstd", "byte planes", "BC1"})
     EXPECT_NE(r.out.find(encoding), std::string::npos) << encoding << "\n" << r.out;
   EXPECT_NE(r.out.find("\"provenance\""), std::string::npos) << r.out;
 }
