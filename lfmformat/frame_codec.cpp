@@ -153,7 +153,8 @@ Status decodeFramesCompact(ByteReader& in, const ChunkDecodeContext& ctx, std::v
   if (count < 1 || count > layout::kMaxVertices)
     return in.error("vertex_count", std::to_string(count) + ", expected 1 … " + std::to_string(layout::kMaxVertices));
   if (ctx.expected_vertices && count != ctx.expected_vertices)
-    return in.error("vertex_count", std::to_string(count) + ", expected GEOM's " + std::to_string(ctx.expected_vertices));
+    return in.error("vertex_count",
+                    std::to_string(count) + ", expected GEOM's " + std::to_string(ctx.expected_vertices));
   LFM_RETURN_IF_ERROR(in.readReservedU32("reserved", ctx.newer_minor));
   LFM_RETURN_IF_ERROR(in.readU32("encoding", &encoding));
   if (encoding != layout::kFrameEncodingOctahedral16)
@@ -174,7 +175,8 @@ Status decodeFramesCompact(ByteReader& in, const ChunkDecodeContext& ctx, std::v
   uint16_t values[3] = {0, 0, 0};
   for (size_t v = 0; v < count; ++v) {
     for (size_t p = 0; p < 3; ++p)
-      values[p] = uint16_t(values[p] + unzigzag(uint16_t(planes[(2 * p) * count + v] | planes[(2 * p + 1) * count + v] << 8)));
+      values[p] =
+          uint16_t(values[p] + unzigzag(uint16_t(planes[(2 * p) * count + v] | planes[(2 * p + 1) * count + v] << 8)));
     const FrameCode code{values[0], values[1], values[2]};
     if (!isCanonicalFrameCode(code))
       return invalidData("FRMC at offset " + std::to_string(data_offset) + " (zstd frame): vertex " +

@@ -223,8 +223,8 @@ Status decodeCompactChunks(ChunkDecodeContext ctx, Decoded* d) {
       case layout::kTagDiffuseCompact:
         d->offsets.diffuse = e.offset;
         d->diffuse = {triangles, 1};
-        LFM_RETURN_IF_ERROR(decodeTileRefTableCompact(in, ctx, {"triangle_count", nullptr, 1, "DIFC"}, triangles, 0,
-                                                      &f.diffuse));
+        LFM_RETURN_IF_ERROR(
+            decodeTileRefTableCompact(in, ctx, {"triangle_count", nullptr, 1, "DIFC"}, triangles, 0, &f.diffuse));
         break;
       case layout::kTagSurfaceRefsCompact:
         d->offsets.surface_refs = e.offset;

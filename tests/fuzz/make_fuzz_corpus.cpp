@@ -22,9 +22,8 @@ int main(int argc, char** argv) {
   lfm::WriteOptions legacy;
   legacy.legacy_1_0 = true;
   const std::vector<uint8_t> files[] = {
-      lfm::test::bytesOf(lfm::makeSampleLfm()),         lfm::test::bytesOf(lfm::test::minimalLfm()),
-      lfm::test::bytesOf(no_terms),                     lfm::test::bytesOf(lfm::makeSampleLfm(), legacy),
-      lfm::test::bytesOf(f32_frames)};
+      lfm::test::bytesOf(lfm::makeSampleLfm()), lfm::test::bytesOf(lfm::test::minimalLfm()),
+      lfm::test::bytesOf(no_terms), lfm::test::bytesOf(lfm::makeSampleLfm(), legacy), lfm::test::bytesOf(f32_frames)};
   int n = 0;
   for (const std::vector<uint8_t>& bytes : files) {
     for (uint8_t mode : {0, 1}) {

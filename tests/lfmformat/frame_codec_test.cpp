@@ -34,7 +34,7 @@ VertexFrame randomFrame(std::mt19937& rng) {
   Vec3 n = normalize({g(rng), g(rng), g(rng)});
   switch (rng() % 8) {
     case 0: n = {0, 0, (rng() & 1) ? 1.0f : -1.0f}; break;
-    case 1: n = normalize({g(rng), g(rng), 0}); break;               // on the fold (z = 0)
+    case 1: n = normalize({g(rng), g(rng), 0}); break;  // on the fold (z = 0)
     case 2: n = normalize({0, g(rng), (rng() & 1) ? -1e-7f : 1e-7f}); break;
     default: break;
   }

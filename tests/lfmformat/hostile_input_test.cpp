@@ -155,8 +155,9 @@ TEST(HostileInput, TableCountsMustMatchGeometryAndTerms) {
                {lfm::layout::kTagDiffuseCompact, 9, 0},
                {lfm::layout::kTagFramesCompact, 7, 0}};
   for (const Case& c : cases) {
-    const bool is_compact = c.type == lfm::layout::kTagSurfaceRefsCompact || c.type == lfm::layout::kTagViewRefsCompact ||
-                            c.type == lfm::layout::kTagDiffuseCompact || c.type == lfm::layout::kTagFramesCompact;
+    const bool is_compact = c.type == lfm::layout::kTagSurfaceRefsCompact ||
+                            c.type == lfm::layout::kTagViewRefsCompact || c.type == lfm::layout::kTagDiffuseCompact ||
+                            c.type == lfm::layout::kTagFramesCompact;
     std::vector<uint8_t> bad = is_compact ? compact : legacy;
     const lfm::test::RawChunk chunk = lfm::test::rawChunk(bad, c.type);
     lfm::test::patchU32(bad, chunk.offset, c.first);

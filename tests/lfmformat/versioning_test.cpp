@@ -141,9 +141,9 @@ TEST(Versioning, TableIn10And11FormsAtOnceIsRejected) {
   const std::vector<uint8_t> old_bytes = lfm::test::bytesOf(lfm::makeSampleLfm(), legacy);
   const lfm::test::RawChunk sref = lfm::test::rawChunk(old_bytes, lfm::layout::kTagSurfaceRefs);
   lfm::WriteOptions both;
-  both.extra_chunks.push_back({lfm::layout::kTagSurfaceRefs, true,
-                               std::vector<uint8_t>(old_bytes.begin() + sref.offset,
-                                                    old_bytes.begin() + sref.offset + sref.size)});
+  both.extra_chunks.push_back(
+      {lfm::layout::kTagSurfaceRefs, true,
+       std::vector<uint8_t>(old_bytes.begin() + sref.offset, old_bytes.begin() + sref.offset + sref.size)});
   lfm::Result<lfm::LfmFile> back = lfm::readLfm(lfm::test::bytesOf(lfm::makeSampleLfm(), both));
   ASSERT_FALSE(back.isOk());
   EXPECT_NE(back.status().message().find("appears twice"), std::string::npos) << back.status().message();
