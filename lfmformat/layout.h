@@ -1,6 +1,6 @@
 #pragma once
-// On-disk layout constants of .lfm 1.1 (docs/lfm-format.md; 1.0's encodings are still read): the one place where byte offsets,
-// sizes, tags and limits live. Reader, writer and tests all use these names.
+// On-disk layout constants of .lfm 1.1 (docs/lfm-format.md; 1.0's encodings are still read): the
+// one place where byte offsets, sizes, tags and limits live. Reader, writer and tests use them.
 
 #include <array>
 #include <cstdint>

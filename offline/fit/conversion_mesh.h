@@ -31,10 +31,11 @@ struct ConversionMesh {
 
 // Draco position quantisation of the converter's GEOM chunks. Draco's grid spans the mesh's
 // bounding box: its step is the box's largest side / (2^bits − 1), so at 16 bits a vertex moves
-// by at most 0.87 × side / 65535 ≈ 1.3e-5 × side. The finest surface-map texel of the built-in
-// scenes is ≥ 4e-3 × side (their shortest triangle edges over 8 texels), so this is ≤ 1/300 of
-// a texel — and the converter fits to the snapped positions anyway (below), so nothing drawn
-// differs from what was fitted. 0 = lossless float32 positions.
+// by at most 0.87 × side / 65535 ≈ 1.3e-5 × side. On the built-in scenes the finest surface-map
+// texel (shortest triangle edge / surface_resolution) is ≥ 4.8e-4 × side (sphere) and a median
+// one ≈ 5e-3 × side (chess), so that is ≤ 1/35 of the finest texel and ~1/400 of a typical one —
+// and the converter fits to the snapped positions anyway (below), so nothing drawn differs from
+// what was fitted. 0 = lossless float32.
 inline constexpr uint32_t kConversionPositionBits = 16;
 
 // Welds vertices at bit-identical positions (normals and texture coordinates ignored), drops
