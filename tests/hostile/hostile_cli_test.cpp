@@ -268,13 +268,15 @@ std::string tool(const std::string& name) {
   return LFMVIEW_PATH;
 }
 
-// Makes `folder`/ro read-only or `folder`/full a 64 KiB file system; false when this machine can't.
+// Makes `folder`/ro read-only or `folder`/full a 4 KiB file system (one page: smaller than any
+// .lfm 1.1 of the suite's capture, which its compact tables made fit 64 KiB); false when this
+// machine can't.
 bool prepareSpecialFolder(const fs::path& folder, Folder special, bool* as_nobody) {
   *as_nobody = false;
   if (special == Folder::Normal) return true;
   const fs::path target = folder / (special == Folder::ReadOnly ? "ro" : "full");
   fs::create_directories(target);
-  const char* options = "size=64k,mode=0755";
+  const char* options = "size=4k,mode=0755";
   // LFM_HOSTILE_NO_MOUNT=1 tries the fallback on a machine that could mount (to test the suite itself).
   const bool may_mount = std::getenv("LFM_HOSTILE_NO_MOUNT") == nullptr;
   if (may_mount && ::mount("tmpfs", target.c_str(), "tmpfs", 0, options) == 0) {
