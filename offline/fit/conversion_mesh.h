@@ -29,10 +29,22 @@ struct ConversionMesh {
   uint32_t triangleCount() const { return geometry.triangleCount(); }
 };
 
+// Draco position quantisation of the converter's GEOM chunks. Draco's grid spans the mesh's
+// bounding box: its step is the box's largest side / (2^bits − 1), so at 16 bits a vertex moves
+// by at most 0.87 × side / 65535 ≈ 1.3e-5 × side. On the built-in scenes the finest surface-map
+// texel (shortest triangle edge / surface_resolution) is ≥ 4.8e-4 × side (sphere) and a median
+// one ≈ 5e-3 × side (chess), so that is ≤ 1/35 of the finest texel and ~1/400 of a typical one —
+// and the converter fits to the snapped positions anyway (below), so nothing drawn differs from
+// what was fitted. 0 = lossless float32.
+inline constexpr uint32_t kConversionPositionBits = 16;
+
 // Welds vertices at bit-identical positions (normals and texture coordinates ignored), drops
-// triangles that welding collapsed and vertices no triangle uses, and builds frames and rings.
-// The surviving vertices and triangles keep their relative input order (deterministic).
-ConversionMesh prepareConversionMesh(const TriangleMesh& mesh);
+// triangles that welding collapsed and vertices no triangle uses, snaps the positions to the
+// grid the .lfm file will store at position_bits (geometry.position_quantization_bits says what
+// was used: 0 when Draco cannot hold them), and builds frames — the frames the file will store
+// (storedFrame) — and rings. The surviving vertices and triangles keep their relative input
+// order (deterministic).
+ConversionMesh prepareConversionMesh(const TriangleMesh& mesh, uint32_t position_bits = kConversionPositionBits);
 
 // The frame rule of docs/light-field-maps.md for a unit normal z (Duff et al. 2017).
 VertexFrame frameFromNormal(const Vec3& z);
