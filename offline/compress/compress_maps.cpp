@@ -46,12 +46,15 @@ std::vector<CompressionConfig> configurations(const CompressionOptions& options)
 // Every atlas to BC1 with per-tile scale/bias; records each atlas's PSNR against its input.
 Status compressAtlases(LfmFile* file, const CompressionOptions& options, CompressionConfig* config) {
   std::vector<double> psnr;
+  size_t done = 0;
   for (Atlas& atlas : file->atlases) {
+    if (options.progress) options.progress("BC1", done++, file->atlases.size());
     Bc1AtlasStats stats;
     // Packed atlases decode with the TERM's identity scale/bias until they get their own.
     LFM_ASSIGN_OR_RETURN(atlas, compressAtlasBc1(atlas, ScaleBias{}, options.bc1_quality, options.threads, &stats));
     psnr.push_back(stats.psnr_db);
   }
+  if (options.progress) options.progress("BC1", done, file->atlases.size());
   if (psnr.empty()) return Status::ok();
   std::sort(psnr.begin(), psnr.end());
   config->bc1_min_psnr_db = psnr.front();
@@ -133,12 +136,16 @@ Result<LfmFile> compressLightFieldMaps(const Geometry& geometry, const std::vect
     return compressToBudget(segmented, segmented_frames, geometry, maps, reference, options, &rep);
 
   std::vector<CompressionConfig> configs = configurations(options);
+  std::vector<double> segmented_weight;
+  if (options.rate.vertex_weight && options.rate.vertex_weight->size() == vertices)
+    for (const uint32_t v : segmented.source_vertex) segmented_weight.push_back((*options.rate.vertex_weight)[v]);
   LightFieldMaps quantized;
   double vq_seconds = 0;
   if (std::any_of(configs.begin(), configs.end(), [](const CompressionConfig& c) { return c.vq; })) {
     const Clock::time_point start = Clock::now();
     MapVqOptions vq = options.vq_options;
     vq.threads = options.threads;
+    if (options.progress) vq.progress = [&](size_t done, size_t total) { options.progress("VQ", done, total); };
     LFM_ASSIGN_OR_RETURN(LightFieldMaps q, quantizeMaps(maps, triangles, vertices, vq, &rep.vq));
     quantized = segmentMaps(q, segmented, triangles, vertices);
     vq_seconds = secondsSince(start);
@@ -161,8 +168,13 @@ Result<LfmFile> compressLightFieldMaps(const Geometry& geometry, const std::vect
     config.atlas_bytes = storedAtlasBytes(file);
     LFM_ASSIGN_OR_RETURN(LightFieldMaps read_back, readLightFieldMaps(file));
     config.map_texel_bytes = config.bc1 ? config.atlas_bytes : rgb8MapBytes(read_back);
-    const MapDifference diff = compareMaps(segmented.geometry, reference, read_back, options.threads);
+    const MapDifference diff = compareMaps(segmented.geometry, reference, read_back, options.threads,
+                                           segmented_weight.empty() ? nullptr : &segmented_weight);
     config.compression_energy = diff.term_energy + diff.diffuse_energy;
+    if (!segmented_weight.empty() && options.rate.entries > 0) {
+      const double total = options.rate.factor_energy + diff.weighted_term_energy + diff.weighted_diffuse_energy;
+      config.srgb_psnr_db = total > 0 ? 10 * std::log10(options.rate.entries / total) : 200.0;
+    }
     rep.entries = diff.entries;
     LFM_ASSIGN_OR_RETURN(std::vector<uint8_t> bytes, serializeLfm(file));
     config.file_bytes = bytes.size();

@@ -42,7 +42,8 @@ struct CompressionOptions {
   // (without META) is at most max_bytes (0 = no limit; when both cannot hold, the bytes win).
   // Per map group it chooses the codebook size (a code vector must remove `price` × its bytes
   // of error), VQ or unquantised, and BC1 or RGBA8 (BC1 when the error it adds costs less than
-  // price × the bytes it saves), and searches the price.
+  // price × the bytes it saves), and searches the price. With energy_budget 0, vertex_weight,
+  // factor_energy and entries (when given) only add the sRGB figure to each configuration.
   struct RateTarget {
     double energy_budget = 0;
     uint64_t max_bytes = 0;
@@ -80,6 +81,9 @@ struct CompressionConfig {
   uint64_t map_texel_bytes = 0;   // the maps' own texels at 3 bytes (RGB8), as the dissertation counts
   uint64_t file_bytes = 0;        // the serialised model without META
   double compression_energy = 0;  // squared error the compression adds on the vertex matrices
+  // The --quality measure (8-bit sRGB units, factorisation + compression), when rate.vertex_weight
+  // and rate.entries are given; 0 otherwise.
+  double srgb_psnr_db = 0;
   double bc1_min_psnr_db = 0, bc1_median_psnr_db = 0;  // per atlas, BC1 against its input atlas
   double test_psnr_db = 0, test_ape = 0;               // rendered against the test views (if any)
   double seconds = 0;                                  // building this configuration (VQ counted once)

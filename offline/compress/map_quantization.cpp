@@ -229,6 +229,8 @@ Result<LightFieldMaps> quantizeMaps(const LightFieldMaps& maps, uint32_t triangl
                                                       weights, options, &rep));
     applyCodebook(book, input, surface_dim, &out.diffuse, out.diffuse_map.data(), triangle_count);
   }
+  const size_t groups = 1 + 2 * size_t(maps.term_count);
+  if (options.progress) options.progress(1, groups);
   const size_t surface_ids = size_t(triangle_count) * 3;
   for (int k = 0; k < maps.term_count; ++k) {
     int32_t* surface = &out.surface_map[size_t(k) * surface_ids];
@@ -264,6 +266,7 @@ Result<LightFieldMaps> quantizeMaps(const LightFieldMaps& maps, uint32_t triangl
                                                            maps.view_resolution, view_weights, options, &rep));
     applyCodebook(surface_book, surface_input, surface_dim, &out.surface_texels, surface, surface_ids);
     applyCodebook(view_book, view_input, view_dim, &out.view_texels, view, vertex_count);
+    if (options.progress) options.progress(3 + 2 * size_t(k), groups);
   }
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;

@@ -5,6 +5,7 @@
 // every reference names a code vector, so the atlases the packer builds are the codebooks.
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,8 @@ struct MapVqOptions {
   double texel_bytes = 0.5;                            // bytes a code vector's texels are stored with (BC1)
   uint64_t seed = 1;
   unsigned threads = 0;
+  // progress(groups done, groups), after each group, from the calling thread; may be empty.
+  std::function<void(size_t, size_t)> progress;
 };
 
 struct MapVqGroup {

@@ -231,6 +231,7 @@ Result<LfmFile> compressToBudget(const SegmentedMesh& segmented, const std::vect
   config.map_texel_bytes = config.atlas_bytes;
   config.file_bytes = best->point.file_bytes;
   config.compression_energy = best->point.added_energy;
+  config.srgb_psnr_db = best->point.psnr_db;
   config.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (options.test_views) LFM_RETURN_IF_ERROR(measureTestViews(best->file, *options.test_views, &config));
   report->configs = {config};

@@ -236,6 +236,24 @@ void allocateByRate(const ConversionMesh& mesh, const ConvertOptions& options, s
   compression->rate.start_price = terms.price / 1.5;
 }
 
+// Threshold mode: the weights and the factorisation's weighted error, so that the report gives
+// the --quality measure of each configuration too.
+void recordSrgbMeasure(const std::vector<VertexFit>& fits, std::vector<double>* vertex_weight,
+                       CompressionOptions* compression) {
+  double entries = 0, energy = 0;
+  vertex_weight->resize(fits.size());
+  for (size_t v = 0; v < fits.size(); ++v) {
+    const VertexFit& fit = fits[v];
+    (*vertex_weight)[v] = fit.srgb_weight;
+    if (!fit.seen) continue;
+    entries += fit.entries;
+    energy += fit.srgb_weight * fit.energy[size_t(fit.terms)];
+  }
+  compression->rate.vertex_weight = vertex_weight;
+  compression->rate.factor_energy = energy;
+  compression->rate.entries = entries;
+}
+
 // Stage 6: unseen vertices filled, then every vertex's factors gathered into map pools.
 LightFieldMaps buildMaps(const ConversionMesh& mesh, std::vector<VertexFit> fits, const ConvertOptions& options, int s,
                          ConvertReport* rep) {
@@ -283,7 +301,11 @@ Result<LfmFile> convertCapture(const TriangleMesh& input_mesh, const std::vector
   rep.stages.push_back(clock.lap("resample and factorise"));
   CompressionOptions compression = options.compression;
   std::vector<double> vertex_weight;
-  if (options.quality_db > 0) allocateByRate(mesh, options, &fits, &vertex_weight, &compression, &rep);
+  if (options.quality_db > 0) {
+    allocateByRate(mesh, options, &fits, &vertex_weight, &compression, &rep);
+  } else {
+    recordSrgbMeasure(fits, &vertex_weight, &compression);
+  }
   summariseVertices(mesh, fits, options, s, &rep);
   LFM_RETURN_IF_ERROR(checkSeenFraction(mesh, views, options, rep));
 

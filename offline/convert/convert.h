@@ -48,8 +48,9 @@ struct ConvertOptions {
   // texel formats all chosen by one allocation (max_error, the compression choice and the VQ
   // targets are then unused; min_term_gain still caps the terms a vertex may get). max_bytes:
   // the serialised model (without META) at most this; when both cannot hold, bytes win.
-  // quality_db 0: the fixed thresholds below, as before.
-  double quality_db = kDefaultQualityDb;
+  // quality_db 0 (the library's default; lfmconvert's is kDefaultQualityDb): the fixed
+  // thresholds below.
+  double quality_db = 0;
   uint64_t max_bytes = 0;
   TermMethod method = VertexFitOptions{}.method;
   int max_terms = VertexFitOptions{}.max_terms;  // K: the most terms any vertex gets

@@ -65,7 +65,8 @@ nlohmann::json compressionJson(const ConvertReport& r, bool timings) {
         {"file_bytes_without_meta", k.file_bytes},
         {"ratio_resampled_to_file", ratio(r.resampled_bytes, k.file_bytes)},
         {"compression_rms", r.matrix_entries > 0 ? std::sqrt(k.compression_energy / r.matrix_entries) : 0.0},
-        {"matrix_error", errorJson(e)}};
+        {"matrix_error", errorJson(e)},
+        {"srgb_psnr_db", k.srgb_psnr_db}};
     if (k.bc1) j["bc1_atlas_psnr_db"] = {{"min", k.bc1_min_psnr_db}, {"median", k.bc1_median_psnr_db}};
     if (k.test_psnr_db != 0) j["test_views"] = {{"psnr_db", finiteOrNull(k.test_psnr_db)}, {"ape", k.test_ape}};
     if (timings) j["seconds"] = k.seconds;
@@ -105,14 +106,14 @@ std::string compressionTable(const ConvertReport& r) {
     out += "\n";
   }
   const bool tests = !c.configs.empty() && c.configs.front().test_psnr_db != 0;
-  out += "configuration       bytes        :1 resampled  :1 images  matrix PSNR  file (no META)";
+  out += "configuration       bytes        :1 resampled  :1 images  matrix PSNR  sRGB PSNR  file (no META)";
   out += tests ? "  test PSNR   APE\n" : "\n";
   for (size_t i = 0; i < c.configs.size(); ++i) {
     const CompressionConfig& k = c.configs[i];
     const std::string name = k.name + (i == 0 ? " (written)" : "");
-    add("%-18s  %-11s  %12.1f  %10.2f  %11.2f  %s", name.c_str(), mib(k.map_texel_bytes).c_str(),
+    add("%-18s  %-11s  %12.1f  %10.2f  %11.2f  %9.2f  %s", name.c_str(), mib(k.map_texel_bytes).c_str(),
         ratio(r.resampled_bytes, k.map_texel_bytes), ratio(r.input_image_bytes, k.map_texel_bytes),
-        compressedError(r, k).psnr_db, mib(k.file_bytes).c_str());
+        compressedError(r, k).psnr_db, k.srgb_psnr_db, mib(k.file_bytes).c_str());
     if (tests) add("  %9.2f  %5.2f", k.test_psnr_db, k.test_ape);
     out += "\n";
   }

@@ -40,6 +40,7 @@ const char* const kThresholdOptions[] = {"--max-error", "--compression", "--vq-d
                                          "--compare-compression"};
 
 void addQualityOptions(CLI::App& app, ConvertOptions* o) {
+  o->quality_db = kDefaultQualityDb;  // lfmconvert's default; the library's is the thresholds
   char quality_default[16];
   std::snprintf(quality_default, sizeof quality_default, "%g", kDefaultQualityDb);
   app.add_option_function<std::string>(

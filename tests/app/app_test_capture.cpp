@@ -40,7 +40,8 @@ const TestCapture& smallTestCapture() {
   }
   const std::string convert = std::string(LFMCONVERT_PATH) + " --quiet --mesh " + (folder / "mesh.glb").string() +
                               " --cameras " + (folder / "transforms_train.json").string() + " --out " +
-                              (folder / "scene.lfm").string();
+                              (folder / "scene.lfm").string() +
+                              " --quality off";  // the thresholds' file, which this suite was written against
   if (runCommand(convert, &log) != 0) {
     ADD_FAILURE() << convert << "\n" << log;
     return capture;

@@ -13,6 +13,7 @@
 #include "capture_test_files.h"
 #include "lfmformat/reader.h"
 #include "lfmformat/validate.h"
+#include "lfmformat/writer.h"
 
 namespace lfm {
 namespace {
@@ -68,6 +69,8 @@ TEST(LfmconvertCli, HelpListsEveryOptionWithItsDefault) {
                              "--max-atlas-size",
                              "--compare-compression",
                              "--test-cameras",
+                             "--quality",
+                             "--max-bytes",
                              "Exit codes"}) {
     EXPECT_NE(r.out.find(option), std::string::npos) << option;
   }
@@ -105,7 +108,7 @@ TEST(LfmconvertCli, OptionValuesMayFollowAnEqualsSign) {
 TEST(LfmconvertCli, VersionNamesToolProjectAndFormat) {
   const CliRun r = run("--version");
   EXPECT_EQ(r.exit_code, 0);
-  EXPECT_EQ(r.out, "lfmconvert " LFM_PROJECT_VERSION " (writes .lfm 1.0)\n");
+  EXPECT_EQ(r.out, "lfmconvert " LFM_PROJECT_VERSION " (writes .lfm 1.1)\n");
 }
 
 TEST(LfmconvertCli, MissingInputIsAnIoErrorNamingTheFile) {
@@ -135,11 +138,131 @@ TEST(LfmconvertCli, ConvertsAGeneratedCaptureAndWritesTheReport) {
   EXPECT_GT(j["sizes"]["resampled_bytes"].get<uint64_t>(), j["sizes"]["map_bytes"].get<uint64_t>());
   // load images, mesh preparation, visibility, resample and factorise, maps, compression, write.
   EXPECT_EQ(j["stages"].size(), 7u);
-  EXPECT_EQ(j["compression"]["written"], "VQ+BC1");
+  // The default is the rate–distortion allocation at the default --quality.
+  EXPECT_EQ(j["compression"]["written"], "rate-distortion");
   EXPECT_EQ(j["compression"]["configurations"].size(), 1u);
+  ASSERT_TRUE(j.contains("rate_distortion"));
+  EXPECT_FALSE(j["rate_distortion"]["curve"].empty());
+  EXPECT_FALSE(j["rate_distortion"]["groups"].empty());
   const nlohmann::json meta = nlohmann::json::parse(file.value().metadata_json);
   EXPECT_EQ(meta["settings"]["terms"], 2);
   EXPECT_FALSE(meta["stats"].contains("stages"));  // timings stay out of the file
+}
+
+// A tiny capture shared by the --quality tests.
+fs::path tinyCapture() {
+  static const fs::path folder = [] {
+    const fs::path f = testing_files::freshTempFolder();
+    const std::string synth = std::string(LFMSYNTH_PATH) + " --scene torus --segments 12 --views 16 --test-views 0" +
+                              " --size 40x40 --spp 1 --quiet --out " + (f / "cap").string();
+    EXPECT_EQ(std::system(synth.c_str()), 0);
+    return f / "cap";
+  }();
+  return folder;
+}
+
+nlohmann::json convertReport(const std::string& options, CliRun* run_out, fs::path* lfm_out = nullptr) {
+  const fs::path folder = testing_files::freshTempFolder(), cap = tinyCapture();
+  const fs::path lfm = folder / "t.lfm", report = folder / "r.json";
+  *run_out = run("--mesh " + (cap / "mesh.glb").string() + " --cameras " + (cap / "transforms_train.json").string() +
+                 " --out " + lfm.string() + " --report " + report.string() + " --quiet " + options);
+  if (lfm_out) *lfm_out = lfm;
+  if (run_out->exit_code != 0) return {};
+  std::ifstream in(report);
+  return nlohmann::json::parse(in);
+}
+
+TEST(LfmconvertCli, QualityAndThresholdsExcludeEachOther) {
+  const std::string base = "--mesh m.glb --cameras t.json --out x.lfm ";
+  for (const char* bad : {"--quality 35 --max-error 0.002", "--quality 35 --compression bc1",
+                          "--quality 30 --vq-distortion 0.004", "--max-bytes 100K --compression vq",
+                          "--quality 5", "--quality 81", "--quality lots", "--max-bytes 10"}) {
+    const CliRun r = run(base + bad);
+    EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.out;
+  }
+  // Accepted, so the run reaches the missing mesh.
+  for (const char* good : {"--quality off --max-error 0.002", "--compression bc1", "--quality 40 --max-bytes 2M"}) {
+    const CliRun r = run(base + good);
+    EXPECT_EQ(r.exit_code, 4) << good << ": " << r.out;
+  }
+}
+
+// The report's PSNR (stored against resampled, sRGB units) reaches the asked quality.
+TEST(LfmconvertCli, QualityIsMetAndRecorded) {
+  CliRun r;
+  fs::path lfm;
+  const nlohmann::json j = convertReport("--quality 30", &r, &lfm);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_GE(j["rate_distortion"]["psnr_db"].get<double>(), 30.0 - 0.1);
+  EXPECT_TRUE(j["rate_distortion"]["quality_met"].get<bool>());
+  Result<LfmFile> file = readLfmFile(lfm.string());
+  ASSERT_TRUE(file.isOk());
+  const nlohmann::json meta = nlohmann::json::parse(file.value().metadata_json);
+  EXPECT_EQ(meta["settings"]["quality_db"], 30.0);
+  // Exactly one point of the curve is the written one.
+  int chosen = 0;
+  for (const nlohmann::json& p : j["rate_distortion"]["curve"]) chosen += p["chosen"].get<bool>();
+  EXPECT_EQ(chosen, 1);
+}
+
+// The dark-object failure of absolute targets: at 1/10 of the albedo every codebook used to
+// collapse to one code vector and most vertices lost their terms. In sRGB units the dark
+// capture asks for as much as the bright one.
+TEST(LfmconvertCli, DarkCapturesKeepTheirCodebooksAndTerms) {
+  const fs::path folder = testing_files::freshTempFolder();
+  const std::string synth = std::string(LFMSYNTH_PATH) + " --scene torus --segments 12 --views 16 --test-views 0" +
+                            " --size 40x40 --spp 1 --albedo-scale 0.1 --quiet --out " + (folder / "dark").string();
+  ASSERT_EQ(std::system(synth.c_str()), 0);
+  const fs::path report = folder / "r.json";
+  const CliRun r = run("--mesh " + (folder / "dark/mesh.glb").string() + " --cameras " +
+                       (folder / "dark/transforms_train.json").string() + " --out " + (folder / "d.lfm").string() +
+                       " --report " + report.string() + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  std::ifstream in(report);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_GE(j["rate_distortion"]["psnr_db"].get<double>(), j["rate_distortion"]["quality_db"].get<double>() - 0.1);
+  for (const nlohmann::json& g : j["rate_distortion"]["groups"]) {
+    // A group of many different maps that collapsed to one code vector would leave its whole
+    // spread as error; the diffuse layer and the first term always differ across a torus.
+    const std::string name = g["name"];
+    if (name == "diffuse" || name == "surface 1" || name == "view 1") {
+      EXPECT_GT(g["codewords"].get<uint32_t>(), 1u) << name;
+    }
+  }
+  const std::vector<uint32_t> histogram = j["term_histogram"];
+  ASSERT_GE(histogram.size(), 2u);
+  uint32_t with_terms = 0, all = 0;
+  for (size_t k = 0; k < histogram.size(); ++k) {
+    all += histogram[k];
+    if (k > 0) with_terms += histogram[k];
+  }
+  EXPECT_GT(with_terms, all / 2) << "most vertices of a glossy-lit torus need a term";
+}
+
+TEST(LfmconvertCli, MaxBytesIsNeverExceeded) {
+  CliRun full_run;
+  const nlohmann::json full = convertReport("--quality 45", &full_run);
+  ASSERT_EQ(full_run.exit_code, 0) << full_run.out;
+  uint64_t full_bytes = 0;
+  for (const nlohmann::json& p : full["rate_distortion"]["curve"])
+    if (p["chosen"].get<bool>()) full_bytes = p["file_bytes_without_meta"].get<uint64_t>();
+  ASSERT_GT(full_bytes, 0u);
+  const uint64_t limit = full_bytes / 2;
+  CliRun r;
+  fs::path lfm;
+  const nlohmann::json j = convertReport("--quality 45 --max-bytes " + std::to_string(limit), &r, &lfm);
+  if (r.exit_code == 2) {
+    // Allowed only with the reason: the limit is below the smallest file the capture makes.
+    EXPECT_NE(r.out.find("smallest file"), std::string::npos) << r.out;
+    return;
+  }
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  Result<LfmFile> file = readLfmFile(lfm.string());
+  ASSERT_TRUE(file.isOk());
+  LfmFile without_meta = file.value();
+  without_meta.metadata_json.clear();
+  EXPECT_LE(serializeLfm(without_meta).value().size(), limit);
+  EXPECT_LE(j["rate_distortion"]["psnr_db"].get<double>(), full["rate_distortion"]["psnr_db"].get<double>());
 }
 
 }  // namespace
