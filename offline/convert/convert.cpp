@@ -70,7 +70,7 @@ Result<int> resolveSurfaceResolution(const ConversionMesh& mesh, const std::vect
   const int automatic = autoSurfaceResolution(mesh, views, options.threads, &median);
   rep->median_projected_edge_px = median;
   if (s == 0) s = automatic;
-  const bool uses_bc1 = options.compression.bc1 || options.compression.compare || options.quality_db > 0;
+  const bool uses_bc1 = options.compression.bc1 || options.compression.compare || options.rateMode();
   if (uses_bc1 && s % 2) {
     if (options.surface_resolution != 0)
       return invalidArgument("BC1 needs an even surface resolution (tiles of whole 4×4 blocks), got " +
@@ -97,7 +97,7 @@ VertexFitOptions vertexFitOptions(const ConvertOptions& options, int s) {
   fit.seed = options.seed;
   fit.baseline_svd = options.baseline_svd;
   fit.compare_methods = options.compare_methods;
-  if (options.quality_db > 0) {  // every vertex keeps what the noise guard allows; allocateByRate cuts
+  if (options.rateMode()) {  // every vertex keeps what the noise guard allows; allocateByRate cuts
     fit.max_error = 0;
     fit.keep_alternatives = true;
   }
@@ -210,17 +210,37 @@ Status checkResources(const ConversionMesh& mesh, const std::vector<CaptureView>
 // budget at the fewest table references, and the compression's target for the rest.
 void allocateByRate(const ConversionMesh& mesh, const ConvertOptions& options, std::vector<VertexFit>* fits,
                     std::vector<double>* vertex_weight, CompressionOptions* compression, ConvertReport* rep) {
-  double entries = 0;
+  double entries = 0, guard_energy = 0;
   for (const VertexFit& fit : *fits)
-    if (fit.seen) entries += fit.entries;
-  const double budget = entries * std::pow(10.0, -options.quality_db / 10.0);
+    if (fit.seen) {
+      entries += fit.entries;
+      guard_energy += fit.srgb_weight * fit.energy[size_t(fit.terms)];
+    }
+  rep->guard_psnr_db = guard_energy > 0 ? 10 * std::log10(entries / guard_energy) : 200.0;
+  double quality_db = options.quality_db;
+  if (options.quality_auto) {
+    // The weighted error curve with k terms everywhere (each vertex at most its guard's cap).
+    std::vector<double> curve(size_t(options.max_terms) + 1, 0.0);
+    for (const VertexFit& fit : *fits)
+      if (fit.seen)
+        for (size_t k = 0; k < curve.size(); ++k)
+          curve[k] += fit.srgb_weight * fit.energy[std::min(k, size_t(fit.terms))];
+    size_t knee = 0;
+    while (knee + 1 < curve.size() && curve[knee + 1] > 0 &&
+           10 * std::log10(curve[knee] / curve[knee + 1]) >= kAutoKneeGainDb)
+      ++knee;
+    rep->auto_knee_terms = int(knee);
+    quality_db = curve[knee] > 0 ? 10 * std::log10(entries / curve[knee]) : 200.0;
+  }
+  const double budget = entries * std::pow(10.0, -quality_db / 10.0);
   std::vector<uint32_t> ring(mesh.vertexCount());
   for (uint32_t v = 0; v < mesh.vertexCount(); ++v) ring[v] = mesh.ring_offsets[v + 1] - mesh.ring_offsets[v];
   const TermAllocation terms = allocateTerms(*fits, ring, kTermShareOfBudget * budget);
   for (uint32_t v = 0; v < fits->size(); ++v) truncateFit(&(*fits)[v], terms.terms[v], options.view_resolution);
   vertex_weight->resize(fits->size());
   for (uint32_t v = 0; v < fits->size(); ++v) (*vertex_weight)[v] = (*fits)[v].srgb_weight;
-  rep->quality_db = options.quality_db;
+  rep->quality_db = quality_db;
+  rep->quality_auto = options.quality_auto;
   rep->max_bytes = options.max_bytes;
   rep->weighted_budget = budget;
   rep->weighted_factor_energy = terms.energy;
@@ -301,7 +321,7 @@ Result<LfmFile> convertCapture(const TriangleMesh& input_mesh, const std::vector
   rep.stages.push_back(clock.lap("resample and factorise"));
   CompressionOptions compression = options.compression;
   std::vector<double> vertex_weight;
-  if (options.quality_db > 0) {
+  if (options.rateMode()) {
     allocateByRate(mesh, options, &fits, &vertex_weight, &compression, &rep);
   } else {
     recordSrgbMeasure(fits, &vertex_weight, &compression);

@@ -26,9 +26,15 @@ namespace lfm {
 inline constexpr double kDefaultMinSeenFraction = 0.05;
 inline constexpr double kWarnSeenFraction = 0.5;
 
-// The default --quality: PSNR in 8-bit sRGB units of the stored light field against the
-// resampled one (docs/lfmconvert.md "Quality", where its measurement is).
-inline constexpr double kDefaultQualityDb = 38.0;
+// --quality auto (the default): the object's error curve (8-bit sRGB units, every vertex with
+// k terms, k = 0 … K) is followed while one more term everywhere still gains kAutoKneeGainDb;
+// the target is the PSNR there. Past that knee the terms fit the photographs' noise, which costs
+// bytes and renders no better (docs/lfmconvert.md "Quality", where its measurement is).
+inline constexpr double kAutoKneeGainDb = 3.0;
+// The default --quality, from held-out measurements on the built-in scenes (docs/lfmconvert.md
+// "Quality"): no fixed target is right for every capture, and this one matches the fixed
+// thresholds' held-out PSNR at comparable bytes on a noisy and on a dark capture.
+inline constexpr double kDefaultQualityDb = 26.0;
 // The most terms a vertex may get under --quality unless --terms says otherwise: a cap, not a
 // count — the allocator gives each vertex only the terms the quality needs.
 inline constexpr int kQualityMaxTerms = 8;
@@ -51,7 +57,9 @@ struct ConvertOptions {
   // quality_db 0 (the library's default; lfmconvert's is kDefaultQualityDb): the fixed
   // thresholds below.
   double quality_db = 0;
+  bool quality_auto = false;  // the target from the capture (kAutoQualityMarginDb); quality_db unused
   uint64_t max_bytes = 0;
+  bool rateMode() const { return quality_db > 0 || quality_auto; }
   TermMethod method = VertexFitOptions{}.method;
   int max_terms = VertexFitOptions{}.max_terms;  // K: the most terms any vertex gets
   // A vertex gets the fewest terms (0 … K) whose RMS error over its light-field matrix (linear
@@ -121,7 +129,10 @@ struct ConvertReport {
   double factor_error_energy = 0;        // of the chosen term counts, over matrix_entries
   double matrix_entries = 0;
   // Rate–distortion mode: the target, the sRGB-weighted error budget and what the terms left.
-  double quality_db = 0;
+  double quality_db = 0;     // the target, resolved when automatic
+  bool quality_auto = false;
+  double guard_psnr_db = 0;  // every vertex with all the terms the noise guard allows
+  int auto_knee_terms = 0;   // --quality auto: the k of the knee
   uint64_t max_bytes = 0;
   double weighted_budget = 0, weighted_factor_energy = 0;
   CompressionReport compression;

@@ -149,6 +149,9 @@ nlohmann::json rateJson(const ConvertReport& r) {
                      {"why", f.why}});
   const RatePoint chosen = c.chosen_point >= 0 ? c.rate_points[size_t(c.chosen_point)] : RatePoint{};
   nlohmann::json j = {{"quality_db", r.quality_db},
+                      {"quality_auto", r.quality_auto},
+                      {"guard_psnr_db", r.guard_psnr_db},
+                      {"auto_knee_terms", r.auto_knee_terms},
                       {"psnr_db", chosen.psnr_db},
                       {"quality_met", chosen.psnr_db >= r.quality_db - 0.1},
                       {"quality_missed_by_db", std::max(0.0, r.quality_db - chosen.psnr_db)},
@@ -174,8 +177,11 @@ std::string rateTable(const ConvertReport& r) {
     out += line;
   };
   const RatePoint chosen = c.chosen_point >= 0 ? c.rate_points[size_t(c.chosen_point)] : RatePoint{};
-  add("\nquality: target %.1f dB (8-bit sRGB, against the resampled light field), reached %.2f dB in %s", r.quality_db,
-      chosen.psnr_db, mib(chosen.file_bytes).c_str());
+  add("\nquality: target %.2f dB (8-bit sRGB, against the resampled light field)", r.quality_db);
+  if (r.quality_auto)
+    add(" = auto: every vertex with %d terms, past which one more term gains < %g dB", r.auto_knee_terms,
+        kAutoKneeGainDb);
+  add("; reached %.2f dB in %s", chosen.psnr_db, mib(chosen.file_bytes).c_str());
   if (r.max_bytes) add(" (budget %s)", mib(r.max_bytes).c_str());
   out += "\n";
   if (chosen.psnr_db < r.quality_db - 0.1)

@@ -20,7 +20,7 @@ namespace {
 // The options as lfmconvert names them: the META chunk's "settings".
 nlohmann::json settingsJson(const ConvertOptions& o) {
   return {
-      {"quality_db", o.quality_db},
+      {"quality", o.quality_auto ? nlohmann::json("auto") : nlohmann::json(o.quality_db)},
       {"max_bytes", o.max_bytes},
       {"method", o.method == TermMethod::Pca ? "pca" : "nmf"},
       {"terms", o.max_terms},

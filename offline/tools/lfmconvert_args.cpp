@@ -41,19 +41,24 @@ const char* const kThresholdOptions[] = {"--max-error", "--compression", "--vq-d
 
 void addQualityOptions(CLI::App& app, ConvertOptions* o) {
   o->quality_db = kDefaultQualityDb;  // lfmconvert's default; the library's is the thresholds
-  char quality_default[16];
-  std::snprintf(quality_default, sizeof quality_default, "%g", kDefaultQualityDb);
+  char knee[16];
+  std::snprintf(knee, sizeof knee, "%g", kAutoKneeGainDb);
   app.add_option_function<std::string>(
-         "--quality", [o](const std::string& v) { o->quality_db = v == "off" ? 0.0 : std::stod(v); },
+         "--quality",
+         [o](const std::string& v) {
+           o->quality_auto = v == "auto";
+           o->quality_db = v == "off" || v == "auto" ? 0.0 : std::stod(v);
+         },
          std::string("target PSNR in dB, 8-bit sRGB units, of the stored light field\n"
                      "against the resampled one (what the converter fits, so noise and\n"
                      "resampling cannot make it unreachable); the fewest bytes that reach\n"
-                     "it: terms per vertex, codebooks and BC1/RGBA8 chosen together. 10-80,\n"
-                     "or off for the fixed thresholds (--max-error, --compression,\n"
-                     "--vq-distortion; giving one of those implies off) [") +
-             quality_default + "]")
-      ->option_text("DB")
-      ->check(cli::realNumberOr(10, 80, {"off"}));
+                     "it: terms per vertex, codebooks and BC1/RGBA8 chosen together. 10-80;\n"
+                     "auto = where one more term everywhere gains < ") + knee + std::string(" dB (past that, terms\n"
+                     "fit the photographs' noise); off = the fixed\n"
+                     "thresholds (--max-error, --compression, --vq-distortion; giving one\n"
+                     "of those implies off) [") + std::to_string(int(kDefaultQualityDb)) + "]")
+      ->option_text("DB|auto|off")
+      ->check(cli::realNumberOr(10, 80, {"auto", "off"}));
   app.add_option_function<std::string>(
          "--max-bytes", [o](const std::string& v) { o->max_bytes = *cli::byteSize(v, 1024); },
          "size budget of the .lfm without its META chunk, bytes or with K/M/G\n"
@@ -71,17 +76,18 @@ Status resolveQualityMode(const CLI::App& app, ConvertOptions* o) {
   for (const char* option : kThresholdOptions)
     if (app.count(option) > 0) named = option;
   if (named.empty()) {
-    if (o->quality_db > 0 && app.count("--terms") == 0) o->max_terms = kQualityMaxTerms;
+    if (o->rateMode() && app.count("--terms") == 0) o->max_terms = kQualityMaxTerms;
     // The allocator encodes every atlas with BC1 once per allocation it tries; cluster fit is
     // ~45× slower than stb_dxt for ~1 dB on the atlases (tests/bench/bc1_bench.cpp).
-    if (o->quality_db > 0 && app.count("--bc1-quality") == 0) o->compression.bc1_quality = Bc1Quality::StbDxt;
+    if (o->rateMode() && app.count("--bc1-quality") == 0) o->compression.bc1_quality = Bc1Quality::StbDxt;
     return Status::ok();
   }
-  if (app.count("--quality") > 0 && o->quality_db > 0)
+  if (app.count("--quality") > 0 && o->rateMode())
     return invalidArgument("--quality chooses what " + named + " sets by threshold: give one of them (or --quality off)");
   if (app.count("--max-bytes") > 0)
     return invalidArgument("--max-bytes needs --quality; " + named + " selects the fixed thresholds");
   o->quality_db = 0;
+  o->quality_auto = false;
   return Status::ok();
 }
 
