@@ -51,6 +51,7 @@ struct CompressionOptions {
     double factor_energy = 0;  // the weighted factorisation error, for the PSNR figures
     double entries = 0;        // Σ of the vertex matrices' entries, for the PSNR figures
     double start_price = 0;    // the search's first price (0: from the budget)
+    double fixed_price = 0;    // > 0: one allocation at this price, no search (--quality auto's steps)
   } rate;
 };
 
@@ -61,6 +62,8 @@ struct RatePoint {
   double added_energy = 0;      // weighted error the compression adds
   double psnr_db = 0;           // of factorisation + compression, 10·log10(entries / energy)
   bool meets_quality = false, within_bytes = false;
+  // --quality auto: the bytes one more dB costs here, as a fraction of the file (0: not measured)
+  double cost_per_db = 0;
 };
 
 // The form the allocator chose for one map group.

@@ -182,7 +182,9 @@ Result<LfmFile> compressToBudget(const SegmentedMesh& segmented, const std::vect
   // the limits ask for (or misses the byte limit); above `upper` it misses the quality. Bracket
   // by steps of kPriceStep, then bisect geometrically.
   const double budget = options.rate.energy_budget;
-  double price = options.rate.start_price > 0 ? options.rate.start_price : budget / 1e6;
+  double price = options.rate.fixed_price > 0   ? options.rate.fixed_price
+                 : options.rate.start_price > 0 ? options.rate.start_price
+                                                : budget / 1e6;
   double lower = 0, upper = 0;
   std::optional<Candidate> best;
   // The byte limit is never exceeded: past kMaxEvaluations the search goes on raising the price
@@ -201,6 +203,7 @@ Result<LfmFile> compressToBudget(const SegmentedMesh& segmented, const std::vect
       best = std::move(c);
       report->chosen_point = int(report->rate_points.size()) - 1;
     }
+    if (options.rate.fixed_price > 0) break;
     if (!point.within_bytes || point.meets_quality)
       lower = std::max(lower, price);
     else

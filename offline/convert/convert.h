@@ -26,15 +26,12 @@ namespace lfm {
 inline constexpr double kDefaultMinSeenFraction = 0.05;
 inline constexpr double kWarnSeenFraction = 0.5;
 
-// --quality auto (the default): the object's error curve (8-bit sRGB units, every vertex with
-// k terms, k = 0 … K) is followed while one more term everywhere still gains kAutoKneeGainDb;
-// the target is the PSNR there. Past that knee the terms fit the photographs' noise, which costs
-// bytes and renders no better (docs/lfmconvert.md "Quality", where its measurement is).
-inline constexpr double kAutoKneeGainDb = 3.0;
-// The default --quality, from held-out measurements on the built-in scenes (docs/lfmconvert.md
-// "Quality"): no fixed target is right for every capture, and this one matches the fixed
-// thresholds' held-out PSNR at comparable bytes on a noisy and on a dark capture.
-inline constexpr double kDefaultQualityDb = 26.0;
+// --quality auto (the default): the point of the capture's own rate–distortion curve where one
+// more dB would cost this fraction more bytes. The measure is against the resampled light field:
+// past that point the bytes buy the photographs' noise (incompressible, so dear) or error far
+// below what the resampling leaves, and held-out views barely change (docs/lfmconvert.md
+// "Quality", where its measurement is).
+inline constexpr double kAutoCostPerDb = 0.25;
 // The most terms a vertex may get under --quality unless --terms says otherwise: a cap, not a
 // count — the allocator gives each vertex only the terms the quality needs.
 inline constexpr int kQualityMaxTerms = 8;
@@ -54,10 +51,10 @@ struct ConvertOptions {
   // texel formats all chosen by one allocation (max_error, the compression choice and the VQ
   // targets are then unused; min_term_gain still caps the terms a vertex may get). max_bytes:
   // the serialised model (without META) at most this; when both cannot hold, bytes win.
-  // quality_db 0 (the library's default; lfmconvert's is kDefaultQualityDb): the fixed
+  // quality_db 0 and quality_auto false (the library's default; lfmconvert's is auto): the fixed
   // thresholds below.
   double quality_db = 0;
-  bool quality_auto = false;  // the target from the capture (kAutoQualityMarginDb); quality_db unused
+  bool quality_auto = false;  // the target from the capture's curve (kAutoCostPerDb); quality_db unused
   uint64_t max_bytes = 0;
   bool rateMode() const { return quality_db > 0 || quality_auto; }
   TermMethod method = VertexFitOptions{}.method;
@@ -132,7 +129,8 @@ struct ConvertReport {
   double quality_db = 0;     // the target, resolved when automatic
   bool quality_auto = false;
   double guard_psnr_db = 0;  // every vertex with all the terms the noise guard allows
-  int auto_knee_terms = 0;   // --quality auto: the k of the knee
+  double auto_cost_per_db = 0;  // --quality auto: what one more dB costs at the chosen point, fraction of the bytes
+  double auto_maps_seconds = 0;
   uint64_t max_bytes = 0;
   double weighted_budget = 0, weighted_factor_energy = 0;
   CompressionReport compression;

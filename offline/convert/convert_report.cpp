@@ -137,6 +137,7 @@ nlohmann::json rateJson(const ConvertReport& r) {
                       {"meets_quality", p.meets_quality},
                       {"within_bytes", p.within_bytes},
                       {"chosen", int(i) == c.chosen_point}});
+    if (p.cost_per_db > 0) points.back()["cost_per_db"] = p.cost_per_db;
   }
   nlohmann::json forms = nlohmann::json::array();
   for (const GroupForm& f : c.forms)
@@ -151,7 +152,7 @@ nlohmann::json rateJson(const ConvertReport& r) {
   nlohmann::json j = {{"quality_db", r.quality_db},
                       {"quality_auto", r.quality_auto},
                       {"guard_psnr_db", r.guard_psnr_db},
-                      {"auto_knee_terms", r.auto_knee_terms},
+                      {"auto_cost_per_db", r.auto_cost_per_db},
                       {"psnr_db", chosen.psnr_db},
                       {"quality_met", chosen.psnr_db >= r.quality_db - 0.1},
                       {"quality_missed_by_db", std::max(0.0, r.quality_db - chosen.psnr_db)},
@@ -177,21 +178,26 @@ std::string rateTable(const ConvertReport& r) {
     out += line;
   };
   const RatePoint chosen = c.chosen_point >= 0 ? c.rate_points[size_t(c.chosen_point)] : RatePoint{};
-  add("\nquality: target %.2f dB (8-bit sRGB, against the resampled light field)", r.quality_db);
   if (r.quality_auto)
-    add(" = auto: every vertex with %d terms, past which one more term gains < %g dB", r.auto_knee_terms,
-        kAutoKneeGainDb);
+    add("\nquality: auto, %.2f dB (8-bit sRGB, against the resampled light field): one more dB would cost %.0f %% "
+        "more bytes here (target %.0f %%)",
+        r.quality_db, 100 * r.auto_cost_per_db, 100 * kAutoCostPerDb);
+  else
+    add("\nquality: target %.2f dB (8-bit sRGB, against the resampled light field)", r.quality_db);
   add("; reached %.2f dB in %s", chosen.psnr_db, mib(chosen.file_bytes).c_str());
   if (r.max_bytes) add(" (budget %s)", mib(r.max_bytes).c_str());
   out += "\n";
   if (chosen.psnr_db < r.quality_db - 0.1)
     add("warning: the quality is missed by %.2f dB%s\n", r.quality_db - chosen.psnr_db,
         chosen.within_bytes && r.max_bytes ? ": the byte budget wins" : "");
-  out += "rate-distortion: allocations considered (bytes without META, PSNR dB)\n";
+  out += r.quality_auto ? "rate-distortion: allocations considered (bytes without META, PSNR dB, cost of one more dB)\n"
+                        : "rate-distortion: allocations considered (bytes without META, PSNR dB)\n";
   for (size_t i = 0; i < c.rate_points.size(); ++i) {
     const RatePoint& p = c.rate_points[i];
-    add("  %-11s  %6.2f%s%s\n", mib(p.file_bytes).c_str(), p.psnr_db, int(i) == c.chosen_point ? "  <- chosen" : "",
-        !p.within_bytes ? "  (over the budget)" : "");
+    char cost[32] = "";
+    if (p.cost_per_db > 0) std::snprintf(cost, sizeof cost, "  %6.0f %%", 100 * p.cost_per_db);
+    add("  %-11s  %6.2f%s%s%s\n", mib(p.file_bytes).c_str(), p.psnr_db, cost,
+        int(i) == c.chosen_point ? "  <- chosen" : "", !p.within_bytes ? "  (over the budget)" : "");
   }
   out += "map groups: form, code vectors, atlas bytes, why\n";
   for (const GroupForm& f : c.forms)

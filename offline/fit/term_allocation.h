@@ -26,4 +26,9 @@ struct TermAllocation {
 TermAllocation allocateTerms(const std::vector<VertexFit>& fits, const std::vector<uint32_t>& ring_triangles,
                              double energy_budget);
 
+// The same increments, every one that removes at least price_per_reference of weighted energy
+// per reference (the equal-slope allocation at that price; met stays true).
+TermAllocation allocateTermsAtPrice(const std::vector<VertexFit>& fits, const std::vector<uint32_t>& ring_triangles,
+                                    double price_per_reference);
+
 }  // namespace lfm

@@ -40,9 +40,9 @@ const char* const kThresholdOptions[] = {"--max-error", "--compression", "--vq-d
                                          "--compare-compression"};
 
 void addQualityOptions(CLI::App& app, ConvertOptions* o) {
-  o->quality_db = kDefaultQualityDb;  // lfmconvert's default; the library's is the thresholds
-  char knee[16];
-  std::snprintf(knee, sizeof knee, "%g", kAutoKneeGainDb);
+  o->quality_auto = true;  // lfmconvert's default; the library's is the thresholds
+  char cost[16];
+  std::snprintf(cost, sizeof cost, "%g %%", 100 * kAutoCostPerDb);
   app.add_option_function<std::string>(
          "--quality",
          [o](const std::string& v) {
@@ -53,10 +53,11 @@ void addQualityOptions(CLI::App& app, ConvertOptions* o) {
                      "against the resampled one (what the converter fits, so noise and\n"
                      "resampling cannot make it unreachable); the fewest bytes that reach\n"
                      "it: terms per vertex, codebooks and BC1/RGBA8 chosen together. 10-80;\n"
-                     "auto = where one more term everywhere gains < ") + knee + std::string(" dB (past that, terms\n"
-                     "fit the photographs' noise); off = the fixed\n"
+                     "auto = the point of the capture's own rate-distortion curve where\n"
+                     "one more dB would cost ") + cost + std::string(" more bytes (past it, bytes buy\n"
+                     "the photographs' noise); off = the fixed\n"
                      "thresholds (--max-error, --compression, --vq-distortion; giving one\n"
-                     "of those implies off) [") + std::to_string(int(kDefaultQualityDb)) + "]")
+                     "of those implies off); with --max-bytes, auto keeps to the budget [auto]"))
       ->option_text("DB|auto|off")
       ->check(cli::realNumberOr(10, 80, {"auto", "off"}));
   app.add_option_function<std::string>(

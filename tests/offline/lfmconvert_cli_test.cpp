@@ -14,6 +14,7 @@
 #include "lfmformat/reader.h"
 #include "lfmformat/validate.h"
 #include "lfmformat/writer.h"
+#include "offline/convert/convert.h"
 
 namespace lfm {
 namespace {
@@ -138,8 +139,9 @@ TEST(LfmconvertCli, ConvertsAGeneratedCaptureAndWritesTheReport) {
   EXPECT_GT(j["sizes"]["resampled_bytes"].get<uint64_t>(), j["sizes"]["map_bytes"].get<uint64_t>());
   // load images, mesh preparation, visibility, resample and factorise, maps, compression, write.
   EXPECT_EQ(j["stages"].size(), 7u);
-  // The default is the rate–distortion allocation at the default --quality.
+  // The default is the rate–distortion allocation, --quality auto.
   EXPECT_EQ(j["compression"]["written"], "rate-distortion");
+  EXPECT_TRUE(j["rate_distortion"]["quality_auto"].get<bool>());
   EXPECT_EQ(j["compression"]["configurations"].size(), 1u);
   ASSERT_TRUE(j.contains("rate_distortion"));
   EXPECT_FALSE(j["rate_distortion"]["curve"].empty());
@@ -231,6 +233,52 @@ TEST(LfmconvertCli, DarkCapturesKeepTheirCodebooks) {
     EXPECT_GT(g["codewords"].get<uint32_t>(), 1u);
   }
   EXPECT_TRUE(diffuse_seen);
+}
+
+// --quality auto: each allocation tried says what one more dB costs there; the written one is the
+// most quality among those whose next dB costs at most the target (kAutoCostPerDb, within the
+// search's 1.25 tolerance), or, when the search found none, the nearest to it.
+TEST(LfmconvertCli, QualityAutoStopsWhereADbGetsDear) {
+  CliRun r;
+  fs::path lfm;
+  const nlohmann::json j = convertReport("--quality auto", &r, &lfm);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const nlohmann::json& rd = j["rate_distortion"];
+  EXPECT_TRUE(rd["quality_auto"].get<bool>());
+  const double dear = kAutoCostPerDb * 1.25;
+  double best_cheap_psnr = -1, chosen_psnr = -1, chosen_cost = -1, nearest = INFINITY;
+  for (const nlohmann::json& p : rd["curve"]) {
+    const double cost = p["cost_per_db"].get<double>(), psnr = p["psnr_db"].get<double>();
+    EXPECT_GT(cost, 0);
+    if (cost <= dear) best_cheap_psnr = std::max(best_cheap_psnr, psnr);
+    nearest = std::min(nearest, cost);
+    if (p["chosen"].get<bool>()) chosen_psnr = psnr, chosen_cost = cost;
+  }
+  ASSERT_GE(chosen_psnr, 0);
+  if (best_cheap_psnr >= 0)
+    EXPECT_EQ(chosen_psnr, best_cheap_psnr);
+  else
+    EXPECT_EQ(chosen_cost, nearest);
+  EXPECT_DOUBLE_EQ(rd["auto_cost_per_db"].get<double>(), chosen_cost);
+  EXPECT_DOUBLE_EQ(rd["psnr_db"].get<double>(), chosen_psnr);
+  Result<LfmFile> file = readLfmFile(lfm.string());
+  ASSERT_TRUE(file.isOk());
+  EXPECT_EQ(nlohmann::json::parse(file.value().metadata_json)["settings"]["quality"], "auto");
+  // With a budget below what auto chose, the budget wins and is held.
+  uint64_t chosen_bytes = 0;
+  for (const nlohmann::json& p : rd["curve"])
+    if (p["chosen"].get<bool>()) chosen_bytes = p["file_bytes_without_meta"].get<uint64_t>();
+  const uint64_t limit = chosen_bytes * 3 / 4;
+  CliRun limited;
+  const nlohmann::json k = convertReport("--max-bytes " + std::to_string(limit), &limited, &lfm);
+  if (limited.exit_code == 2) {
+    EXPECT_NE(limited.out.find("smallest file"), std::string::npos) << limited.out;
+    return;
+  }
+  ASSERT_EQ(limited.exit_code, 0) << limited.out;
+  LfmFile without_meta = readLfmFile(lfm.string()).value();
+  without_meta.metadata_json.clear();
+  EXPECT_LE(serializeLfm(without_meta).value().size(), limit);
 }
 
 TEST(LfmconvertCli, MaxBytesIsNeverExceeded) {

@@ -96,6 +96,31 @@ TEST(TermAllocation, HardCases) {
   EXPECT_EQ(all.terms[4], 1);
 }
 
+TEST(TermAllocation, AtAPriceTakesEveryTermWorthIt) {
+  // Per reference: vertex 0's terms remove 45 then 20; vertex 1's 10 then 40/6; vertex 2 removes
+  // nothing with its only term.
+  const std::vector<VertexFit> fits = {fitWithEnergies({100, 10, -30}), fitWithEnergies({100, 40, 0}),
+                                       fitWithEnergies({50, 50})};
+  const std::vector<uint32_t> ring = {1, 5, 3};
+  EXPECT_EQ(allocateTermsAtPrice(fits, ring, 46).terms, (std::vector<int>{0, 0, 0}));
+  EXPECT_EQ(allocateTermsAtPrice(fits, ring, 45).terms, (std::vector<int>{1, 0, 0}));
+  EXPECT_EQ(allocateTermsAtPrice(fits, ring, 15).terms, (std::vector<int>{2, 0, 0}));
+  const TermAllocation all = allocateTermsAtPrice(fits, ring, 0);
+  EXPECT_EQ(all.terms, (std::vector<int>{2, 2, 0}));  // a term that removes nothing is never bought
+  EXPECT_DOUBLE_EQ(all.energy, -30 + 0 + 50);
+  EXPECT_DOUBLE_EQ(all.price, 40.0 / 6);
+  // The same price in a budget's terms gives the same allocation: one curve, two ways to walk it.
+  const TermAllocation at_price = allocateTermsAtPrice(fits, ring, 20);
+  EXPECT_EQ(allocateTerms(fits, ring, at_price.energy).terms, at_price.terms);
+  // Hard cases: no vertex seen, an infinite price, a NaN energy (never bought).
+  std::vector<VertexFit> unseen = fits;
+  for (VertexFit& f : unseen) f.seen = false;
+  EXPECT_EQ(allocateTermsAtPrice(unseen, ring, 0).terms, (std::vector<int>{0, 0, 0}));
+  EXPECT_EQ(allocateTermsAtPrice(fits, ring, INFINITY).terms, (std::vector<int>{0, 0, 0}));
+  const std::vector<VertexFit> nan = {fitWithEnergies({100, NAN})};
+  EXPECT_EQ(allocateTermsAtPrice(nan, {2}, 0).terms, (std::vector<int>{0}));
+}
+
 TEST(TruncateFit, PcaKeepsAPrefix) {
   VertexFit fit;
   fit.rows = 2;
