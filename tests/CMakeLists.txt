@@ -103,6 +103,7 @@ lfm_add_test_suite(convert_tests
     offline/conversion_mesh_test.cpp
     offline/convert_test.cpp
     offline/lfmconvert_cli_test.cpp
+    offline/quality_auto_test.cpp
     offline/resample_test.cpp
     offline/run_conversion_test.cpp
     offline/term_allocation_test.cpp

@@ -2,6 +2,7 @@
 # whole job (load, convert, write) behind lfmconvert's main.
 add_library(lfm_convert STATIC
   convert.cpp
+  quality_auto.cpp
   convert_report.cpp
   resource_estimate.cpp
   run_conversion.cpp

@@ -8,6 +8,7 @@
 
 #include "lfmformat/layout.h"
 #include "offline/compress/compress_steps.h"
+#include "offline/convert/quality_auto.h"
 #include "offline/convert/resource_estimate.h"
 #include "offline/fit/map_assembly.h"
 #include "offline/fit/surface_resolution.h"
@@ -272,131 +273,132 @@ LightFieldMaps buildMaps(const ConversionMesh& mesh, std::vector<VertexFit> fits
   return maps;
 }
 
-// --quality auto: one allocation at price λ (weighted error energy per byte) buys every term whose
-// error removed per byte is at least λ (a table reference costing kReferenceBytes) and lets
-// every codebook and texel format trade at the same λ: a point of the capture's own
-// rate–distortion curve, where one more byte removes λ. There one more dB costs
-// D / (10·log10(e) · λ) bytes, cost_per_db = that over the file's bytes R. λ is searched for the
-// point where it is kAutoCostPerDb: steps of ×kAutoPriceStep until bracketed, then bisection.
-constexpr double kReferenceBytes = 1.5;     // a table reference: a 12-bit index (compressed tables give back some)
-constexpr double kAutoStartDb = 30;         // where the search starts: the price the terms pay at 30 dB
-constexpr double kAutoPriceStep = 8;
-constexpr int kAutoEvaluations = 7;         // allocations built, each one VQ, BC1 and measurement
-constexpr double kAutoCloseEnough = 1.25;   // cost_per_db within this factor of the target ends it
+// --quality auto (quality_auto.h chooses the price): one allocation at price λ, weighted sRGB
+// error energy per byte. Every term whose error removed per byte is at least λ is bought (a
+// table reference costing kReferenceBytes), and every codebook and texel format trades at the
+// same λ: one point of the capture's rate–distortion curve, where one more byte removes λ and
+// so one more dB costs D / (10·log10(e)·λ) bytes.
+constexpr double kReferenceBytes = 1.5;  // a table reference: a 12-bit index (compressed tables give back some)
+constexpr double kAutoStartDb = 30;      // where the search starts: the price the terms pay at 30 dB
 
-struct AutoPoint {
+struct PricedFile {
   double price = 0;
   std::vector<int> terms;
   double factor_energy = 0;
-  RatePoint point;
   CompressionReport compression;
   LfmFile file;
+  AutoStep step;
 };
 
-Result<AutoPoint> allocateAtPrice(const ConversionMesh& mesh, const std::vector<VertexFit>& fits,
-                                  const std::vector<uint32_t>& ring, const ConvertOptions& options, int s,
-                                  const CompressionOptions& base, double price, ConvertReport* rep,
-                                  double* maps_seconds) {
-  AutoPoint out;
+// What every allocation of one set of fits shares.
+struct PricingInputs {
+  const ConversionMesh& mesh;
+  const std::vector<VertexFit>& fits;
+  std::vector<uint32_t> ring;
+  std::vector<double> vertex_weight;
+  double entries = 0;
+  CompressionOptions compression;
+};
+
+PricingInputs pricingInputs(const ConversionMesh& mesh, const std::vector<VertexFit>& fits, CompressionOptions compression) {
+  PricingInputs in{mesh, fits, {}, std::vector<double>(fits.size()), 0, std::move(compression)};
+  in.ring.resize(mesh.vertexCount());
+  for (uint32_t v = 0; v < mesh.vertexCount(); ++v) in.ring[v] = mesh.ring_offsets[v + 1] - mesh.ring_offsets[v];
+  for (uint32_t v = 0; v < fits.size(); ++v) {
+    in.vertex_weight[v] = fits[v].srgb_weight;
+    if (fits[v].seen) in.entries += fits[v].entries;
+  }
+  in.compression.test_views = nullptr;  // the held-out figures are measured once, on the written file
+  in.compression.rate.energy_budget = INFINITY;
+  in.compression.rate.max_bytes = 0;  // quality_auto.h's searches hold --max-bytes
+  return in;
+}
+
+double startPrice(const PricingInputs& in) {
+  const double budget = kTermShareOfBudget * in.entries * std::pow(10.0, -kAutoStartDb / 10);
+  const TermAllocation start = allocateTerms(in.fits, in.ring, budget);
+  return start.price > 0 ? start.price / kReferenceBytes : 1.0;
+}
+
+Result<PricedFile> allocateAtPrice(const PricingInputs& in, const ConvertOptions& options, int s, double price,
+                                   ConvertReport* rep, double* maps_seconds) {
+  PricedFile out;
   out.price = price;
-  const TermAllocation terms = allocateTermsAtPrice(fits, ring, price * kReferenceBytes);
-  std::vector<VertexFit> truncated = fits;
+  const TermAllocation terms = allocateTermsAtPrice(in.fits, in.ring, price * kReferenceBytes);
+  std::vector<VertexFit> truncated = in.fits;
   for (uint32_t v = 0; v < truncated.size(); ++v) truncateFit(&truncated[v], terms.terms[v], options.view_resolution);
   out.terms = terms.terms;
   out.factor_energy = terms.energy;
   StageClock clock;
-  const LightFieldMaps maps = buildMaps(mesh, std::move(truncated), options, s, rep);
+  const LightFieldMaps maps = buildMaps(in.mesh, std::move(truncated), options, s, rep);
   *maps_seconds += clock.seconds();
-  CompressionOptions compression = base;
-  compression.test_views = nullptr;  // measured once, on the chosen file
+  CompressionOptions compression = in.compression;
+  compression.rate.vertex_weight = &in.vertex_weight;
+  compression.rate.entries = in.entries;
   compression.rate.fixed_price = price;
-  compression.rate.energy_budget = INFINITY;
-  compression.rate.max_bytes = 0;  // the search below holds --max-bytes
   compression.rate.factor_energy = terms.energy;
-  LFM_ASSIGN_OR_RETURN(out.file, compressLightFieldMaps(mesh.geometry, mesh.frames, maps, compression, &out.compression));
-  out.point = out.compression.rate_points.at(0);
-  const double energy = terms.energy + out.point.added_energy;
-  out.point.cost_per_db = energy / (10 * std::log10(std::exp(1.0)) * price * double(out.point.file_bytes));
-  out.point.within_bytes = options.max_bytes == 0 || out.point.file_bytes <= options.max_bytes;
-  out.point.meets_quality = out.point.within_bytes && out.point.cost_per_db <= kAutoCostPerDb * kAutoCloseEnough;
+  LFM_ASSIGN_OR_RETURN(out.file,
+                       compressLightFieldMaps(in.mesh.geometry, in.mesh.frames, maps, compression, &out.compression));
+  const RatePoint point = out.compression.rate_points.at(0);
+  out.step.price = price;
+  out.step.file_bytes = point.file_bytes;
+  out.step.psnr_db = point.psnr_db;
+  const double energy = terms.energy + point.added_energy;
+  out.step.cost_per_db = energy / (10 * std::log10(std::exp(1.0)) * price * double(point.file_bytes));
   return out;
 }
 
-// Which point to keep: within the byte limit first; then one whose next dB is not dearer than
-// the target (meets_quality), the most quality among those; else the nearest to the target.
-bool preferred(const RatePoint& a, const RatePoint& b) {
-  if (a.within_bytes != b.within_bytes) return a.within_bytes;
-  if (a.meets_quality != b.meets_quality) return a.meets_quality;
-  return a.meets_quality ? a.psnr_db > b.psnr_db : a.cost_per_db < b.cost_per_db;
+RatePoint ratePoint(const AutoStep& s) {
+  RatePoint p;
+  p.price = s.price;
+  p.file_bytes = s.file_bytes;
+  p.psnr_db = s.psnr_db;
+  p.cost_per_db = s.cost_per_db;
+  p.within_bytes = s.within_bytes;
+  p.meets_quality = true;
+  return p;
 }
 
-// The search; the chosen point's terms are written back into fits (for the report's statistics).
-Result<LfmFile> convertAtCostPerDb(const ConversionMesh& mesh, std::vector<VertexFit>* fits,
-                                   const ConvertOptions& options, int s, CompressionOptions compression,
-                                   ConvertReport* rep) {
-  double entries = 0, guard_energy = 0;
-  std::vector<double> vertex_weight(fits->size());
-  for (uint32_t v = 0; v < fits->size(); ++v) {
-    const VertexFit& fit = (*fits)[v];
-    vertex_weight[v] = fit.srgb_weight;
-    if (!fit.seen) continue;
-    entries += fit.entries;
-    guard_energy += fit.srgb_weight * fit.energy[size_t(fit.terms)];
-  }
-  rep->guard_psnr_db = guard_energy > 0 ? 10 * std::log10(entries / guard_energy) : 200.0;
-  std::vector<uint32_t> ring(mesh.vertexCount());
-  for (uint32_t v = 0; v < mesh.vertexCount(); ++v) ring[v] = mesh.ring_offsets[v + 1] - mesh.ring_offsets[v];
-  compression.rate.vertex_weight = &vertex_weight;
-  compression.rate.entries = entries;
-
-  const TermAllocation start = allocateTerms(*fits, ring, kTermShareOfBudget * entries * std::pow(10.0, -kAutoStartDb / 10));
-  double price = start.price > 0 ? start.price / kReferenceBytes : 1.0;
-  double lower = 0, upper = 0;  // lower: too dear a dB (cost_per_db above the target), upper: too cheap
-  std::vector<RatePoint> curve;
-  std::optional<AutoPoint> best;
+// The file at the price quality_auto.h's search chooses. The chosen point's terms are written
+// back into fits, for the report's statistics.
+Result<LfmFile> convertAuto(const ConversionMesh& mesh, std::vector<VertexFit>* fits, const ConvertOptions& options,
+                            int s, const CompressionOptions& compression, ConvertReport* rep) {
+  const PricingInputs in = pricingInputs(mesh, *fits, compression);
   double maps_seconds = 0;
+  std::optional<PricedFile> last;
+  size_t evaluations = 0;
+  const AutoEvaluator evaluate = [&](double price) -> Result<AutoStep> {
+    LFM_ASSIGN_OR_RETURN(last, allocateAtPrice(in, options, s, price, rep, &maps_seconds));
+    if (options.progress) options.progress("quality auto: allocations", ++evaluations, 0);
+    return last->step;
+  };
   StageClock clock;
-  constexpr int kMaxByteSteps = 12;  // past the evaluations, raise the price while nothing fits --max-bytes
-  for (int i = 0;; ++i) {
-    const bool any_within = best && best->point.within_bytes;
-    if (i >= kAutoEvaluations + (any_within ? 0 : kMaxByteSteps)) break;
-    LFM_ASSIGN_OR_RETURN(AutoPoint p,
-                         allocateAtPrice(mesh, *fits, ring, options, s, compression, price, rep, &maps_seconds));
-    if (options.progress) options.progress("quality auto search", size_t(i + 1), size_t(std::max(i + 1, kAutoEvaluations)));
-    curve.push_back(p.point);
-    const bool cheap = p.point.within_bytes && p.point.cost_per_db <= kAutoCostPerDb;
-    if (!best || preferred(p.point, best->point)) best = std::move(p);
-    const double ratio = curve.back().cost_per_db / kAutoCostPerDb;
-    if (curve.back().within_bytes && ratio <= kAutoCloseEnough && ratio >= 1 / kAutoCloseEnough) break;
-    if (cheap)
-      upper = upper > 0 ? std::min(upper, price) : price;  // a lower price buys more
-    else
-      lower = std::max(lower, price);
-    if (i >= kAutoEvaluations) price = std::max(price, lower) * kAutoPriceStep;
-    else if (lower > 0 && upper > 0) price = std::sqrt(lower * upper);
-    else price = upper > 0 ? upper / kAutoPriceStep : lower * kAutoPriceStep;
-    if (lower > 0 && upper > 0 && upper / lower < 1.5) break;
-  }
-  if (!best->point.within_bytes)
+  LFM_ASSIGN_OR_RETURN(AutoSearch search, searchCostPerDb(evaluate, startPrice(in), options.max_bytes));
+  const AutoStep& chosen = search.steps[search.chosen];
+  if (!chosen.within_bytes)
     return invalidArgument("--max-bytes " + std::to_string(options.max_bytes) +
-                           " is below the smallest file this capture makes (" + std::to_string(best->point.file_bytes) +
+                           " is below the smallest file this capture makes (" + std::to_string(chosen.file_bytes) +
                            " bytes without META)");
-  for (uint32_t v = 0; v < fits->size(); ++v) truncateFit(&(*fits)[v], best->terms[v], options.view_resolution);
-  rep->compression = std::move(best->compression);
+  if (last->price != chosen.price) {  // the search ended elsewhere: the chosen allocation again (deterministic)
+    LFM_RETURN_IF_ERROR(evaluate(chosen.price).status());
+  }
+  std::vector<RatePoint> curve;
+  for (const AutoStep& step : search.steps) curve.push_back(ratePoint(step));
+  for (uint32_t v = 0; v < fits->size(); ++v) truncateFit(&(*fits)[v], last->terms[v], options.view_resolution);
+  rep->compression = std::move(last->compression);
   rep->compression.rate_points = curve;
-  for (size_t i = 0; i < curve.size(); ++i)
-    if (curve[i].price == best->price) rep->compression.chosen_point = int(i);
-  rep->quality_db = best->point.psnr_db;
+  rep->compression.chosen_point = int(search.chosen);
+  rep->quality_db = last->step.psnr_db;
   rep->quality_auto = true;
   rep->max_bytes = options.max_bytes;
-  rep->weighted_factor_energy = best->factor_energy;
-  rep->weighted_budget = best->factor_energy + best->point.added_energy;
-  rep->auto_cost_per_db = best->point.cost_per_db;
+  rep->weighted_factor_energy = last->factor_energy;
+  rep->auto_cost_per_db = last->step.cost_per_db;
+  rep->auto_maps_seconds = maps_seconds;
   CompressionConfig& config = rep->compression.configs.at(0);
   config.seconds = clock.seconds() - maps_seconds;
-  if (options.compression.test_views) LFM_RETURN_IF_ERROR(measureTestViews(best->file, *options.compression.test_views, &config));
-  rep->auto_maps_seconds = maps_seconds;
-  return std::move(best->file);
+  if (options.compression.test_views)
+    LFM_RETURN_IF_ERROR(measureTestViews(last->file, *options.compression.test_views, &config));
+  return std::move(last->file);
 }
 
 }  // namespace
@@ -420,6 +422,11 @@ Result<LfmFile> convertCapture(const TriangleMesh& input_mesh, const std::vector
   LFM_RETURN_IF_ERROR(checkResources(mesh, views, options, s, &rep));
   rep.stages.push_back(clock.lap("mesh preparation"));
 
+  CompressionOptions compression = options.compression;
+  compression.threads = options.threads;
+  compression.vq_options.seed = options.seed;
+  compression.progress = options.progress;
+
   VisibilityOptions visibility_options;  // 2. Visibility.
   visibility_options.surface_resolution = s;
   visibility_options.threads = options.threads;
@@ -434,17 +441,13 @@ Result<LfmFile> convertCapture(const TriangleMesh& input_mesh, const std::vector
   rep.factor_cpu_seconds = cpu.factor_seconds;
   rep.baseline_svd_cpu_seconds = cpu.baseline_svd_seconds;
   rep.stages.push_back(clock.lap("resample and factorise"));
-  CompressionOptions compression = options.compression;
-  compression.threads = options.threads;
-  compression.vq_options.seed = options.seed;
-  compression.progress = options.progress;
-  if (options.quality_auto) {  // 6–7 together: each step of the search builds its own maps
-    ConvertReport seen;  // the view statistics, before the search (summarised again after it)
+  if (options.quality_auto) {  // 6–7 together: each allocation builds its own maps
+    ConvertReport seen;          // the view statistics, before the search (summarised again after it)
     seen.vertices = rep.vertices;
     summariseVertices(mesh, fits, options, s, &seen);
     LFM_RETURN_IF_ERROR(checkSeenFraction(mesh, views, options, seen));
     clock.restart();
-    LFM_ASSIGN_OR_RETURN(LfmFile file, convertAtCostPerDb(mesh, &fits, options, s, compression, &rep));
+    LFM_ASSIGN_OR_RETURN(LfmFile file, convertAuto(mesh, &fits, options, s, compression, &rep));
     const double seconds = clock.seconds();
     summariseVertices(mesh, fits, options, s, &rep);
     rep.stages.push_back({"maps", rep.auto_maps_seconds, peakRssBytes()});

@@ -26,12 +26,6 @@ namespace lfm {
 inline constexpr double kDefaultMinSeenFraction = 0.05;
 inline constexpr double kWarnSeenFraction = 0.5;
 
-// --quality auto (the default): the point of the capture's own rate–distortion curve where one
-// more dB would cost this fraction more bytes. The measure is against the resampled light field:
-// past that point the bytes buy the photographs' noise (incompressible, so dear) or error far
-// below what the resampling leaves, and held-out views barely change (docs/lfmconvert.md
-// "Quality", where its measurement is).
-inline constexpr double kAutoCostPerDb = 0.25;
 // The most terms a vertex may get under --quality unless --terms says otherwise: a cap, not a
 // count — the allocator gives each vertex only the terms the quality needs.
 inline constexpr int kQualityMaxTerms = 8;
@@ -54,7 +48,7 @@ struct ConvertOptions {
   // quality_db 0 and quality_auto false (the library's default; lfmconvert's is auto): the fixed
   // thresholds below.
   double quality_db = 0;
-  bool quality_auto = false;  // the target from the capture's curve (kAutoCostPerDb); quality_db unused
+  bool quality_auto = false;  // the point of the capture's own curve (quality_auto.h); quality_db unused
   uint64_t max_bytes = 0;
   bool rateMode() const { return quality_db > 0 || quality_auto; }
   TermMethod method = VertexFitOptions{}.method;

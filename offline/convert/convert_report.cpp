@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "offline/convert/quality_auto.h"
+
 namespace lfm {
 namespace {
 

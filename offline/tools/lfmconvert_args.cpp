@@ -5,6 +5,7 @@
 #include <string>
 
 #include "lfmformat/layout.h"
+#include "offline/convert/quality_auto.h"
 
 namespace lfm::tools {
 namespace {
@@ -41,8 +42,12 @@ const char* const kThresholdOptions[] = {"--max-error", "--compression", "--vq-d
 
 void addQualityOptions(CLI::App& app, ConvertOptions* o) {
   o->quality_auto = true;  // lfmconvert's default; the library's is the thresholds
-  char cost[16];
-  std::snprintf(cost, sizeof cost, "%g %%", 100 * kAutoCostPerDb);
+  char automatic[200];
+  std::snprintf(automatic, sizeof automatic,
+                "auto = the point of the capture's own rate-distortion curve where one\n"
+                "more dB would cost %g %% more bytes (past it, bytes buy the photographs'\n"
+                "noise);",
+                100 * kAutoCostPerDb);
   app.add_option_function<std::string>(
          "--quality",
          [o](const std::string& v) {
@@ -53,9 +58,7 @@ void addQualityOptions(CLI::App& app, ConvertOptions* o) {
                      "against the resampled one (what the converter fits, so noise and\n"
                      "resampling cannot make it unreachable); the fewest bytes that reach\n"
                      "it: terms per vertex, codebooks and BC1/RGBA8 chosen together. 10-80;\n"
-                     "auto = the point of the capture's own rate-distortion curve where\n"
-                     "one more dB would cost ") + cost + std::string(" more bytes (past it, bytes buy\n"
-                     "the photographs' noise); off = the fixed\n"
+                     ) + automatic + std::string(" off = the fixed\n"
                      "thresholds (--max-error, --compression, --vq-distortion; giving one\n"
                      "of those implies off); with --max-bytes, auto keeps to the budget [auto]"))
       ->option_text("DB|auto|off")

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -14,7 +15,7 @@
 #include "lfmformat/reader.h"
 #include "lfmformat/validate.h"
 #include "lfmformat/writer.h"
-#include "offline/convert/convert.h"
+#include "offline/convert/quality_auto.h"
 
 namespace lfm {
 namespace {
@@ -236,8 +237,8 @@ TEST(LfmconvertCli, DarkCapturesKeepTheirCodebooks) {
 }
 
 // --quality auto: each allocation tried says what one more dB costs there; the written one is the
-// most quality among those whose next dB costs at most the target (kAutoCostPerDb, within the
-// search's 1.25 tolerance), or, when the search found none, the nearest to it.
+// most quality among those whose next dB costs at most the target (within the search's 1.25
+// tolerance), or, when the search found none, the nearest to it.
 TEST(LfmconvertCli, QualityAutoStopsWhereADbGetsDear) {
   CliRun r;
   fs::path lfm;
@@ -247,18 +248,19 @@ TEST(LfmconvertCli, QualityAutoStopsWhereADbGetsDear) {
   EXPECT_TRUE(rd["quality_auto"].get<bool>());
   const double dear = kAutoCostPerDb * 1.25;
   double best_cheap_psnr = -1, chosen_psnr = -1, chosen_cost = -1, nearest = INFINITY;
+  int chosen = 0;
   for (const nlohmann::json& p : rd["curve"]) {
     const double cost = p["cost_per_db"].get<double>(), psnr = p["psnr_db"].get<double>();
     EXPECT_GT(cost, 0);
     if (cost <= dear) best_cheap_psnr = std::max(best_cheap_psnr, psnr);
-    nearest = std::min(nearest, cost);
-    if (p["chosen"].get<bool>()) chosen_psnr = psnr, chosen_cost = cost;
+    nearest = std::min(nearest, cost);  // when every point is dearer than the target, the least dear
+    if (p["chosen"].get<bool>()) chosen_psnr = psnr, chosen_cost = cost, ++chosen;
   }
-  ASSERT_GE(chosen_psnr, 0);
+  ASSERT_EQ(chosen, 1);
   if (best_cheap_psnr >= 0)
     EXPECT_EQ(chosen_psnr, best_cheap_psnr);
   else
-    EXPECT_EQ(chosen_cost, nearest);
+    EXPECT_DOUBLE_EQ(chosen_cost, nearest);
   EXPECT_DOUBLE_EQ(rd["auto_cost_per_db"].get<double>(), chosen_cost);
   EXPECT_DOUBLE_EQ(rd["psnr_db"].get<double>(), chosen_psnr);
   Result<LfmFile> file = readLfmFile(lfm.string());
@@ -270,7 +272,7 @@ TEST(LfmconvertCli, QualityAutoStopsWhereADbGetsDear) {
     if (p["chosen"].get<bool>()) chosen_bytes = p["file_bytes_without_meta"].get<uint64_t>();
   const uint64_t limit = chosen_bytes * 3 / 4;
   CliRun limited;
-  const nlohmann::json k = convertReport("--max-bytes " + std::to_string(limit), &limited, &lfm);
+  convertReport("--max-bytes " + std::to_string(limit), &limited, &lfm);
   if (limited.exit_code == 2) {
     EXPECT_NE(limited.out.find("smallest file"), std::string::npos) << limited.out;
     return;

@@ -1,0 +1,39 @@
+#pragma once
+// --quality auto (lfmconvert's default): which point of the capture's own rate–distortion curve
+// to write. Every point is one allocation at one price λ (weighted sRGB error energy per byte):
+// the terms, codebooks and texel formats that each remove at least λ per byte they cost. The
+// search here only chooses λ; convert.cpp builds the allocations (maps, VQ, BC1, measurement).
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "lfmformat/status.h"
+
+namespace lfm {
+
+// The target: the point where one more dB would cost this fraction more bytes.
+// There the measure against the resampled light field still gains cheaply; past it a capture's
+// bytes go to the photographs' noise (incompressible, so dear) — docs/lfmconvert.md "Quality".
+inline constexpr double kAutoCostPerDb = 0.25;
+struct AutoStep {
+  double price = 0;
+  uint64_t file_bytes = 0;  // without META
+  double psnr_db = 0;       // the --quality measure, against the resampled light field
+  double cost_per_db = 0;   // the bytes one more dB costs here, as a fraction of file_bytes
+  bool within_bytes = true;
+};
+
+using AutoEvaluator = std::function<Result<AutoStep>(double price)>;
+
+struct AutoSearch {
+  std::vector<AutoStep> steps;  // in the order built
+  size_t chosen = 0;
+};
+
+// The price whose cost_per_db is kAutoCostPerDb (within a factor 1.25), by steps of ×8 and then
+// bisection; a point over max_bytes (0: none) counts as too dear. When none is within the
+// bytes after the usual evaluations the price keeps rising (12 more at most).
+Result<AutoSearch> searchCostPerDb(const AutoEvaluator& evaluate, double start_price, uint64_t max_bytes);
+
+}  // namespace lfm
