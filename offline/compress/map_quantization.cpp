@@ -80,6 +80,29 @@ double weightedError(const GroupInput& input, const Codebook& book, size_t dimen
   return energy;
 }
 
+// Runs kept per group, the latest: a price search's next prices lie near its last ones, and a
+// run (codebook and assignment) is as large as its group's maps at the cap.
+constexpr size_t kKeptRunsPerGroup = 2;
+
+// quantizeVectors on the group's vectors, or the kept run it would return again.
+Result<VqResult> priceRun(MapVqGroup& group, const GroupInput& input, size_t dimension, const VqOptions& vq,
+                          VqRunCache* cache) {
+  std::vector<VqResult>* kept = cache ? &cache->runs[group.name] : nullptr;
+  if (kept)
+    for (const VqResult& run : *kept)
+      if (run.dimension == dimension && run.assignment.size() == group.maps &&
+          run.same_result_gains.contains(vq.min_split_gain)) {
+        group.reused = true;
+        return run;
+      }
+  LFM_ASSIGN_OR_RETURN(VqResult result, quantizeVectors(input.vectors.data(), group.maps, dimension, vq));
+  if (kept) {
+    if (kept->size() >= kKeptRunsPerGroup) kept->erase(kept->begin());
+    kept->push_back(result);
+  }
+  return result;
+}
+
 // Price mode for one group: the codebook the price asks for, or the maps unquantised when the
 // cap stops it short and the error left costs more than the bytes saved.
 Result<Codebook> priceGroup(MapVqGroup& group, const GroupInput& input, size_t dimension, int resolution,
@@ -104,7 +127,7 @@ Result<Codebook> priceGroup(MapVqGroup& group, const GroupInput& input, size_t d
   vq.max_codewords = std::min(options.max_codewords, group.maps);
   vq.target_distortion = 0;  // grow until the price rule stops it
   vq.min_split_gain = options.price * bytes / mean_weight;
-  LFM_ASSIGN_OR_RETURN(VqResult result, quantizeVectors(input.vectors.data(), group.maps, dimension, vq));
+  LFM_ASSIGN_OR_RETURN(VqResult result, priceRun(group, input, dimension, vq, options.run_cache));
   group.lloyd_iterations = result.lloyd_iterations;
   group.lloyd_seconds = result.lloyd_seconds;
   const bool capped = result.capped;

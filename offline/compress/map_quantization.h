@@ -6,14 +6,23 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "lfmformat/model.h"
 #include "lfmformat/status.h"
+#include "offline/compress/vector_quantizer.h"
 #include "offline/fit/light_field.h"
 
 namespace lfm {
+
+// Price-mode runs kept across quantizeMaps calls that differ in nothing but the price (a price
+// search): a group whose split gain a kept run's VqResult::same_result_gains holds reuses that
+// run, which quantizeVectors would return again exactly. Per group name, the latest runs made.
+struct VqRunCache {
+  std::map<std::string, std::vector<VqResult>> runs;
+};
 
 struct MapVqOptions {
   // Distortion-driven (when > 0): each group's codebook is the smallest that brings the group's
@@ -37,6 +46,9 @@ struct MapVqOptions {
   double texel_bytes = 0.5;                            // bytes a code vector's texels are stored with (BC1)
   uint64_t seed = 1;
   unsigned threads = 0;
+  // Price mode: runs to reuse and to keep, when every call given it quantises the same maps with
+  // the same options but the price (the results are the same as without it). May be null.
+  VqRunCache* run_cache = nullptr;
   // progress(groups done, groups), after each group, from the calling thread; may be empty.
   std::function<void(size_t, size_t)> progress;
 };
@@ -55,6 +67,7 @@ struct MapVqGroup {
   std::string choice;
   double weighted_energy = 0;
   double weight_sum = 0;  // Σ over the group's maps of what a unit of a map's squared error costs
+  bool reused = false;    // price mode: the codebook is a kept run's (MapVqOptions::run_cache)
 };
 
 struct MapVqReport {

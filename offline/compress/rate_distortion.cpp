@@ -112,6 +112,9 @@ struct Inputs {
   const LightFieldMaps& reference;
   const CompressionOptions& options;
   std::vector<double> segmented_weight;  // per segmented vertex
+  // Every evaluation quantises the same maps at another price: runs a later price would repeat
+  // exactly are kept and reused (a capped diffuse group often is, at every low price).
+  VqRunCache* vq_runs;
 };
 
 Result<Candidate> evaluate(const Inputs& in, double price) {
@@ -123,6 +126,7 @@ Result<Candidate> evaluate(const Inputs& in, double price) {
   vq.vertex_weight = options.rate.vertex_weight;
   vq.indices = &in.geometry.indices;
   vq.threads = options.threads;
+  vq.run_cache = in.vq_runs;
   vq.texel_bytes = 0.5;  // what a code vector costs in BC1; RGBA8 groups pay more, decided below
   const uint32_t triangles = in.geometry.triangleCount(), vertices = in.geometry.vertexCount();
   LFM_ASSIGN_OR_RETURN(LightFieldMaps q, quantizeMaps(in.maps, triangles, vertices, vq, &c.vq));
@@ -175,7 +179,8 @@ Result<LfmFile> compressToBudget(const SegmentedMesh& segmented, const std::vect
   if (!options.rate.vertex_weight || options.rate.vertex_weight->size() != geometry.vertexCount())
     return invalidArgument("compressLightFieldMaps: the rate target needs one weight per vertex");
   const auto start = std::chrono::steady_clock::now();
-  Inputs in{segmented, segmented_frames, geometry, maps, reference, options, {}};
+  VqRunCache vq_runs;
+  Inputs in{segmented, segmented_frames, geometry, maps, reference, options, {}, &vq_runs};
   for (const uint32_t v : segmented.source_vertex) in.segmented_weight.push_back((*options.rate.vertex_weight)[v]);
 
   // Error grows with the price and bytes fall. Below `lower` a price buys more bytes for nothing

@@ -411,6 +411,7 @@ struct Selection {
   bool decided = false;
   std::vector<size_t> cells;
   double best_gain = 0;
+  GainRange gains;  // the min_gain values that make the same selection
 };
 Selection selectSplits(const std::vector<CellSplit>& splits, const std::vector<size_t>& by_error, size_t evaluated,
                        double bound, size_t k_count, size_t max_codewords, double total, double target_sum,
@@ -429,7 +430,12 @@ Selection selectSplits(const std::vector<CellSplit>& splits, const std::vector<s
     const CellSplit& s = splits[k];
     if (k_count + sel.cells.size() >= max_codewords || (target_sum >= 0 && total <= target_sum)) break;
     if (!all && !(s.gain > bound)) return sel;  // an unevaluated cell may come first
-    if (!(s.gain > 0) || s.gain < min_gain) break;
+    if (!(s.gain > 0)) break;
+    if (s.gain < min_gain) {
+      sel.gains.low = std::max(sel.gains.low, s.gain);  // any min_gain above this gain stops here too
+      break;
+    }
+    sel.gains.high = std::min(sel.gains.high, s.gain);  // a min_gain above it would stop here
     if (sel.cells.size() >= min_splits && s.gain < 0.5 * sel.best_gain) break;
     sel.cells.push_back(k);
     total -= s.gain;
@@ -439,7 +445,14 @@ Selection selectSplits(const std::vector<CellSplit>& splits, const std::vector<s
   return sel;
 }
 
-Growth growCodebook(const Context& ctx, Quantization& q, size_t max_codewords, double target_sum, double min_gain) {
+// Narrows *range to the min_gain values that choose the same cells.
+void narrow(GainRange* range, const GainRange& by) {
+  range->low = std::max(range->low, by.low);
+  range->high = std::min(range->high, by.high);
+}
+
+Growth growCodebook(const Context& ctx, Quantization& q, size_t max_codewords, double target_sum, double min_gain,
+                    GainRange* gains) {
   const size_t dim = ctx.vs.dim, k_count = codewordCount(q, dim);
   const Cells cells = cellMembers(q.assignment, k_count);
   std::vector<double> cell_error(k_count, 0.0);
@@ -465,6 +478,8 @@ Growth growCodebook(const Context& ctx, Quantization& q, size_t max_codewords, d
     const double bound = evaluated < k_count ? cell_error[by_error[evaluated]] : -kInf;
     sel = selectSplits(splits, by_error, evaluated, bound, k_count, max_codewords, total, target_sum, min_gain);
   }
+  // Only the decided selection counts: it makes the comparisons evaluating every cell would.
+  narrow(gains, sel.gains);
   q.lower.assign(q.assignment.size(), 0.0);  // the new code vectors are not under the bounds
   Growth growth;
   growth.best_gain = sel.best_gain;
@@ -525,14 +540,16 @@ struct Progress {
 // Split (LBG) initialisation: from the centroid, growth rounds each followed by a few Lloyd
 // iterations on the training set. min_gain is min_split_gain scaled to the training set's share
 // of the vectors (its gains are a sample of the full data's).
-std::vector<float> initialCodebook(Context& training, const VqOptions& options, double min_gain, Progress& progress) {
+// *gains: narrowed to the min_gain values (as passed here) that grow the same codebook.
+std::vector<float> initialCodebook(Context& training, const VqOptions& options, double min_gain, Progress& progress,
+                                   GainRange* gains) {
   Quantization q;
   q.codebook = training.mean;
   q.assignment.assign(training.vs.count, 0);
   q.error.resize(training.vs.count);
   refreshErrors(training, q);
   const double target_sum = options.target_distortion * double(training.vs.count * training.vs.dim);
-  while (growCodebook(training, q, options.max_codewords, target_sum, min_gain).splits > 0) {
+  while (growCodebook(training, q, options.max_codewords, target_sum, min_gain, gains).splits > 0) {
     progress.step();
     double sum = totalError(q.error);
     for (int it = 0; it < kTrainingIterations; ++it) {
@@ -588,15 +605,21 @@ struct Rounds {
   bool grow(int round) {
     if (round >= kMaxGrowthRounds || !targetAsksForMore()) return false;
     const bool gain_rule = options.min_split_gain > 0;
+    narrow(&result.same_result_gains, gain_rule ? GainRange{0, kInf} : GainRange{-kInf, 0});
     if (codewords() >= options.max_codewords) {
       // Target (if any) unmet, or: does some split still earn min_split_gain?
       const bool has_target = options.target_distortion >= 0;
-      if (has_target || gain_rule)
-        result.capped = !gain_rule || growCodebook(ctx, q, codewords(), -1, 0).best_gain >= options.min_split_gain;
+      if (has_target || gain_rule) {
+        GainRange unused;  // this growth is only asked for its best gain, with no min_gain
+        const double best_gain = gain_rule ? growCodebook(ctx, q, codewords(), -1, 0, &unused).best_gain : 0;
+        result.capped = !gain_rule || best_gain >= options.min_split_gain;
+        if (gain_rule) narrow(&result.same_result_gains, result.capped ? GainRange{-kInf, best_gain} : GainRange{best_gain, kInf});
+      }
       return false;
     }
     const double target_sum = options.target_distortion < 0 ? -1 : options.target_distortion / scale;
-    const Growth g = growCodebook(ctx, q, options.max_codewords, target_sum, options.min_split_gain);
+    const Growth g =
+        growCodebook(ctx, q, options.max_codewords, target_sum, options.min_split_gain, &result.same_result_gains);
     progress.step();
     return g.splits > 0;
   }
@@ -695,6 +718,17 @@ VqResult finish(Quantization& q, size_t dim, VqResult result, int reseeded) {
   return result;
 }
 
+// The min_split_gain values whose training-set share (min_split_gain × share, as rounded) lies
+// in `scaled`: narrowed by a margin far wider than that rounding, so that every gain kept
+// certainly makes the same training-set decisions (a gain near an edge is merely not reused).
+GainRange unscaledGains(const GainRange& scaled, double share) {
+  constexpr double kMargin = 1e-9;
+  GainRange r;
+  if (std::isfinite(scaled.low)) r.low = scaled.low / share + kMargin * std::abs(scaled.low / share);
+  if (std::isfinite(scaled.high)) r.high = scaled.high / share - kMargin * std::abs(scaled.high / share);
+  return r;
+}
+
 // Steps a run is expected to take: growth rounds (a codebook grows by ¼ to 2× a round) each
 // with its Lloyd iterations, then the last round's iterations over all vectors.
 size_t progressEstimate(const VqOptions& options, size_t count) {
@@ -711,16 +745,19 @@ Result<VqResult> quantizeVectors(const float* vectors, size_t count, size_t dime
   Context ctx = makeContext({vectors, count, dimension}, options.threads, options.seed);
   Quantization q;
   Progress progress{&options.progress, 0, progressEstimate(options, count)};
+  VqResult result;
   if (options.training_vectors >= count) {
-    q.codebook = initialCodebook(ctx, options, options.min_split_gain, progress);
+    q.codebook = initialCodebook(ctx, options, options.min_split_gain, progress, &result.same_result_gains);
   } else {
     const std::vector<float> subset = trainingSubset(ctx.vs, options.training_vectors, options.seed);
     Context training = makeContext({subset.data(), options.training_vectors, dimension}, options.threads, options.seed);
-    q.codebook = initialCodebook(training, options,
-                                 options.min_split_gain * double(options.training_vectors) / double(count), progress);
+    const double share = double(options.training_vectors) / double(count);
+    GainRange scaled;  // of the scaled gain the training set grows with
+    q.codebook = initialCodebook(training, options, options.min_split_gain * double(options.training_vectors) / double(count),
+                                 progress, &scaled);
+    narrow(&result.same_result_gains, unscaledGains(scaled, share));
     ctx.reseeded = training.reseeded;
   }
-  VqResult result;
   lloydOverAll(ctx, q, options, true, result, progress);
   progress.finish();
   return finish(q, dimension, std::move(result), ctx.reseeded);

@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -55,6 +56,15 @@ struct VqOptions {
   std::function<void(size_t done, size_t total)> progress;
 };
 
+// A range of min_split_gain values, (low, high]: the result a quantizeVectors run reports holds
+// for every gain in it, so a caller searching over the gain can reuse the run instead of
+// repeating it (map_quantization's price search does).
+struct GainRange {
+  double low = -std::numeric_limits<double>::infinity();  // exclusive
+  double high = std::numeric_limits<double>::infinity();  // inclusive
+  bool contains(double gain) const { return gain > low && gain <= high; }
+};
+
 struct VqResult {
   size_t dimension = 0;
   std::vector<float> codebook;      // codewords × dimension, row-major; no two equal, none unused
@@ -74,6 +84,10 @@ struct VqResult {
   // order: before each growth over all vectors and after the last round (whose distortion is
   // `distortion`). Not at every size: rounds add many code vectors at once.
   std::vector<std::pair<uint32_t, double>> size_curve;
+  // The min_split_gain values for which quantizeVectors, with the same input and every other
+  // option the same, returns this result exactly: every decision the gain took part in (a split
+  // chosen or refused for it, `capped`) comes out the same for all of them. Refinement: all.
+  GainRange same_result_gains;
 
   uint32_t codewords() const { return dimension ? uint32_t(codebook.size() / dimension) : 0; }
 };

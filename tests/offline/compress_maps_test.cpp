@@ -205,6 +205,45 @@ TEST(MapQuantization, WeakerTermsGetSmallerCodebooksAtOneDistortion) {
   for (const MapVqGroup& group : report.groups) EXPECT_LE(group.weighted_rms, options.target_rms * 1.05) << group.name;
 }
 
+// A price search reuses runs through MapVqOptions::run_cache: every price must give what a run
+// without the cache gives, bit for bit, and some prices must have reused a run.
+TEST(MapQuantization, KeptRunsGiveWhatFreshRunsGive) {
+  const Geometry g = gridMesh(12, 10);
+  const LightFieldMaps m = randomMaps(g, 4, 4, 2, 11);
+  const std::vector<double> weights(g.vertexCount(), 1.0);
+  MapVqOptions options;
+  options.vertex_weight = &weights;
+  options.indices = &g.indices;
+  options.max_codewords = 48;  // below the maps of every group but view 2: some runs end capped
+  options.threads = 2;
+  VqRunCache cache;
+  int reused = 0;
+  for (double price : {1e4, 1e3, 300.0, 100.0, 60.0, 30.0, 20.0, 10.0, 3.0, 1.0}) {
+    SCOPED_TRACE("price " + std::to_string(price));
+    options.price = price;
+    options.run_cache = nullptr;
+    MapVqReport fresh_report, kept_report;
+    Result<LightFieldMaps> fresh = quantizeMaps(m, g.triangleCount(), g.vertexCount(), options, &fresh_report);
+    options.run_cache = &cache;
+    Result<LightFieldMaps> kept = quantizeMaps(m, g.triangleCount(), g.vertexCount(), options, &kept_report);
+    ASSERT_TRUE(fresh.isOk() && kept.isOk());
+    EXPECT_EQ(fresh.value().diffuse, kept.value().diffuse);
+    EXPECT_EQ(fresh.value().surface_texels, kept.value().surface_texels);
+    EXPECT_EQ(fresh.value().view_texels, kept.value().view_texels);
+    EXPECT_EQ(fresh.value().diffuse_map, kept.value().diffuse_map);
+    EXPECT_EQ(fresh.value().surface_map, kept.value().surface_map);
+    EXPECT_EQ(fresh.value().view_map, kept.value().view_map);
+    ASSERT_EQ(fresh_report.groups.size(), kept_report.groups.size());
+    for (size_t i = 0; i < kept_report.groups.size(); ++i) {
+      EXPECT_EQ(fresh_report.groups[i].choice, kept_report.groups[i].choice);
+      EXPECT_EQ(fresh_report.groups[i].weighted_energy, kept_report.groups[i].weighted_energy);
+      EXPECT_FALSE(fresh_report.groups[i].reused);
+      reused += kept_report.groups[i].reused;
+    }
+  }
+  EXPECT_GT(reused, 0);
+}
+
 TEST(MapQuantization, IdenticalMapsNeedOneCodeVector) {
   const Geometry g = gridMesh(4, 4);
   LightFieldMaps m = randomMaps(g, 3, 4, 1, 10);

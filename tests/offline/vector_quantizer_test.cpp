@@ -713,6 +713,40 @@ TEST(VectorQuantizer, CappedSaysWhetherTheCapStoppedGrowth) {
   EXPECT_TRUE(quantize(data, 4, options).capped);
 }
 
+// same_result_gains promises that every gain in it gives the same run: checked by running at a
+// sweep of gains, on both initialisation paths, capped and not, and at the range's own edges.
+TEST(VectorQuantizer, EveryGainInTheSameResultRangeGivesTheSameResult) {
+  const std::vector<float> data = smoothMaps(600, 38);
+  for (size_t training : {size_t(16384), size_t(400)}) {
+    for (uint32_t cap : {16u, 4096u}) {
+      SCOPED_TRACE("training " + std::to_string(training) + ", cap " + std::to_string(cap));
+      VqOptions options;
+      options.max_codewords = cap;
+      options.target_distortion = 0;
+      options.training_vectors = training;
+      int inside = 0;
+      for (double gain = 1e-3; gain < 1e3; gain *= 6) {
+        options.min_split_gain = gain;
+        const VqResult r = quantize(data, 192, options);
+        const GainRange range = r.same_result_gains;
+        ASSERT_TRUE(range.contains(gain)) << gain;
+        std::vector<double> probes = {range.high, std::nextafter(range.low, std::numeric_limits<double>::infinity()), gain * 1.0001, gain / 1.0001};
+        for (double probe : probes) {
+          if (!std::isfinite(probe) || !(probe > 0) || !range.contains(probe) || probe == gain) continue;
+          SCOPED_TRACE("gain " + std::to_string(gain) + ", probe " + std::to_string(probe));
+          VqOptions other = options;
+          other.min_split_gain = probe;
+          const VqResult again = quantize(data, 192, other);
+          expectBitwiseEqual(r, again);
+          EXPECT_EQ(r.capped, again.capped);
+          ++inside;
+        }
+      }
+      EXPECT_GT(inside, 10) << "the ranges should hold more than the gain they were run at";
+    }
+  }
+}
+
 TEST(VectorQuantizer, SizeCurveEndsAtTheResult) {
   const std::vector<float> data = smoothMaps(3000, 36);
   VqOptions options;
