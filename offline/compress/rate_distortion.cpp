@@ -6,6 +6,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <deque>
+#include <memory>
 #include <optional>
 
 #include "lfmformat/writer.h"
@@ -57,29 +59,66 @@ double sum(const std::vector<double>& values) {
   return total;
 }
 
+// An atlas's two candidate encodings, with the summed squared error each adds over its tiles.
+struct EncodedAtlas {
+  Atlas source, bc1, rgba8;
+  double bc1_error = 0, rgba8_error = 0;
+  size_t bytes() const { return source.texels.size() + bc1.texels.size() + rgba8.texels.size(); }
+};
+
+// Atlases encoded at earlier prices. The packer builds the same atlas again wherever a group's
+// codebook is the same at two prices (a group unquantised at both, a reused VQ run), and
+// encoding is what choosing the formats costs; the latest ones are kept, within kKeptBytes.
+class AtlasEncodings {
+ public:
+  Result<std::shared_ptr<const EncodedAtlas>> encode(const Atlas& atlas, const CompressionOptions& options) {
+    for (const std::shared_ptr<const EncodedAtlas>& e : kept_)
+      if (e->source == atlas) return e;
+    auto e = std::make_shared<EncodedAtlas>();
+    e->source = atlas;
+    LFM_ASSIGN_OR_RETURN(e->bc1, compressAtlasBc1(atlas, ScaleBias{}, options.bc1_quality, options.threads, nullptr));
+    LFM_ASSIGN_OR_RETURN(e->rgba8, compressAtlasRgba8(atlas, ScaleBias{}));
+    LFM_ASSIGN_OR_RETURN(std::vector<double> e_bc1, tileSquaredErrors(atlas, e->bc1, ScaleBias{}));
+    LFM_ASSIGN_OR_RETURN(std::vector<double> e_rgba8, tileSquaredErrors(atlas, e->rgba8, ScaleBias{}));
+    e->bc1_error = sum(e_bc1);
+    e->rgba8_error = sum(e_rgba8);
+    kept_.push_back(e);
+    kept_bytes_ += e->bytes();
+    while (kept_.size() > 1 && kept_bytes_ > kKeptBytes) {
+      kept_bytes_ -= kept_.front()->bytes();
+      kept_.pop_front();
+    }
+    return std::shared_ptr<const EncodedAtlas>(std::move(e));
+  }
+
+ private:
+  static constexpr size_t kKeptBytes = size_t(256) << 20;
+  std::deque<std::shared_ptr<const EncodedAtlas>> kept_;
+  size_t kept_bytes_ = 0;
+};
+
 // Per group, BC1 or RGBA8 for all its atlases: BC1 when the error it adds over RGBA8 (the
 // atlases' mean squared texel error × the group's weight per unit map error, × components per
 // map) costs less than price × the bytes it saves.
 Status chooseTexelFormats(LfmFile* file, const MapVqReport& vq, size_t surface_dim, size_t view_dim, double price,
-                          const CompressionOptions& options, std::vector<GroupForm>* forms) {
+                          const CompressionOptions& options, AtlasEncodings* encodings,
+                          std::vector<GroupForm>* forms) {
   const std::vector<int> group_of = atlasGroups(*file);
   const size_t groups = vq.groups.size();
   std::vector<double> bc1_error(groups, 0), rgba8_error(groups, 0), components(groups, 0);
   std::vector<uint64_t> bc1_bytes(groups, 0), rgba8_bytes(groups, 0);
-  std::vector<Atlas> bc1(file->atlases.size()), rgba8(file->atlases.size());
+  std::vector<std::shared_ptr<const EncodedAtlas>> encoded(file->atlases.size());
   for (size_t a = 0; a < file->atlases.size(); ++a) {
     const Atlas& atlas = file->atlases[a];
-    LFM_ASSIGN_OR_RETURN(bc1[a], compressAtlasBc1(atlas, ScaleBias{}, options.bc1_quality, options.threads, nullptr));
-    LFM_ASSIGN_OR_RETURN(rgba8[a], compressAtlasRgba8(atlas, ScaleBias{}));
+    LFM_ASSIGN_OR_RETURN(encoded[a], encodings->encode(atlas, options));
     const int g = group_of[a];
     if (g < 0 || size_t(g) >= groups) continue;
-    LFM_ASSIGN_OR_RETURN(std::vector<double> e_bc1, tileSquaredErrors(atlas, bc1[a], ScaleBias{}));
-    LFM_ASSIGN_OR_RETURN(std::vector<double> e_rgba8, tileSquaredErrors(atlas, rgba8[a], ScaleBias{}));
-    bc1_error[size_t(g)] += sum(e_bc1);
-    rgba8_error[size_t(g)] += sum(e_rgba8);
+    const EncodedAtlas& e = *encoded[a];
+    bc1_error[size_t(g)] += e.bc1_error;
+    rgba8_error[size_t(g)] += e.rgba8_error;
     components[size_t(g)] += double(atlas.tile_count) * atlas.tile_width * atlas.tile_height * 3;
-    bc1_bytes[size_t(g)] += bc1[a].texels.size() + 24 * bc1[a].tile_scale_bias.size();
-    rgba8_bytes[size_t(g)] += rgba8[a].texels.size() + 24 * rgba8[a].tile_scale_bias.size();
+    bc1_bytes[size_t(g)] += e.bc1.texels.size() + 24 * e.bc1.tile_scale_bias.size();
+    rgba8_bytes[size_t(g)] += e.rgba8.texels.size() + 24 * e.rgba8.tile_scale_bias.size();
   }
   std::vector<bool> use_bc1(groups, true);
   for (size_t g = 0; g < groups; ++g) {
@@ -99,7 +138,7 @@ Status chooseTexelFormats(LfmFile* file, const MapVqReport& vq, size_t surface_d
   for (size_t a = 0; a < file->atlases.size(); ++a) {
     const int g = group_of[a];
     const bool b = g < 0 || size_t(g) >= groups || use_bc1[size_t(g)];
-    file->atlases[a] = std::move(b ? bc1[a] : rgba8[a]);
+    file->atlases[a] = b ? encoded[a]->bc1 : encoded[a]->rgba8;
   }
   return Status::ok();
 }
@@ -115,6 +154,7 @@ struct Inputs {
   // Every evaluation quantises the same maps at another price: runs a later price would repeat
   // exactly are kept and reused (a capped diffuse group often is, at every low price).
   VqRunCache* vq_runs;
+  AtlasEncodings* encodings;
 };
 
 Result<Candidate> evaluate(const Inputs& in, double price) {
@@ -148,7 +188,7 @@ Result<Candidate> evaluate(const Inputs& in, double price) {
   }
   const size_t surface_dim = size_t(surfaceNodeCount(in.maps.surface_resolution)) * 3;
   const size_t view_dim = size_t(in.maps.view_resolution) * in.maps.view_resolution * 3;
-  LFM_RETURN_IF_ERROR(chooseTexelFormats(&c.file, c.vq, surface_dim, view_dim, price, options, &c.forms));
+  LFM_RETURN_IF_ERROR(chooseTexelFormats(&c.file, c.vq, surface_dim, view_dim, price, options, in.encodings, &c.forms));
   LFM_ASSIGN_OR_RETURN(LightFieldMaps read_back, readLightFieldMaps(c.file));
   const MapDifference diff =
       compareMaps(in.segmented.geometry, in.reference, read_back, options.threads, &in.segmented_weight);
@@ -180,7 +220,8 @@ Result<LfmFile> compressToBudget(const SegmentedMesh& segmented, const std::vect
     return invalidArgument("compressLightFieldMaps: the rate target needs one weight per vertex");
   const auto start = std::chrono::steady_clock::now();
   VqRunCache vq_runs;
-  Inputs in{segmented, segmented_frames, geometry, maps, reference, options, {}, &vq_runs};
+  AtlasEncodings encodings;
+  Inputs in{segmented, segmented_frames, geometry, maps, reference, options, {}, &vq_runs, &encodings};
   for (const uint32_t v : segmented.source_vertex) in.segmented_weight.push_back((*options.rate.vertex_weight)[v]);
 
   // Error grows with the price and bytes fall. Below `lower` a price buys more bytes for nothing
