@@ -101,8 +101,7 @@ class AtlasEncodings {
 // atlases' mean squared texel error × the group's weight per unit map error, × components per
 // map) costs less than price × the bytes it saves.
 Status chooseTexelFormats(LfmFile* file, const MapVqReport& vq, size_t surface_dim, size_t view_dim, double price,
-                          const CompressionOptions& options, AtlasEncodings* encodings,
-                          std::vector<GroupForm>* forms) {
+                          const CompressionOptions& options, AtlasEncodings* encodings, std::vector<GroupForm>* forms) {
   const std::vector<int> group_of = atlasGroups(*file);
   const size_t groups = vq.groups.size();
   std::vector<double> bc1_error(groups, 0), rgba8_error(groups, 0), components(groups, 0);

@@ -613,7 +613,8 @@ struct Rounds {
         GainRange unused;  // this growth is only asked for its best gain, with no min_gain
         const double best_gain = gain_rule ? growCodebook(ctx, q, codewords(), -1, 0, &unused).best_gain : 0;
         result.capped = !gain_rule || best_gain >= options.min_split_gain;
-        if (gain_rule) narrow(&result.same_result_gains, result.capped ? GainRange{-kInf, best_gain} : GainRange{best_gain, kInf});
+        if (gain_rule)
+          narrow(&result.same_result_gains, result.capped ? GainRange{-kInf, best_gain} : GainRange{best_gain, kInf});
       }
       return false;
     }
@@ -753,8 +754,9 @@ Result<VqResult> quantizeVectors(const float* vectors, size_t count, size_t dime
     Context training = makeContext({subset.data(), options.training_vectors, dimension}, options.threads, options.seed);
     const double share = double(options.training_vectors) / double(count);
     GainRange scaled;  // of the scaled gain the training set grows with
-    q.codebook = initialCodebook(training, options, options.min_split_gain * double(options.training_vectors) / double(count),
-                                 progress, &scaled);
+    q.codebook =
+        initialCodebook(training, options, options.min_split_gain * double(options.training_vectors) / double(count),
+                        progress, &scaled);
     narrow(&result.same_result_gains, unscaledGains(scaled, share));
     ctx.reseeded = training.reseeded;
   }

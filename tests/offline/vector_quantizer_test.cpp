@@ -730,8 +730,9 @@ TEST(VectorQuantizer, EveryGainInTheSameResultRangeGivesTheSameResult) {
         const VqResult r = quantize(data, 192, options);
         const GainRange range = r.same_result_gains;
         ASSERT_TRUE(range.contains(gain)) << gain;
-        std::vector<double> probes = {range.high, std::nextafter(range.low, std::numeric_limits<double>::infinity()), gain * 1.0001, gain / 1.0001};
-        for (double probe : probes) {
+        const double above_low = std::nextafter(range.low, std::numeric_limits<double>::infinity());
+        const std::vector<double> probes = {range.high, above_low, gain * 1.0001, gain / 1.0001};
+        for (const double probe : probes) {
           if (!std::isfinite(probe) || !(probe > 0) || !range.contains(probe) || probe == gain) continue;
           SCOPED_TRACE("gain " + std::to_string(gain) + ", probe " + std::to_string(probe));
           VqOptions other = options;
