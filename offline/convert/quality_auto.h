@@ -12,10 +12,14 @@
 
 namespace lfm {
 
-// The target: the point where one more dB would cost this fraction more bytes.
-// There the measure against the resampled light field still gains cheaply; past it a capture's
-// bytes go to the photographs' noise (incompressible, so dear) — docs/lfmconvert.md "Quality".
-inline constexpr double kAutoCostPerDb = 0.25;
+// The target: the point where one more dB would cost this fraction more bytes. Below it the
+// measure against the resampled light field still gains cheaply; past it a capture's bytes go
+// to the photographs' noise (incompressible, so dear) or to detail between the views that
+// held-out views do not see. Measured on held-out views of the built-in scenes
+// (docs/lfmconvert.md "Quality"): 0.25 stops textured surfaces short, 0.5 lets mirror-like ones
+// run away, 0.35 keeps every scene but the glossy torus within 1.5 dB of its uncompressed file
+// at 1/150 of its bytes or fewer.
+inline constexpr double kAutoCostPerDb = 0.35;
 struct AutoStep {
   double price = 0;
   uint64_t file_bytes = 0;  // without META
