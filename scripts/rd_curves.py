@@ -4,7 +4,7 @@ import json
 import os
 import sys
 
-LABELS = ["unc", "off", "auto", "q20", "q25", "q30", "q35", "q40"]
+LABELS = ["unc", "off", "auto", "q30", "q35", "q40"]
 TITLES = {"unc": "uncompressed", "off": "thresholds", "auto": "**auto** (default)"}
 
 

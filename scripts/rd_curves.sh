@@ -13,9 +13,9 @@ bash scripts/install-deps.sh
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 cmake --build build -j "$(nproc)" --target lfmsynth lfmconvert >/dev/null
 scenes=("$@")
-((${#scenes[@]})) || scenes=(chess sphere torus textured photo rough@1 rough@4 rough@16)
-runs=("unc:--compression none --max-error 0 --min-term-gain 0" "off:--quality off" "auto:--quality auto"
-      "q20:--quality 20" "q25:--quality 25" "q30:--quality 30" "q35:--quality 35" "q40:--quality 40")
+((${#scenes[@]})) || scenes=(photo chess textured sphere torus rough@1 rough@4 rough@16)
+runs=("unc:--compression none --max-error 0 --min-term-gain 0" "auto:--quality auto" "off:--quality off"
+      "q30:--quality 30" "q35:--quality 35" "q40:--quality 40")
 out=out/rd
 mkdir -p "$out"
 for scene in "${scenes[@]}"; do

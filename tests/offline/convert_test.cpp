@@ -278,6 +278,24 @@ TEST(Convert, SameBytesAtOneAndTwoThreads) {
   EXPECT_TRUE(a.value() == b.value());
 }
 
+// lfmconvert's default: every allocation of the price search (terms, VQ, BC1/RGBA8 choice) runs
+// threads, and the chosen file must not depend on their count.
+TEST(Convert, SameBytesAtOneAndTwoThreadsUnderQualityAuto) {
+  const SmallCapture& capture = smallCapture();
+  ConvertOptions options;
+  options.quality_auto = true;
+  options.max_terms = 4;
+  options.compression.bc1_quality = Bc1Quality::StbDxt;
+  options.threads = 1;
+  ConvertReport report;
+  Result<LfmFile> one = convertCapture(capture.mesh, capture.train, options, &report);
+  options.threads = 2;
+  Result<LfmFile> two = convertCapture(capture.mesh, capture.train, options, nullptr);
+  ASSERT_TRUE(one.isOk() && two.isOk()) << one.status().toString() << two.status().toString();
+  EXPECT_GE(report.compression.rate_points.size(), 1u);
+  EXPECT_TRUE(serializeLfm(one.value()).value() == serializeLfm(two.value()).value());
+}
+
 TEST(Convert, ErrorTargetGivesMatteVerticesFewerTerms) {
   const SmallCapture& capture = smallCapture();
   ConvertOptions options;
