@@ -6,9 +6,7 @@
 #   bash scripts/bench_convert.sh [extra lfmconvert options]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/install-deps.sh
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-cmake --build build -j "$(nproc)" --target lfmsynth lfmconvert
+bash scripts/build_tools.sh lfmsynth lfmconvert
 mkdir -p out/bench
 if [[ ! -f out/bench/capture/transforms_train.json ]]; then
   start=$(date +%s%N)

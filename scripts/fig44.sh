@@ -10,9 +10,7 @@
 # --compression none (the factorisation's own error, before any compression).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/install-deps.sh
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-cmake --build build -j "$(nproc)" --target lfmsynth lfmconvert >/dev/null
+bash scripts/build_tools.sh lfmsynth lfmconvert
 scenes=("$@")
 ((${#scenes[@]})) || scenes=(chess sphere torus)
 captures=out/table62

@@ -8,9 +8,7 @@
 #   bash scripts/fig53.sh        (runs scripts/fig44.sh chess first if its files are missing)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/install-deps.sh
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-cmake --build build -j "$(nproc)" --target lfmsynth lfmconvert lfmview >/dev/null
+bash scripts/build_tools.sh lfmsynth lfmconvert lfmview
 [[ -f out/fig44/chess-nmf.lfm && -f out/fig44/chess-pca.lfm ]] || bash scripts/fig44.sh chess >/dev/null
 capture=out/table62/chess
 out=out/fig53

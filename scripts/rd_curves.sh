@@ -9,9 +9,7 @@
 # A scene is an lfmsynth --scene name, or rough@A for the rough scene at --albedo-scale A.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/install-deps.sh
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-cmake --build build -j "$(nproc)" --target lfmsynth lfmconvert >/dev/null
+bash scripts/build_tools.sh lfmsynth lfmconvert
 scenes=("$@")
 ((${#scenes[@]})) || scenes=(photo chess textured sphere torus rough@1 rough@4 rough@16)
 runs=("unc:--compression none --max-error 0 --min-term-gain 0" "auto:--quality auto" "off:--quality off"

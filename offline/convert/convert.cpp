@@ -339,24 +339,10 @@ Result<PricedFile> allocateAtPrice(const PricingInputs& in, const ConvertOptions
   compression.rate.factor_energy = terms.energy;
   LFM_ASSIGN_OR_RETURN(out.file,
                        compressLightFieldMaps(in.mesh.geometry, in.mesh.frames, maps, compression, &out.compression));
-  const RatePoint point = out.compression.rate_points.at(0);
-  out.step.price = price;
-  out.step.file_bytes = point.file_bytes;
-  out.step.psnr_db = point.psnr_db;
-  const double energy = terms.energy + point.added_energy;
-  out.step.cost_per_db = energy / (10 * std::log10(std::exp(1.0)) * price * double(point.file_bytes));
+  out.step = out.compression.rate_points.at(0);
+  const double energy = terms.energy + out.step.added_energy;
+  out.step.cost_per_db = energy / (10 * std::log10(std::exp(1.0)) * price * double(out.step.file_bytes));
   return out;
-}
-
-RatePoint ratePoint(const AutoStep& s) {
-  RatePoint p;
-  p.price = s.price;
-  p.file_bytes = s.file_bytes;
-  p.psnr_db = s.psnr_db;
-  p.cost_per_db = s.cost_per_db;
-  p.within_bytes = s.within_bytes;
-  p.meets_quality = true;
-  return p;
 }
 
 // The file at the price quality_auto.h's search chooses. The chosen point's terms are written
@@ -382,11 +368,9 @@ Result<LfmFile> convertAuto(const ConversionMesh& mesh, std::vector<VertexFit>* 
   if (last->price != chosen.price) {  // the search ended elsewhere: the chosen allocation again (deterministic)
     LFM_RETURN_IF_ERROR(evaluate(chosen.price).status());
   }
-  std::vector<RatePoint> curve;
-  for (const AutoStep& step : search.steps) curve.push_back(ratePoint(step));
   for (uint32_t v = 0; v < fits->size(); ++v) truncateFit(&(*fits)[v], last->terms[v], options.view_resolution);
   rep->compression = std::move(last->compression);
-  rep->compression.rate_points = curve;
+  rep->compression.rate_points = search.steps;
   rep->compression.chosen_point = int(search.chosen);
   rep->quality_db = last->step.psnr_db;
   rep->quality_auto = true;

@@ -33,6 +33,7 @@ Result<AutoSearch> searchCostPerDb(const AutoEvaluator& evaluate, double start_p
     if (i >= kEvaluations + (any_within ? 0 : kMaxByteSteps)) break;
     LFM_ASSIGN_OR_RETURN(AutoStep step, evaluate(price));
     step.within_bytes = max_bytes == 0 || step.file_bytes <= max_bytes;
+    step.meets_quality = nearTarget(step);
     out.steps.push_back(step);
     if (out.steps.size() == 1 || preferred(step, out.steps[out.chosen])) out.chosen = out.steps.size() - 1;
     const double ratio = step.cost_per_db / kAutoCostPerDb;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "lfmformat/status.h"
+#include "offline/compress/compress_maps.h"
 
 namespace lfm {
 
@@ -20,13 +21,10 @@ namespace lfm {
 // run away, 0.35 keeps every scene but the glossy torus within 1.5 dB of its uncompressed file
 // at 1/150 of its bytes or fewer.
 inline constexpr double kAutoCostPerDb = 0.35;
-struct AutoStep {
-  double price = 0;
-  uint64_t file_bytes = 0;  // without META
-  double psnr_db = 0;       // the --quality measure, against the resampled light field
-  double cost_per_db = 0;   // the bytes one more dB costs here, as a fraction of file_bytes
-  bool within_bytes = true;
-};
+
+// One allocation: RatePoint's price, file_bytes, psnr_db and cost_per_db; the search sets
+// within_bytes, and meets_quality where cost_per_db is near the target.
+using AutoStep = RatePoint;
 
 using AutoEvaluator = std::function<Result<AutoStep>(double price)>;
 
