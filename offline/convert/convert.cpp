@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
-#include <tuple>
 
 #include "lfmformat/layout.h"
 #include "offline/compress/compress_steps.h"
@@ -210,6 +209,15 @@ Status checkResources(const ConversionMesh& mesh, const std::vector<CaptureView>
   return checkMemory(estimate, rep->memory_limit_bytes, "at S = " + std::to_string(s) + ",");
 }
 
+constexpr double kReferenceBytes = 1.5;  // a table reference: a 12-bit index (compressed tables give back some)
+
+// Per vertex, the triangles around it: what one of its terms costs in surface references.
+std::vector<uint32_t> ringTriangleCounts(const ConversionMesh& mesh) {
+  std::vector<uint32_t> ring(mesh.vertexCount());
+  for (uint32_t v = 0; v < mesh.vertexCount(); ++v) ring[v] = mesh.ring_offsets[v + 1] - mesh.ring_offsets[v];
+  return ring;
+}
+
 // Rate–distortion mode: the term counts that spend kTermShareOfBudget of the quality's error
 // budget at the fewest table references, and the compression's target for the rest.
 void allocateByRate(const ConversionMesh& mesh, const ConvertOptions& options, std::vector<VertexFit>* fits,
@@ -223,8 +231,7 @@ void allocateByRate(const ConversionMesh& mesh, const ConvertOptions& options, s
   rep->guard_psnr_db = guard_energy > 0 ? 10 * std::log10(entries / guard_energy) : 200.0;
   const double quality_db = options.quality_db;
   const double budget = entries * std::pow(10.0, -quality_db / 10.0);
-  std::vector<uint32_t> ring(mesh.vertexCount());
-  for (uint32_t v = 0; v < mesh.vertexCount(); ++v) ring[v] = mesh.ring_offsets[v + 1] - mesh.ring_offsets[v];
+  const std::vector<uint32_t> ring = ringTriangleCounts(mesh);
   const TermAllocation terms = allocateTerms(*fits, ring, kTermShareOfBudget * budget);
   for (uint32_t v = 0; v < fits->size(); ++v) truncateFit(&(*fits)[v], terms.terms[v], options.view_resolution);
   vertex_weight->resize(fits->size());
@@ -242,7 +249,7 @@ void allocateByRate(const ConversionMesh& mesh, const ConvertOptions& options, s
   compression->rate.entries = entries;
   // A table reference costs about 1.5 bytes (a 12-bit index): the terms' price in bytes starts
   // the compression's search where the equal-slope optimum would be.
-  compression->rate.start_price = terms.price / 1.5;
+  compression->rate.start_price = terms.price / kReferenceBytes;
 }
 
 // Threshold mode: the weights and the factorisation's weighted error, so that the report gives
@@ -278,11 +285,9 @@ LightFieldMaps buildMaps(const ConversionMesh& mesh, std::vector<VertexFit> fits
 // table reference costing kReferenceBytes), and every codebook and texel format trades at the
 // same λ: one point of the capture's rate–distortion curve, where one more byte removes λ and
 // so one more dB costs D / (10·log10(e)·λ) bytes.
-constexpr double kReferenceBytes = 1.5;  // a table reference: a 12-bit index (compressed tables give back some)
 constexpr double kAutoStartDb = 30;      // where the search starts: the price the terms pay at 30 dB
 
 struct PricedFile {
-  double price = 0;
   std::vector<int> terms;
   double factor_energy = 0;
   CompressionReport compression;
@@ -301,9 +306,7 @@ struct PricingInputs {
 };
 
 PricingInputs pricingInputs(const ConversionMesh& mesh, const std::vector<VertexFit>& fits, CompressionOptions compression) {
-  PricingInputs in{mesh, fits, {}, std::vector<double>(fits.size()), 0, std::move(compression)};
-  in.ring.resize(mesh.vertexCount());
-  for (uint32_t v = 0; v < mesh.vertexCount(); ++v) in.ring[v] = mesh.ring_offsets[v + 1] - mesh.ring_offsets[v];
+  PricingInputs in{mesh, fits, ringTriangleCounts(mesh), std::vector<double>(fits.size()), 0, std::move(compression)};
   for (uint32_t v = 0; v < fits.size(); ++v) {
     in.vertex_weight[v] = fits[v].srgb_weight;
     if (fits[v].seen) in.entries += fits[v].entries;
@@ -323,7 +326,6 @@ double startPrice(const PricingInputs& in) {
 Result<PricedFile> allocateAtPrice(const PricingInputs& in, const ConvertOptions& options, int s, double price,
                                    ConvertReport* rep, double* maps_seconds) {
   PricedFile out;
-  out.price = price;
   const TermAllocation terms = allocateTermsAtPrice(in.fits, in.ring, price * kReferenceBytes);
   std::vector<VertexFit> truncated = in.fits;
   for (uint32_t v = 0; v < truncated.size(); ++v) truncateFit(&truncated[v], terms.terms[v], options.view_resolution);
@@ -365,7 +367,7 @@ Result<LfmFile> convertAuto(const ConversionMesh& mesh, std::vector<VertexFit>* 
     return invalidArgument("--max-bytes " + std::to_string(options.max_bytes) +
                            " is below the smallest file this capture makes (" + std::to_string(chosen.file_bytes) +
                            " bytes without META)");
-  if (last->price != chosen.price) {  // the search ended elsewhere: the chosen allocation again (deterministic)
+  if (last->step.price != chosen.price) {  // the search ended elsewhere: the chosen allocation again (deterministic)
     LFM_RETURN_IF_ERROR(evaluate(chosen.price).status());
   }
   for (uint32_t v = 0; v < fits->size(); ++v) truncateFit(&(*fits)[v], last->terms[v], options.view_resolution);
