@@ -100,6 +100,7 @@ lfm_add_test_suite(maps_tests
 
 lfm_add_test_suite(convert_tests
   SOURCES
+    offline/capture_sanity_test.cpp
     offline/conversion_mesh_test.cpp
     offline/convert_test.cpp
     offline/lfmconvert_cli_test.cpp

@@ -9,6 +9,7 @@ add_library(lfm_capture STATIC
   image.cpp
   image_error.cpp
   json_limits.cpp
+  mask_folder.cpp
   mesh_cleanup.cpp
   mesh_gltf.cpp
   mesh_gltf_write.cpp

@@ -259,11 +259,123 @@ Result<CaptureFrame> readFrame(const json& frame, const IntrinsicFields& top, co
   return out;
 }
 
+// nerfstudio's applied_transform: 3 (or 4, the last 0 0 0 1) rows of 4 numbers, p' = s·R·p + t
+// with R a rotation and s > 0 a uniform scale.
+struct AppliedTransform {
+  std::array<double, 9> rotation{1, 0, 0, 0, 1, 0, 0, 0, 1};
+  std::array<double, 3> translation{0, 0, 0};
+  double scale = 1;
+  bool identity() const {
+    const std::array<double, 9> eye{1, 0, 0, 0, 1, 0, 0, 0, 1};
+    for (size_t i = 0; i < 9; ++i) {
+      if (std::fabs(rotation[i] - eye[i]) > kLastRowTolerance) return false;
+    }
+    return std::fabs(scale - 1) <= kLastRowTolerance && std::fabs(translation[0]) + std::fabs(translation[1]) +
+                                                                 std::fabs(translation[2]) <=
+                                                             kLastRowTolerance;
+  }
+};
+
+Result<AppliedTransform> readAppliedTransform(const json& value, const std::string& where) {
+  if (!value.is_array() || (value.size() != 3 && value.size() != 4)) {
+    return invalidData(where + ": expected 3 (or 4) rows of 4 numbers");
+  }
+  std::array<std::array<double, 4>, 4> m{};
+  for (size_t r = 0; r < value.size(); ++r) {
+    if (!value[r].is_array() || value[r].size() != 4) {
+      return invalidData(where + "[" + std::to_string(r) + "]: expected a row of 4 numbers");
+    }
+    for (size_t c = 0; c < 4; ++c) {
+      LFM_RETURN_IF_ERROR(
+          readNumber(value[r][c], where + "[" + std::to_string(r) + "][" + std::to_string(c) + "]", &m[r][c]));
+    }
+  }
+  if (value.size() == 4) {
+    const std::array<double, 4> expected_last{0, 0, 0, 1};
+    for (size_t c = 0; c < 4; ++c) {
+      if (std::fabs(m[3][c] - expected_last[c]) > kLastRowTolerance) {
+        return invalidData(where + "[3]: expected 0 0 0 1 (a similarity transform)");
+      }
+    }
+  }
+  AppliedTransform out;
+  double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+               m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+  if (!(det > 0)) return invalidData(where + ": its 3x3 part is not a rotation times a scale (determinant " + std::to_string(det) + ")");
+  out.scale = std::cbrt(det);
+  for (size_t r = 0; r < 3; ++r) {
+    for (size_t c = 0; c < 3; ++c) out.rotation[r * 3 + c] = m[r][c] / out.scale;
+    out.translation[r] = m[r][3];
+  }
+  LFM_RETURN_IF_ERROR(checkRotation(out.rotation, where + " (divided by its scale " + std::to_string(out.scale) + ")"));
+  out.rotation = nearestRotation(out.rotation);
+  return out;
+}
+
+// Maps a camera through the inverse of p' = s·R·p + t: position Rᵀ(p − t)/s, rotation Rᵀ·rotation.
+void undoAppliedTransform(const AppliedTransform& a, Camera* camera) {
+  std::array<double, 3> d{};
+  for (size_t i = 0; i < 3; ++i) d[i] = camera->position[i] - a.translation[i];
+  std::array<double, 9> rotation{};
+  for (size_t r = 0; r < 3; ++r) {
+    camera->position[r] = (a.rotation[0 * 3 + r] * d[0] + a.rotation[1 * 3 + r] * d[1] + a.rotation[2 * 3 + r] * d[2]) / a.scale;
+    for (size_t c = 0; c < 3; ++c) {
+      rotation[r * 3 + c] = a.rotation[0 * 3 + r] * camera->rotation[0 * 3 + c] +
+                            a.rotation[1 * 3 + r] * camera->rotation[1 * 3 + c] +
+                            a.rotation[2 * 3 + r] * camera->rotation[2 * 3 + c];
+    }
+  }
+  camera->rotation = rotation;
+}
+
+// What the top level's pose keys ask for: the applied transform to undo (identity when none or
+// ignored), or an error that names the key and both ways out.
+Result<AppliedTransform> resolvePoseKeys(const json& root, const std::string& path, PoseKeys pose_keys) {
+  AppliedTransform applied;
+  auto it = root.find("applied_transform");
+  if (it != root.end()) {
+    LFM_ASSIGN_OR_RETURN(applied, readAppliedTransform(*it, path + ": applied_transform"));
+  }
+  std::optional<double> scale;
+  LFM_RETURN_IF_ERROR(readOptionalNumber(root, "scale", path + ": ", &scale));
+  std::array<double, 3> offset{0, 0, 0};
+  auto offset_it = root.find("offset");
+  if (offset_it != root.end()) {
+    if (!offset_it->is_array() || offset_it->size() != 3) return invalidData(path + ": offset: expected 3 numbers");
+    for (size_t i = 0; i < 3; ++i) {
+      LFM_RETURN_IF_ERROR(readNumber((*offset_it)[i], path + ": offset[" + std::to_string(i) + "]", &offset[i]));
+    }
+  }
+  const bool rescaled = (scale && *scale != 1) || offset != std::array<double, 3>{0, 0, 0};
+  if (pose_keys == PoseKeys::Ignore) return AppliedTransform{};
+  if (rescaled) {
+    return invalidData(path + ": scale/offset: instant-ngp rescales the poses by these when it loads them, and " +
+                       "lfmconvert reads transform_matrix as given. If the mesh is in transform_matrix's frame " +
+                       "(not instant-ngp's rescaled one), pass --pose-keys ignore");
+  }
+  if (applied.identity()) return AppliedTransform{};
+  if (pose_keys == PoseKeys::Reject) {
+    return invalidData(path + ": applied_transform: the poses were transformed after reconstruction (nerfstudio " +
+                       "writes this). Pass --pose-keys undo when the mesh comes from the reconstruction itself " +
+                       "(COLMAP, OpenMVS: the frame before the transform), --pose-keys ignore when it is in the " +
+                       "poses' frame (e.g. exported by nerfstudio)");
+  }
+  return applied;
+}
+
 }  // namespace
 
-Result<std::vector<CaptureFrame>> loadNerfTransforms(const std::string& json_path) {
+Result<PoseKeys> parsePoseKeys(const std::string& text) {
+  if (text == "reject") return PoseKeys::Reject;
+  if (text == "ignore") return PoseKeys::Ignore;
+  if (text == "undo") return PoseKeys::Undo;
+  return invalidArgument("--pose-keys: expected reject, ignore or undo, got '" + text + "'");
+}
+
+Result<std::vector<CaptureFrame>> loadNerfTransforms(const std::string& json_path, PoseKeys pose_keys) {
   LFM_ASSIGN_OR_RETURN(json root, parseJsonFile(json_path));
   if (!root.is_object()) return invalidData(json_path + ": expected a JSON object at the top level");
+  LFM_ASSIGN_OR_RETURN(const AppliedTransform applied, resolvePoseKeys(root, json_path, pose_keys));
   LFM_ASSIGN_OR_RETURN(IntrinsicFields top, readIntrinsicFields(root, json_path + ": "));
   auto frames = root.find("frames");
   if (frames == root.end()) return invalidData(json_path + ": frames: missing field");
@@ -276,6 +388,7 @@ Result<std::vector<CaptureFrame>> loadNerfTransforms(const std::string& json_pat
   for (size_t i = 0; i < frames->size(); ++i) {
     std::string where = json_path + ": frames[" + std::to_string(i) + "]";
     LFM_ASSIGN_OR_RETURN(CaptureFrame frame, readFrame((*frames)[i], top, folder, where));
+    if (!applied.identity()) undoAppliedTransform(applied, &frame.camera);
     out.push_back(std::move(frame));
   }
   return out;

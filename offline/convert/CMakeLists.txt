@@ -1,6 +1,7 @@
 # lfmconvert's pipeline as a library: the stages in order, their timing and the report, and the
 # whole job (load, convert, write) behind lfmconvert's main.
 add_library(lfm_convert STATIC
+  capture_sanity.cpp
   convert.cpp
   quality_auto.cpp
   convert_report.cpp
@@ -10,4 +11,4 @@ add_library(lfm_convert STATIC
 )
 target_include_directories(lfm_convert PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lfm_convert PUBLIC lfm_compress lfm_fit lfm_capture lfmformat lfm_cli nlohmann_json::nlohmann_json lfm_warnings
-                      PRIVATE Threads::Threads)
+                      PRIVATE lfm_raytrace Threads::Threads)

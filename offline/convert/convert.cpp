@@ -7,6 +7,7 @@
 
 #include "lfmformat/layout.h"
 #include "offline/compress/compress_steps.h"
+#include "offline/convert/capture_sanity.h"
 #include "offline/convert/quality_auto.h"
 #include "offline/convert/resource_estimate.h"
 #include "offline/fit/map_assembly.h"
@@ -147,50 +148,6 @@ void summariseVertices(const ConversionMesh& mesh, const std::vector<VertexFit>&
   rep->factor_error_energy = selected_energy;
   rep->matrix_entries = entries;
   rep->resampled_bytes = uint64_t(3) * mesh.triangleCount() * surfaceNodeCount(s) * grid;
-}
-
-std::string boundsText(const std::array<double, 3>& lo, const std::array<double, 3>& hi) {
-  char text[160];
-  std::snprintf(text, sizeof text, "(%.3g, %.3g, %.3g) to (%.3g, %.3g, %.3g)", lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]);
-  return text;
-}
-
-// Where the mesh and the cameras are, for the message that says they do not meet.
-std::string whereThingsAre(const ConversionMesh& mesh, const std::vector<CaptureView>& views) {
-  std::array<double, 3> mesh_lo{INFINITY, INFINITY, INFINITY}, mesh_hi{-INFINITY, -INFINITY, -INFINITY};
-  const std::vector<float>& positions = mesh.geometry.positions;
-  for (size_t i = 0; i + 2 < positions.size(); i += 3) {
-    for (int a = 0; a < 3; ++a) mesh_lo[a] = std::min(mesh_lo[a], double(positions[i + a]));
-    for (int a = 0; a < 3; ++a) mesh_hi[a] = std::max(mesh_hi[a], double(positions[i + a]));
-  }
-  std::array<double, 3> camera_lo{INFINITY, INFINITY, INFINITY}, camera_hi{-INFINITY, -INFINITY, -INFINITY};
-  for (const CaptureView& view : views) {
-    for (int a = 0; a < 3; ++a) camera_lo[a] = std::min(camera_lo[a], view.camera.position[a]);
-    for (int a = 0; a < 3; ++a) camera_hi[a] = std::max(camera_hi[a], view.camera.position[a]);
-  }
-  return "the mesh spans " + boundsText(mesh_lo, mesh_hi) + ", the camera centres " + boundsText(camera_lo, camera_hi);
-}
-
-// A capture whose views see (almost) none of the mesh gives a black file: refused, not written.
-Status checkSeenFraction(const ConversionMesh& mesh, const std::vector<CaptureView>& views,
-                         const ConvertOptions& options, const ConvertReport& rep) {
-  const uint32_t seen = rep.vertices - rep.vertices_without_views;
-  const double fraction = rep.vertices ? double(seen) / rep.vertices : 0.0;
-  char percent[32];
-  std::snprintf(percent, sizeof percent, "%.1f %%", 100.0 * fraction);
-  const std::string what = std::to_string(seen) + " of " + std::to_string(rep.vertices) + " vertices (" + percent +
-                           ") are seen by any view";
-  if (fraction < options.min_seen_fraction) {
-    char least[32];
-    std::snprintf(least, sizeof least, "%g %%", 100.0 * options.min_seen_fraction);
-    return invalidData("only " + what + ", fewer than the " + least +
-                       " a useful file needs (--min-seen-fraction): are the mesh and the cameras in one world frame? " +
-                       whereThingsAre(mesh, views));
-  }
-  if (fraction < kWarnSeenFraction && options.warning) {
-    options.warning("warning: only " + what + "; the rest get their neighbours' colour or stay black");
-  }
-  return Status::ok();
 }
 
 // Once S is known and before the long stages: the tiles fit an atlas and the run fits in memory.
@@ -418,6 +375,15 @@ Result<LfmFile> convertCapture(const TriangleMesh& input_mesh, const std::vector
   visibility_options.threads = options.threads;
   LFM_ASSIGN_OR_RETURN(TriangleVisibility visibility,
                        computeTriangleVisibility(mesh, views, visibility_options, progressOf("visibility")));
+  LFM_ASSIGN_OR_RETURN(rep.sanity, checkCaptureSanity({.mesh = &mesh,
+                                                       .views = &views,
+                                                       .visibility = &visibility,
+                                                       .surface_resolution = s,
+                                                       .median_projected_edge_px = rep.median_projected_edge_px,
+                                                       .min_seen_fraction = options.min_seen_fraction}));
+  if (options.warning) {
+    for (const std::string& line : rep.sanity.warnings) options.warning(line);
+  }
   rep.stages.push_back(clock.lap("visibility"));
 
   VertexFitCpu cpu;  // 3–5. Resampling and factorisation, vertex by vertex.
@@ -428,10 +394,6 @@ Result<LfmFile> convertCapture(const TriangleMesh& input_mesh, const std::vector
   rep.baseline_svd_cpu_seconds = cpu.baseline_svd_seconds;
   rep.stages.push_back(clock.lap("resample and factorise"));
   if (options.quality_auto) {  // 6–7 together: each allocation builds its own maps
-    ConvertReport seen;          // the view statistics, before the search (summarised again after it)
-    seen.vertices = rep.vertices;
-    summariseVertices(mesh, fits, options, s, &seen);
-    LFM_RETURN_IF_ERROR(checkSeenFraction(mesh, views, options, seen));
     clock.restart();
     LFM_ASSIGN_OR_RETURN(LfmFile file, convertAuto(mesh, &fits, options, s, compression, &rep));
     const double seconds = clock.seconds();
@@ -447,7 +409,6 @@ Result<LfmFile> convertCapture(const TriangleMesh& input_mesh, const std::vector
     recordSrgbMeasure(fits, &vertex_weight, &compression);
   }
   summariseVertices(mesh, fits, options, s, &rep);
-  LFM_RETURN_IF_ERROR(checkSeenFraction(mesh, views, options, rep));
 
   clock.restart();  // 6. Maps (the per-vertex factors are freed once gathered).
   const LightFieldMaps maps = buildMaps(mesh, std::move(fits), options, s, &rep);

@@ -12,6 +12,7 @@
 #include "offline/capture/capture_views.h"
 #include "offline/capture/mesh.h"
 #include "offline/compress/compress_maps.h"
+#include "offline/convert/capture_sanity.h"
 #include "offline/convert/stage_clock.h"
 #include "offline/fit/conversion_mesh.h"
 #include "offline/fit/light_field.h"
@@ -102,6 +103,7 @@ struct ConvertReport {
   uint32_t vertices_under_three_views = 0;   // 0, 1 or 2 usable views
   std::array<uint32_t, 4> view_set_kinds{};  // by ViewSetKind
   double mean_views_per_vertex = 0;
+  CaptureSanity sanity;  // the capture sanity checks' figures and warnings
   CaptureLoadStats load;
   // Memory: the up-front estimate of the peak (resource_estimate.h) and the limit it was checked against.
   uint64_t estimated_peak_bytes = 0, memory_limit_bytes = 0;

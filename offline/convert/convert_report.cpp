@@ -245,6 +245,14 @@ nlohmann::json convertReportJson(const ConvertReport& r, const ConvertTotals& to
                        {"delaunay", r.view_set_kinds[3]}}},
                      {"non_finite_pixels_masked", r.load.non_finite_pixels},
                      {"images_with_non_finite_pixels", r.load.images_with_non_finite}};
+  j["sanity"] = {{"vertices_seen", r.sanity.vertices_seen},
+                 {"seen_fraction", r.sanity.seen_fraction},
+                 {"few_vertices_seen", r.sanity.few_vertices_seen},
+                 {"cameras_inside_mesh", r.sanity.cameras_inside_mesh},
+                 {"first_camera_inside", r.sanity.first_camera_inside},
+                 {"image_oversize", r.sanity.image_oversize},
+                 {"images_oversized", r.sanity.images_oversized},
+                 {"warnings", r.sanity.warnings}};
   j["sizes"] = {{"input_image_bytes", r.input_image_bytes},
                 {"input_foreground_bytes", r.input_foreground_bytes},
                 {"resampled_bytes", r.resampled_bytes},
@@ -288,6 +296,7 @@ std::string convertReportTable(const ConvertReport& r, const ConvertTotals& tota
   add("views: %u; %.1f usable per vertex; %u vertices with none (%u given their neighbours' colour, the rest "
       "black), %u with fewer than 3\n",
       r.views, r.mean_views_per_vertex, r.vertices_without_views, r.vertices_filled, r.vertices_under_three_views);
+  for (const std::string& warning : r.sanity.warnings) out += warning + "\n";
   if (r.load.non_finite_pixels) {
     add("warning: %llu non-finite pixels in %u images were masked out\n", (unsigned long long)r.load.non_finite_pixels,
         r.load.images_with_non_finite);

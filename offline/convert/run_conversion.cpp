@@ -11,6 +11,7 @@
 #include "offline/capture/cameras_colmap.h"
 #include "offline/capture/cameras_nerf.h"
 #include "offline/capture/capture_views.h"
+#include "offline/capture/mask_folder.h"
 #include "offline/capture/mesh_loader.h"
 #include "offline/convert/resource_estimate.h"
 
@@ -55,8 +56,10 @@ nlohmann::json metadataJson(const ConvertInputs& in, const ConvertOptions& optio
 
 Result<std::vector<CaptureFrame>> loadFrames(const ConvertInputs& in) {
   LFM_ASSIGN_OR_RETURN(std::vector<CaptureFrame> frames,
-                       in.cameras.empty() ? loadColmapText(in.colmap, in.images) : loadNerfTransforms(in.cameras));
+                       in.cameras.empty() ? loadColmapText(in.colmap, in.images)
+                                          : loadNerfTransforms(in.cameras, in.pose_keys));
   if (frames.empty()) return invalidData("the camera file lists no frames");
+  if (!in.masks.empty()) LFM_RETURN_IF_ERROR(assignMaskFolder(in.masks, in.images, &frames));
   return frames;
 }
 
@@ -132,7 +135,7 @@ Result<ConvertRun> runConversion(const ConvertInputs& inputs, const ConvertOptio
   LFM_ASSIGN_OR_RETURN(const std::vector<CaptureFrame> frames, loadFrames(inputs));
   std::vector<CaptureFrame> test_frames;
   if (!inputs.test_cameras.empty()) {
-    LFM_ASSIGN_OR_RETURN(test_frames, loadNerfTransforms(inputs.test_cameras));
+    LFM_ASSIGN_OR_RETURN(test_frames, loadNerfTransforms(inputs.test_cameras, inputs.pose_keys));
   }
   std::vector<cli::NamedPath> images;
   appendImagesOf(frames, "frame", &images);

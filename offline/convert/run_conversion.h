@@ -3,8 +3,11 @@
 
 #include <string>
 
+#include "offline/capture/cameras_nerf.h"
+
 #include "lfmformat/atomic_file.h"
 #include "lfmformat/status.h"
+#include "offline/capture/cameras_nerf.h"
 #include "offline/convert/convert.h"
 #include "offline/convert/convert_report.h"
 
@@ -18,6 +21,8 @@ struct ConvertInputs {
   std::string cameras;       // transforms.json, or empty
   std::string colmap;        // COLMAP text model folder, or empty
   std::string images;        // the folder COLMAP's image names are relative to (with colmap)
+  std::string masks;         // foreground masks by image name (mask_folder.h), with colmap; or empty
+  PoseKeys pose_keys = PoseKeys::Reject;  // transforms.json's applied_transform, scale, offset (cameras_nerf.h)
   std::string test_cameras;  // held-out views' transforms.json (Table 6.2's rendered PSNR), or empty
   std::string out;           // the .lfm, replaced atomically
   std::string report;        // the JSON report (convertReportJson), or empty for none

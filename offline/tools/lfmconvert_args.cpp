@@ -31,6 +31,19 @@ void addInputOptions(CLI::App& app, Arguments* args) {
   app.add_option("--colmap", args->colmap, "COLMAP text model folder (cameras.txt, images.txt) ...")
       ->option_text("DIR");
   app.add_option("--images", args->images, "... and the folder its image names are relative to")->option_text("DIR");
+  app.add_option("--masks", args->masks,
+                 "... and foreground masks: NAME.png or STEM.png per image NAME, white = object (docs/lfmconvert.md)")
+      ->option_text("DIR");
+  app.add_option_function<std::string>(
+         "--pose-keys",
+         [args](const std::string& text) {
+           Result<PoseKeys> keys = parsePoseKeys(text);
+           if (!keys.isOk()) throw CLI::ValidationError(keys.status().message());
+           args->pose_keys = keys.value();
+         },
+         "transforms.json's applied_transform/scale/offset: reject, ignore (the mesh is in the poses' frame) or "
+         "undo (the mesh is in the frame before applied_transform) [reject]")
+      ->option_text("reject|ignore|undo");
   app.add_option("--out", args->out, "the .lfm to write (replaced atomically) (required)")
       ->option_text("PATH")
       ->required();
@@ -219,6 +232,8 @@ Status checkInputs(const Arguments& args) {
   if (!args.colmap.empty() && args.images.empty()) return invalidArgument("--colmap needs --images");
   if (!args.cameras.empty() && !args.images.empty())
     return invalidArgument("--images goes with --colmap, not --cameras");
+  if (!args.cameras.empty() && !args.masks.empty())
+    return invalidArgument("--masks goes with --colmap; transforms.json gives each frame's mask_path");
   return Status::ok();
 }
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "lfmformat/cli/args.h"
+#include "offline/capture/cameras_nerf.h"
 #include "offline/convert/convert.h"
 
 namespace lfm::tools {
@@ -15,6 +16,8 @@ struct Arguments {
   std::string cameras;       // --cameras transforms.json; exactly one of it and colmap
   std::string colmap;        // --colmap DIR, with images
   std::string images;        // --images DIR
+  std::string masks;         // --masks DIR, with colmap
+  PoseKeys pose_keys = PoseKeys::Reject;  // --pose-keys
   std::string out;           // --out, required
   std::string report;        // --report; empty: none
   std::string test_cameras;  // --test-cameras; empty: none

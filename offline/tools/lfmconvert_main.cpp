@@ -27,6 +27,8 @@ int main(int argc, char** argv) {
                                   .cameras = args.cameras,
                                   .colmap = args.colmap,
                                   .images = args.images,
+                                  .masks = args.masks,
+                                  .pose_keys = args.pose_keys,
                                   .test_cameras = args.test_cameras,
                                   .out = args.out,
                                   .report = args.report,

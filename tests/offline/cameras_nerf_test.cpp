@@ -344,5 +344,108 @@ TEST(NerfErrors, MissingJsonFile) {
   EXPECT_EQ(frames.status().code(), StatusCode::IoError);
 }
 
+// nerfstudio's axis swap (x ↔ y, z negated: a proper rotation) and a translation, as
+// ns-process-data records it: the frames' matrices are this times the reconstruction's.
+const double kApplied[3][4] = {{0, 1, 0, 5}, {1, 0, 0, -1}, {0, 0, -1, 2}};
+
+json appliedTransformJson() {
+  json rows = json::array();
+  for (const auto& row : kApplied) rows.push_back(json{row[0], row[1], row[2], row[3]});
+  return rows;
+}
+
+// The reference scene with its one pose moved by kApplied and the transform recorded.
+json appliedScene(const fs::path& folder) {
+  json root = referenceScene(folder);
+  const json m = referenceMatrix();
+  json moved = json::array();
+  for (int r = 0; r < 3; ++r) {
+    json row = json::array();
+    for (int c = 0; c < 4; ++c) {
+      double value = c == 3 ? kApplied[r][3] : 0.0;
+      for (int k = 0; k < 3; ++k) value += kApplied[r][k] * double(m[k][c]);
+      row.push_back(value);
+    }
+    moved.push_back(row);
+  }
+  moved.push_back(json{0, 0, 0, 1});
+  root["frames"][0]["transform_matrix"] = moved;
+  root["applied_transform"] = appliedTransformJson();
+  return root;
+}
+
+TEST(NerfTransforms, AnAppliedTransformIsRefusedByDefaultWithBothWaysOut) {
+  fs::path folder = freshTempFolder();
+  const Status status = loadStatus(folder, appliedScene(folder));
+  expectError(status, "applied_transform");
+  EXPECT_NE(status.message().find("--pose-keys undo"), std::string::npos) << status.message();
+  EXPECT_NE(status.message().find("--pose-keys ignore"), std::string::npos) << status.message();
+}
+
+TEST(NerfTransforms, UndoMapsThePosesBackToTheReconstructionsFrame) {
+  fs::path folder = freshTempFolder();
+  const std::string path = writeTransforms(folder, appliedScene(folder));
+  Result<std::vector<CaptureFrame>> undone = loadNerfTransforms(path, PoseKeys::Undo);
+  ASSERT_TRUE(undone.isOk()) << undone.status().toString();
+  expectReferencePixel(undone.value()[0].camera);
+  EXPECT_NEAR(undone.value()[0].camera.position[0], 1, 1e-12);
+  EXPECT_NEAR(undone.value()[0].camera.position[1], 2, 1e-12);
+  EXPECT_NEAR(undone.value()[0].camera.position[2], 3, 1e-12);
+
+  Result<std::vector<CaptureFrame>> as_given = loadNerfTransforms(path, PoseKeys::Ignore);
+  ASSERT_TRUE(as_given.isOk()) << as_given.status().toString();
+  // (1, 2, 3) through kApplied: (2 + 5, 1 − 1, −3 + 2).
+  EXPECT_NEAR(as_given.value()[0].camera.position[0], 7, 1e-12);
+  EXPECT_NEAR(as_given.value()[0].camera.position[1], 0, 1e-12);
+  EXPECT_NEAR(as_given.value()[0].camera.position[2], -1, 1e-12);
+}
+
+TEST(NerfTransforms, IdentityPoseKeysAreAcceptedOthersNeedAChoice) {
+  fs::path folder = freshTempFolder();
+  json root = referenceScene(folder);
+  root["applied_transform"] = json{{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}};
+  root["scale"] = 1;
+  root["offset"] = json{0, 0, 0};
+  root["aabb_scale"] = 16;  // instant-ngp's training box: does not move the cameras
+  EXPECT_TRUE(loadStatus(folder, root).isOk()) << loadStatus(folder, root).toString();
+
+  json rescaled = root;
+  rescaled["scale"] = 0.33;
+  expectError(loadStatus(folder, rescaled), "--pose-keys ignore");
+  rescaled = root;
+  rescaled["offset"] = json{0.5, 0.5, 0.5};
+  expectError(loadStatus(folder, rescaled), "scale/offset");
+  EXPECT_TRUE(loadNerfTransforms(writeTransforms(folder, rescaled), PoseKeys::Ignore).isOk());
+  // undo knows nerfstudio's transform, not instant-ngp's rescaling.
+  EXPECT_FALSE(loadNerfTransforms(writeTransforms(folder, rescaled), PoseKeys::Undo).isOk());
+}
+
+TEST(NerfTransforms, MalformedPoseKeysAreErrorsEvenWhenIgnored) {
+  fs::path folder = freshTempFolder();
+  json root = referenceScene(folder);
+  root["applied_transform"] = json{{1, 0, 0, 0}, {0, 1, 0, 0}};
+  expectError(loadStatus(folder, root), "applied_transform: expected 3 (or 4) rows");
+  EXPECT_FALSE(loadNerfTransforms(writeTransforms(folder, root), PoseKeys::Ignore).isOk());
+  root["applied_transform"] = json{{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, -1, 0}};  // a mirror
+  expectError(loadStatus(folder, root), "determinant");
+  root["applied_transform"] = json{{1, 0.5, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}};  // a shear
+  expectError(loadStatus(folder, root), "applied_transform");
+  root.erase("applied_transform");
+  root["offset"] = json{1, 2};
+  expectError(loadStatus(folder, root), "offset: expected 3 numbers");
+  root["offset"] = "far";
+  expectError(loadStatus(folder, root), "offset");
+  root.erase("offset");
+  root["scale"] = "big";
+  expectError(loadStatus(folder, root), "scale");
+}
+
+TEST(NerfTransforms, PoseKeysOptionValues) {
+  EXPECT_EQ(parsePoseKeys("reject").value(), PoseKeys::Reject);
+  EXPECT_EQ(parsePoseKeys("ignore").value(), PoseKeys::Ignore);
+  EXPECT_EQ(parsePoseKeys("undo").value(), PoseKeys::Undo);
+  EXPECT_EQ(parsePoseKeys("apply").status().code(), StatusCode::InvalidArgument);
+}
+
 }  // namespace
 }  // namespace lfm

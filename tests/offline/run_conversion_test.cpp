@@ -19,19 +19,20 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A tiny torus capture (16 × 8 facets, 12 views at 32², 1 sample per pixel) in a fresh folder.
-fs::path writeTinyCapture() {
+// A tiny torus capture (16 × 8 facets, 12 views at 32² unless asked, 1 sample per pixel) in a fresh folder.
+fs::path writeTinyCapture(uint32_t views = 12, uint32_t size = 32, bool blob = false) {
   const fs::path dir = testing_files::freshTempFolder();
   SceneDetail detail;
   detail.segments = 16;
   detail.rings = 8;
   SynthDatasetOptions options;
-  options.train_views = 12;
+  options.train_views = views;
   options.test_views = 0;
-  options.width = options.height = 32;
+  options.width = options.height = size;
   options.samples_per_pixel = 1;
   options.quiet = true;
-  Result<SynthDatasetReport> written = writeSynthDatasetForScene(dir.string(), makeTorusScene(detail), options);
+  Result<SynthDatasetReport> written = writeSynthDatasetForScene(dir.string(), blob ? makeTexturedScene(detail) : makeTorusScene(detail),
+                                                                        options);
   EXPECT_TRUE(written.isOk()) << written.status().toString();
   return dir;
 }
@@ -90,10 +91,11 @@ std::string contents(const fs::path& path) {
 
 // The tiny capture's inputs, with an existing good output that every failed run must leave alone.
 struct CaptureRun {
-  fs::path dir = writeTinyCapture();
+  fs::path dir;
   ConvertInputs inputs;
   std::string good = "a good .lfm from an earlier run";
-  CaptureRun() {
+  explicit CaptureRun(uint32_t views = 12, uint32_t size = 32, bool blob = false)
+      : dir(writeTinyCapture(views, size, blob)) {
     inputs.mesh = (dir / "mesh.glb").string();
     inputs.cameras = (dir / "transforms_train.json").string();
     inputs.out = (dir / "out.lfm").string();
@@ -163,6 +165,55 @@ TEST(RunConversion, CamerasThatSeeTooLittleOfTheMeshAreInvalidDataAndWriteNothin
   anyway.min_seen_fraction = 0;
   const Result<ConvertRun> forced = runConversion(inputs, anyway);
   EXPECT_TRUE(forced.isOk()) << forced.status().toString();
+}
+
+// The case: cameras moved sideways, so that mesh and cameras are no longer in one frame and
+// fewer than half the vertices are still seen. It converts, but says so on the warning channel and
+// in the report; the same capture in place (two thirds of the blob seen: the cameras ring its upper
+// half) says nothing.
+TEST(RunConversion, CamerasMovedOffTheMeshWarnAndSetTheReportFlag) {
+  CaptureRun c(24, 64, /*blob=*/true);
+  struct Outcome {
+    CaptureSanity sanity;
+    std::vector<std::string> warnings;
+    nlohmann::json report;
+  };
+  auto convertMoved = [&c](double shift) {
+    std::ifstream in(c.inputs.cameras);
+    nlohmann::json cameras = nlohmann::json::parse(in);
+    for (nlohmann::json& frame : cameras["frames"]) {
+      frame["transform_matrix"][0][3] = double(frame["transform_matrix"][0][3]) + shift;
+    }
+    ConvertInputs inputs = c.inputs;
+    inputs.cameras = (c.dir / "moved.json").string();
+    std::ofstream(inputs.cameras) << cameras.dump();
+    inputs.report = (c.dir / "report.json").string();
+    Outcome outcome;
+    ConvertOptions options;
+    options.warning = [&outcome](const std::string& text) { outcome.warnings.push_back(text); };
+    Result<ConvertRun> run = runConversion(inputs, options);
+    EXPECT_TRUE(run.isOk()) << run.status().toString();
+    if (!run.isOk()) return outcome;
+    outcome.sanity = run.value().report.sanity;
+    std::ifstream report_file(inputs.report);
+    outcome.report = nlohmann::json::parse(report_file);
+    return outcome;
+  };
+  const Outcome in_place = convertMoved(0);
+  EXPECT_GE(in_place.sanity.seen_fraction, kWarnSeenFraction);
+  EXPECT_FALSE(in_place.sanity.few_vertices_seen);
+  EXPECT_TRUE(in_place.warnings.empty()) << in_place.warnings.front();
+  EXPECT_EQ(in_place.report["sanity"]["few_vertices_seen"], false);
+
+  const Outcome moved = convertMoved(1.5);  // the blob is 2.4 units across
+  EXPECT_TRUE(moved.sanity.few_vertices_seen);
+  EXPECT_LT(moved.sanity.seen_fraction, kWarnSeenFraction);
+  EXPECT_GE(moved.sanity.seen_fraction, kDefaultMinSeenFraction);
+  ASSERT_EQ(moved.warnings.size(), 1u);
+  EXPECT_NE(moved.warnings[0].find("are seen by any view"), std::string::npos) << moved.warnings[0];
+  EXPECT_NE(moved.warnings[0].find("one world frame"), std::string::npos) << moved.warnings[0];
+  EXPECT_EQ(moved.report["sanity"]["few_vertices_seen"], true);
+  EXPECT_EQ(moved.report["sanity"]["warnings"].size(), 1u);
 }
 
 TEST(RunConversion, ARunAboveTheMemoryLimitIsRefusedWithItsEstimate) {
