@@ -48,6 +48,7 @@ lfm_add_test_suite(offline_tests
     offline/camera_test.cpp
     offline/cameras_colmap_test.cpp
     offline/cameras_nerf_test.cpp
+    offline/mask_folder_test.cpp
     offline/image_error_test.cpp
     offline/image_test.cpp
     offline/json_limits_test.cpp

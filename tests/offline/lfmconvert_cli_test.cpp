@@ -49,6 +49,8 @@ TEST(LfmconvertCli, HelpListsEveryOptionWithItsDefault) {
                              "--cameras",
                              "--colmap",
                              "--images",
+                             "--masks",
+                             "--pose-keys",
                              "--out",
                              "--terms",
                              "--method",
@@ -85,6 +87,8 @@ TEST(LfmconvertCli, BadArgumentsExitTwo) {
   EXPECT_EQ(run("--mesh m.glb --cameras t.json --out x.lfm --method svd").exit_code, 2);
   EXPECT_EQ(run("--mesh m.glb --cameras t.json --out x.lfm --max-error -1").exit_code, 2);
   EXPECT_EQ(run("--mesh m.glb --colmap sparse --out x.lfm").exit_code, 2);  // no --images
+  EXPECT_EQ(run("--mesh m.glb --cameras t.json --masks m --out x.lfm").exit_code, 2);  // masks: COLMAP only
+  EXPECT_EQ(run("--mesh m.glb --cameras t.json --pose-keys apply --out x.lfm").exit_code, 2);
   EXPECT_EQ(run("--mesh m.glb --cameras t.json --out x.lfm --bogus 1").exit_code, 2);
 }
 
