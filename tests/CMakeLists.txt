@@ -21,6 +21,7 @@ lfm_add_test_suite(lfmformat_tests
     lfmformat/check_test.cpp
     lfmformat/cli_validators_test.cpp
     lfmformat/output_paths_test.cpp
+    lfmformat/progress_test.cpp
     lfmformat/crc32_test.cpp
     lfmformat/exit_codes_test.cpp
     lfmformat/frame_codec_test.cpp

@@ -240,7 +240,7 @@ Result<LfmFile> compressToBudget(const SegmentedMesh& segmented, const std::vect
     if (i >= kMaxEvaluations + (any_within ? 0 : kMaxByteSteps)) break;
     if (i >= kMaxEvaluations) price = std::max(price, lower) * kPriceStep;
     LFM_ASSIGN_OR_RETURN(Candidate c, evaluate(in, price));
-    if (options.progress)
+    if (options.progress && options.rate.fixed_price <= 0)  // one allocation is a step of the caller's search
       options.progress("rate-distortion search", size_t(i + 1), size_t(std::max(i + 1, kMaxEvaluations)));
     const RatePoint point = c.point;
     report->rate_points.push_back(point);

@@ -314,11 +314,16 @@ Result<LfmFile> convertAuto(const ConversionMesh& mesh, std::vector<VertexFit>* 
   size_t evaluations = 0;
   const AutoEvaluator evaluate = [&](double price) -> Result<AutoStep> {
     LFM_ASSIGN_OR_RETURN(last, allocateAtPrice(in, options, s, price, rep, &maps_seconds));
-    if (options.progress) options.progress("quality auto: allocations", ++evaluations, 0);
+    ++evaluations;
+    if (options.progress) {
+      options.progress("quality auto: allocations", evaluations, std::max<size_t>(evaluations, kAutoEvaluations));
+    }
     return last->step;
   };
+  if (options.progress) options.progress("quality auto: allocations", 0, kAutoEvaluations);  // starts its clock
   StageClock clock;
   LFM_ASSIGN_OR_RETURN(AutoSearch search, searchCostPerDb(evaluate, startPrice(in), options.max_bytes));
+  if (options.progress) options.progress("quality auto: allocations", evaluations, evaluations);  // the search ended
   const AutoStep& chosen = search.steps[search.chosen];
   if (!chosen.within_bytes)
     return invalidArgument("--max-bytes " + std::to_string(options.max_bytes) +
@@ -345,6 +350,19 @@ Result<LfmFile> convertAuto(const ConversionMesh& mesh, std::vector<VertexFit>* 
 }
 
 }  // namespace
+
+std::vector<std::string> progressStages(const ConvertOptions& options) {
+  std::vector<std::string> stages = {"load images", "visibility", "resample and factorise"};
+  if (options.quality_auto) {
+    stages.push_back("quality auto: allocations");
+  } else if (options.rateMode()) {
+    stages.push_back("rate-distortion search");
+  } else {
+    if (options.compression.vq || options.compression.compare) stages.push_back("VQ");
+    if (options.compression.bc1 || options.compression.compare) stages.push_back("BC1");
+  }
+  return stages;
+}
 
 Result<LfmFile> convertCapture(const TriangleMesh& input_mesh, const std::vector<CaptureView>& views,
                                const ConvertOptions& options, ConvertReport* report) {

@@ -134,6 +134,10 @@ struct ConvertReport {
   double resample_cpu_seconds = 0, factor_cpu_seconds = 0, baseline_svd_cpu_seconds = 0;
 };
 
+// The stages options.progress will name, in order, for a progress printer's "[i/n]" (stages that
+// run inside another, such as VQ inside each --quality auto allocation, are not in it).
+std::vector<std::string> progressStages(const ConvertOptions& options);
+
 // Builds the .lfm model (metadata_json left for the caller): mesh preparation, visibility,
 // resampling and factorisation, maps, compression, each timed into report->stages (report may be
 // null). Bad options are InvalidArgument; a mesh with no triangle left, InvalidData.

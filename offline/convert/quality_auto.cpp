@@ -8,7 +8,7 @@ namespace lfm {
 namespace {
 
 constexpr double kPriceStep = 8;       // the cost search's bracketing step
-constexpr int kEvaluations = 7;        // allocations the cost search builds, each VQ, BC1 and measurement
+constexpr int kEvaluations = kAutoEvaluations;
 constexpr double kCloseEnough = 1.25;  // cost_per_db within this factor of the target ends it
 constexpr int kMaxByteSteps = 12;      // past kEvaluations, price rises while nothing fits max_bytes
 

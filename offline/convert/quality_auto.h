@@ -22,6 +22,9 @@ namespace lfm {
 // at 1/150 of its bytes or fewer.
 inline constexpr double kAutoCostPerDb = 0.35;
 
+// Allocations the search builds (each VQ, BC1 and a measurement) unless max_bytes makes it go on.
+inline constexpr int kAutoEvaluations = 7;
+
 // One allocation: RatePoint's price, file_bytes, psnr_db and cost_per_db; the search sets
 // within_bytes, and meets_quality where cost_per_db is near the target.
 using AutoStep = RatePoint;

@@ -98,7 +98,7 @@ void addSensorNoise(Image* image, float sigma, uint64_t seed, uint32_t view_inde
 struct SplitContext {
   const RayTracer* tracer;
   const SynthDatasetOptions* options;
-  std::ostream* progress;
+  const SynthProgress* progress;
   Clock::time_point start;
   SynthDatasetReport* report;
 };
@@ -114,6 +114,7 @@ Status writeSplit(const fs::path& out_dir, const SplitJob& job, const SplitConte
   LFM_RETURN_IF_ERROR(makeFolder(out_dir / job.name));
   std::vector<CaptureFrame> frames;
   uint32_t count = uint32_t(job.cameras.size());
+  if (*ctx.progress && !ctx.options->quiet && count) (*ctx.progress)(job.name, 0, count);  // starts the split's clock
   for (uint32_t i = 0; i < count; ++i) {
     RenderOptions render;
     render.samples_per_pixel = job.samples_per_pixel;
@@ -136,13 +137,7 @@ Status writeSplit(const fs::path& out_dir, const SplitJob& job, const SplitConte
     }
     frames.push_back(std::move(frame));
     ++ctx.report->views;
-    bool report_now = (i + 1) % std::max(ctx.options->progress_every, 1u) == 0 || i + 1 == count;
-    if (ctx.progress && !ctx.options->quiet && report_now) {
-      char line[160];
-      std::snprintf(line, sizeof line, "lfmsynth: %s %u/%u (%.1f s)\n", job.name, i + 1, count,
-                    secondsSince(ctx.start));
-      *ctx.progress << line;
-    }
+    if (*ctx.progress && !ctx.options->quiet) (*ctx.progress)(job.name, i + 1, count);
   }
   if (frames.empty()) return Status::ok();
   return writeNerfTransforms((out_dir / (std::string("transforms_") + job.name + ".json")).string(), frames);
@@ -161,7 +156,7 @@ CameraRig synthCameraRig(const SynthScene& scene, const SynthDatasetOptions& opt
 }
 
 Result<SynthDatasetReport> writeSynthDatasetForScene(const std::string& out_dir, const SynthScene& given_scene,
-                                                     const SynthDatasetOptions& options, std::ostream* progress) {
+                                                     const SynthDatasetOptions& options, const SynthProgress& progress) {
   LFM_RETURN_IF_ERROR(checkOptions(options));
   Clock::time_point start = Clock::now();
   SynthScene scaled;
@@ -188,7 +183,7 @@ Result<SynthDatasetReport> writeSynthDatasetForScene(const std::string& out_dir,
   SplitJob test{"test", randomNovelCameras(test_rig, novel, train.cameras), options.train_views,
                 options.test_samples_per_pixel ? options.test_samples_per_pixel : options.samples_per_pixel};
   SynthDatasetReport report;
-  SplitContext ctx{tracer.get(), &options, progress, start, &report};
+  SplitContext ctx{tracer.get(), &options, &progress, start, &report};
   LFM_RETURN_IF_ERROR(writeSplit(root, train, ctx));
   LFM_RETURN_IF_ERROR(writeSplit(root, test, ctx));
   report.seconds = secondsSince(start);
@@ -196,7 +191,7 @@ Result<SynthDatasetReport> writeSynthDatasetForScene(const std::string& out_dir,
 }
 
 Result<SynthDatasetReport> writeSynthDataset(const std::string& out_dir, const SynthDatasetOptions& options,
-                                             std::ostream* progress) {
+                                             const SynthProgress& progress) {
   LFM_RETURN_IF_ERROR(checkOptions(options));
   LFM_ASSIGN_OR_RETURN(SynthScene scene, makeNamedScene(options.scene, options.detail));
   return writeSynthDatasetForScene(out_dir, scene, options, progress);

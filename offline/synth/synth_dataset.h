@@ -18,6 +18,7 @@
 
 #include <cstdint>
 #include <ostream>
+#include <functional>
 #include <string>
 
 #include "lfmformat/status.h"
@@ -56,8 +57,7 @@ struct SynthDatasetOptions {
   CameraLayout layout = CameraLayout::Hemisphere;  // test views are drawn from the same region
   double fov_y_degrees = 40.0;
   uint32_t threads = 0;         // 0 = all cores
-  uint32_t progress_every = 8;  // one stderr line per this many views
-  bool quiet = false;           // no progress lines
+  bool quiet = false;           // no progress
 };
 
 struct SynthDatasetReport {
@@ -67,14 +67,17 @@ struct SynthDatasetReport {
   double megaRaysPerSecond() const { return seconds > 0 ? double(rays.totalRays()) / seconds * 1e-6 : 0.0; }
 };
 
-// Builds options.scene and writes the dataset into out_dir. progress gets lines like
-// "lfmsynth: train 8/64 (1.2 s)" unless options.quiet (null: none).
+// progress(split, done, total): split is "train" or "test"; called after each view is written.
+using SynthProgress = std::function<void(const std::string&, size_t, size_t)>;
+
+// Builds options.scene and writes the dataset into out_dir, calling progress (may be empty) unless
+// options.quiet.
 Result<SynthDatasetReport> writeSynthDataset(const std::string& out_dir, const SynthDatasetOptions& options,
-                                             std::ostream* progress = nullptr);
+                                             const SynthProgress& progress = {});
 // The same with a scene already built (tests use small custom scenes).
 Result<SynthDatasetReport> writeSynthDatasetForScene(const std::string& out_dir, const SynthScene& scene,
                                                      const SynthDatasetOptions& options,
-                                                     std::ostream* progress = nullptr);
+                                                     const SynthProgress& progress = {});
 
 // The rig every synthetic capture of scene uses (target = bounding-sphere centre), at the
 // training size.

@@ -8,17 +8,17 @@
 #include "lfmformat/cli/args.h"
 #include "lfmformat/cli/exit_codes.h"
 #include "lfmformat/cli/output_paths.h"
+#include "lfmformat/cli/progress.h"
 #include "offline/convert/convert_report.h"
 #include "offline/convert/run_conversion.h"
 #include "offline/tools/lfmconvert_args.h"
-#include "offline/tools/progress.h"
 
 int main(int argc, char** argv) {
   lfm::tools::Arguments args;
   if (std::optional<int> exit =
           lfm::cli::answer("lfmconvert", lfm::tools::parseArguments(lfm::cli::arguments(argc, argv), &args)))
     return *exit;
-  lfm::ProgressPrinter printer("lfmconvert", args.quiet);
+  lfm::ProgressPrinter printer("lfmconvert", args.quiet, lfm::progressStages(args.options));
   args.options.progress = [&](const std::string& stage, size_t done, size_t total) {
     printer.update(stage, done, total);
   };

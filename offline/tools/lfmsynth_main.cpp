@@ -12,6 +12,7 @@
 #include "lfmformat/cli/args.h"
 #include "lfmformat/cli/exit_codes.h"
 #include "lfmformat/cli/output_paths.h"
+#include "lfmformat/cli/progress.h"
 #include "offline/synth/synth_dataset.h"
 
 namespace {
@@ -207,7 +208,10 @@ int main(int argc, char** argv) {
     return lfm::exitCodeFor(status);
   }
   for (const std::string& line : lfm::cli::removeOrphanTempsOf(outputsOf(args))) std::cerr << "lfmsynth: " << line << "\n";
-  lfm::Result<lfm::SynthDatasetReport> report = lfm::writeSynthDataset(args.out_dir, args.options, &std::cerr);
+  lfm::ProgressPrinter printer("lfmsynth", args.options.quiet, {"train", "test"});
+  lfm::Result<lfm::SynthDatasetReport> report = lfm::writeSynthDataset(
+      args.out_dir, args.options,
+      [&printer](const std::string& split, size_t done, size_t total) { printer.update(split, done, total); });
   if (!report.isOk()) {
     std::cerr << "lfmsynth: " << report.status().toString() << "\n";
     return lfm::exitCodeFor(report.status());

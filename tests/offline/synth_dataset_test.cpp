@@ -65,13 +65,19 @@ TEST(SynthDataset, WritesNerfLayoutThatReadsBack) {
   options.test_views = 3;
   options.width = options.height = 32;
   options.samples_per_pixel = 4;
-  std::ostringstream progress;
-  options.progress_every = 4;
-  Result<SynthDatasetReport> report = writeSynthDatasetForScene(dir.string(), scene, options, &progress);
+  std::vector<std::string> progress;
+  const SynthProgress record = [&progress](const std::string& split, size_t done, size_t total) {
+    progress.push_back(split + " " + std::to_string(done) + "/" + std::to_string(total));
+  };
+  Result<SynthDatasetReport> report = writeSynthDatasetForScene(dir.string(), scene, options, record);
   ASSERT_TRUE(report.isOk()) << report.status().toString();
   EXPECT_EQ(report.value().views, 11u);
   EXPECT_GT(report.value().rays.totalRays(), 11u * 32u * 32u * 4u - 1u);
-  EXPECT_NE(progress.str().find("train 8/8"), std::string::npos) << progress.str();
+  ASSERT_EQ(progress.size(), 13u);  // each split's start, then one call per view written
+  EXPECT_EQ(progress.front(), "train 0/8");
+  EXPECT_EQ(progress[8], "train 8/8");
+  EXPECT_EQ(progress[9], "test 0/3");
+  EXPECT_EQ(progress.back(), "test 3/3");
 
   // Cameras: exactly the layout's, to double precision through the JSON.
   Result<std::vector<CaptureFrame>> train = loadNerfTransforms((dir / "transforms_train.json").string());
@@ -118,12 +124,13 @@ TEST(SynthDataset, QuietWritesNoProgress) {
   options.width = options.height = 16;
   options.samples_per_pixel = 1;
   options.quiet = true;
-  std::ostringstream progress;
-  Result<SynthDatasetReport> report = writeSynthDataset(dir.string(), options, &progress);
+  size_t calls = 0;
+  const SynthProgress count = [&calls](const std::string&, size_t, size_t) { ++calls; };
+  Result<SynthDatasetReport> report = writeSynthDataset(dir.string(), options, count);
   ASSERT_TRUE(report.isOk()) << report.status().toString();
-  EXPECT_TRUE(progress.str().empty());
+  EXPECT_EQ(calls, 0u);  // quiet
   options.scene = (dir / "missing.glb").string();
-  EXPECT_FALSE(writeSynthDataset(dir.string(), options, &progress).isOk());
+  EXPECT_FALSE(writeSynthDataset(dir.string(), options, count).isOk());
   fs::remove_all(dir);
 }
 
