@@ -4,6 +4,9 @@
 add_library(lfm_capture STATIC
   camera.cpp
   cameras_colmap.cpp
+  cameras_colmap_binary.cpp
+  colmap_folder.cpp
+  colmap_model.cpp
   cameras_nerf.cpp
   capture_views.cpp
   image.cpp

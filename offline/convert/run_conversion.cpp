@@ -8,7 +8,7 @@
 #include "lfmformat/atomic_file.h"
 #include "lfmformat/cli/output_paths.h"
 #include "lfmformat/writer.h"
-#include "offline/capture/cameras_colmap.h"
+#include "offline/capture/colmap_folder.h"
 #include "offline/capture/cameras_nerf.h"
 #include "offline/capture/capture_views.h"
 #include "offline/capture/mask_folder.h"
@@ -54,10 +54,13 @@ nlohmann::json metadataJson(const ConvertInputs& in, const ConvertOptions& optio
   return metadata;
 }
 
-Result<std::vector<CaptureFrame>> loadFrames(const ConvertInputs& in) {
+// A COLMAP folder with both encodings is read as binary; options.warning is told so.
+Result<std::vector<CaptureFrame>> loadFrames(const ConvertInputs& in, const ConvertOptions& options) {
+  std::string note;
   LFM_ASSIGN_OR_RETURN(std::vector<CaptureFrame> frames,
-                       in.cameras.empty() ? loadColmapText(in.colmap, in.images)
+                       in.cameras.empty() ? loadColmapModel(in.colmap, {in.images, true}, &note)
                                           : loadNerfTransforms(in.cameras, in.pose_keys));
+  if (!note.empty() && options.warning) options.warning("note: " + note);
   if (frames.empty()) return invalidData("the camera file lists no frames");
   if (!in.masks.empty()) LFM_RETURN_IF_ERROR(assignMaskFolder(in.masks, in.images, &frames));
   return frames;
@@ -88,8 +91,7 @@ std::vector<cli::NamedPath> commandLineInputsOf(const ConvertInputs& in) {
   if (!in.cameras.empty()) inputs.push_back({"--cameras", in.cameras});
   if (!in.test_cameras.empty()) inputs.push_back({"--test-cameras", in.test_cameras});
   if (!in.colmap.empty()) {
-    for (const char* name : {"cameras.txt", "images.txt", "points3D.txt"})
-      inputs.push_back({"--colmap", (std::filesystem::path(in.colmap) / name).string()});
+    for (const std::string& file : colmapModelFiles(in.colmap)) inputs.push_back({"--colmap", file});
   }
   return inputs;
 }
@@ -132,7 +134,7 @@ Result<ConvertRun> runConversion(const ConvertInputs& inputs, const ConvertOptio
     if (options.warning) options.warning(line);
   }
   LFM_ASSIGN_OR_RETURN(const TriangleMesh mesh, loadMesh(inputs.mesh));
-  LFM_ASSIGN_OR_RETURN(const std::vector<CaptureFrame> frames, loadFrames(inputs));
+  LFM_ASSIGN_OR_RETURN(const std::vector<CaptureFrame> frames, loadFrames(inputs, options));
   std::vector<CaptureFrame> test_frames;
   if (!inputs.test_cameras.empty()) {
     LFM_ASSIGN_OR_RETURN(test_frames, loadNerfTransforms(inputs.test_cameras, inputs.pose_keys));

@@ -14,12 +14,12 @@
 namespace lfm {
 
 // Paths, as given on lfmconvert's command line. Cameras come either from a NeRF transforms.json
-// (cameras, its images relative to it) or from a COLMAP text model (colmap folder + images folder):
+// (cameras, its images relative to it) or from a COLMAP model, text or binary (colmap folder + images folder):
 // exactly one of cameras and colmap is non-empty.
 struct ConvertInputs {
   std::string mesh;          // .glb/.gltf/.obj/.ply, in the cameras' world frame
   std::string cameras;       // transforms.json, or empty
-  std::string colmap;        // COLMAP text model folder, or empty
+  std::string colmap;        // COLMAP model folder (text or binary, colmap_folder.h), or empty
   std::string images;        // the folder COLMAP's image names are relative to (with colmap)
   std::string masks;         // foreground masks by image name (mask_folder.h), with colmap; or empty
   PoseKeys pose_keys = PoseKeys::Reject;  // transforms.json's applied_transform, scale, offset (cameras_nerf.h)

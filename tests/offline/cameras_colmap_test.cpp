@@ -152,8 +152,9 @@ TEST(ColmapText, CommentsBlankLinesAndPointLinesAreSkipped) {
   Result<std::vector<CaptureFrame>> frames = load(writeScene(kReferenceCameras, images));
   ASSERT_TRUE(frames.isOk()) << frames.status().toString();
   ASSERT_EQ(frames.value().size(), 2u);
-  EXPECT_EQ(frames.value()[0].camera.rotation, (std::array<double, 9>{1, 0, 0, 0, 1, 0, 0, 0, 1}));
-  expectReferencePixel(frames.value()[1].camera);
+  // Both are r_0.png, so the frames come in IMAGE_ID order: 3 (the reference pose), then 7.
+  expectReferencePixel(frames.value()[0].camera);
+  EXPECT_EQ(frames.value()[1].camera.rotation, (std::array<double, 9>{1, 0, 0, 0, 1, 0, 0, 0, 1}));
 }
 
 TEST(ColmapText, SlightlyNonUnitQuaternionIsNormalised) {
