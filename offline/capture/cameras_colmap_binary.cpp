@@ -17,9 +17,9 @@ namespace fs = std::filesystem;
 
 // The smallest records the counts must leave room for: a camera is CAMERA_ID, MODEL_ID (u32
 // each), WIDTH, HEIGHT (u64 each) and at least 3 doubles; an image is IMAGE_ID, 7 doubles,
-// CAMERA_ID, a NAME of at least one byte and its NUL, and the u64 point count.
+// CAMERA_ID, at least NAME's NUL, and the u64 point count.
 constexpr uint64_t kMinCameraBytes = 4 + 4 + 8 + 8 + 3 * 8;
-constexpr uint64_t kMinImageBytes = 4 + 7 * 8 + 4 + 2 + 8;
+constexpr uint64_t kMinImageBytes = 4 + 7 * 8 + 4 + 1 + 8;
 constexpr uint64_t kPoint2DBytes = 8 + 8 + 8;  // X, Y (double) and POINT3D_ID (u64)
 
 // A record's place, for messages: "sparse/images.bin at offset 96: image 1" (offset: where the record starts).
