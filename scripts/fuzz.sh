@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds a libFuzzer harness with clang-14 + ASan/UBSan and runs it.
 # usage: scripts/fuzz.sh [TARGET] [SECONDS] [extra libFuzzer flags...]
-#   TARGET: lfm_reader (the default), nerf_transforms, colmap_text or mesh_loader
+#   TARGET: lfm_reader (the default), nerf_transforms, colmap_text, colmap_binary or mesh_loader
 #   SECONDS: default 600; "scripts/fuzz.sh 600" (no target) fuzzes lfm_reader, as it always did.
 # The learned corpus is kept in fuzz-corpus/TARGET/ (git ignores it); seeds are regenerated each
 # time. An input that fails belongs in tests/fuzz/regressions/TARGET/ once fixed.
@@ -18,9 +18,9 @@ shift || true
 # Per target: the largest input worth trying (bigger inputs only slow the search down).
 case $target in
   lfm_reader) max_len=65536 ;;
-  nerf_transforms | colmap_text) max_len=8192 ;;
+  nerf_transforms | colmap_text | colmap_binary) max_len=8192 ;;
   mesh_loader) max_len=16384 ;;
-  *) echo "fuzz.sh: unknown target '$target' (lfm_reader, nerf_transforms, colmap_text, mesh_loader)" >&2; exit 2 ;;
+  *) echo "fuzz.sh: unknown target '$target' (lfm_reader, nerf_transforms, colmap_text, colmap_binary, mesh_loader)" >&2; exit 2 ;;
 esac
 bash scripts/install-deps.sh
 CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \

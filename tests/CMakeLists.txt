@@ -123,17 +123,20 @@ add_dependencies(convert_tests lfmconvert lfmsynth)
 
 # The capture readers' fuzz harnesses over their stored inputs (tests/fuzz/fuzz_stored_inputs.h).
 # Each harness defines libFuzzer's LLVMFuzzerTestOneInput; here they are renamed apart so that
-# one executable holds all three. Source properties hold in this directory only, so the fuzz
+# one executable holds all four. Source properties hold in this directory only, so the fuzz
 # executables built in fuzz/ keep libFuzzer's name.
 set_source_files_properties(fuzz/fuzz_nerf_transforms.cpp PROPERTIES COMPILE_DEFINITIONS
   LLVMFuzzerTestOneInput=fuzzNerfTransforms)
 set_source_files_properties(fuzz/fuzz_colmap_text.cpp PROPERTIES COMPILE_DEFINITIONS
   LLVMFuzzerTestOneInput=fuzzColmapText)
+set_source_files_properties(fuzz/fuzz_colmap_binary.cpp PROPERTIES COMPILE_DEFINITIONS
+  LLVMFuzzerTestOneInput=fuzzColmapBinary)
 set_source_files_properties(fuzz/fuzz_mesh_loader.cpp PROPERTIES COMPILE_DEFINITIONS
   LLVMFuzzerTestOneInput=fuzzMeshLoader)
 lfm_add_test_suite(capture_fuzz_tests
   SOURCES
     fuzz/capture_fuzz_regressions_test.cpp
+    fuzz/fuzz_colmap_binary.cpp
     fuzz/fuzz_colmap_text.cpp
     fuzz/fuzz_mesh_loader.cpp
     fuzz/fuzz_nerf_transforms.cpp

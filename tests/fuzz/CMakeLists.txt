@@ -4,7 +4,7 @@ target_link_libraries(fuzz_lfm_reader PRIVATE lfmformat lfm_warnings)
 target_link_options(fuzz_lfm_reader PRIVATE -fsanitize=fuzzer)
 
 # The capture readers take paths: their harnesses write each input into a scratch folder.
-foreach(target nerf_transforms colmap_text mesh_loader)
+foreach(target nerf_transforms colmap_text colmap_binary mesh_loader)
   add_executable(fuzz_${target} fuzz_${target}.cpp fuzz_scratch_folder.cpp)
   target_link_libraries(fuzz_${target} PRIVATE lfm_capture lfm_warnings)
   target_include_directories(fuzz_${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -5,6 +5,7 @@
 
 extern "C" int fuzzNerfTransforms(const uint8_t* data, size_t size);
 extern "C" int fuzzColmapText(const uint8_t* data, size_t size);
+extern "C" int fuzzColmapBinary(const uint8_t* data, size_t size);
 extern "C" int fuzzMeshLoader(const uint8_t* data, size_t size);
 
 namespace {
@@ -14,6 +15,10 @@ TEST(CaptureFuzzRegressions, NerfTransforms) {
 }
 
 TEST(CaptureFuzzRegressions, ColmapText) { lfm::fuzz::expectEveryStoredInputPasses("colmap_text", fuzzColmapText); }
+
+TEST(CaptureFuzzRegressions, ColmapBinary) {
+  lfm::fuzz::expectEveryStoredInputPasses("colmap_binary", fuzzColmapBinary);
+}
 
 TEST(CaptureFuzzRegressions, MeshLoader) { lfm::fuzz::expectEveryStoredInputPasses("mesh_loader", fuzzMeshLoader); }
 
