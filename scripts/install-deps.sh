@@ -16,6 +16,8 @@ packages=(
   # tests and fuzzing; python3 formats scripts/table62.sh output
   python3
   libgtest-dev clang-14 libclang-rt-14-dev libfuzzer-14-dev
+  # colmap: its model_converter makes the binary models the COLMAP tests read (ColmapModelConverter.*)
+  colmap
 )
 
 missing=()

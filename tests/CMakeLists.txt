@@ -107,6 +107,7 @@ lfm_add_test_suite(convert_tests
     offline/capture_sanity_test.cpp
     offline/conversion_mesh_test.cpp
     offline/convert_test.cpp
+    offline/colmap_model_converter_test.cpp
     offline/lfmconvert_cli_test.cpp
     offline/quality_auto_test.cpp
     offline/resample_test.cpp
