@@ -96,19 +96,46 @@ std::vector<cli::NamedPath> imagesOf(const std::vector<CaptureCamera>& views) {
   return images;
 }
 
+// The renderer draws pinhole cameras, so a distorted reference view is compared with an image the
+// lens bent: its error measures the lens as well as the file. Refused unless accepted, and then said.
+Status checkReferenceDistortion(const std::vector<CaptureCamera>& views, bool accept, std::vector<std::string>* notes) {
+  size_t distorted = 0;
+  const CaptureCamera* first = nullptr;
+  for (const CaptureCamera& view : views) {
+    if (view.distortion.empty()) continue;
+    ++distorted;
+    if (!first) first = &view;
+  }
+  if (!first) return Status::ok();
+  const std::string count = std::to_string(distorted) + " of " + std::to_string(views.size()) + " reference views";
+  if (!accept) {
+    return Status(StatusCode::Unsupported,
+                  "--reference: " + first->name + ": lens distortion (" + first->distortion + "; " + count +
+                      " have some): the renderer draws pinhole cameras, so the error would include the lens's; "
+                      "give --accept-distortion to measure anyway");
+  }
+  notes->push_back("--accept-distortion: " + count + " have lens distortion (first " + first->name + ": " +
+                   first->distortion + "), rendered as pinhole cameras: their error includes the distortion");
+  return Status::ok();
+}
+
 // `outputs` are checked against the images as soon as their paths are known, before any is read.
-Result<References> loadReferences(const std::string& transforms_path, const std::vector<cli::NamedPath>& outputs) {
+Result<References> loadReferences(const BenchmarkOptions& options, const std::vector<cli::NamedPath>& outputs,
+                                  std::vector<std::string>* notes) {
   References references;
-  LFM_ASSIGN_OR_RETURN(references.views, loadCaptureCameras(transforms_path));
+  CaptureCameraOptions read;
+  read.images = options.images;
+  read.need_images = true;
+  read.note = [notes](const std::string& note) { notes->push_back(note); };
+  LFM_ASSIGN_OR_RETURN(references.views, loadCaptureCameras(options.reference, read));
+  LFM_RETURN_IF_ERROR(checkReferenceDistortion(references.views, options.accept_distortion, notes));
   LFM_RETURN_IF_ERROR(cli::checkOutputPaths(outputs, imagesOf(references.views)));
-  for (size_t i = 0; i < references.views.size(); ++i) {
-    const CaptureCamera& view = references.views[i];
+  for (const CaptureCamera& view : references.views) {
     LFM_ASSIGN_OR_RETURN(Rgba8Image image, readImageRgba8(view.image_path));
     if (image.width != view.camera.width || image.height != view.camera.height) {
-      return invalidData(transforms_path + ": frames[" + std::to_string(i) + "]: w x h is " +
-                         std::to_string(view.camera.width) + "x" + std::to_string(view.camera.height) +
-                         " but the image " + view.image_path + " is " + std::to_string(image.width) + "x" +
-                         std::to_string(image.height));
+      return invalidData(view.name + ": w x h is " + std::to_string(view.camera.width) + "x" +
+                         std::to_string(view.camera.height) + " but the image " + view.image_path + " is " +
+                         std::to_string(image.width) + "x" + std::to_string(image.height));
     }
     references.images.push_back(std::move(image));
   }
@@ -123,7 +150,7 @@ Status checkFrameSizes(const renderer::Device& device, const BenchmarkOptions& o
   for (size_t i = 0; references && i < references->views.size(); ++i) {
     const renderer::ViewCamera& camera = references->views[i].camera;
     const Status view = renderer::checkFrameSize(device, camera.width, camera.height);
-    if (!view.isOk()) return Status(view.code(), "--reference frames[" + std::to_string(i) + "]: " + view.message());
+    if (!view.isOk()) return Status(view.code(), "--reference " + references->views[i].name + ": " + view.message());
   }
   return Status::ok();
 }
@@ -347,7 +374,7 @@ std::vector<cli::NamedPath> outputsOf(const BenchmarkOptions& options) {
 // The input files named on the command line (the reference images come later, from --reference).
 std::vector<cli::NamedPath> commandLineInputsOf(const BenchmarkOptions& options) {
   std::vector<cli::NamedPath> inputs{{"the scene", options.scene}};
-  if (!options.reference.empty()) inputs.push_back({"--reference", options.reference});
+  for (const cli::NamedPath& file : captureCameraFiles("--reference", options.reference)) inputs.push_back(file);
   return inputs;
 }
 
@@ -368,9 +395,16 @@ Status writeOutputs(const BenchmarkOptions& options, const BenchmarkReport& repo
 
 void addBenchmarkOptions(CLI::App& app, BenchmarkOptions* o) {
   app.add_option("--reference", o->reference,
-                 "also render every view of this transforms.json at its own size and\n"
-                 "report PSNR/APE over the foreground (alpha > 0.5), pooled over views")
+                 "also render every view of this transforms.json (or COLMAP model\n"
+                 "folder, text or binary) at its own size and report PSNR/APE over\n"
+                 "the foreground (alpha > 0.5), pooled over views")
       ->option_text("PATH");
+  app.add_option("--images", o->images,
+                 "a COLMAP --reference's image folder [<model>/../images, else\n<model>/../../images]")
+      ->option_text("DIR");
+  app.add_flag("--accept-distortion", o->accept_distortion,
+               "measure references with lens distortion, drawn as pinhole cameras\n"
+               "(their error then includes the lens; said in the notes) [refused]");
   app.add_option("--width", o->width, "timed frame width, 1-16384 [1024]")
       ->option_text("W")
       ->check(cli::wholeNumber(1, kMaxSide));
@@ -412,7 +446,8 @@ void addBenchmarkOptions(CLI::App& app, BenchmarkOptions* o) {
 
 std::string benchmarkUsage() {
   BenchmarkOptions unused;
-  return "lfmview --benchmark scene.lfm [--reference transforms_test.json] [--width 1024 --height 768]\n"
+  return "lfmview --benchmark scene.lfm [--reference transforms_test.json|COLMAP_DIR [--images DIR]]\n"
+         "        [--accept-distortion] [--width 1024 --height 768]\n"
          "        [--frames N] [--warmup W] [--modes multipass,fused] [--formats bc1,rgba8]\n"
          "        [--json bench.json] [--csv bench.csv] [--plot bench.png] [common options]\n"
          "  Times offscreen frames for every term count 0...K, render mode and texture format on an\n"
@@ -437,6 +472,8 @@ Result<BenchmarkOptions> parseBenchmarkArguments(const std::vector<std::string>&
   LFM_RETURN_IF_ERROR(parseCommand(app, args, &o.common));
   if (o.common.request != cli::Request::Run) return o;
   LFM_RETURN_IF_ERROR(takeScene(scenes, "--benchmark needs a scene file (lfmview --benchmark scene.lfm)", &o.scene));
+  if (o.reference.empty() && (!o.images.empty() || o.accept_distortion))
+    return invalidArgument(std::string(o.images.empty() ? "--accept-distortion" : "--images") + " goes with --reference");
   return o;
 }
 
@@ -461,7 +498,7 @@ int runBenchmark(const BenchmarkOptions& options) {
   report.path_stops = kOrbitStops;
   std::optional<References> references;
   if (!options.reference.empty()) {
-    Result<References> loaded = loadReferences(options.reference, outputs);
+    Result<References> loaded = loadReferences(options, outputs, &report.notes);
     if (!loaded.isOk()) return reportFailure(loaded.status());
     references = std::move(loaded).value();
     report.reference = options.reference;

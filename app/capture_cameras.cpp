@@ -1,19 +1,56 @@
 #include "app/capture_cameras.h"
 
+#include <cstdio>
+#include <filesystem>
+
 #include "offline/capture/cameras_nerf.h"
+#include "offline/capture/colmap_folder.h"
 
 namespace lfm::app {
+namespace {
 
-Result<renderer::ViewCamera> viewCameraFor(const Camera& camera, const std::string& where) {
-  const CameraIntrinsics& k = camera.intrinsics;
-  for (auto [name, value] :
-       {std::pair{"k1", k.k1}, std::pair{"k2", k.k2}, std::pair{"p1", k.p1}, std::pair{"p2", k.p2}}) {
-    if (value != 0) {
-      return Status(StatusCode::Unsupported,
-                    where + ": " + name + " = " + std::to_string(value) +
-                        ": lens distortion is not supported (the renderer draws a pinhole camera)");
-    }
+namespace fs = std::filesystem;
+
+bool isFolder(const std::string& path) {
+  std::error_code error;
+  return fs::is_directory(path, error);
+}
+
+// COLMAP's project layout puts images/ beside sparse/ (model in sparse/) or two levels up (sparse/0/).
+Result<std::string> colmapImageFolder(const std::string& model, const CaptureCameraOptions& options) {
+  if (!options.images.empty()) {
+    if (options.need_images && !isFolder(options.images))
+      return ioError("--images " + options.images + ": no such folder");
+    return options.images;
   }
+  const fs::path candidates[] = {(fs::path(model) / ".." / "images").lexically_normal(),
+                                 (fs::path(model) / ".." / ".." / "images").lexically_normal()};
+  for (const fs::path& candidate : candidates) {
+    if (isFolder(candidate.string())) return candidate.string();
+  }
+  if (!options.need_images) return candidates[0].string();  // paths only, never opened
+  return ioError(model + ": no folder of the COLMAP model's images (looked for " + candidates[0].string() + " and " +
+                 candidates[1].string() + "); give it with --images DIR");
+}
+
+Result<std::vector<CaptureCamera>> loadColmapCameras(const std::string& model, const CaptureCameraOptions& options) {
+  LFM_ASSIGN_OR_RETURN(const std::string images, colmapImageFolder(model, options));
+  std::string note;
+  LFM_ASSIGN_OR_RETURN(std::vector<CaptureFrame> frames, loadColmapModel(model, {images, options.need_images}, &note));
+  if (!note.empty() && options.note) options.note(note);
+  std::vector<CaptureCamera> cameras;
+  for (CaptureFrame& frame : frames) {
+    const std::string name = fs::path(frame.image_path).lexically_relative(images).string();
+    cameras.push_back({pinholeViewCamera(frame.camera), std::move(frame.image_path), model + ": image " + name,
+                       distortionText(frame.camera.intrinsics)});
+  }
+  return cameras;
+}
+
+}  // namespace
+
+renderer::ViewCamera pinholeViewCamera(const Camera& camera) {
+  const CameraIntrinsics& k = camera.intrinsics;
   renderer::ViewCamera view;
   view.width = k.width;
   view.height = k.height;
@@ -26,15 +63,40 @@ Result<renderer::ViewCamera> viewCameraFor(const Camera& camera, const std::stri
   return view;
 }
 
-Result<std::vector<CaptureCamera>> loadCaptureCameras(const std::string& transforms_path) {
-  LFM_ASSIGN_OR_RETURN(std::vector<CaptureFrame> frames, loadNerfTransforms(transforms_path));
+std::string distortionText(const CameraIntrinsics& k) {
+  std::string text;
+  for (auto [name, value] :
+       {std::pair{"k1", k.k1}, std::pair{"k2", k.k2}, std::pair{"p1", k.p1}, std::pair{"p2", k.p2}}) {
+    if (value == 0) continue;
+    char number[32];
+    std::snprintf(number, sizeof number, "%.6g", value);
+    text += (text.empty() ? "" : ", ") + std::string(name) + " = " + number;
+  }
+  return text;
+}
+
+std::string distortionWarning(const CaptureCamera& camera) {
+  return camera.name + ": lens distortion (" + camera.distortion +
+         ") is not drawn; rendering the camera's pinhole part";
+}
+
+Result<std::vector<CaptureCamera>> loadCaptureCameras(const std::string& path, const CaptureCameraOptions& options) {
+  if (isFolder(path)) return loadColmapCameras(path, options);
+  LFM_ASSIGN_OR_RETURN(std::vector<CaptureFrame> frames, loadNerfTransforms(path));
   std::vector<CaptureCamera> cameras;
   for (size_t i = 0; i < frames.size(); ++i) {
-    const std::string where = transforms_path + ": frames[" + std::to_string(i) + "]";
-    LFM_ASSIGN_OR_RETURN(renderer::ViewCamera camera, viewCameraFor(frames[i].camera, where));
-    cameras.push_back({camera, std::move(frames[i].image_path)});
+    cameras.push_back({pinholeViewCamera(frames[i].camera), std::move(frames[i].image_path),
+                       path + ": frames[" + std::to_string(i) + "]", distortionText(frames[i].camera.intrinsics)});
   }
   return cameras;
+}
+
+std::vector<cli::NamedPath> captureCameraFiles(const std::string& role, const std::string& path) {
+  if (path.empty()) return {};
+  if (!isFolder(path)) return {{role, path}};
+  std::vector<cli::NamedPath> files;
+  for (const std::string& file : colmapModelFiles(path)) files.push_back({role, file});
+  return files;
 }
 
 }  // namespace lfm::app

@@ -31,18 +31,22 @@ Result<renderer::ViewCamera> chooseCamera(const ScreenshotOptions& options, cons
     const uint32_t h = height ? height : uint32_t(std::lround(width * 3.0 / 4.0));
     return orbitCamera(frameOrbit(file, w, std::max(1u, h)), w, std::max(1u, h), options.frame);
   }
-  LFM_ASSIGN_OR_RETURN(std::vector<CaptureCamera> views, loadCaptureCameras(options.camera));
+  CaptureCameraOptions read;
+  read.note = [](const std::string& note) { std::fprintf(stderr, "lfmview: note: %s\n", note.c_str()); };
+  LFM_ASSIGN_OR_RETURN(std::vector<CaptureCamera> views, loadCaptureCameras(options.camera, read));
   if (options.frame >= views.size()) {
     return invalidArgument("--frame " + std::to_string(options.frame) + ": " + options.camera + " has " +
                            std::to_string(views.size()) + " frames (0 ... " + std::to_string(views.size() - 1) + ")");
   }
-  return resizedCamera(views[options.frame].camera, options.width, options.height);
+  const CaptureCamera& view = views[options.frame];
+  if (!view.distortion.empty()) std::fprintf(stderr, "lfmview: warning: %s\n", distortionWarning(view).c_str());
+  return resizedCamera(view.camera, options.width, options.height);
 }
 
 // The files the screenshot reads, which its output must not replace.
 std::vector<cli::NamedPath> inputsOf(const ScreenshotOptions& options) {
   std::vector<cli::NamedPath> inputs{{"the scene", options.scene}};
-  if (!options.camera.empty()) inputs.push_back({"--camera", options.camera});
+  for (const cli::NamedPath& file : captureCameraFiles("--camera", options.camera)) inputs.push_back(file);
   return inputs;
 }
 
@@ -55,8 +59,9 @@ Status writeScreenshot(const std::string& path, const Rgba8Image& image) {
 void addScreenshotOptions(CLI::App& app, ScreenshotOptions* o) {
   app.add_option("--screenshot", o->out, "the PNG to write (required)")->option_text("OUT.png")->required();
   app.add_option("--camera", o->camera,
-                 "NeRF transforms.json: frame i's camera at its own size; without it,\n"
-                 "stop i (0-23) of the benchmark orbit at 1024 x 768")
+                 "NeRF transforms.json or COLMAP model folder (text or binary):\n"
+                 "frame i's camera at its own size (COLMAP: images sorted by NAME);\n"
+                 "without it, stop i (0-23) of the benchmark orbit at 1024 x 768")
       ->option_text("PATH");
   app.add_option("--frame", o->frame, "which frame (or orbit stop), 0-1048576 [0]")
       ->option_text("i")
@@ -85,7 +90,7 @@ void addScreenshotOptions(CLI::App& app, ScreenshotOptions* o) {
 
 std::string screenshotUsage() {
   ScreenshotOptions unused;
-  return "lfmview --screenshot out.png scene.lfm [--camera transforms.json] [--frame i] [--terms k]\n"
+  return "lfmview --screenshot out.png scene.lfm [--camera transforms.json|COLMAP_DIR] [--frame i] [--terms k]\n"
          "        [--mode multipass|fused] [--width W --height H] [common options]\n"
          "  Writes one offscreen frame as an sRGB PNG, background black, alpha = coverage.\n" +
          commandOptionsHelp("Screenshot options", [&](CLI::App& app) { addScreenshotOptions(app, &unused); });

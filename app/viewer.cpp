@@ -74,12 +74,16 @@ ViewerFailure Viewer::initialise(const ViewerOptions& options) {
   if (!file.isOk()) return fromStatus(file.status());
   file_ = std::move(file).value();
   if (!options.camera_path.empty()) {
-    Result<std::vector<CaptureCamera>> views = loadCaptureCameras(options.camera_path);
+    CaptureCameraOptions read;
+    read.note = [](const std::string& note) { std::fprintf(stderr, "lfmview: note: %s\n", note.c_str()); };
+    Result<std::vector<CaptureCamera>> views = loadCaptureCameras(options.camera_path, read);
     if (!views.isOk()) return fromStatus(views.status());
     if (options.camera_frame >= views.value().size())
       return {kExitUsage, "lfmview: " + options.camera_path + " has " + std::to_string(views.value().size()) +
                               " frames; --frame " + std::to_string(options.camera_frame) + " does not exist"};
-    start_view_ = views.value()[options.camera_frame].camera;
+    const CaptureCamera& view = views.value()[options.camera_frame];
+    if (!view.distortion.empty()) std::fprintf(stderr, "lfmview: warning: %s\n", distortionWarning(view).c_str());
+    start_view_ = view.camera;
   }
 
   const Status glfw = initGlfw();
@@ -426,9 +430,10 @@ namespace lfm::app {
 namespace {
 
 void addViewerOptions(CLI::App& app, ViewerOptions* o) {
-  app.add_option("--camera", o->camera_path, "start from a captured camera (NeRF transforms.json) ...")
-      ->option_text("transforms.json");
-  app.add_option("--frame", o->camera_frame, "... its frames[I] [0]")
+  app.add_option("--camera", o->camera_path,
+                 "start from a captured camera (NeRF transforms.json, or a COLMAP\nmodel folder, text or binary) ...")
+      ->option_text("PATH");
+  app.add_option("--frame", o->camera_frame, "... its frames[I] (COLMAP: images sorted by NAME) [0]")
       ->option_text("I")
       ->check(cli::wholeNumber(0, UINT32_MAX));
   app.add_option("--width", o->width, "window width, 1-16384 [1024]")

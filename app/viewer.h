@@ -17,7 +17,7 @@ namespace lfm::app {
 
 struct ViewerOptions {
   std::string scene_path;
-  std::string camera_path;  // transforms.json: start from frames[camera_frame]; empty: framed orbit
+  std::string camera_path;  // transforms.json or COLMAP folder: start from frame camera_frame; empty: framed orbit
   uint32_t camera_frame = 0;
   uint32_t width = 1024, height = 768;  // window size, screen coordinates
   uint32_t terms = UINT32_MAX;          // initial term count (clamped to the file's K)

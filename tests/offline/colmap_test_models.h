@@ -100,38 +100,73 @@ inline std::string exact(double value) {
   return text;
 }
 
-// Frames as a COLMAP text model in folder: one camera per frame (PINHOLE, or OPENCV when it has
-// distortion), image i named names[i] (relative to COLMAP's image folder), an empty points3D.txt.
-// Numbers with 17 significant digits, so that they read back exactly.
-inline void writeColmapText(const std::filesystem::path& folder, const std::vector<CaptureFrame>& frames,
-                            const std::vector<std::string>& names) {
-  std::string cameras, images;
+// Frames as COLMAP records: one camera per frame (PINHOLE, or OPENCV when it has distortion),
+// image i (IMAGE_ID = CAMERA_ID = i + 1) named names[i], relative to COLMAP's image folder.
+struct ColmapRecords {
+  std::vector<BinaryCamera> cameras;
+  std::vector<BinaryImage> images;
+};
+
+inline ColmapRecords colmapRecordsOf(const std::vector<CaptureFrame>& frames, const std::vector<std::string>& names) {
+  ColmapRecords records;
   for (size_t i = 0; i < frames.size(); ++i) {
     const Camera& camera = frames[i].camera;
     const CameraIntrinsics& k = camera.intrinsics;
-    const std::string id = std::to_string(i + 1);
-    cameras += id + (k.hasDistortion() ? " OPENCV " : " PINHOLE ") + std::to_string(k.width) + " " +
-               std::to_string(k.height) + " " + exact(k.fx) + " " + exact(k.fy) + " " + exact(k.cx) + " " + exact(k.cy);
-    if (k.hasDistortion()) cameras += " " + exact(k.k1) + " " + exact(k.k2) + " " + exact(k.p1) + " " + exact(k.p2);
-    cameras += "\n";
+    BinaryCamera c;
+    c.id = uint32_t(i + 1);
+    c.model_id = k.hasDistortion() ? 4 : 1;  // OPENCV : PINHOLE
+    c.width = k.width;
+    c.height = k.height;
+    c.params = {k.fx, k.fy, k.cx, k.cy};
+    if (k.hasDistortion()) c.params.insert(c.params.end(), {k.k1, k.k2, k.p1, k.p2});
+    records.cameras.push_back(c);
     // camera_from_world: R = rotationᵀ, t = −R · position.
     std::array<double, 9> r{};
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) r[size_t(a * 3 + b)] = camera.rotation[size_t(b * 3 + a)];
-    const std::array<double, 4> q = quaternionOf(r);
-    images += id;
-    for (double value : q) images += " " + exact(value);
-    for (int a = 0; a < 3; ++a) {
-      const double t = -(r[size_t(a * 3)] * camera.position[0] + r[size_t(a * 3 + 1)] * camera.position[1] +
-                         r[size_t(a * 3 + 2)] * camera.position[2]);
-      images += " " + exact(t);
-    }
-    images += " " + id + " " + names[i] + "\n\n";
+    BinaryImage image;
+    image.id = c.id;
+    image.camera_id = c.id;
+    image.qvec = quaternionOf(r);
+    for (size_t a = 0; a < 3; ++a)
+      image.tvec[a] = -(r[a * 3] * camera.position[0] + r[a * 3 + 1] * camera.position[1] +
+                        r[a * 3 + 2] * camera.position[2]);
+    image.name = names[i];
+    records.images.push_back(image);
+  }
+  return records;
+}
+
+inline void writeColmapBinary(const std::filesystem::path& folder, const ColmapRecords& records) {
+  writeBytes(folder / "cameras.bin", camerasBin(records.cameras));
+  writeBytes(folder / "images.bin", imagesBin(records.images));
+}
+
+// The records as a text model in folder, with an empty points3D.txt (colmap model_converter wants
+// one). Numbers with 17 significant digits, so that they read back exactly.
+inline void writeColmapText(const std::filesystem::path& folder, const ColmapRecords& records) {
+  std::string cameras, images;
+  for (const BinaryCamera& c : records.cameras) {
+    cameras += std::to_string(c.id) + (c.model_id == 4 ? " OPENCV " : " PINHOLE ") + std::to_string(c.width) + " " +
+               std::to_string(c.height);
+    for (double p : c.params) cameras += " " + exact(p);
+    cameras += "\n";
+  }
+  for (const BinaryImage& image : records.images) {
+    images += std::to_string(image.id);
+    for (double q : image.qvec) images += " " + exact(q);
+    for (double t : image.tvec) images += " " + exact(t);
+    images += " " + std::to_string(image.camera_id) + " " + image.name + "\n\n";
   }
   std::filesystem::create_directories(folder);
   std::ofstream(folder / "cameras.txt", std::ios::binary) << cameras;
   std::ofstream(folder / "images.txt", std::ios::binary) << images;
   std::ofstream(folder / "points3D.txt", std::ios::binary) << "";
+}
+
+inline void writeColmapText(const std::filesystem::path& folder, const std::vector<CaptureFrame>& frames,
+                            const std::vector<std::string>& names) {
+  writeColmapText(folder, colmapRecordsOf(frames, names));
 }
 
 }  // namespace lfm::testing_colmap
