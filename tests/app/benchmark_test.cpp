@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/app_test_capture.h"
+#include "app/app_test_colmap.h"
 #include "app/capture_cameras.h"
 #include "app/png_io.h"
 #include "lfmformat/reader.h"
@@ -200,6 +201,61 @@ TEST(Benchmark, BadInputsGiveTheirExitCodes) {
             4)
       << log;
   EXPECT_NE(log.find("absent.json"), std::string::npos) << log;
+}
+
+// The JSON of a benchmark with the small run's settings and `reference` options.
+nlohmann::json benchmarkJson(const std::string& reference, int* exit_code, std::string* log) {
+  const fs::path json = scratch() / "colmap.json";
+  fs::remove(json);
+  const std::string command = std::string(LFMVIEW_PATH) + " --benchmark " + smallTestCapture().lfm +
+                              " --width 128 --height 96 --frames 3 --warmup 1 --validation --json " + json.string() +
+                              " --reference " + reference;
+  *exit_code = runCommand(command, log);
+  std::ifstream in(json);
+  std::stringstream text;
+  text << in.rdbuf();
+  return nlohmann::json::parse(text.str(), nullptr, false);
+}
+
+// A COLMAP reference (the test views as a binary model, images given with --images) gives the
+// transforms.json reference's error in every row: same cameras (below a float's precision),
+// same images. A distorted reference is refused unless accepted, and then noted.
+TEST(Benchmark, ColmapReferenceAndDistortion) {
+  const BenchmarkRun& base = smallBenchmark();
+  ASSERT_EQ(base.exit_code, 0) << base.output;
+  const std::string images = " --images " + smallTestCapture().folder;
+  const std::string model = app_testing::writeTestViewsAsColmap("reference", true);
+  int exit_code = -1;
+  std::string log;
+  const nlohmann::json j = benchmarkJson(model + images, &exit_code, &log);
+  ASSERT_EQ(exit_code, 0) << log;
+  ASSERT_EQ(j["rows"].size(), base.json["rows"].size());
+  for (size_t i = 0; i < j["rows"].size(); ++i) EXPECT_EQ(j["rows"][i]["psnr_db"], base.json["rows"][i]["psnr_db"]) << i;
+  EXPECT_EQ(j["reference"]["views"], 3);
+
+  // Without --images the model's project (sparse/<name>/) has no images/ folder: both places named.
+  log.clear();
+  benchmarkJson(model, &exit_code, &log);
+  EXPECT_EQ(exit_code, 4) << log;
+  EXPECT_NE(log.find("no folder of the COLMAP model's images"), std::string::npos) << log;
+
+  const std::string distorted = app_testing::writeTestViewsAsColmap("distorted", true, 0.05);
+  log.clear();
+  benchmarkJson(distorted + images, &exit_code, &log);
+  EXPECT_EQ(exit_code, 3) << log;
+  EXPECT_NE(log.find("lens distortion (k1 = 0.05; 3 of 3 reference views have some)"), std::string::npos) << log;
+  EXPECT_NE(log.find("give --accept-distortion"), std::string::npos) << log;
+  log.clear();
+  const nlohmann::json accepted = benchmarkJson(distorted + images + " --accept-distortion", &exit_code, &log);
+  ASSERT_EQ(exit_code, 0) << log;
+  EXPECT_TRUE(mentions(accepted["notes"], "--accept-distortion: 3 of 3 reference views have lens distortion"))
+      << accepted["notes"];
+  // Drawn as the pinhole part: the same error as the undistorted model.
+  for (size_t i = 0; i < accepted["rows"].size(); ++i)
+    EXPECT_EQ(accepted["rows"][i]["psnr_db"], base.json["rows"][i]["psnr_db"]) << i;
+  log.clear();
+  EXPECT_EQ(runCommand(std::string(LFMVIEW_PATH) + " --benchmark x.lfm --accept-distortion", &log), 2) << log;
+  EXPECT_NE(log.find("--accept-distortion goes with --reference"), std::string::npos) << log;
 }
 
 TEST(Benchmark, HelpDescribesEveryCommand) {

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "app/app_test_capture.h"
+#include "app/app_test_colmap.h"
 #include "app/bench_orbit.h"
 #include "app/capture_cameras.h"
 #include "app/png_io.h"
@@ -19,7 +20,7 @@ namespace fs = std::filesystem;
 using app_testing::runCommand;
 using app_testing::smallTestCapture;
 
-Rgba8Image screenshot(const std::string& arguments) {
+Rgba8Image screenshot(const std::string& arguments, std::string* log_out = nullptr) {
   const fs::path folder = fs::path(::testing::TempDir()) / ("lfmview_shot_" + std::to_string(::getpid()));
   fs::create_directories(folder);
   const std::string png = (folder / "shot.png").string();
@@ -28,6 +29,7 @@ Rgba8Image screenshot(const std::string& arguments) {
   const std::string command = std::string(LFMVIEW_PATH) + " --screenshot " + png + " " + smallTestCapture().lfm +
                               " --validation --quiet " + arguments;
   EXPECT_EQ(runCommand(command, &log), 0) << command << "\n" << log;
+  if (log_out) *log_out = log;
   Result<Rgba8Image> image = readImageRgba8(png);
   EXPECT_TRUE(image.isOk()) << image.status().toString();
   return image.isOk() ? image.value() : Rgba8Image{};
@@ -98,6 +100,37 @@ TEST(Screenshot, WithoutCameraUsesTheBenchmarkOrbit) {
   }
   EXPECT_NEAR(double(covered) / (160 * 120), expected, 0.1 * expected);
   EXPECT_FALSE(on_border) << "the orbit never cuts the object off";
+}
+
+// The same cameras as a COLMAP model, in either encoding, render the same pixels as the
+// transforms.json they came from: frame i is image i sorted by NAME (test/r_0.png ...), the pose
+// went through a quaternion, and a difference far below a float's precision cannot move a
+// rasterised edge. A distorted camera renders its pinhole part, with one warning line.
+TEST(Screenshot, ColmapFolderRendersLikeItsTransformsJson) {
+  const std::string text = app_testing::writeTestViewsAsColmap("text", false);
+  const std::string binary = app_testing::writeTestViewsAsColmap("binary", true);
+  const std::string distorted = app_testing::writeTestViewsAsColmap("distorted", true, 0.05);
+  for (uint32_t frame : {0u, 2u}) {
+    SCOPED_TRACE("frame " + std::to_string(frame));
+    const std::string which = " --frame " + std::to_string(frame) + " --terms 2";
+    const Rgba8Image expected = screenshot("--camera " + smallTestCapture().transforms_test + which);
+    ASSERT_GT(coveredPixels(expected), 100u);
+    std::string log;
+    for (const std::string& model : {text, binary}) {
+      const Rgba8Image shot = screenshot("--camera " + model + which, &log);
+      EXPECT_EQ(shot.width, expected.width);
+      EXPECT_EQ(shot.height, expected.height);
+      EXPECT_TRUE(shot.pixels == expected.pixels) << model;
+      EXPECT_EQ(log.find("warning"), std::string::npos) << log;
+    }
+    const Rgba8Image shot = screenshot("--camera " + distorted + which, &log);
+    EXPECT_TRUE(shot.pixels == expected.pixels) << "the pinhole part of the distorted camera";
+    EXPECT_NE(log.find("lfmview: warning: " + distorted + ": image test/r_" + std::to_string(frame) +
+                       ".png: lens distortion (k1 = 0.05) is not drawn"),
+              std::string::npos)
+        << log;
+    EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 1) << log;
+  }
 }
 
 TEST(Screenshot, BadArgumentsGiveTheirExitCodes) {
