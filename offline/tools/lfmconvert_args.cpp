@@ -28,7 +28,7 @@ void addInputOptions(CLI::App& app, Arguments* args) {
       ->option_text("PATH")
       ->required();
   app.add_option("--cameras", args->cameras, "NeRF transforms.json (images relative to it)")->option_text("PATH");
-  app.add_option("--colmap", args->colmap, "COLMAP model folder: cameras.txt+images.txt or cameras.bin+images.bin ...")
+  app.add_option("--colmap", args->colmap, "COLMAP model folder (cameras+images .txt, or .bin) ...")
       ->option_text("DIR");
   app.add_option("--images", args->images, "... and the folder its image names are relative to")->option_text("DIR");
   app.add_option("--masks", args->masks,
