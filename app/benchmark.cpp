@@ -473,7 +473,8 @@ Result<BenchmarkOptions> parseBenchmarkArguments(const std::vector<std::string>&
   if (o.common.request != cli::Request::Run) return o;
   LFM_RETURN_IF_ERROR(takeScene(scenes, "--benchmark needs a scene file (lfmview --benchmark scene.lfm)", &o.scene));
   if (o.reference.empty() && (!o.images.empty() || o.accept_distortion))
-    return invalidArgument(std::string(o.images.empty() ? "--accept-distortion" : "--images") + " goes with --reference");
+    return invalidArgument(std::string(o.images.empty() ? "--accept-distortion" : "--images") +
+                           " goes with --reference");
   return o;
 }
 

@@ -16,9 +16,9 @@ namespace lfm::app {
 
 struct BenchmarkOptions {
   std::string scene;                                        // the .lfm (positional)
-  std::string reference;                                    // --reference transforms_test.json or COLMAP folder; empty: none
-  std::string images;                                       // --images: a COLMAP reference's image folder; empty: found
-  bool accept_distortion = false;                           // --accept-distortion: distorted references measured as pinhole
+  std::string reference;                                    // --reference transforms.json or COLMAP dir; empty: none
+  std::string images;                                       // --images: a COLMAP reference's images; empty: found
+  bool accept_distortion = false;                           // --accept-distortion (distorted refs drawn as pinhole)
   uint32_t width = 1024, height = 768;                      // --width, --height of the timed frames
   uint32_t frames = 24, warmup = 3;                         // --frames timed per row, --warmup discarded before them
   std::vector<std::string> modes = {"multipass", "fused"};  // --modes

@@ -50,6 +50,7 @@ lfm_add_test_suite(offline_tests
     offline/cameras_colmap_binary_test.cpp
     offline/cameras_colmap_test.cpp
     offline/colmap_folder_test.cpp
+    offline/file_cursor_test.cpp
     offline/cameras_nerf_test.cpp
     offline/mask_folder_test.cpp
     offline/image_error_test.cpp

@@ -7,6 +7,7 @@ add_library(lfm_capture STATIC
   cameras_colmap_binary.cpp
   colmap_folder.cpp
   colmap_model.cpp
+  file_cursor.cpp
   cameras_nerf.cpp
   capture_views.cpp
   image.cpp

@@ -2,13 +2,11 @@
 
 #include <bit>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
 #include <map>
 
 #include "lfmformat/byte_cursor.h"
-#include "lfmformat/reader.h"
-#include "offline/capture/input_file.h"
+#include "offline/capture/file_cursor.h"
 
 namespace lfm {
 namespace {
@@ -27,94 +25,81 @@ std::string recordWhere(const std::string& path, uint64_t offset, const std::str
   return path + " at offset " + std::to_string(offset) + ": " + record;
 }
 
-Result<std::vector<uint8_t>> readModelFile(const std::string& path) {
-  LFM_RETURN_IF_ERROR(rejectFolder(path, "a COLMAP binary file"));
-  return readFileBytes(path);
-}
-
-// "sparse/cameras.bin at offset 40: camera 1: WIDTH: <what>", offset: where the field starts (the
-// format of ByteReader's own truncation messages).
-Status fieldError(const std::string& path, uint64_t offset, const std::string& field, const std::string& what) {
-  return invalidData(path + " at offset " + std::to_string(offset) + ": " + field + ": " + what);
-}
-
-Status readFiniteF64(ByteReader& in, const std::string& path, const std::string& field, double* out) {
-  const uint64_t offset = in.fileOffset();
+Status readFiniteF64(FileCursor& in, const std::string& field, double* out) {
+  const uint64_t offset = in.offset();
   uint64_t bits = 0;
   LFM_RETURN_IF_ERROR(in.readU64(field, &bits));
   *out = std::bit_cast<double>(bits);
-  if (!std::isfinite(*out)) return fieldError(path, offset, field, "NaN or infinite, expected a finite number");
+  if (!std::isfinite(*out)) return in.error(offset, field, "NaN or infinite, expected a finite number");
   return Status::ok();
 }
 
 // The record count at the start of a file, checked against what the rest of the file can hold.
-Status readCount(ByteReader& in, const std::string& path, const char* what, uint64_t min_record_bytes,
-                 uint64_t* count) {
+Status readCount(FileCursor& in, const char* what, uint64_t min_record_bytes, uint64_t* count) {
   const std::string field = std::string("number of ") + what;
   LFM_RETURN_IF_ERROR(in.readU64(field, count));
-  if (*count == 0) return invalidData(path + ": no " + what);
+  if (*count == 0) return invalidData(in.path() + ": no " + what);
   if (*count > in.remaining() / min_record_bytes) {
-    return fieldError(path, 0, field,
-                      std::to_string(*count) + " needs at least " + std::to_string(min_record_bytes) +
-                          " bytes each, but only " + std::to_string(in.remaining()) + " bytes follow");
+    return in.error(0, field,
+                    std::to_string(*count) + " needs at least " + std::to_string(min_record_bytes) +
+                        " bytes each, but only " + std::to_string(in.remaining()) + " bytes follow");
   }
   return Status::ok();
 }
 
-Status expectEnd(const ByteReader& in, const std::string& path, const char* last) {
+Status expectEnd(const FileCursor& in, const char* last) {
   if (in.remaining() == 0) return Status::ok();
-  return invalidData(path + " at offset " + std::to_string(in.fileOffset()) + ": " + std::to_string(in.remaining()) +
+  return invalidData(in.path() + " at offset " + std::to_string(in.offset()) + ": " + std::to_string(in.remaining()) +
                      " bytes after the last " + last + ", expected the end of the file");
 }
 
 // One cameras.bin record: CAMERA_ID u32, MODEL_ID i32, WIDTH u64, HEIGHT u64, PARAMS double[].
-Status readCameraRecord(ByteReader& in, const std::string& path, uint64_t index, uint32_t* id,
-                        CameraIntrinsics* out) {
+Status readCameraRecord(FileCursor& in, uint64_t index, uint32_t* id, CameraIntrinsics* out) {
   const std::string record = "camera " + std::to_string(index);
-  const std::string where = recordWhere(path, in.fileOffset(), record);
+  const std::string where = recordWhere(in.path(), in.offset(), record);
   LFM_RETURN_IF_ERROR(in.readU32(record + ": CAMERA_ID", id));
-  const uint64_t model_offset = in.fileOffset();
+  const uint64_t model_offset = in.offset();
   uint32_t model_bits = 0;
   LFM_RETURN_IF_ERROR(in.readU32(record + ": MODEL_ID", &model_bits));
   const int32_t model_id = std::bit_cast<int32_t>(model_bits);
   const ColmapCameraModel* model = colmapModelWithId(model_id);
   if (!model) {
-    return fieldError(path, model_offset, record + ": MODEL_ID",
-                      std::to_string(model_id) + " is not a COLMAP camera model id (0 ... 11)");
+    return in.error(model_offset, record + ": MODEL_ID",
+                    std::to_string(model_id) + " is not a COLMAP camera model id (0 ... 11)");
   }
   if (!model->supported) {
-    return {StatusCode::Unsupported, path + " at offset " + std::to_string(model_offset) + ": " + record +
-                                         ": MODEL_ID: unsupported camera model " + std::to_string(model_id) + " (" +
-                                         std::string(model->name) + "; supported: " + supportedColmapModels() + ")"};
+    const Status message = in.error(model_offset, record + ": MODEL_ID",
+                                    "unsupported camera model " + std::to_string(model_id) + " (" +
+                                        std::string(model->name) + "; supported: " + supportedColmapModels() + ")");
+    return {StatusCode::Unsupported, message.message()};
   }
   uint64_t size[2] = {0, 0};
   const char* const size_names[] = {"WIDTH", "HEIGHT"};
   for (int i = 0; i < 2; ++i) {
-    const uint64_t offset = in.fileOffset();
+    const uint64_t offset = in.offset();
     LFM_RETURN_IF_ERROR(in.readU64(record + ": " + size_names[i], &size[i]));
     if (size[i] > UINT32_MAX) {
-      return fieldError(path, offset, record + ": " + size_names[i],
-                        std::to_string(size[i]) + ", expected at most " + std::to_string(UINT32_MAX));
+      return in.error(offset, record + ": " + size_names[i],
+                      std::to_string(size[i]) + ", expected at most " + std::to_string(UINT32_MAX));
     }
   }
   std::vector<double> params(model->param_count);
   for (size_t i = 0; i < params.size(); ++i)
-    LFM_RETURN_IF_ERROR(readFiniteF64(in, path, record + ": PARAMS[" + std::to_string(i) + "]", &params[i]));
+    LFM_RETURN_IF_ERROR(readFiniteF64(in, record + ": PARAMS[" + std::to_string(i) + "]", &params[i]));
   LFM_ASSIGN_OR_RETURN(*out, colmapIntrinsics(*model, params, uint32_t(size[0]), uint32_t(size[1]), where));
   return Status::ok();
 }
 
 Status readCamerasBinary(const std::string& path, ColmapModel* model) {
-  LFM_ASSIGN_OR_RETURN(std::vector<uint8_t> bytes, readModelFile(path));
-  ByteReader in(bytes, 0, path);
+  LFM_ASSIGN_OR_RETURN(FileCursor in, FileCursor::open(path, "a COLMAP binary file"));
   uint64_t count = 0;
-  LFM_RETURN_IF_ERROR(readCount(in, path, "cameras", kMinCameraBytes, &count));
+  LFM_RETURN_IF_ERROR(readCount(in, "cameras", kMinCameraBytes, &count));
   std::map<uint32_t, uint64_t> first_record;  // CAMERA_ID → record index, to reject duplicates
   for (uint64_t i = 0; i < count; ++i) {
-    const uint64_t offset = in.fileOffset();
+    const uint64_t offset = in.offset();
     uint32_t id = 0;
     CameraIntrinsics intrinsics;
-    LFM_RETURN_IF_ERROR(readCameraRecord(in, path, i, &id, &intrinsics));
+    LFM_RETURN_IF_ERROR(readCameraRecord(in, i, &id, &intrinsics));
     auto [it, inserted] = first_record.emplace(id, i);
     if (!inserted) {
       return invalidData(recordWhere(path, offset, "camera " + std::to_string(i)) + ": CAMERA_ID " +
@@ -122,64 +107,53 @@ Status readCamerasBinary(const std::string& path, ColmapModel* model) {
     }
     model->cameras.emplace(id, intrinsics);
   }
-  return expectEnd(in, path, "camera");
-}
-
-// NAME: bytes up to a NUL, which must come before the end of the file.
-Status readName(ByteReader& in, const std::string& path, const std::string& field, std::string* name) {
-  const uint64_t offset = in.fileOffset();
-  std::span<const uint8_t> rest;
-  LFM_RETURN_IF_ERROR(in.readBytes(field, in.remaining(), &rest));
-  const void* nul = std::memchr(rest.data(), 0, rest.size());
-  if (!nul) return fieldError(path, offset, field, "no terminating NUL byte before the end of the file");
-  const size_t length = size_t(static_cast<const uint8_t*>(nul) - rest.data());
-  if (length == 0) return fieldError(path, offset, field, "empty, expected a file name");
-  name->assign(reinterpret_cast<const char*>(rest.data()), length);
-  return in.seek(field, offset + length + 1);
+  return expectEnd(in, "camera");
 }
 
 // One images.bin record: IMAGE_ID u32, QW QX QY QZ TX TY TZ double, CAMERA_ID u32, NAME (NUL-
-// terminated), then the u64 count of POINTS2D (X, Y double, POINT3D_ID u64), which are skipped.
-Result<ColmapImage> readImageRecord(ByteReader& in, const std::string& path, uint64_t index) {
+// terminated), then the u64 count of POINTS2D (X, Y double, POINT3D_ID u64), which are skipped
+// without being read.
+Result<ColmapImage> readImageRecord(FileCursor& in, uint64_t index) {
   const std::string record = "image " + std::to_string(index);
   ColmapImage image;
-  image.where = recordWhere(path, in.fileOffset(), record);
+  image.where = recordWhere(in.path(), in.offset(), record);
   LFM_RETURN_IF_ERROR(in.readU32(record + ": IMAGE_ID", &image.image_id));
   const char* const names[] = {"QW", "QX", "QY", "QZ", "TX", "TY", "TZ"};
   for (size_t i = 0; i < 7; ++i) {
     double* value = i < 4 ? &image.qvec[i] : &image.tvec[i - 4];
-    LFM_RETURN_IF_ERROR(readFiniteF64(in, path, record + ": " + names[i], value));
+    LFM_RETURN_IF_ERROR(readFiniteF64(in, record + ": " + names[i], value));
   }
   LFM_RETURN_IF_ERROR(in.readU32(record + ": CAMERA_ID", &image.camera_id));
-  LFM_RETURN_IF_ERROR(readName(in, path, record + ": NAME", &image.name));
-  const uint64_t count_offset = in.fileOffset();
+  const uint64_t name_offset = in.offset();
+  LFM_RETURN_IF_ERROR(in.readNulTerminated(record + ": NAME", &image.name));
+  if (image.name.empty()) return in.error(name_offset, record + ": NAME", "empty, expected a file name");
+  const uint64_t count_offset = in.offset();
   uint64_t points = 0, point_bytes = 0;
   LFM_RETURN_IF_ERROR(in.readU64(record + ": number of POINTS2D", &points));
   if (!checkedMul(points, kPoint2DBytes, &point_bytes) || point_bytes > in.remaining()) {
-    return fieldError(path, count_offset, record + ": number of POINTS2D",
-                      std::to_string(points) + " needs " + std::to_string(kPoint2DBytes) + " bytes each, but only " +
-                          std::to_string(in.remaining()) + " bytes follow");
+    return in.error(count_offset, record + ": number of POINTS2D",
+                    std::to_string(points) + " needs " + std::to_string(kPoint2DBytes) + " bytes each, but only " +
+                        std::to_string(in.remaining()) + " bytes follow");
   }
   LFM_RETURN_IF_ERROR(in.skip(record + ": POINTS2D", point_bytes));
   return image;
 }
 
 Status readImagesBinary(const std::string& path, ColmapModel* model) {
-  LFM_ASSIGN_OR_RETURN(std::vector<uint8_t> bytes, readModelFile(path));
-  ByteReader in(bytes, 0, path);
+  LFM_ASSIGN_OR_RETURN(FileCursor in, FileCursor::open(path, "a COLMAP binary file"));
   uint64_t count = 0;
-  LFM_RETURN_IF_ERROR(readCount(in, path, "images", kMinImageBytes, &count));
+  LFM_RETURN_IF_ERROR(readCount(in, "images", kMinImageBytes, &count));
   std::map<uint32_t, uint64_t> first_record;  // IMAGE_ID → record index, to reject duplicates
   for (uint64_t i = 0; i < count; ++i) {
-    LFM_ASSIGN_OR_RETURN(ColmapImage image, readImageRecord(in, path, i));
+    LFM_ASSIGN_OR_RETURN(ColmapImage image, readImageRecord(in, i));
     auto [it, inserted] = first_record.emplace(image.image_id, i);
     if (!inserted) {
-      return invalidData(image.where + ": IMAGE_ID " + std::to_string(image.image_id) + " appears twice (first in image " +
-                         std::to_string(it->second) + ")");
+      return invalidData(image.where + ": IMAGE_ID " + std::to_string(image.image_id) +
+                         " appears twice (first in image " + std::to_string(it->second) + ")");
     }
     model->images.push_back(std::move(image));
   }
-  return expectEnd(in, path, "image");
+  return expectEnd(in, "image");
 }
 
 }  // namespace

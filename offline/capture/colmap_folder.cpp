@@ -37,11 +37,15 @@ Result<ColmapFolder> findColmapModel(const std::string& folder) {
   ColmapFolder found;
   if (binary) {
     found.encoding = ColmapEncoding::Binary;
-    if (text) found.note = folder + " holds a text and a binary COLMAP model; reading the binary one (cameras.bin, images.bin), as COLMAP does";
+    if (text)
+      found.note =
+          folder +
+          " holds a text and a binary COLMAP model; reading the binary one (cameras.bin, images.bin), as COLMAP does";
     return found;
   }
   if (text) return found;
-  for (const auto& [cameras, images] : {std::pair{"cameras.bin", "images.bin"}, std::pair{"cameras.txt", "images.txt"}}) {
+  for (const auto& [cameras, images] :
+       {std::pair{"cameras.bin", "images.bin"}, std::pair{"cameras.txt", "images.txt"}}) {
     const std::string incomplete = incompletePair(path, cameras, images);
     if (!incomplete.empty()) return ioError(incomplete);
   }

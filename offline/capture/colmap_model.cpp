@@ -74,10 +74,9 @@ Result<CaptureFrame> frameFromImage(const ColmapModel& model, const ColmapImage&
   if (!size.isOk()) return Status(size.status().code(), image.where + ": NAME: " + size.status().message());
   const CameraIntrinsics& k = frame.camera.intrinsics;
   if (size.value().width != k.width || size.value().height != k.height) {
-    return invalidData(image.where + ": NAME: image " + frame.image_path + " is " +
-                       std::to_string(size.value().width) + "x" + std::to_string(size.value().height) + " but camera " +
-                       std::to_string(image.camera_id) + " in " + model.cameras_path + " is " +
-                       std::to_string(k.width) + "x" + std::to_string(k.height));
+    return invalidData(image.where + ": NAME: image " + frame.image_path + " is " + std::to_string(size.value().width) +
+                       "x" + std::to_string(size.value().height) + " but camera " + std::to_string(image.camera_id) +
+                       " in " + model.cameras_path + " is " + std::to_string(k.width) + "x" + std::to_string(k.height));
   }
   return frame;
 }
@@ -106,8 +105,8 @@ std::string supportedColmapModels() {
   return names;
 }
 
-Result<CameraIntrinsics> colmapIntrinsics(const ColmapCameraModel& model, const std::vector<double>& p,
-                                          uint32_t width, uint32_t height, const std::string& where) {
+Result<CameraIntrinsics> colmapIntrinsics(const ColmapCameraModel& model, const std::vector<double>& p, uint32_t width,
+                                          uint32_t height, const std::string& where) {
   CameraIntrinsics k;
   const bool one_focal = model.name != "PINHOLE" && model.name != "OPENCV";
   const size_t c = one_focal ? 1 : 2;  // index of cx

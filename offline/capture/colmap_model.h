@@ -59,8 +59,8 @@ struct ColmapModel {
 };
 
 struct ColmapFrameOptions {
-  std::string image_folder;   // where NAME is found
-  bool check_images = true;   // false: paths are resolved but the images need not exist (a viewer's camera)
+  std::string image_folder;  // where NAME is found
+  bool check_images = true;  // false: paths are resolved but the images need not exist (a viewer's camera)
 };
 
 // |‖q‖ − 1| beyond this is a broken file, not rounding: COLMAP prints 17 significant digits,

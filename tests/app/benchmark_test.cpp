@@ -230,7 +230,8 @@ TEST(Benchmark, ColmapReferenceAndDistortion) {
   const nlohmann::json j = benchmarkJson(model + images, &exit_code, &log);
   ASSERT_EQ(exit_code, 0) << log;
   ASSERT_EQ(j["rows"].size(), base.json["rows"].size());
-  for (size_t i = 0; i < j["rows"].size(); ++i) EXPECT_EQ(j["rows"][i]["psnr_db"], base.json["rows"][i]["psnr_db"]) << i;
+  for (size_t i = 0; i < j["rows"].size(); ++i)
+    EXPECT_EQ(j["rows"][i]["psnr_db"], base.json["rows"][i]["psnr_db"]) << i;
   EXPECT_EQ(j["reference"]["views"], 3);
 
   // Without --images the model's project (sparse/<name>/) has no images/ folder: both places named.

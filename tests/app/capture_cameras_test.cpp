@@ -172,8 +172,8 @@ TEST_F(CaptureCamerasTest, LensDistortionKeepsThePinholePartAndNamesTheCoefficie
       ASSERT_TRUE(views.isOk()) << views.status().toString();
       const std::string expected = std::string(field).substr(1, 2) + " = " + (field[2] == '1' ? "0.1" : "-0.01");
       EXPECT_EQ(views.value()[0].distortion, expected);
-      EXPECT_EQ(distortionWarning(views.value()[0]),
-                path + ": frames[0]: lens distortion (" + expected + ") is not drawn; rendering the camera's pinhole part");
+      EXPECT_EQ(distortionWarning(views.value()[0]), path + ": frames[0]: lens distortion (" + expected +
+                                                         ") is not drawn; rendering the camera's pinhole part");
     }
   }
   // Zero coefficients are a pinhole camera.

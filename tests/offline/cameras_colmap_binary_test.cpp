@@ -118,10 +118,14 @@ TEST(ColmapBinary, SameFramesAsTheTextEncoding) {
     EXPECT_EQ(a.position, b.position);
     EXPECT_EQ(a.intrinsics.width, b.intrinsics.width);
     EXPECT_EQ(a.intrinsics.height, b.intrinsics.height);
-    for (auto [x, y] : {std::pair{a.intrinsics.fx, b.intrinsics.fx}, {a.intrinsics.fy, b.intrinsics.fy},
-                        {a.intrinsics.cx, b.intrinsics.cx}, {a.intrinsics.cy, b.intrinsics.cy},
-                        {a.intrinsics.k1, b.intrinsics.k1}, {a.intrinsics.k2, b.intrinsics.k2},
-                        {a.intrinsics.p1, b.intrinsics.p1}, {a.intrinsics.p2, b.intrinsics.p2}})
+    for (auto [x, y] : {std::pair{a.intrinsics.fx, b.intrinsics.fx},
+                        {a.intrinsics.fy, b.intrinsics.fy},
+                        {a.intrinsics.cx, b.intrinsics.cx},
+                        {a.intrinsics.cy, b.intrinsics.cy},
+                        {a.intrinsics.k1, b.intrinsics.k1},
+                        {a.intrinsics.k2, b.intrinsics.k2},
+                        {a.intrinsics.p1, b.intrinsics.p1},
+                        {a.intrinsics.p2, b.intrinsics.p2}})
       EXPECT_EQ(x, y);
   }
   EXPECT_EQ(binary.value()[4].camera.intrinsics.fx, 40);  // v4.png: SIMPLE_PINHOLE camera 7
@@ -153,8 +157,9 @@ TEST(ColmapBinaryErrors, AbsurdCountsAreRefusedBeforeAllocating) {
   std::string cameras = camerasBin({BinaryCamera{}});
   std::string images = imagesBin({referenceImage()});
   const std::string huge = camerasBin(std::vector<BinaryCamera>{}).replace(0, 8, std::string(7, '\xff') + '\x0f');
-  expectError(load(huge + cameras.substr(8), images),
-              "cameras.bin at offset 0: number of cameras: 1152921504606846975 needs at least 48 bytes each, but only 56");
+  expectError(
+      load(huge + cameras.substr(8), images),
+      "cameras.bin at offset 0: number of cameras: 1152921504606846975 needs at least 48 bytes each, but only 56");
   expectError(load(cameras, huge + images.substr(8)), "images.bin at offset 0: number of images: 1152921504606846975");
   std::string many = imagesBin({referenceImage()});
   many.resize(many.size() - 8);  // the POINTS2D count, replaced by one whose × 24 bytes overflows 64 bits

@@ -47,7 +47,7 @@ int runLfmconvert(const std::string& arguments, std::string* output) {
 }
 
 struct ColmapCapture {
-  fs::path capture;            // lfmsynth's folder: mesh.glb, train/r_*.png
+  fs::path capture;             // lfmsynth's folder: mesh.glb, train/r_*.png
   fs::path text, binary, back;  // our text model, colmap's binary one, and colmap's text of that
   std::vector<CaptureFrame> frames;
 };

@@ -129,8 +129,8 @@ inline ColmapRecords colmapRecordsOf(const std::vector<CaptureFrame>& frames, co
     image.camera_id = c.id;
     image.qvec = quaternionOf(r);
     for (size_t a = 0; a < 3; ++a)
-      image.tvec[a] = -(r[a * 3] * camera.position[0] + r[a * 3 + 1] * camera.position[1] +
-                        r[a * 3 + 2] * camera.position[2]);
+      image.tvec[a] =
+          -(r[a * 3] * camera.position[0] + r[a * 3 + 1] * camera.position[1] + r[a * 3 + 2] * camera.position[2]);
     image.name = names[i];
     records.images.push_back(image);
   }
