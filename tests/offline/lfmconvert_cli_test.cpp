@@ -179,6 +179,19 @@ nlohmann::json convertReport(const std::string& options, CliRun* run_out, fs::pa
   return nlohmann::json::parse(in);
 }
 
+// --colmap at a folder without a model names what it looked for (it used to say only
+// "cameras.txt: cannot open file").
+TEST(LfmconvertCli, ColmapFolderWithoutAModelSaysWhatItLookedFor) {
+  const fs::path empty = testing_files::freshTempFolder() / "sparse";
+  fs::create_directories(empty);
+  const CliRun r = run("--mesh " + (tinyCapture() / "mesh.glb").string() + " --colmap " + empty.string() +
+                       " --images " + tinyCapture().string() + " --out " + (empty / "x.lfm").string() + " --quiet");
+  EXPECT_EQ(r.exit_code, 4) << r.out;
+  EXPECT_NE(r.out.find(empty.string() + ": no COLMAP model (cameras.txt+images.txt or cameras.bin+images.bin)"),
+            std::string::npos)
+      << r.out;
+}
+
 TEST(LfmconvertCli, QualityAndThresholdsExcludeEachOther) {
   const std::string base = "--mesh m.glb --cameras t.json --out x.lfm ";
   for (const char* bad : {"--quality 35 --max-error 0.002", "--quality 35 --compression bc1",
