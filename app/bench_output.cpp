@@ -31,6 +31,13 @@ std::string fixed(double value, int decimals) {
   return text;
 }
 
+// A message on one line: a CSV comment must not spill into a row.
+std::string oneLine(std::string text) {
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  std::replace(text.begin(), text.end(), '\r', ' ');
+  return text;
+}
+
 std::string csvNumber(double value) {
   if (std::isnan(value)) return "";
   if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
@@ -90,6 +97,11 @@ std::string perFetchSummary(const BenchmarkReport& report) {
 
 }  // namespace
 
+const char* psnrPixels(const BenchmarkReport& report) {
+  if (report.reference.empty()) return "";
+  return report.reference_foreground_pixels == report.reference_pixels ? "all" : "foreground";
+}
+
 void computeLayerCosts(BenchmarkReport* report) {
   for (BenchmarkRow& row : report->rows) {
     const BenchmarkRow* diffuse = findRow(*report, row, 0);
@@ -119,10 +131,11 @@ std::string formatTable(const BenchmarkReport& report) {
                 report.fov_y_degrees, 100 * report.orbit_coverage, fixed(report.baseline_ms, 3).c_str());
   out += line;
   if (!report.reference.empty()) {
-    std::snprintf(line, sizeof line,
-                  "reference: %s (%u views at their own size; PSNR/APE pooled over all %llu foreground pixels)\n",
+    const bool all = std::string(psnrPixels(report)) == "all";
+    std::snprintf(line, sizeof line, "reference: %s (%u views at their own size; PSNR/APE pooled over all %llu %s)\n",
                   report.reference.c_str(), report.reference_views,
-                  (unsigned long long)report.reference_foreground_pixels);
+                  (unsigned long long)report.reference_foreground_pixels,
+                  all ? "pixels, background included: the references mark no background" : "foreground pixels");
     out += line;
   }
   std::snprintf(line, sizeof line, "\n%-8s %-9s %5s %8s %9s %9s %9s %9s %9s %9s %9s %8s %9s %7s\n", "format", "mode",
@@ -144,6 +157,7 @@ std::string formatTable(const BenchmarkReport& report) {
       "layer_ms: t(k) - t(k-1), for 0 terms t(0) - t(baseline). Mpx*t/s: covered pixels x terms per second.\n";
   out += perFetchSummary(report);
   for (const std::string& note : report.notes) out += "note: " + note + "\n";
+  if (!report.complete) out += "INCOMPLETE: the run ended after " + std::to_string(report.rows.size()) + " rows: " + report.error + "\n";
   return out;
 }
 
@@ -159,6 +173,7 @@ std::string formatJson(const BenchmarkReport& report) {
       {"frames", report.frames},
       {"warmup", report.warmup},
       {"baseline_ms", numberOrNull(report.baseline_ms)},
+      {"gpu_timeout_ms", report.gpu_timeout_ms},
       {"camera_path",
        {{"stops", report.path_stops},
         {"elevation_deg", report.elevation_degrees},
@@ -167,6 +182,8 @@ std::string formatJson(const BenchmarkReport& report) {
         {"target_coverage", kOrbitTargetCoverage},
         {"coverage", report.orbit_coverage},
         {"bounding_sphere_diameter_of_height", report.orbit_sphere_fraction}}},
+      {"complete", report.complete},
+      {"error", report.complete ? json(nullptr) : json(report.error)},
       {"notes", report.notes},
       {"null_values",
        "JSON has no NaN or infinity: null is a value that does not exist (gpu_ms_median without GPU "
@@ -174,11 +191,18 @@ std::string formatJson(const BenchmarkReport& report) {
        "when infinite (identical foregrounds), with psnr_infinite: true"},
       {"rows", std::move(rows)}};
   if (!report.reference.empty()) {
+    const bool all = std::string(psnrPixels(report)) == "all";
     root["reference"] = {{"path", report.reference},
                          {"views", report.reference_views},
                          {"foreground_pixels", report.reference_foreground_pixels},
-                         {"pooling", "PSNR and APE over all foreground pixels (alpha > 0.5) of all views, sRGB 8-bit"}};
+                         {"pixels", report.reference_pixels},
+                         {"views_without_alpha", report.reference_views_without_alpha},
+                         {"pooling", all ? "PSNR and APE over all pixels of all views (no reference pixel is "
+                                           "background: no alpha channel or mask, or an opaque one), sRGB 8-bit"
+                                         : "PSNR and APE over all foreground pixels (alpha or mask > 0.5) of all "
+                                           "views, sRGB 8-bit"}};
   }
+  root["psnr_pixels"] = report.reference.empty() ? json(nullptr) : json(psnrPixels(report));
   return root.dump(2) + "\n";
 }
 
@@ -196,6 +220,8 @@ std::string formatCsv(const BenchmarkReport& report) {
     for (double value : {row.layer_ms, row.per_fetch_ratio, row.psnr_db, row.ape}) out += "," + csvNumber(value);
     out += "\n";
   }
+  // After the rows, so that a reader that skips '#' lines (or stops at the first short line) keeps them.
+  if (!report.complete) out += "# incomplete: " + oneLine(report.error) + "\n";
   return out;
 }
 

@@ -44,6 +44,7 @@ struct BenchmarkReport {
   uint32_t term_count = 0;  // K of the file
   uint32_t frames = 0, warmup = 0;
   double baseline_ms = NAN;  // median clear + resolve frame (FrameSettings::draw_scene = false)
+  double gpu_timeout_ms = 0; // the fence timeout of each submission
   double fov_y_degrees = 0, elevation_degrees = 0;
   uint32_t path_stops = 0;
   double orbit_distance = 0;         // eye to the orbit's centre, world units
@@ -52,9 +53,22 @@ struct BenchmarkReport {
   std::string reference;             // empty: no reference views
   uint32_t reference_views = 0;
   uint64_t reference_foreground_pixels = 0;
+  uint64_t reference_pixels = 0;  // all pixels of all reference views
+  // Views whose image has no alpha channel (JPEG, RGB or grey PNG) and no mask_path: every
+  // pixel of theirs is foreground, background included.
+  uint32_t reference_views_without_alpha = 0;
   std::vector<std::string> notes;  // skipped modes/formats and why
   std::vector<BenchmarkRow> rows;
+  // False when a failure (a GPU timeout, a lost device) ended the run after some rows: `rows`
+  // are those measured before it and `error` is the failure's message.
+  bool complete = true;
+  std::string error;
 };
+
+// Which pixels psnr_db and ape are pooled over: "all" when no reference pixel is background
+// (references without alpha or mask, or an alpha that marks everything), else "foreground";
+// "" without a reference.
+const char* psnrPixels(const BenchmarkReport& report);
 
 // Fills layer_ms and per_fetch_ratio of every row from the frame-time medians of the rows with
 // the same mode and format and from report->baseline_ms.
@@ -62,11 +76,12 @@ void computeLayerCosts(BenchmarkReport* report);
 
 // A fixed-width table with one line per row, then the notes and the per-fetch summary.
 std::string formatTable(const BenchmarkReport& report);
-// JSON text: top-level device {name, driver, type}, resolution {width, height}, file_bytes, rows
-// [...] with the BenchmarkRow fields by name. JSON has no NaN or infinity: those values are null,
+// JSON text: top-level device {name, driver, type}, resolution {width, height}, file_bytes,
+// complete (bool) and error (null when complete), rows [...] with the BenchmarkRow fields by name. JSON has no NaN or infinity: those values are null,
 // and an infinite PSNR (identical foregrounds) is null with "psnr_infinite": true beside it.
 std::string formatJson(const BenchmarkReport& report);
-// CSV with a header line and the rows' fields; NaN is an empty field, infinity "inf".
+// CSV with a header line and the rows' fields; NaN is an empty field, infinity "inf". An
+// incomplete report ends with one comment line "# incomplete: <error>" after the rows.
 std::string formatCsv(const BenchmarkReport& report);
 
 }  // namespace lfm::app

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <numbers>
 #include <optional>
@@ -83,17 +84,37 @@ std::vector<FormatChoice> formatChoices(const LfmFile& file, const BenchmarkOpti
 }
 
 // The reference views and their images, checked against each other up front so a bad capture
-// fails before minutes of timing.
+// fails before minutes of timing. A frame's mask_path, when it has one, is applied to its image's
+// alpha as the converter applies it (offline/capture/image.h, applyMask): so alpha is the
+// foreground of the benchmark's error whichever way the capture marks it.
 struct References {
   std::vector<CaptureCamera> views;
   std::vector<Rgba8Image> images;
+  std::vector<bool> marks_foreground;  // per view: an alpha channel or a mask
 };
 
 std::vector<cli::NamedPath> imagesOf(const std::vector<CaptureCamera>& views) {
   std::vector<cli::NamedPath> images;
-  for (size_t i = 0; i < views.size(); ++i)
+  for (size_t i = 0; i < views.size(); ++i) {
     images.push_back({"--reference frame " + std::to_string(i) + "'s image", views[i].image_path});
+    if (!views[i].mask_path.empty())
+      images.push_back({"--reference frame " + std::to_string(i) + "'s mask", views[i].mask_path});
+  }
   return images;
+}
+
+Status checkImageSize(const std::string& transforms_path, size_t frame, const char* field,
+                      const renderer::ViewCamera& camera, const std::string& path, const Rgba8Image& image) {
+  if (image.width == camera.width && image.height == camera.height) return Status::ok();
+  return invalidData(transforms_path + ": frames[" + std::to_string(frame) + "]: w x h is " +
+                     std::to_string(camera.width) + "x" + std::to_string(camera.height) + " but the " + field + " " +
+                     path + " is " + std::to_string(image.width) + "x" + std::to_string(image.height));
+}
+
+// Background where the mask's first channel is at most half (its stored value, as applyMask reads it).
+void applyReferenceMask(const Rgba8Image& mask, Rgba8Image* image) {
+  for (size_t p = 0; p + 3 < image->pixels.size(); p += 4)
+    if (!isForeground(mask.pixels[p])) image->pixels[p + 3] = 0;
 }
 
 // `outputs` are checked against the images as soon as their paths are known, before any is read.
@@ -103,16 +124,44 @@ Result<References> loadReferences(const std::string& transforms_path, const std:
   LFM_RETURN_IF_ERROR(cli::checkOutputPaths(outputs, imagesOf(references.views)));
   for (size_t i = 0; i < references.views.size(); ++i) {
     const CaptureCamera& view = references.views[i];
-    LFM_ASSIGN_OR_RETURN(Rgba8Image image, readImageRgba8(view.image_path));
-    if (image.width != view.camera.width || image.height != view.camera.height) {
-      return invalidData(transforms_path + ": frames[" + std::to_string(i) + "]: w x h is " +
-                         std::to_string(view.camera.width) + "x" + std::to_string(view.camera.height) +
-                         " but the image " + view.image_path + " is " + std::to_string(image.width) + "x" +
-                         std::to_string(image.height));
+    bool has_alpha = false;
+    LFM_ASSIGN_OR_RETURN(Rgba8Image image, readImageRgba8(view.image_path, &has_alpha));
+    LFM_RETURN_IF_ERROR(checkImageSize(transforms_path, i, "image", view.camera, view.image_path, image));
+    if (!view.mask_path.empty()) {
+      LFM_ASSIGN_OR_RETURN(const Rgba8Image mask, readImageRgba8(view.mask_path));
+      LFM_RETURN_IF_ERROR(checkImageSize(transforms_path, i, "mask", view.camera, view.mask_path, mask));
+      applyReferenceMask(mask, &image);
     }
     references.images.push_back(std::move(image));
+    references.marks_foreground.push_back(has_alpha || !view.mask_path.empty());
   }
   return references;
+}
+
+// The reference figures of the report, and a note when the error is not a foreground error.
+void describeReferences(const References& references, BenchmarkReport* report) {
+  report->reference_views = uint32_t(references.views.size());
+  std::string unmarked;
+  for (size_t i = 0; i < references.images.size(); ++i) {
+    const Rgba8Image& image = references.images[i];
+    report->reference_pixels += uint64_t(image.width) * image.height;
+    for (size_t p = 3; p < image.pixels.size(); p += 4) report->reference_foreground_pixels += isForeground(image.pixels[p]);
+    if (references.marks_foreground[i]) continue;
+    if (++report->reference_views_without_alpha <= 3)
+      unmarked += (unmarked.empty() ? "" : ", ") + references.views[i].image_path;
+  }
+  if (report->reference_views_without_alpha > 0) {
+    report->notes.push_back(std::to_string(report->reference_views_without_alpha) + " of " +
+                            std::to_string(report->reference_views) +
+                            " reference images have no alpha channel and no mask_path (" + unmarked +
+                            (report->reference_views_without_alpha > 3 ? ", ..." : "") +
+                            "): all their pixels count as foreground, background included");
+  }
+  if (std::string(psnrPixels(*report)) == "all") {
+    report->notes.push_back(
+        "PSNR/APE are over all pixels of the reference views (psnr_pixels: all), not over a foreground: "
+        "give the references an alpha channel (RGBA PNG) or a mask_path per frame to leave the background out");
+  }
 }
 
 // Every frame size the run renders, checked before any work on the device, so that a size the
@@ -275,6 +324,17 @@ struct Progress {
   }
 };
 
+// kFailAfterRowsVariable's failure, when it is set and `rows` have been measured.
+Status injectedFailure(size_t rows) {
+  const char* value = std::getenv(kFailAfterRowsVariable);
+  if (!value || !*value) return Status::ok();
+  char* end = nullptr;
+  const unsigned long long after = std::strtoull(value, &end, 10);
+  if (*end != '\0' || rows < after) return Status::ok();
+  return Status(StatusCode::Timeout, std::string("simulated GPU timeout after ") + std::to_string(rows) + " rows (" +
+                                         kFailAfterRowsVariable + " is set)");
+}
+
 // Every row of one uploaded format: each mode, 0 … K terms.
 Status measureFormat(renderer::Renderer& renderer, const BenchOrbit& orbit, const BenchmarkOptions& options,
                      const References* references, const LayerPixels& layers, const FormatChoice& format,
@@ -286,6 +346,7 @@ Status measureFormat(renderer::Renderer& renderer, const BenchOrbit& orbit, cons
     plan.mode_name = mode_name == "fused" ? "fused" : "multipass";
     for (uint32_t terms = 0; terms <= renderer.sceneTermCount(); ++terms) {
       plan.terms = terms;
+      LFM_RETURN_IF_ERROR(injectedFailure(report->rows.size()));
       Result<BenchmarkRow> row = measureRow(renderer, orbit, options, references, layers, plan);
       if (!row.isOk() && terms == 0 && isSkippable(row.status())) {
         report->notes.push_back(format.name + " " + mode_name + " skipped: " + row.status().toString());
@@ -401,6 +462,11 @@ void addBenchmarkOptions(CLI::App& app, BenchmarkOptions* o) {
          "other files are measured in their atlas format (e.g. rgba16f)")
       ->option_text("LIST")
       ->check(cli::nameList({"bc1", "rgba8"}));
+  app.add_option("--gpu-timeout-ms", o->gpu_timeout_ms,
+                 "longest wait for one GPU submission, 1-86400000 ms [auto: 20000 x the\n"
+                 "largest frame's pixels / (1024 x 768) x (K + 1) / 4, each factor at least 1]")
+      ->option_text("MS")
+      ->check(cli::wholeNumber(1, 86'400'000));
   app.add_option("--json", o->json_path, "machine-readable rows (JSON: null where a value does not exist)")
       ->option_text("PATH");
   app.add_option("--csv", o->csv_path, "the same rows as CSV")->option_text("PATH");
@@ -440,6 +506,48 @@ Result<BenchmarkOptions> parseBenchmarkArguments(const std::vector<std::string>&
   return o;
 }
 
+uint64_t gpuTimeoutMs(uint32_t given, uint64_t largest_frame_pixels, uint32_t term_count) {
+  if (given) return given;
+  constexpr double kBaseMs = 20000, kBasePixels = 1024.0 * 768, kBaseLayers = 4, kMostMs = 3600e3;
+  const double scale = std::max(1.0, double(largest_frame_pixels) / kBasePixels) *
+                       std::max(1.0, (double(term_count) + 1) / kBaseLayers);
+  return uint64_t(std::min(kMostMs, kBaseMs * scale));
+}
+
+namespace {
+
+// The largest frame the run renders: the timed ones or a reference view.
+uint64_t largestFramePixels(const BenchmarkOptions& options, const References* references) {
+  uint64_t largest = uint64_t(options.width) * options.height;
+  for (size_t i = 0; references && i < references->views.size(); ++i)
+    largest = std::max(largest, uint64_t(references->views[i].camera.width) * references->views[i].camera.height);
+  return largest;
+}
+
+// What the run ends with once measuring stopped: the table and outputs of the rows there are
+// (marked incomplete when `measured` failed), and the exit code of the first failure.
+int finishReport(const BenchmarkOptions& options, const Status& measured, BenchmarkReport* report) {
+  if (!measured.isOk()) {
+    report->complete = false;
+    report->error = measured.toString();
+  }
+  computeLayerCosts(report);
+  std::fputs(formatTable(*report).c_str(), stdout);
+  std::fflush(stdout);
+  const Status written = writeOutputs(options, *report);
+  if (measured.isOk()) return written.isOk() ? kExitOk : reportFailure(written);
+  const int code = reportFailure(measured);
+  if (written.isOk() && !outputsOf(options).empty()) {
+    std::fprintf(stderr, "lfmview: wrote the %zu rows measured before the failure, marked incomplete\n",
+                 report->rows.size());
+  } else if (!written.isOk()) {
+    reportFailure(written);
+  }
+  return code;
+}
+
+}  // namespace
+
 int runBenchmark(const BenchmarkOptions& options) {
   const std::vector<cli::NamedPath> outputs = outputsOf(options);
   const Status outputs_checked = prepareOutputs(outputs, commandLineInputsOf(options));
@@ -465,11 +573,7 @@ int runBenchmark(const BenchmarkOptions& options) {
     if (!loaded.isOk()) return reportFailure(loaded.status());
     references = std::move(loaded).value();
     report.reference = options.reference;
-    report.reference_views = uint32_t(references->views.size());
-    for (const Rgba8Image& image : references->images) {
-      for (size_t p = 3; p < image.pixels.size(); p += 4)
-        report.reference_foreground_pixels += isForeground(image.pixels[p]);
-    }
+    describeReferences(*references, &report);
   }
   Result<RenderSession> session = createRenderSession(options.common);
   if (!session.isOk()) return reportFailure(session.status());
@@ -477,18 +581,19 @@ int runBenchmark(const BenchmarkOptions& options) {
   describeDevice(renderer.device(), &report);
   const Status fits = checkFrameSizes(renderer.device(), options, references ? &*references : nullptr);
   if (!fits.isOk()) return finishRenderSession(&session.value(), reportFailure(fits));
+  report.gpu_timeout_ms =
+      double(gpuTimeoutMs(options.gpu_timeout_ms, largestFramePixels(options, references ? &*references : nullptr),
+                          report.term_count));
+  renderer.setFenceTimeout(uint64_t(report.gpu_timeout_ms) * 1'000'000ull);
   const Status measured = measureAll(renderer, file.value(), options, references ? &*references : nullptr, &report);
-  if (!measured.isOk()) return finishRenderSession(&session.value(), reportFailure(measured));
+  // Nothing measured: no outputs to write, whatever stopped the run.
+  if (!measured.isOk() && report.rows.empty()) return finishRenderSession(&session.value(), reportFailure(measured));
   if (report.rows.empty()) {
     for (const std::string& note : report.notes) std::fprintf(stderr, "lfmview: %s\n", note.c_str());
     const Status nothing(StatusCode::MissingFeature, "no requested mode/format can be rendered");
     return finishRenderSession(&session.value(), reportFailure(nothing));
   }
-  computeLayerCosts(&report);
-  std::fputs(formatTable(report).c_str(), stdout);
-  std::fflush(stdout);
-  const Status written = writeOutputs(options, report);
-  return finishRenderSession(&session.value(), written.isOk() ? kExitOk : reportFailure(written));
+  return finishRenderSession(&session.value(), finishReport(options, measured, &report));
 }
 
 }  // namespace lfm::app

@@ -23,15 +23,29 @@ struct BenchmarkOptions {
   std::vector<std::string> formats = {"bc1", "rgba8"};      // --formats (BC1 files only)
   bool formats_given = false;
   std::string json_path, csv_path, plot_path;  // --json, --csv, --plot; empty: not written
+  uint32_t gpu_timeout_ms = 0;                 // --gpu-timeout-ms per submission; 0: gpuTimeoutMs's rule
   CommonOptions common;
 };
+
+// The fence timeout of one submission: `given` when not 0, else 20 s (what a 1024 × 768 frame of
+// up to 3 terms gets) scaled up with the largest frame's pixels over 1024 × 768 and with
+// (terms + 1) / 4, at most 1 hour. A timeout only catches a hung GPU, so it is generous: a
+// loaded CPU device is slow, not stuck.
+uint64_t gpuTimeoutMs(uint32_t given, uint64_t largest_frame_pixels, uint32_t term_count);
+
+// The test hook for a failure after some rows: when the environment variable
+// LFM_TEST_BENCHMARK_FAIL_AFTER_ROWS holds a number N, the run fails with a (simulated) GPU
+// Timeout when it is about to measure row N + 1, as a real timeout would.
+inline constexpr const char* kFailAfterRowsVariable = "LFM_TEST_BENCHMARK_FAIL_AFTER_ROWS";
 
 // The arguments of `lfmview --benchmark ...` with "--benchmark" itself among them. Errors:
 // InvalidArgument naming the option.
 Result<BenchmarkOptions> parseBenchmarkArguments(const std::vector<std::string>& args);
 std::string benchmarkUsage();
 
-// Runs the benchmark and writes its outputs; returns the process exit code.
+// Runs the benchmark and writes its outputs; returns the process exit code. A failure after the
+// first row still writes the rows measured so far, marked incomplete (BenchmarkReport::complete),
+// and returns the failure's exit code.
 int runBenchmark(const BenchmarkOptions& options);
 
 }  // namespace lfm::app

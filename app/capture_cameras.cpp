@@ -32,7 +32,7 @@ Result<std::vector<CaptureCamera>> loadCaptureCameras(const std::string& transfo
   for (size_t i = 0; i < frames.size(); ++i) {
     const std::string where = transforms_path + ": frames[" + std::to_string(i) + "]";
     LFM_ASSIGN_OR_RETURN(renderer::ViewCamera camera, viewCameraFor(frames[i].camera, where));
-    cameras.push_back({camera, std::move(frames[i].image_path)});
+    cameras.push_back({camera, std::move(frames[i].image_path), std::move(frames[i].mask_path)});
   }
   return cameras;
 }

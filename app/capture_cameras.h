@@ -15,6 +15,7 @@ namespace lfm::app {
 struct CaptureCamera {
   renderer::ViewCamera camera;
   std::string image_path;  // file_path resolved against the JSON's folder (".png" added when it has no extension)
+  std::string mask_path;   // the frame's mask_path, resolved likewise; empty: the image's alpha marks foreground
 };
 
 // A capture camera as the rasteriser draws it. Error: Unsupported when the camera has lens

@@ -41,7 +41,7 @@ void appendBytes(void* context, void* data, int size) {
 
 }  // namespace
 
-Result<Rgba8Image> readImageRgba8(const std::string& path) {
+Result<Rgba8Image> readImageRgba8(const std::string& path, bool* has_alpha) {
   LFM_RETURN_IF_ERROR(rejectFolder(path, "an image file"));
   std::error_code error;
   if (!std::filesystem::is_regular_file(path, error)) return ioError(path + ": image file not found");
@@ -58,6 +58,7 @@ Result<Rgba8Image> readImageRgba8(const std::string& path) {
   }
   stbi_uc* pixels = stbi_load(path.c_str(), &width, &height, &channels, 4);
   if (!pixels) return invalidData(path + ": cannot decode image (" + stbi_failure_reason() + ")");
+  if (has_alpha) *has_alpha = channels == 2 || channels == 4;  // the file's own channels, not the 4 asked for
   Rgba8Image image;
   image.width = uint32_t(width);
   image.height = uint32_t(height);

@@ -11,8 +11,9 @@
 
 namespace lfm::app {
 
-// Any 8-bit PNG/JPEG, expanded to RGBA (no alpha channel: alpha 255). Errors name the file.
-Result<Rgba8Image> readImageRgba8(const std::string& path);
+// Any 8-bit PNG/JPEG, expanded to RGBA (no alpha channel: alpha 255). *has_alpha, when given,
+// says whether the file has an alpha channel (grey + alpha or RGBA). Errors name the file.
+Result<Rgba8Image> readImageRgba8(const std::string& path, bool* has_alpha = nullptr);
 // The bytes of a PNG file holding `image`. Errors: InvalidArgument for an empty or oversized image
 // or one whose pixels do not match its size; Internal when encoding fails.
 Result<std::vector<uint8_t>> encodePng(const Rgba8Image& image);

@@ -96,8 +96,10 @@ class Renderer {
   // 8 bytes per 4×4 block natively, 64 once decoded to RGBA8) and its storage buffers.
   uint64_t sceneTextureBytes() const;
   uint64_t sceneBufferBytes() const;
-  // Replaces RendererOptions::fence_timeout_ns (tests force a Timeout with 0).
-  void setFenceTimeoutForTesting(uint64_t timeout_ns) { options_.fence_timeout_ns = timeout_ns; }
+  // Replaces RendererOptions::fence_timeout_ns (the benchmark's --gpu-timeout-ms; tests force a
+  // Timeout with 0).
+  void setFenceTimeout(uint64_t timeout_ns) { options_.fence_timeout_ns = timeout_ns; }
+  void setFenceTimeoutForTesting(uint64_t timeout_ns) { setFenceTimeout(timeout_ns); }
   // Applies to the next loadScene.
   void setBc1Upload(Bc1Upload bc1) { options_.bc1_upload = bc1; }
 

@@ -126,5 +126,49 @@ TEST(BenchOutput, TableHasALinePerRow) {
   EXPECT_EQ(data_lines, report.rows.size());
 }
 
+// A run a failure ended: the rows there are, marked in every output; a whole run is marked complete.
+TEST(BenchOutput, IncompleteRunIsMarkedInJsonCsvAndTable) {
+  BenchmarkReport report = sampleReport();
+  computeLayerCosts(&report);
+  const nlohmann::json whole = nlohmann::json::parse(formatJson(report));
+  EXPECT_EQ(whole["complete"], true);
+  EXPECT_TRUE(whole["error"].is_null());
+  EXPECT_EQ(formatCsv(report).find('#'), std::string::npos) << "a complete CSV has no comment line";
+
+  report.complete = false;
+  report.error = "Timeout: the GPU did not finish\na submission";  // a newline must not break the CSV
+  const nlohmann::json json = nlohmann::json::parse(formatJson(report));
+  EXPECT_EQ(json["complete"], false);
+  EXPECT_EQ(json["error"], report.error);
+  EXPECT_EQ(json["rows"].size(), report.rows.size());
+  std::istringstream csv(formatCsv(report));
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(csv, line);) lines.push_back(line);
+  ASSERT_EQ(lines.size(), report.rows.size() + 2);  // header, rows, the comment
+  EXPECT_EQ(lines.back(), "# incomplete: Timeout: the GPU did not finish a submission");
+  EXPECT_NE(formatTable(report).find("INCOMPLETE: the run ended after 4 rows: Timeout"), std::string::npos);
+}
+
+// Which pixels the error is over: "foreground" while some reference pixel is background, "all"
+// when none is (references without alpha), nothing without references.
+TEST(BenchOutput, PsnrPixelsSaysWhatTheErrorIsOver) {
+  BenchmarkReport report = sampleReport();
+  report.reference_pixels = 3 * 96 * 96;
+  report.reference_foreground_pixels = 5000;
+  EXPECT_STREQ(psnrPixels(report), "foreground");
+  EXPECT_EQ(nlohmann::json::parse(formatJson(report))["psnr_pixels"], "foreground");
+  EXPECT_NE(formatTable(report).find("5000 foreground pixels"), std::string::npos);
+  report.reference_foreground_pixels = report.reference_pixels;
+  report.reference_views_without_alpha = 3;
+  EXPECT_STREQ(psnrPixels(report), "all");
+  const nlohmann::json json = nlohmann::json::parse(formatJson(report));
+  EXPECT_EQ(json["psnr_pixels"], "all");
+  EXPECT_EQ(json["reference"]["views_without_alpha"], 3);
+  EXPECT_NE(formatTable(report).find("pixels, background included"), std::string::npos);
+  report.reference.clear();
+  EXPECT_STREQ(psnrPixels(report), "");
+  EXPECT_TRUE(nlohmann::json::parse(formatJson(report))["psnr_pixels"].is_null());
+}
+
 }  // namespace
 }  // namespace lfm::app

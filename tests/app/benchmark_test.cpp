@@ -14,10 +14,14 @@
 #include <nlohmann/json.hpp>
 
 #include "app/app_test_capture.h"
+#include "app/benchmark.h"
 #include "app/capture_cameras.h"
 #include "app/png_io.h"
 #include "lfmformat/reader.h"
 #include "offline/capture/image_error.h"
+
+// Declared only: png_io.cpp holds stb_image_write's implementation.
+#include <stb/stb_image_write.h>
 
 namespace lfm::app {
 namespace {
@@ -181,6 +185,161 @@ TEST(Benchmark, PsnrEqualsPsnrOfScreenshots) {
   }
 }
 
+nlohmann::json readJson(const fs::path& path) {
+  std::ifstream file(path);
+  std::stringstream text;
+  text << file.rdbuf();
+  return nlohmann::json::parse(text.str(), nullptr, false);
+}
+
+std::vector<std::string> readLines(const fs::path& path) {
+  std::ifstream file(path);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(file, line);) lines.push_back(line);
+  return lines;
+}
+
+// The one-format, one-mode benchmark of the small capture against `transforms` (a few seconds).
+std::string quickBenchmark(const std::string& transforms, const fs::path& out) {
+  return std::string(LFMVIEW_PATH) + " --benchmark " + smallTestCapture().lfm + " --reference " + transforms +
+         " --width 64 --height 48 --frames 1 --warmup 0 --modes multipass --formats rgba8 --validation --json " +
+         (out / "b.json").string() + " --csv " + (out / "b.csv").string() + " --plot " + (out / "b.png").string();
+}
+
+// A GPU timeout after two rows (simulated by the test hook, as a real one ends the run) still
+// writes those rows to every output, marked incomplete, and exits with the timeout's code (14).
+TEST(Benchmark, FailureAfterTheFirstRowsWritesThemMarkedIncomplete) {
+  EXPECT_EQ(smallBenchmark().json["complete"], true);
+  EXPECT_TRUE(smallBenchmark().json["error"].is_null());
+  const fs::path out = scratch() / "partial";
+  fs::create_directories(out);
+  std::string log;
+  const std::string command = std::string(kFailAfterRowsVariable) + "=2 " +
+                              quickBenchmark(smallTestCapture().transforms_test, out);
+  ASSERT_EQ(runCommand(command, &log), 14) << command << "\n" << log;
+  EXPECT_NE(log.find("INCOMPLETE"), std::string::npos) << log;
+  const nlohmann::json json = readJson(out / "b.json");
+  ASSERT_TRUE(json.is_object()) << log;
+  EXPECT_EQ(json["complete"], false);
+  EXPECT_NE(json["error"].get<std::string>().find("Timeout"), std::string::npos) << json["error"];
+  ASSERT_EQ(json["rows"].size(), 2u);
+  for (uint32_t terms = 0; terms < 2; ++terms) {
+    const auto& row = json["rows"][terms];
+    EXPECT_EQ(row["terms"], terms);
+    EXPECT_GT(row["fps"].get<double>(), 0);
+    EXPECT_GT(row["frame_ms_median"].get<double>(), 0);
+    EXPECT_TRUE(row["psnr_db"].is_number());
+  }
+  const std::vector<std::string> csv = readLines(out / "b.csv");
+  ASSERT_EQ(csv.size(), 4u);  // header, two rows, the comment
+  EXPECT_EQ(csv.back().rfind("# incomplete: Timeout", 0), 0u) << csv.back();
+  Result<Rgba8Image> plot = readImageRgba8((out / "b.png").string());
+  EXPECT_TRUE(plot.isOk());
+
+  // A failure before any row leaves nothing to write: the outputs are not created.
+  const fs::path none = scratch() / "none";
+  fs::create_directories(none);
+  log.clear();
+  ASSERT_EQ(runCommand(std::string(kFailAfterRowsVariable) + "=0 " +
+                           quickBenchmark(smallTestCapture().transforms_test, none),
+                       &log),
+            14)
+      << log;
+  EXPECT_FALSE(fs::exists(none / "b.json"));
+  EXPECT_FALSE(fs::exists(none / "b.csv"));
+}
+
+// Writes the RGB of `image` as a 3-channel PNG (no alpha channel), as a camera's photograph is.
+void writeRgbPng(const fs::path& path, const Rgba8Image& image) {
+  std::vector<uint8_t> rgb;
+  for (size_t p = 0; p < image.pixels.size(); p += 4) rgb.insert(rgb.end(), &image.pixels[p], &image.pixels[p + 3]);
+  ASSERT_NE(stbi_write_png(path.c_str(), int(image.width), int(image.height), 3, rgb.data(), int(image.width) * 3), 0)
+      << path;
+}
+
+// The small capture's test views as RGB photographs, optionally with their alpha as mask_path
+// images: a capture folder of its own, with its transforms_test.json.
+fs::path rgbCapture(const std::string& name, bool with_masks) {
+  const fs::path folder = scratch() / name;
+  fs::create_directories(folder / "test");
+  nlohmann::json transforms = readJson(smallTestCapture().transforms_test);
+  Result<std::vector<CaptureCamera>> views = loadCaptureCameras(smallTestCapture().transforms_test);
+  EXPECT_TRUE(views.isOk());
+  for (size_t i = 0; views.isOk() && i < views.value().size(); ++i) {
+    Result<Rgba8Image> image = readImageRgba8(views.value()[i].image_path);
+    EXPECT_TRUE(image.isOk());
+    if (!image.isOk()) break;
+    const std::string stem = "test/view_" + std::to_string(i);
+    writeRgbPng(folder / (stem + ".png"), image.value());
+    transforms["frames"][i]["file_path"] = stem + ".png";
+    if (with_masks) {
+      Rgba8Image mask = image.value();
+      for (size_t p = 0; p < mask.pixels.size(); p += 4)
+        mask.pixels[p] = mask.pixels[p + 1] = mask.pixels[p + 2] = mask.pixels[p + 3];
+      writeRgbPng(folder / (stem + "_mask.png"), mask);
+      transforms["frames"][i]["mask_path"] = stem + "_mask.png";
+    }
+  }
+  std::ofstream(folder / "transforms_test.json") << transforms.dump(2);
+  return folder;
+}
+
+// References without alpha: the benchmark says so (a note, psnr_pixels "all") and its PSNR is
+// over every pixel; with mask_path images made from the same alpha it is the RGBA references'
+// foreground PSNR again.
+TEST(Benchmark, ReferencesWithoutAlphaAreLabelledAndMasksHonoured) {
+  std::string log;
+  const fs::path rgba_out = scratch() / "rgba_run";
+  fs::create_directories(rgba_out);
+  ASSERT_EQ(runCommand(quickBenchmark(smallTestCapture().transforms_test, rgba_out), &log), 0) << log;
+  const nlohmann::json rgba = readJson(rgba_out / "b.json");
+  ASSERT_TRUE(rgba.is_object());
+  EXPECT_EQ(rgba["psnr_pixels"], "foreground");
+  EXPECT_EQ(rgba["reference"]["views_without_alpha"], 0);
+  EXPECT_LT(rgba["reference"]["foreground_pixels"].get<uint64_t>(), rgba["reference"]["pixels"].get<uint64_t>());
+
+  const fs::path rgb = rgbCapture("rgb_capture", false);
+  log.clear();
+  ASSERT_EQ(runCommand(quickBenchmark((rgb / "transforms_test.json").string(), rgb), &log), 0) << log;
+  const nlohmann::json all = readJson(rgb / "b.json");
+  ASSERT_TRUE(all.is_object());
+  EXPECT_EQ(all["psnr_pixels"], "all");
+  EXPECT_EQ(all["reference"]["views_without_alpha"], 3);
+  EXPECT_EQ(all["reference"]["foreground_pixels"], all["reference"]["pixels"]);
+  EXPECT_TRUE(mentions(all["notes"], "no alpha channel")) << all["notes"];
+  EXPECT_NE(log.find("background included"), std::string::npos) << log;
+  // Over all pixels, from a screenshot of view 0 and the RGB references: the same pixels, so only
+  // the printed digits may differ (1e-6 dB), as in PsnrEqualsPsnrOfScreenshots.
+  ImageErrorSums pooled;
+  for (size_t i = 0; i < 3; ++i) {
+    const std::string png = (rgb / ("shot_" + std::to_string(i) + ".png")).string();
+    const std::string shot = std::string(LFMVIEW_PATH) + " --screenshot " + png + " " + smallTestCapture().lfm +
+                             " --camera " + (rgb / "transforms_test.json").string() + " --frame " +
+                             std::to_string(i) + " --terms 0 --format rgba8 --quiet";
+    ASSERT_EQ(runCommand(shot, &log), 0) << log;
+    Result<Rgba8Image> render = readImageRgba8(png);
+    Result<Rgba8Image> reference = readImageRgba8((rgb / ("test/view_" + std::to_string(i) + ".png")).string());
+    ASSERT_TRUE(render.isOk() && reference.isOk());
+    Result<ImageErrorSums> sums = foregroundError(render.value(), reference.value());
+    ASSERT_TRUE(sums.isOk());
+    pooled += sums.value();
+  }
+  EXPECT_EQ(pooled.foreground_pixels, all["reference"]["pixels"].get<uint64_t>());
+  EXPECT_NEAR(all["rows"][0]["psnr_db"].get<double>(), psnrDb(pooled), 1e-6);
+
+  const fs::path masked = rgbCapture("masked_capture", true);
+  log.clear();
+  ASSERT_EQ(runCommand(quickBenchmark((masked / "transforms_test.json").string(), masked), &log), 0) << log;
+  const nlohmann::json foreground = readJson(masked / "b.json");
+  ASSERT_TRUE(foreground.is_object());
+  EXPECT_EQ(foreground["psnr_pixels"], "foreground");
+  EXPECT_EQ(foreground["reference"]["views_without_alpha"], 0);
+  EXPECT_EQ(foreground["reference"]["foreground_pixels"], rgba["reference"]["foreground_pixels"]);
+  ASSERT_EQ(foreground["rows"].size(), rgba["rows"].size());
+  for (size_t r = 0; r < rgba["rows"].size(); ++r)  // the same pixels compared: only the digits may differ
+    EXPECT_NEAR(foreground["rows"][r]["psnr_db"].get<double>(), rgba["rows"][r]["psnr_db"].get<double>(), 1e-6);
+}
+
 TEST(Benchmark, BadInputsGiveTheirExitCodes) {
   const fs::path out = scratch();
   std::string log;
@@ -207,7 +366,7 @@ TEST(Benchmark, HelpDescribesEveryCommand) {
   ASSERT_EQ(runCommand(std::string(LFMVIEW_PATH) + " --help", &log), 0) << log;
   for (const char* option :
        {"--benchmark", "--screenshot", "--reference", "--frames", "--warmup", "--modes", "--formats", "--json", "--csv",
-        "--plot", "--camera", "--terms", "--device", "--validation", "--list-devices", "--quiet"}) {
+        "--plot", "--camera", "--terms", "--device", "--validation", "--list-devices", "--quiet", "--gpu-timeout-ms"}) {
     EXPECT_NE(log.find(option), std::string::npos) << option;
   }
 }

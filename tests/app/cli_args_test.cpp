@@ -111,6 +111,21 @@ TEST(CliArgs, BenchmarkParsesEveryOption) {
   EXPECT_EQ(o.common.device.index, 1);
 }
 
+// --gpu-timeout-ms wins; without it the 20 s of a 1024 x 768, 3-term frame grows with the largest
+// frame's pixels and with the term count, never below 20 s and never above an hour.
+TEST(CliArgs, GpuTimeoutIsTheOptionOrScalesWithTheWork) {
+  Result<BenchmarkOptions> parsed = parseBenchmark({"s.lfm", "--gpu-timeout-ms", "1500"});
+  ASSERT_TRUE(parsed.isOk()) << parsed.status().toString();
+  EXPECT_EQ(parsed.value().gpu_timeout_ms, 1500u);
+  EXPECT_EQ(parseBenchmark({"s.lfm"}).value().gpu_timeout_ms, 0u);
+  EXPECT_EQ(gpuTimeoutMs(1500, 4096ull * 4096, 63), 1500u);
+  EXPECT_EQ(gpuTimeoutMs(0, 128 * 96, 0), 20000u);
+  EXPECT_EQ(gpuTimeoutMs(0, 1024 * 768, 3), 20000u);
+  EXPECT_EQ(gpuTimeoutMs(0, 2048 * 1536, 3), 80000u);  // 4 x the pixels
+  EXPECT_EQ(gpuTimeoutMs(0, 1024 * 768, 7), 40000u);   // 8 layers instead of 4
+  EXPECT_EQ(gpuTimeoutMs(0, 16384ull * 16384, 63), 3600000u);
+}
+
 TEST(CliArgs, BenchmarkErrorsNameTheOption) {
   const std::pair<std::vector<std::string>, std::string> cases[] = {
       {{}, "scene file"},
@@ -122,6 +137,7 @@ TEST(CliArgs, BenchmarkErrorsNameTheOption) {
       {{"s.lfm", "--formats", "bc7"}, "--formats"},
       {{"s.lfm", "--json"}, "--json needs a value"},
       {{"s.lfm", "--fps", "3"}, "--fps"},
+      {{"s.lfm", "--gpu-timeout-ms", "0"}, "--gpu-timeout-ms"},
   };
   for (const auto& [args, names] : cases) {
     Result<BenchmarkOptions> parsed = parseBenchmark(args);
