@@ -11,6 +11,7 @@ add_library(lfmview_lib STATIC
   cli_args.cpp
   capture_cameras.cpp
   png_io.cpp
+  orbit_axes.cpp
   bench_orbit.cpp
   benchmark.cpp
   bench_output.cpp

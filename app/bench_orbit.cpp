@@ -103,7 +103,7 @@ double silhouetteCoverage(const Geometry& geometry, const renderer::ViewCamera& 
   return double(std::count(covered.begin(), covered.end(), 1)) / covered.size();
 }
 
-BenchOrbit frameOrbit(const LfmFile& file, uint32_t width, uint32_t height) {
+BenchOrbit frameOrbit(const LfmFile& file, uint32_t width, uint32_t height, const UpAxis& up) {
   Vec3 lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
   for (const Segment& segment : file.segments) {
     lo = {std::min(lo.x, segment.bounds_min.x), std::min(lo.y, segment.bounds_min.y),
@@ -113,6 +113,7 @@ BenchOrbit frameOrbit(const LfmFile& file, uint32_t width, uint32_t height) {
   }
   if (file.segments.empty()) lo = hi = Vec3{};
   BenchOrbit orbit;
+  orbit.up = up;
   orbit.centre[0] = 0.5 * (lo.x + hi.x);
   orbit.centre[1] = 0.5 * (lo.y + hi.y);
   orbit.centre[2] = 0.5 * (lo.z + hi.z);
@@ -142,13 +143,18 @@ renderer::ViewCamera orbitCamera(const BenchOrbit& orbit, uint32_t width, uint32
   camera.cy = 0.5 * height;
   const double azimuth = 2 * std::numbers::pi * (stop % kOrbitStops) / kOrbitStops;
   const double elevation = kOrbitElevationDegrees * std::numbers::pi / 180;
-  const double to_eye[3] = {std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth),
-                            std::sin(elevation)};
+  const std::array<double, 3> to_eye = fromOrbitAxes(
+      orbitAxes(orbit.up), std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth),
+      std::sin(elevation));
   for (int i = 0; i < 3; ++i) camera.position[i] = orbit.centre[i] + orbit.distance * to_eye[i];
-  // OpenCV axes: forward towards the centre, right = forward × up (world Z), down = forward × right.
+  // OpenCV axes: forward towards the centre, right = forward × up, down = forward × right. The
+  // elevation keeps forward off the up axis.
   const double forward[3] = {-to_eye[0], -to_eye[1], -to_eye[2]};
-  double right[3] = {forward[1], -forward[0], 0};  // forward × (0, 0, 1)
-  const double right_length = std::hypot(right[0], right[1]);
+  const std::array<double, 3> u = upVector(orbit.up);
+  double right[3] = {forward[1] * u[2] - forward[2] * u[1], forward[2] * u[0] - forward[0] * u[2],
+                     forward[0] * u[1] - forward[1] * u[0]};
+  // Nested two-argument hypot: for +Z (right[2] = 0) exactly the length the path had before --up.
+  const double right_length = std::hypot(std::hypot(right[0], right[1]), right[2]);
   for (double& value : right) value /= right_length;
   const double down[3] = {forward[1] * right[2] - forward[2] * right[1], forward[2] * right[0] - forward[0] * right[2],
                           forward[0] * right[1] - forward[1] * right[0]};

@@ -1,13 +1,15 @@
 #pragma once
-// The benchmark's fixed camera path: kOrbitStops cameras evenly spaced around the world Z axis
-// (the capture's up, as lfmsynth and NeRF-synthetic scenes have it) through the centre of the
-// segments' bounding boxes, kOrbitElevationDegrees above the XY plane, looking at the centre,
+// The benchmark's fixed camera path: kOrbitStops cameras evenly spaced around an up axis (the
+// capture's, app/orbit_axes.h; world +Z, as lfmsynth and NeRF-synthetic scenes have it, by
+// default) through the centre of the segments' bounding boxes, kOrbitElevationDegrees above the
+// plane across it (the XY plane for +Z), looking at the centre,
 // with a kOrbitFovYDegrees vertical field of view, at the distance where the object covers about
 // a third of the frame (the dissertation's "objects occupying approximately 1/3 of the window",
 // Fig. 5.3): a coverage, not a size, so that a thin object is not timed on a few pixels.
 
 #include <cstdint>
 
+#include "app/orbit_axes.h"
 #include "lfmformat/model.h"
 #include "renderer/view_camera.h"
 
@@ -25,6 +27,7 @@ struct BenchOrbit {
   double distance = 0;         // eye to centre
   double coverage = 0;         // estimated mean fraction of the frame the object covers
   double sphere_fraction = 0;  // the bounding sphere's projected diameter / image height
+  UpAxis up;                   // the axis the stops circle; stop 0 looks from orbitAxes(up).ahead's side
 };
 
 // Chooses the distance for frames of width × height: the mean silhouette coverage over the
@@ -32,7 +35,7 @@ struct BenchOrbit {
 // kOrbitTargetCoverage (coverage goes as 1 / distance², refined a few times), but the camera
 // never comes closer than where some vertex would leave the image at one of the stops, so the
 // object is never cut off; a flat or thin object then covers less (see `coverage`).
-BenchOrbit frameOrbit(const LfmFile& file, uint32_t width, uint32_t height);
+BenchOrbit frameOrbit(const LfmFile& file, uint32_t width, uint32_t height, const UpAxis& up = UpAxis{});
 
 // Whether every vertex is in front of the camera and projects inside its image, at least
 // kOrbitMargin of the smaller side away from the edges.

@@ -118,16 +118,17 @@ void computeLayerCosts(BenchmarkReport* report) {
 
 std::string formatTable(const BenchmarkReport& report) {
   std::string out;
-  char line[512];
+  char line[1024];
   std::snprintf(line, sizeof line, "device: %s (%s, %s)\nfile: %s (%llu bytes, %u terms)\n", report.device_name.c_str(),
                 report.device_driver.c_str(), report.device_type.c_str(), report.file.c_str(),
                 (unsigned long long)report.file_bytes, report.term_count);
   out += line;
   std::snprintf(line, sizeof line,
-                "%ux%u, %u timed frames after %u warm-up frames per row on an orbit of %u stops "
-                "(%.0f deg above the XY plane, %.0f deg vertical field of view, the object covering %.0f %% of "
-                "the frame); baseline (clear + resolve) %s ms\n",
-                report.width, report.height, report.frames, report.warmup, report.path_stops, report.elevation_degrees,
+                "%ux%u, %u timed frames after %u warm-up frames per row on an orbit of %u stops around %s "
+                "(%s; %.0f deg above the plane across it, %.0f deg vertical field of view, the object covering "
+                "%.0f %% of the frame); baseline (clear + resolve) %s ms\n",
+                report.width, report.height, report.frames, report.warmup, report.path_stops, report.up_axis.c_str(),
+                report.up_axis_source.empty() ? "up axis" : report.up_axis_source.c_str(), report.elevation_degrees,
                 report.fov_y_degrees, 100 * report.orbit_coverage, fixed(report.baseline_ms, 3).c_str());
   out += line;
   if (!report.reference.empty()) {
@@ -176,6 +177,8 @@ std::string formatJson(const BenchmarkReport& report) {
       {"gpu_timeout_ms", report.gpu_timeout_ms},
       {"camera_path",
        {{"stops", report.path_stops},
+        {"up_axis", report.up_axis},
+        {"up_axis_source", report.up_axis_source},
         {"elevation_deg", report.elevation_degrees},
         {"fov_y_deg", report.fov_y_degrees},
         {"distance", report.orbit_distance},

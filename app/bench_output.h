@@ -46,6 +46,8 @@ struct BenchmarkReport {
   double baseline_ms = NAN;  // median clear + resolve frame (FrameSettings::draw_scene = false)
   double gpu_timeout_ms = 0; // the fence timeout of each submission
   double fov_y_degrees = 0, elevation_degrees = 0;
+  std::string up_axis = "+z";  // the orbit's axis ("+z", "-y", ...) and why it is that one
+  std::string up_axis_source;
   uint32_t path_stops = 0;
   double orbit_distance = 0;         // eye to the orbit's centre, world units
   double orbit_coverage = 0;         // estimated mean fraction of the frame the object covers

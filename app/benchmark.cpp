@@ -372,7 +372,10 @@ Status measureAll(renderer::Renderer& renderer, const LfmFile& file, const Bench
                   const References* references, BenchmarkReport* report) {
   const std::vector<FormatChoice> formats = formatChoices(file, options, &report->notes);
   Progress progress{options.common.quiet, 0, formats.size() * options.modes.size() * (file.terms.size() + 1)};
-  const BenchOrbit orbit = frameOrbit(file, options.width, options.height);
+  const UpChoice up = chooseUpAxis(options.up, file);
+  report->up_axis = upAxisName(up.axis);
+  report->up_axis_source = up.source;
+  const BenchOrbit orbit = frameOrbit(file, options.width, options.height, up.axis);
   report->orbit_distance = orbit.distance;
   report->orbit_coverage = orbit.coverage;
   report->orbit_sphere_fraction = orbit.sphere_fraction;
@@ -462,6 +465,7 @@ void addBenchmarkOptions(CLI::App& app, BenchmarkOptions* o) {
          "other files are measured in their atlas format (e.g. rgba16f)")
       ->option_text("LIST")
       ->check(cli::nameList({"bc1", "rgba8"}));
+  app.add_option("--up", o->up, kUpOptionHelp)->option_text("AXIS")->check(cli::oneOf(upOptionNames()));
   app.add_option("--gpu-timeout-ms", o->gpu_timeout_ms,
                  "longest wait for one GPU submission, 1-86400000 ms [auto: 20000 x the\n"
                  "largest frame's pixels / (1024 x 768) x (K + 1) / 4, each factor at least 1]")
@@ -479,10 +483,11 @@ void addBenchmarkOptions(CLI::App& app, BenchmarkOptions* o) {
 std::string benchmarkUsage() {
   BenchmarkOptions unused;
   return "lfmview --benchmark scene.lfm [--reference transforms_test.json] [--width 1024 --height 768]\n"
-         "        [--frames N] [--warmup W] [--modes multipass,fused] [--formats bc1,rgba8]\n"
+         "        [--frames N] [--warmup W] [--modes multipass,fused] [--formats bc1,rgba8] [--up AXIS]\n"
          "        [--json bench.json] [--csv bench.csv] [--plot bench.png] [common options]\n"
          "  Times offscreen frames for every term count 0...K, render mode and texture format on an\n"
-         "  orbit of 24 cameras around the world Z axis (30 deg elevation, 40 deg vertical field of\n"
+         "  orbit of 24 cameras around the up axis (--up; world +Z unless the file records another; 30 deg\n"
+         "  elevation, 40 deg vertical field of\n"
          "  view, at the distance where the object covers about a third of the frame, but never so close\n"
          "  that it is cut off at any stop). Frame times are\n"
          "  the wall clock around a fenced submit (and GPU timestamps where the device has them),\n"

@@ -19,15 +19,18 @@ Vec normalised(const Vec& a) { return scaled(a, 1.0 / std::sqrt(dot(a, a))); }
 
 // From the eye towards the target.
 Vec forwardOf(const OrbitCamera& orbit) {
-  return {-std::cos(orbit.pitch) * std::cos(orbit.yaw), -std::cos(orbit.pitch) * std::sin(orbit.yaw),
-          -std::sin(orbit.pitch)};
+  return fromOrbitAxes(orbitAxes(orbit.up), -std::cos(orbit.pitch) * std::cos(orbit.yaw),
+                       -std::cos(orbit.pitch) * std::sin(orbit.yaw), -std::sin(orbit.pitch));
 }
 
 // Camera axes in world space: right (+x), down (+y), forward (+z); right-handed. |pitch| < 90°
-// keeps forward off the up axis, so right is well defined.
+// keeps forward off the up axis, so forward × up gives right; at a pole it is the yaw's right
+// (the limit of the same vector), so the view never turns NaN.
 void cameraAxes(const OrbitCamera& orbit, Vec* right, Vec* down, Vec* forward) {
   *forward = forwardOf(orbit);
-  *right = normalised(cross(*forward, Vec{0, 0, 1}));
+  const Vec across = cross(*forward, upVector(orbit.up));
+  *right = dot(across, across) > 1e-24 ? normalised(across)
+                                        : fromOrbitAxes(orbitAxes(orbit.up), -std::sin(orbit.yaw), std::cos(orbit.yaw), 0);
   *down = cross(*forward, *right);
 }
 
@@ -89,12 +92,15 @@ void pan(OrbitCamera* orbit, double dx, double dy, uint32_t view_height) {
   orbit->target = add(orbit->target, add(scaled(right, -dx * per_pixel), scaled(down, -dy * per_pixel)));
 }
 
-OrbitCamera orbitFromView(const renderer::ViewCamera& camera, const std::array<double, 3>& centre) {
+OrbitCamera orbitFromView(const renderer::ViewCamera& camera, const std::array<double, 3>& centre,
+                          const UpAxis& up) {
   OrbitCamera orbit;
+  orbit.up = up;
+  const OrbitAxes axes = orbitAxes(up);
   const Vec forward{camera.rotation[2], camera.rotation[5], camera.rotation[8]};  // third column
   const Vec eye = camera.position;
-  orbit.pitch = std::clamp(std::asin(std::clamp(-forward[2], -1.0, 1.0)), -kMaxPitch, kMaxPitch);
-  orbit.yaw = std::atan2(-forward[1], -forward[0]);
+  orbit.pitch = std::clamp(std::asin(std::clamp(-dot(forward, axes.up), -1.0, 1.0)), -kMaxPitch, kMaxPitch);
+  orbit.yaw = std::atan2(-dot(forward, axes.side), -dot(forward, axes.ahead));
   const Vec to_centre{centre[0] - eye[0], centre[1] - eye[1], centre[2] - eye[2]};
   orbit.distance = std::max(dot(to_centre, forward), 1e-6);
   // The eye stays where the camera was (up to the pitch clamp).

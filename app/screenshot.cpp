@@ -29,7 +29,8 @@ Result<renderer::ViewCamera> chooseCamera(const ScreenshotOptions& options, cons
     // One side given: the other follows the orbit's 4:3.
     const uint32_t w = width ? width : uint32_t(std::lround(height * 4.0 / 3.0));
     const uint32_t h = height ? height : uint32_t(std::lround(width * 3.0 / 4.0));
-    return orbitCamera(frameOrbit(file, w, std::max(1u, h)), w, std::max(1u, h), options.frame);
+    const UpAxis up = chooseUpAxis(options.up, file).axis;
+    return orbitCamera(frameOrbit(file, w, std::max(1u, h), up), w, std::max(1u, h), options.frame);
   }
   LFM_ASSIGN_OR_RETURN(std::vector<CaptureCamera> views, loadCaptureCameras(options.camera));
   if (options.frame >= views.size()) {
@@ -61,6 +62,9 @@ void addScreenshotOptions(CLI::App& app, ScreenshotOptions* o) {
   app.add_option("--frame", o->frame, "which frame (or orbit stop), 0-1048576 [0]")
       ->option_text("i")
       ->check(cli::wholeNumber(0, 1u << 20));
+  app.add_option("--up", o->up, std::string(kUpOptionHelp) + "; without --camera only")
+      ->option_text("AXIS")
+      ->check(cli::oneOf(upOptionNames()));
   app.add_option("--terms", o->terms, "terms drawn, 0-1024 (more than K: K) [all, K]")
       ->option_text("k")
       ->check(cli::wholeNumber(0, 1024));
@@ -85,7 +89,7 @@ void addScreenshotOptions(CLI::App& app, ScreenshotOptions* o) {
 
 std::string screenshotUsage() {
   ScreenshotOptions unused;
-  return "lfmview --screenshot out.png scene.lfm [--camera transforms.json] [--frame i] [--terms k]\n"
+  return "lfmview --screenshot out.png scene.lfm [--camera transforms.json] [--frame i] [--up AXIS] [--terms k]\n"
          "        [--mode multipass|fused] [--width W --height H] [common options]\n"
          "  Writes one offscreen frame as an sRGB PNG, background black, alpha = coverage.\n" +
          commandOptionsHelp("Screenshot options", [&](CLI::App& app) { addScreenshotOptions(app, &unused); });

@@ -73,6 +73,7 @@ ViewerFailure Viewer::initialise(const ViewerOptions& options) {
   Result<LfmFile> file = readLfmFile(options.scene_path);
   if (!file.isOk()) return fromStatus(file.status());
   file_ = std::move(file).value();
+  up_ = chooseUpAxis(options.up, file_).axis;
   if (!options.camera_path.empty()) {
     Result<std::vector<CaptureCamera>> views = loadCaptureCameras(options.camera_path);
     if (!views.isOk()) return fromStatus(views.status());
@@ -205,6 +206,7 @@ void Viewer::onKey(int key) {
 void Viewer::resetView() {
   captured_view_.reset();
   orbit_ = OrbitCamera{};
+  orbit_.up = up_;
   orbit_.yaw = kDefaultYaw;
   orbit_.pitch = kDefaultPitch;
   frameObject();
@@ -224,7 +226,7 @@ void Viewer::leaveCapturedView() {
   const renderer::SceneBounds b = renderer_->sceneBounds();
   const std::array<double, 3> centre{0.5 * (double(b.min.x) + b.max.x), 0.5 * (double(b.min.y) + b.max.y),
                                      0.5 * (double(b.min.z) + b.max.z)};
-  orbit_ = orbitFromView(*captured_view_, centre);
+  orbit_ = orbitFromView(*captured_view_, centre, up_);
   captured_view_.reset();
 }
 
@@ -431,6 +433,7 @@ void addViewerOptions(CLI::App& app, ViewerOptions* o) {
   app.add_option("--frame", o->camera_frame, "... its frames[I] [0]")
       ->option_text("I")
       ->check(cli::wholeNumber(0, UINT32_MAX));
+  app.add_option("--up", o->up, kUpOptionHelp)->option_text("AXIS")->check(cli::oneOf(upOptionNames()));
   app.add_option("--width", o->width, "window width, 1-16384 [1024]")
       ->option_text("W")
       ->check(cli::wholeNumber(1, 16384));

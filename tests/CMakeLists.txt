@@ -60,6 +60,7 @@ lfm_add_test_suite(offline_tests
     offline/synth_materials_test.cpp
     offline/synth_raytracer_test.cpp
     offline/triangle_scene_test.cpp
+    offline/up_axis_test.cpp
   LIBS lfm_capture lfm_raytrace lfm_synth lfm_tools nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO
   LABELS cpu)
 target_compile_definitions(offline_tests PRIVATE

@@ -15,6 +15,7 @@ add_library(lfm_capture STATIC
   mesh_loader.cpp
   mesh_obj.cpp
   mesh_ply.cpp
+  up_axis.cpp
 )
 target_include_directories(lfm_capture PUBLIC ${PROJECT_SOURCE_DIR})
 # Order matters: Debian's libdraco.so.7 exports its own copy of tinygltf (117 symbols), so

@@ -12,6 +12,7 @@
 #include "offline/capture/cameras_nerf.h"
 #include "offline/capture/capture_views.h"
 #include "offline/capture/mesh_loader.h"
+#include "offline/capture/up_axis.h"
 #include "offline/convert/resource_estimate.h"
 
 namespace lfm {
@@ -44,11 +45,14 @@ nlohmann::json settingsJson(const ConvertOptions& o) {
 }
 
 // Deterministic: no timings, memory or file size, so the file is the same bytes at any thread count.
-nlohmann::json metadataJson(const ConvertInputs& in, const ConvertOptions& options, const ConvertReport& report) {
+nlohmann::json metadataJson(const ConvertInputs& in, const ConvertOptions& options, const ConvertReport& report,
+                            const std::vector<CaptureFrame>& frames) {
   nlohmann::json metadata = {
       {"provenance",
        {{"tool", "lfmconvert"}, {"mesh", in.mesh}, {"cameras", in.cameras.empty() ? in.colmap : in.cameras}}},
       {"settings", settingsJson(options)}};
+  // The training cameras' mean up, for viewers' orbits (lfmview --up auto); none when they cancel.
+  if (const std::optional<UpAxis> up = meanCameraUpAxis(frames)) metadata["capture"] = {{"up_axis", upAxisName(*up)}};
   metadata["stats"] = convertReportJson(report, ConvertTotals{}, /*timings=*/false);
   return metadata;
 }
@@ -155,7 +159,7 @@ Result<ConvertRun> runConversion(const ConvertInputs& inputs, const ConvertOptio
 
   // The .lfm and the report commit together: a failure on either leaves both old files as they were.
   clock.restart();
-  file.metadata_json = metadataJson(inputs, options, run.report).dump();
+  file.metadata_json = metadataJson(inputs, options, run.report, frames).dump();
   LFM_ASSIGN_OR_RETURN(const std::vector<uint8_t> lfm_bytes, serializeLfm(file));
   OutputBatch batch(inputs.write_fault);
   LFM_RETURN_IF_ERROR(batch.add(inputs.out, lfm_bytes));

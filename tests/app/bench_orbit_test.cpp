@@ -111,5 +111,45 @@ TEST(BenchOrbit, ProjectsInsideRejectsPointsOutsideOrBehind) {
   EXPECT_FALSE(projectsInside(file.geometry, away));
 }
 
+// Around every axis, each stop is 30 degrees above the plane across it, with the axis upwards in
+// the image and a level horizon; +Z's stops are those of before --up, bit for bit.
+TEST(BenchOrbit, StopsCircleTheUpAxis) {
+  const LfmFile file = square(1.0f);
+  for (const UpAxis& up : {UpAxis{0, 1}, UpAxis{0, -1}, UpAxis{1, 1}, UpAxis{1, -1}, UpAxis{2, 1}, UpAxis{2, -1}}) {
+    SCOPED_TRACE(upAxisName(up));
+    const BenchOrbit orbit = frameOrbit(file, 320, 240, up);
+    EXPECT_EQ(orbit.up, up);
+    const std::array<double, 3> axis = upVector(up);
+    for (uint32_t stop = 0; stop < kOrbitStops; stop += 5) {
+      const renderer::ViewCamera c = orbitCamera(orbit, 320, 240, stop);
+      double to_eye_up = 0, right_up = 0, down_up = 0;
+      for (int i = 0; i < 3; ++i) {
+        to_eye_up += (c.position[i] - orbit.centre[i]) * axis[size_t(i)] / orbit.distance;
+        right_up += c.rotation[size_t(i * 3)] * axis[size_t(i)];
+        down_up += c.rotation[size_t(i * 3 + 1)] * axis[size_t(i)];
+      }
+      EXPECT_NEAR(to_eye_up, std::sin(kOrbitElevationDegrees * std::numbers::pi / 180), 1e-12);
+      EXPECT_NEAR(right_up, 0, 1e-12);
+      EXPECT_NEAR(down_up, -std::cos(kOrbitElevationDegrees * std::numbers::pi / 180), 1e-12);
+      for (double value : c.rotation) EXPECT_TRUE(std::isfinite(value));
+    }
+  }
+  const BenchOrbit z = frameOrbit(file, 320, 240);
+  for (uint32_t stop = 0; stop < kOrbitStops; ++stop) {
+    const renderer::ViewCamera c = orbitCamera(z, 320, 240, stop);
+    const double azimuth = 2 * std::numbers::pi * stop / kOrbitStops;
+    const double elevation = kOrbitElevationDegrees * std::numbers::pi / 180;
+    const double forward[3] = {-(std::cos(elevation) * std::cos(azimuth)), -(std::cos(elevation) * std::sin(azimuth)),
+                               -std::sin(elevation)};
+    double right[3] = {forward[1], -forward[0], 0};  // the code of before --up: forward × (0, 0, 1)
+    const double length = std::hypot(right[0], right[1]);
+    for (double& value : right) value /= length;
+    for (int r = 0; r < 3; ++r) {
+      EXPECT_EQ(c.rotation[size_t(r * 3)], right[r]) << "stop " << stop;
+      EXPECT_EQ(c.rotation[size_t(r * 3 + 2)], forward[r]) << "stop " << stop;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace lfm::app

@@ -207,5 +207,91 @@ TEST(OrbitCamera, ResizedViewKeepsTheVerticalFieldOfView) {
   EXPECT_DOUBLE_EQ(same.fx, c.fx);
 }
 
+const UpAxis kEveryAxis[] = {{0, 1}, {0, -1}, {1, 1}, {1, -1}, {2, 1}, {2, -1}};
+
+// Around every axis: the view is a rotation, looks at the target from the distance, and shows
+// the axis upwards (camera −y is the axis tilted by the pitch, never sideways: right ⟂ axis).
+TEST(OrbitCamera, EveryUpAxisAppearsUpwards) {
+  for (const UpAxis& up : kEveryAxis) {
+    SCOPED_TRACE(upAxisName(up));
+    const Vec axis = upVector(up);
+    for (double yaw : {-2.0, 0.0, 0.9})
+      for (double pitch : {-1.2, 0.0, 0.35, kMaxPitch}) {
+        OrbitCamera orbit = someOrbit();
+        orbit.up = up;
+        orbit.yaw = yaw;
+        orbit.pitch = pitch;
+        const renderer::ViewCamera c = viewCamera(orbit, 320, 200);
+        const Vec x = column(c, 0), y = column(c, 1), z = column(c, 2);
+        const Vec cross{x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]};
+        EXPECT_NEAR(dot(cross, z), 1, 1e-12);
+        EXPECT_NEAR(dot(x, axis), 0, 1e-12) << "the horizon is level: no roll about the view";
+        EXPECT_NEAR(-dot(y, axis), std::cos(pitch), 1e-12) << "up in the image is the axis";
+        EXPECT_NEAR(-dot(z, axis), std::sin(pitch), 1e-12) << "pitch is the elevation above the plane across it";
+        const Vec at = toCamera(c, orbit.target);
+        EXPECT_NEAR(at[0], 0, 1e-9);
+        EXPECT_NEAR(at[1], 0, 1e-9);
+        EXPECT_NEAR(at[2], orbit.distance, 1e-9);
+      }
+  }
+}
+
+// Looking exactly along the axis (pitch ±90°, beyond what rotate allows) still gives a finite
+// rotation: right is the yaw's.
+TEST(OrbitCamera, LookingAlongTheUpAxisIsNotNaN) {
+  for (const UpAxis& up : kEveryAxis) {
+    for (double pitch : {M_PI / 2, -M_PI / 2}) {
+      OrbitCamera orbit = someOrbit();
+      orbit.up = up;
+      orbit.pitch = pitch;
+      const renderer::ViewCamera c = viewCamera(orbit, 64, 48);
+      for (double value : c.rotation) EXPECT_TRUE(std::isfinite(value)) << upAxisName(up) << " pitch " << pitch;
+      const Vec x = column(c, 0), y = column(c, 1);
+      EXPECT_NEAR(dot(x, x), 1, 1e-12);
+      EXPECT_NEAR(dot(y, y), 1, 1e-12);
+      EXPECT_NEAR(dot(x, y), 0, 1e-12);
+      // A captured camera looking straight along the axis turns into a finite orbit too.
+      const OrbitCamera back = orbitFromView(c, orbit.target, up);
+      EXPECT_TRUE(std::isfinite(back.yaw) && std::isfinite(back.pitch)) << upAxisName(up);
+      EXPECT_NEAR(std::abs(back.pitch), kMaxPitch, 1e-12);
+    }
+  }
+}
+
+// orbitFromView around any axis keeps the captured eye and view direction.
+TEST(OrbitCamera, OrbitFromViewAroundEveryAxis) {
+  for (const UpAxis& up : kEveryAxis) {
+    OrbitCamera orbit = someOrbit();
+    orbit.up = up;
+    const renderer::ViewCamera c = viewCamera(orbit, 320, 200);
+    const OrbitCamera back = orbitFromView(c, orbit.target, up);
+    EXPECT_EQ(back.up, up);
+    EXPECT_NEAR(back.yaw, orbit.yaw, 1e-9) << upAxisName(up);
+    EXPECT_NEAR(back.pitch, orbit.pitch, 1e-9) << upAxisName(up);
+    const Vec eye = eyePosition(back), expected = eyePosition(orbit);
+    for (size_t i = 0; i < 3; ++i) EXPECT_NEAR(eye[i], expected[i], 1e-9) << upAxisName(up);
+  }
+}
+
+// The +Z orbit is the one of before --up, bit for bit (goldens and figures keep their camera):
+// the formulas of that code, written out here.
+TEST(OrbitCamera, PlusZIsTheOrbitOfBefore) {
+  for (double yaw : {-3.0, -1.1, 0.0, 0.7, 2.5})
+    for (double pitch : {-kMaxPitch, -0.4, 0.0, 0.35, kMaxPitch}) {
+      OrbitCamera orbit = someOrbit();
+      orbit.yaw = yaw;
+      orbit.pitch = pitch;
+      const renderer::ViewCamera c = viewCamera(orbit, 320, 200);
+      const Vec forward{-std::cos(pitch) * std::cos(yaw), -std::cos(pitch) * std::sin(yaw), -std::sin(pitch)};
+      Vec right{forward[1], -forward[0], 0};  // forward × (0, 0, 1)
+      const double length = std::sqrt(dot(right, right));
+      for (double& v : right) v *= 1.0 / length;
+      for (size_t r = 0; r < 3; ++r) {
+        EXPECT_EQ(c.rotation[r * 3 + 0], right[r]);
+        EXPECT_EQ(c.rotation[r * 3 + 2], forward[r]);
+      }
+    }
+}
+
 }  // namespace
 }  // namespace lfm::app

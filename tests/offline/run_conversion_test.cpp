@@ -11,6 +11,8 @@
 
 #include "capture_test_files.h"
 #include "lfmformat/reader.h"
+#include "offline/capture/mesh_gltf.h"
+#include "offline/capture/mesh_loader.h"
 #include "offline/synth/synth_dataset.h"
 #include "offline/synth/synth_scenes.h"
 
@@ -67,6 +69,58 @@ TEST(RunConversion, WritesTheLfmAndReportAndTimesEveryStageInOrder) {
   const nlohmann::json json = nlohmann::json::parse(report, nullptr, /*allow_exceptions=*/false);
   ASSERT_FALSE(json.is_discarded());
   EXPECT_EQ(json["stages"].size(), expected.size());
+}
+
+nlohmann::json readJsonFile(const fs::path& path) {
+  std::ifstream file(path);
+  return nlohmann::json::parse(file, nullptr, /*allow_exceptions=*/false);
+}
+
+// Turns the capture in `dir` (mesh.glb, transforms_train.json) by 90 degrees about X, taking world
+// +Z to −Y: (x, y, z) → (x, −z, y). Mesh and cameras turn together, so the images still fit.
+void turnCaptureZToMinusY(const fs::path& dir) {
+  Result<TriangleMesh> mesh = loadMesh((dir / "mesh.glb").string());
+  ASSERT_TRUE(mesh.isOk()) << mesh.status().toString();
+  for (std::vector<float>* values : {&mesh.value().positions, &mesh.value().normals}) {
+    for (size_t i = 0; i + 2 < values->size(); i += 3) {
+      const float y = (*values)[i + 1], z = (*values)[i + 2];
+      (*values)[i + 1] = -z;
+      (*values)[i + 2] = y;
+    }
+  }
+  ASSERT_TRUE(writeGlb((dir / "mesh.glb").string(), mesh.value()).isOk());
+  nlohmann::json transforms = readJsonFile(dir / "transforms_train.json");
+  for (auto& frame : transforms["frames"]) {
+    nlohmann::json& m = frame["transform_matrix"];  // rows of camera-to-world: turn every column
+    for (int c = 0; c < 4; ++c) {
+      const double y = m[1][c].get<double>(), z = m[2][c].get<double>();
+      m[1][c] = -z;
+      m[2][c] = y;
+    }
+  }
+  std::ofstream(dir / "transforms_train.json") << transforms.dump(2);
+}
+
+// META records the capture's up: the cameras' mean up snapped to an axis (+Z for lfmsynth's
+// captures, −Y once the same capture is turned so).
+TEST(RunConversion, MetaRecordsTheCamerasUpAxis) {
+  for (const bool turned : {false, true}) {
+    SCOPED_TRACE(turned ? "turned to -y" : "as synthesised");
+    const fs::path dir = writeTinyCapture();
+    if (turned) turnCaptureZToMinusY(dir);
+    ConvertInputs inputs;
+    inputs.mesh = (dir / "mesh.glb").string();
+    inputs.cameras = (dir / "transforms_train.json").string();
+    inputs.out = (dir / "out.lfm").string();
+    ConvertOptions options;
+    options.max_terms = 1;
+    Result<ConvertRun> run = runConversion(inputs, options);
+    ASSERT_TRUE(run.isOk()) << run.status().toString();
+    Result<LfmFile> file = readLfmFile(inputs.out);
+    ASSERT_TRUE(file.isOk()) << file.status().toString();
+    const nlohmann::json meta = nlohmann::json::parse(file.value().metadata_json);
+    EXPECT_EQ(meta["capture"]["up_axis"], turned ? "-y" : "+z") << meta["capture"];
+  }
 }
 
 TEST(RunConversion, CameraFileWithoutFramesIsInvalidDataAndWritesNothing) {
