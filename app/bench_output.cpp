@@ -190,8 +190,8 @@ std::string formatJson(const BenchmarkReport& report) {
       {"notes", report.notes},
       {"null_values",
        "JSON has no NaN or infinity: null is a value that does not exist (gpu_ms_median without GPU "
-       "timestamps, per_fetch_ratio of 0 terms, psnr_db/ape without --reference); psnr_db is also null "
-       "when infinite (identical foregrounds), with psnr_infinite: true"},
+       "timestamps, per_fetch_ratio of 0 terms, psnr_db/ape/psnr_pixels without --reference, error of a "
+       "complete run); psnr_db is also null when infinite (identical foregrounds), with psnr_infinite: true"},
       {"rows", std::move(rows)}};
   if (!report.reference.empty()) {
     const bool all = std::string(psnrPixels(report)) == "all";

@@ -27,11 +27,17 @@ UpChoice chooseUpAxis(const std::string& option, const LfmFile& file) {
 }
 
 OrbitAxes orbitAxes(const UpAxis& up) {
-  // Cyclic: up = axis i, ahead = axis i + 1, side = ±axis i + 2, so ahead × side = up.
-  OrbitAxes axes{{0, 0, 0}, {0, 0, 0}, upVector(up)};
-  axes.ahead[size_t((up.axis + 1) % 3)] = 1;
-  axes.side[size_t((up.axis + 2) % 3)] = up.sign;
-  return axes;
+  // The +z axes turned by the quarter (or half) turn about world X (for ±y, −z) or world Y (for
+  // ±x) that takes +z to `up`: a capture turned that way gets the same orbit, turned with it.
+  static const OrbitAxes kAxes[3][2] = {
+      // −x, +x
+      {{{0, 0, 1}, {0, 1, 0}, {-1, 0, 0}}, {{0, 0, -1}, {0, 1, 0}, {1, 0, 0}}},
+      // −y, +y
+      {{{1, 0, 0}, {0, 0, 1}, {0, -1, 0}}, {{1, 0, 0}, {0, 0, -1}, {0, 1, 0}}},
+      // −z, +z
+      {{{1, 0, 0}, {0, -1, 0}, {0, 0, -1}}, {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}},
+  };
+  return kAxes[up.axis][up.sign > 0 ? 1 : 0];
 }
 
 std::array<double, 3> fromOrbitAxes(const OrbitAxes& axes, double a, double b, double c) {

@@ -31,7 +31,10 @@ UpChoice chooseUpAxis(const std::string& option, const LfmFile& file);
 
 // World directions of an orbit around `up`: azimuth 0 looks from `ahead`, azimuth 90° from
 // `side`; (ahead, side, up) is right-handed. For +z: ahead +x, side +y, so the orbits of files
-// with a +z up are those of before --up, bit for bit.
+// with a +z up are those of before --up, bit for bit. The others are +z's turned by the quarter
+// (half) turn about world X (for ±y, −z) or Y (for ±x) that takes +z to `up` (−y: ahead +x,
+// side +z; +y: +x, −z; +x: −z, +y; −x: +z, +y; −z: +x, −y), so that a capture turned so is
+// orbited exactly as it was before the turn.
 struct OrbitAxes {
   std::array<double, 3> ahead, side, up;
 };

@@ -366,7 +366,7 @@ TEST(Benchmark, HelpDescribesEveryCommand) {
   ASSERT_EQ(runCommand(std::string(LFMVIEW_PATH) + " --help", &log), 0) << log;
   for (const char* option :
        {"--benchmark", "--screenshot", "--reference", "--frames", "--warmup", "--modes", "--formats", "--json", "--csv",
-        "--plot", "--camera", "--terms", "--device", "--validation", "--list-devices", "--quiet", "--gpu-timeout-ms"}) {
+        "--plot", "--camera", "--terms", "--device", "--validation", "--list-devices", "--quiet", "--gpu-timeout-ms", "--up"}) {
     EXPECT_NE(log.find(option), std::string::npos) << option;
   }
 }

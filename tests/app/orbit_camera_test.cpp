@@ -236,6 +236,19 @@ TEST(OrbitCamera, EveryUpAxisAppearsUpwards) {
   }
 }
 
+// (ahead, side, up) is right-handed for every axis, and +z's is the world's.
+TEST(OrbitCamera, OrbitAxesAreRightHanded) {
+  for (const UpAxis& up : kEveryAxis) {
+    const OrbitAxes a = orbitAxes(up);
+    const Vec cross{a.ahead[1] * a.side[2] - a.ahead[2] * a.side[1], a.ahead[2] * a.side[0] - a.ahead[0] * a.side[2],
+                    a.ahead[0] * a.side[1] - a.ahead[1] * a.side[0]};
+    EXPECT_EQ(cross, a.up) << upAxisName(up);
+    EXPECT_EQ(a.up, upVector(up));
+  }
+  EXPECT_EQ(orbitAxes(UpAxis{}).ahead, (Vec{1, 0, 0}));
+  EXPECT_EQ(orbitAxes(UpAxis{}).side, (Vec{0, 1, 0}));
+}
+
 // Looking exactly along the axis (pitch ±90°, beyond what rotate allows) still gives a finite
 // rotation: right is the yaw's.
 TEST(OrbitCamera, LookingAlongTheUpAxisIsNotNaN) {

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 
 #include "app/app_test_capture.h"
@@ -11,6 +12,7 @@
 #include "app/capture_cameras.h"
 #include "app/png_io.h"
 #include "lfmformat/reader.h"
+#include "lfmformat/writer.h"
 
 namespace lfm::app {
 namespace {
@@ -19,19 +21,25 @@ namespace fs = std::filesystem;
 using app_testing::runCommand;
 using app_testing::smallTestCapture;
 
-Rgba8Image screenshot(const std::string& arguments) {
+fs::path scratch() {
   const fs::path folder = fs::path(::testing::TempDir()) / ("lfmview_shot_" + std::to_string(::getpid()));
   fs::create_directories(folder);
-  const std::string png = (folder / "shot.png").string();
+  return folder;
+}
+
+Rgba8Image screenshotOf(const std::string& lfm, const std::string& arguments) {
+  const std::string png = (scratch() / "shot.png").string();
   fs::remove(png);
   std::string log;
-  const std::string command = std::string(LFMVIEW_PATH) + " --screenshot " + png + " " + smallTestCapture().lfm +
-                              " --validation --quiet " + arguments;
+  const std::string command =
+      std::string(LFMVIEW_PATH) + " --screenshot " + png + " " + lfm + " --validation --quiet " + arguments;
   EXPECT_EQ(runCommand(command, &log), 0) << command << "\n" << log;
   Result<Rgba8Image> image = readImageRgba8(png);
   EXPECT_TRUE(image.isOk()) << image.status().toString();
   return image.isOk() ? image.value() : Rgba8Image{};
 }
+
+Rgba8Image screenshot(const std::string& arguments) { return screenshotOf(smallTestCapture().lfm, arguments); }
 
 size_t coveredPixels(const Rgba8Image& image) {
   size_t covered = 0;
@@ -113,6 +121,82 @@ TEST(Screenshot, BadArgumentsGiveTheirExitCodes) {
                        &log),
             4)
       << log;
+}
+
+// World (x, y, z) → (x, −z, y): the quarter turn about X that takes +Z to −Y (a COLMAP-style
+// capture's up). Exact in floating point: it only moves and negates coordinates.
+Vec3 turnedToMinusY(const Vec3& v) { return {v.x, -v.z, v.y}; }
+
+// The small capture's .lfm turned so that its up is −Y, with META saying so, written losslessly
+// (re-quantising turned positions would move them).
+std::string turnedCapture() {
+  Result<LfmFile> read = readLfmFile(smallTestCapture().lfm);
+  EXPECT_TRUE(read.isOk()) << read.status().toString();
+  LfmFile file = std::move(read).value();
+  for (size_t i = 0; i + 2 < file.geometry.positions.size(); i += 3) {
+    float* p = &file.geometry.positions[i];
+    const Vec3 turned = turnedToMinusY({p[0], p[1], p[2]});
+    p[0] = turned.x, p[1] = turned.y, p[2] = turned.z;
+  }
+  file.geometry.position_quantization_bits = 0;
+  for (VertexFrame& frame : file.frames) {
+    frame.tangent = turnedToMinusY(frame.tangent);
+    frame.bitangent = turnedToMinusY(frame.bitangent);
+    frame.normal = turnedToMinusY(frame.normal);
+  }
+  for (Segment& segment : file.segments) {
+    const Vec3 a = turnedToMinusY(segment.bounds_min), b = turnedToMinusY(segment.bounds_max);
+    segment.bounds_min = {std::min(a.x, b.x), std::min(a.y, b.y), std::min(a.z, b.z)};
+    segment.bounds_max = {std::max(a.x, b.x), std::max(a.y, b.y), std::max(a.z, b.z)};
+  }
+  file.metadata_json = R"({"capture": {"up_axis": "-y"}})";
+  const std::string path = (scratch() / "turned.lfm").string();
+  const Status written = writeLfmFile(path, file);
+  EXPECT_TRUE(written.isOk()) << written.toString();
+  return path;
+}
+
+struct ImageDifference {
+  size_t pixels = 0, differing = 0;  // differing: any channel off by more than 8 levels
+  double mean_absolute = 0;          // over all channels, 8-bit levels
+};
+
+ImageDifference difference(const Rgba8Image& a, const Rgba8Image& b) {
+  ImageDifference d;
+  EXPECT_EQ(a.pixels.size(), b.pixels.size());
+  d.pixels = std::min(a.pixels.size(), b.pixels.size()) / 4;
+  for (size_t p = 0; p < d.pixels; ++p) {
+    bool differs = false;
+    for (size_t c = 0; c < 4; ++c) {
+      const int delta = std::abs(int(a.pixels[p * 4 + c]) - int(b.pixels[p * 4 + c]));
+      d.mean_absolute += delta;
+      differs = differs || delta > 8;
+    }
+    d.differing += differs;
+  }
+  d.mean_absolute /= 4.0 * std::max<size_t>(d.pixels, 1);
+  return d;
+}
+
+// --screenshot --frame i without --camera honours --up: a capture turned to −Y up, whose META
+// records "-y", is orbited as the original was around +Z (auto reads META); --up z on it shows
+// something else. The two scenes are the same numbers in another order, so only rounding in the
+// framing and the transforms may differ: at most 1 % of the pixels by more than 8 levels (a
+// silhouette pixel or two flipping), against a quarter of them for a wrong axis.
+TEST(Screenshot, OrbitHonoursTheUpAxisOfTheFile) {
+  const std::string turned = turnedCapture();
+  for (const char* stop : {"0", "7"}) {
+    SCOPED_TRACE(std::string("stop ") + stop);
+    const std::string size = std::string(" --width 128 --height 96 --format rgba8 --frame ") + stop;
+    const Rgba8Image original = screenshot(size);
+    const Rgba8Image automatic = screenshotOf(turned, size);
+    const ImageDifference same = difference(original, automatic);
+    EXPECT_LE(same.differing, same.pixels / 100) << "mean |difference| " << same.mean_absolute;
+    const Rgba8Image given = screenshotOf(turned, size + " --up=-y");
+    EXPECT_EQ(given.pixels, automatic.pixels) << "--up -y is what auto read from META";
+    const Rgba8Image wrong = screenshotOf(turned, size + " --up z");
+    EXPECT_GT(difference(original, wrong).differing, original.pixels.size() / 4 / 4);
+  }
 }
 
 }  // namespace
