@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "offline/capture/json_limits.h"
+
 namespace lfm::app {
 
 const std::vector<std::string>& upOptionNames() {
@@ -13,7 +15,9 @@ UpChoice chooseUpAxis(const std::string& option, const LfmFile& file) {
   if (option != "auto") {
     if (const std::optional<UpAxis> given = parseUpAxis(option)) return {*given, "--up"};
   }
-  const nlohmann::json meta = nlohmann::json::parse(file.metadata_json, nullptr, false);
+  // Bounded: META is a file's text, and a deeply nested one must not exhaust the stack.
+  Result<nlohmann::json> parsed = parseBoundedJson(file.metadata_json, "META");
+  const nlohmann::json meta = parsed.isOk() ? std::move(parsed).value() : nlohmann::json();
   const nlohmann::json* recorded = nullptr;
   if (meta.is_object() && meta.contains("capture") && meta["capture"].is_object() &&
       meta["capture"].contains("up_axis"))
@@ -23,7 +27,7 @@ UpChoice chooseUpAxis(const std::string& option, const LfmFile& file) {
     if (const std::optional<UpAxis> up = parseUpAxis(recorded->get<std::string>()))
       return {*up, "the file's META capture.up_axis"};
   }
-  return {UpAxis{}, "default: the file's META capture.up_axis " + recorded->dump() + " is not an axis name"};
+  return {UpAxis{}, "default: the file's META capture.up_axis " + jsonExcerpt(*recorded) + " is not an axis name"};
 }
 
 OrbitAxes orbitAxes(const UpAxis& up) {

@@ -8,6 +8,7 @@ lfm_add_test_suite(app_tests
     app/bench_plot_test.cpp
     app/capture_cameras_test.cpp
     app/cli_args_test.cpp
+    app/orbit_axes_test.cpp
     app/orbit_camera_test.cpp
     app/overlay_text_test.cpp
     app/png_io_test.cpp
