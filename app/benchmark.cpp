@@ -433,7 +433,8 @@ Status writeOutputs(const BenchmarkOptions& options, const BenchmarkReport& repo
 void addBenchmarkOptions(CLI::App& app, BenchmarkOptions* o) {
   app.add_option("--reference", o->reference,
                  "also render every view of this transforms.json at its own size and\n"
-                 "report PSNR/APE over the foreground (alpha > 0.5), pooled over views")
+                 "report PSNR/APE over the foreground (alpha or the frame's mask_path > 0.5),\n"
+                 "pooled over views; references without either count every pixel (said so)")
       ->option_text("PATH");
   app.add_option("--width", o->width, "timed frame width, 1-16384 [1024]")
       ->option_text("W")

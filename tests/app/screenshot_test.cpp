@@ -182,7 +182,8 @@ ImageDifference difference(const Rgba8Image& a, const Rgba8Image& b) {
 // records "-y", is orbited as the original was around +Z (auto reads META); --up z on it shows
 // something else. The two scenes are the same numbers in another order, so only rounding in the
 // framing and the transforms may differ: at most 1 % of the pixels by more than 8 levels (a
-// silhouette pixel or two flipping), against a quarter of them for a wrong axis.
+// silhouette pixel or two flipping; measured: none, stop 0 bit-identical), against a quarter of
+// them for a wrong axis (measured: 31 %).
 TEST(Screenshot, OrbitHonoursTheUpAxisOfTheFile) {
   const std::string turned = turnedCapture();
   for (const char* stop : {"0", "7"}) {
