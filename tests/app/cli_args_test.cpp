@@ -138,12 +138,32 @@ TEST(CliArgs, BenchmarkErrorsNameTheOption) {
       {{"s.lfm", "--json"}, "--json needs a value"},
       {{"s.lfm", "--fps", "3"}, "--fps"},
       {{"s.lfm", "--gpu-timeout-ms", "0"}, "--gpu-timeout-ms"},
+      {{"s.lfm", "--up", "w"}, "--up"},
+      {{"s.lfm", "--up", "auto-z"}, "--up"},
   };
   for (const auto& [args, names] : cases) {
     Result<BenchmarkOptions> parsed = parseBenchmark(args);
     ASSERT_FALSE(parsed.isOk()) << names;
     expectError(parsed.status(), names);
   }
+}
+
+// --up takes an axis with or without its sign, a negative one as the next argument too (--up -y),
+// and defaults to auto.
+TEST(CliArgs, UpAxisOfTheOrbits) {
+  EXPECT_EQ(parseBenchmark({"s.lfm"}).value().up, "auto");
+  for (const std::string axis : {"x", "-y", "+z", "auto"}) {
+    Result<BenchmarkOptions> separate = parseBenchmark({"s.lfm", "--up", axis});
+    ASSERT_TRUE(separate.isOk()) << axis << ": " << separate.status().toString();
+    EXPECT_EQ(separate.value().up, axis);
+    Result<BenchmarkOptions> joined = parseBenchmark({"s.lfm", "--up=" + axis});
+    ASSERT_TRUE(joined.isOk()) << axis << ": " << joined.status().toString();
+    EXPECT_EQ(joined.value().up, axis);
+  }
+  Result<ScreenshotOptions> shot =
+      parseScreenshotArguments(std::vector<std::string>{"--screenshot", "o.png", "s.lfm", "--up", "-x"});
+  ASSERT_TRUE(shot.isOk()) << shot.status().toString();
+  EXPECT_EQ(shot.value().up, "-x");
 }
 
 TEST(CliArgs, ScreenshotParsesAndRejects) {
@@ -162,6 +182,7 @@ TEST(CliArgs, ScreenshotParsesAndRejects) {
       {{"--screenshot", "o.png", "s.lfm", "--mode", "deferred"}, "--mode"},
       {{"--screenshot", "o.png", "s.lfm", "--terms", "-1"}, "--terms"},
       {{"--screenshot", "o.png", "s.lfm", "--frames", "1"}, "--frames"},
+      {{"--screenshot", "o.png", "s.lfm", "--up", "up"}, "--up"},
   };
   for (const auto& [args, names] : cases) {
     Result<ScreenshotOptions> bad = parseScreenshotArguments(args);
