@@ -21,6 +21,7 @@ lfm_add_test_suite(lfmformat_tests
     lfmformat/check_test.cpp
     lfmformat/cli_validators_test.cpp
     lfmformat/output_paths_test.cpp
+    lfmformat/progress_test.cpp
     lfmformat/crc32_test.cpp
     lfmformat/exit_codes_test.cpp
     lfmformat/frame_codec_test.cpp
@@ -48,6 +49,7 @@ lfm_add_test_suite(offline_tests
     offline/camera_test.cpp
     offline/cameras_colmap_test.cpp
     offline/cameras_nerf_test.cpp
+    offline/mask_folder_test.cpp
     offline/image_error_test.cpp
     offline/image_test.cpp
     offline/json_limits_test.cpp
@@ -101,6 +103,7 @@ lfm_add_test_suite(maps_tests
 
 lfm_add_test_suite(convert_tests
   SOURCES
+    offline/capture_sanity_test.cpp
     offline/conversion_mesh_test.cpp
     offline/convert_test.cpp
     offline/lfmconvert_cli_test.cpp
