@@ -143,9 +143,8 @@ renderer::ViewCamera orbitCamera(const BenchOrbit& orbit, uint32_t width, uint32
   camera.cy = 0.5 * height;
   const double azimuth = 2 * std::numbers::pi * (stop % kOrbitStops) / kOrbitStops;
   const double elevation = kOrbitElevationDegrees * std::numbers::pi / 180;
-  const std::array<double, 3> to_eye = fromOrbitAxes(
-      orbitAxes(orbit.up), std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth),
-      std::sin(elevation));
+  const std::array<double, 3> to_eye = fromOrbitAxes(orbitAxes(orbit.up), std::cos(elevation) * std::cos(azimuth),
+                                                     std::cos(elevation) * std::sin(azimuth), std::sin(elevation));
   for (int i = 0; i < 3; ++i) camera.position[i] = orbit.centre[i] + orbit.distance * to_eye[i];
   // OpenCV axes: forward towards the centre, right = forward × up, down = forward × right. The
   // elevation keeps forward off the up axis.

@@ -158,7 +158,8 @@ std::string formatTable(const BenchmarkReport& report) {
       "layer_ms: t(k) - t(k-1), for 0 terms t(0) - t(baseline). Mpx*t/s: covered pixels x terms per second.\n";
   out += perFetchSummary(report);
   for (const std::string& note : report.notes) out += "note: " + note + "\n";
-  if (!report.complete) out += "INCOMPLETE: the run ended after " + std::to_string(report.rows.size()) + " rows: " + report.error + "\n";
+  if (!report.complete)
+    out += "INCOMPLETE: the run ended after " + std::to_string(report.rows.size()) + " rows: " + report.error + "\n";
   return out;
 }
 

@@ -43,8 +43,8 @@ struct BenchmarkReport {
   uint64_t file_bytes = 0;
   uint32_t term_count = 0;  // K of the file
   uint32_t frames = 0, warmup = 0;
-  double baseline_ms = NAN;  // median clear + resolve frame (FrameSettings::draw_scene = false)
-  double gpu_timeout_ms = 0; // the fence timeout of each submission
+  double baseline_ms = NAN;   // median clear + resolve frame (FrameSettings::draw_scene = false)
+  double gpu_timeout_ms = 0;  // the fence timeout of each submission
   double fov_y_degrees = 0, elevation_degrees = 0;
   std::string up_axis = "+z";  // the orbit's axis ("+z", "-y", ...) and why it is that one
   std::string up_axis_source;
@@ -79,8 +79,9 @@ void computeLayerCosts(BenchmarkReport* report);
 // A fixed-width table with one line per row, then the notes and the per-fetch summary.
 std::string formatTable(const BenchmarkReport& report);
 // JSON text: top-level device {name, driver, type}, resolution {width, height}, file_bytes,
-// complete (bool) and error (null when complete), rows [...] with the BenchmarkRow fields by name. JSON has no NaN or infinity: those values are null,
-// and an infinite PSNR (identical foregrounds) is null with "psnr_infinite": true beside it.
+// complete (bool) and error (null when complete), rows [...] with the BenchmarkRow fields by name. JSON has no NaN or
+// infinity: those values are null, and an infinite PSNR (identical foregrounds) is null with "psnr_infinite": true
+// beside it.
 std::string formatJson(const BenchmarkReport& report);
 // CSV with a header line and the rows' fields; NaN is an empty field, infinity "inf". An
 // incomplete report ends with one comment line "# incomplete: <error>" after the rows.

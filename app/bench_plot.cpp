@@ -270,8 +270,8 @@ PlotSpec benchmarkPlotSpec(const BenchmarkReport& report) {
   if (!report.complete) spec.title += " (INCOMPLETE: " + std::to_string(report.rows.size()) + " rows, see the error)";
   const bool all_pixels = std::string(psnrPixels(report)) == "all";
   spec.x_label = !against_psnr ? "terms"
-                 : all_pixels  ? "PSNR (dB) over all pixels of the reference views (no background marked); labels: terms"
-                               : "PSNR (dB) over the reference views' foreground; labels: terms";
+                 : all_pixels ? "PSNR (dB) over all pixels of the reference views (no background marked); labels: terms"
+                              : "PSNR (dB) over the reference views' foreground; labels: terms";
   spec.y_label = "frame time (ms, median)";
   double fastest = INFINITY, slowest = 0;
   for (const BenchmarkRow& row : report.rows) {

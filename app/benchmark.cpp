@@ -145,7 +145,8 @@ void describeReferences(const References& references, BenchmarkReport* report) {
   for (size_t i = 0; i < references.images.size(); ++i) {
     const Rgba8Image& image = references.images[i];
     report->reference_pixels += uint64_t(image.width) * image.height;
-    for (size_t p = 3; p < image.pixels.size(); p += 4) report->reference_foreground_pixels += isForeground(image.pixels[p]);
+    for (size_t p = 3; p < image.pixels.size(); p += 4)
+      report->reference_foreground_pixels += isForeground(image.pixels[p]);
     if (references.marks_foreground[i]) continue;
     if (++report->reference_views_without_alpha <= 3)
       unmarked += (unmarked.empty() ? "" : ", ") + references.views[i].image_path;
@@ -515,8 +516,8 @@ Result<BenchmarkOptions> parseBenchmarkArguments(const std::vector<std::string>&
 uint64_t gpuTimeoutMs(uint32_t given, uint64_t largest_frame_pixels, uint32_t term_count) {
   if (given) return given;
   constexpr double kBaseMs = 20000, kBasePixels = 1024.0 * 768, kBaseLayers = 4, kMostMs = 3600e3;
-  const double scale = std::max(1.0, double(largest_frame_pixels) / kBasePixels) *
-                       std::max(1.0, (double(term_count) + 1) / kBaseLayers);
+  const double scale =
+      std::max(1.0, double(largest_frame_pixels) / kBasePixels) * std::max(1.0, (double(term_count) + 1) / kBaseLayers);
   return uint64_t(std::min(kMostMs, kBaseMs * scale));
 }
 
@@ -587,9 +588,8 @@ int runBenchmark(const BenchmarkOptions& options) {
   describeDevice(renderer.device(), &report);
   const Status fits = checkFrameSizes(renderer.device(), options, references ? &*references : nullptr);
   if (!fits.isOk()) return finishRenderSession(&session.value(), reportFailure(fits));
-  report.gpu_timeout_ms =
-      double(gpuTimeoutMs(options.gpu_timeout_ms, largestFramePixels(options, references ? &*references : nullptr),
-                          report.term_count));
+  report.gpu_timeout_ms = double(gpuTimeoutMs(
+      options.gpu_timeout_ms, largestFramePixels(options, references ? &*references : nullptr), report.term_count));
   renderer.setFenceTimeout(uint64_t(report.gpu_timeout_ms) * 1'000'000ull);
   const Status measured = measureAll(renderer, file.value(), options, references ? &*references : nullptr, &report);
   // Nothing measured: no outputs to write, whatever stopped the run.

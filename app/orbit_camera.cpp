@@ -29,8 +29,9 @@ Vec forwardOf(const OrbitCamera& orbit) {
 void cameraAxes(const OrbitCamera& orbit, Vec* right, Vec* down, Vec* forward) {
   *forward = forwardOf(orbit);
   const Vec across = cross(*forward, upVector(orbit.up));
-  *right = dot(across, across) > 1e-24 ? normalised(across)
-                                        : fromOrbitAxes(orbitAxes(orbit.up), -std::sin(orbit.yaw), std::cos(orbit.yaw), 0);
+  *right = dot(across, across) > 1e-24
+               ? normalised(across)
+               : fromOrbitAxes(orbitAxes(orbit.up), -std::sin(orbit.yaw), std::cos(orbit.yaw), 0);
   *down = cross(*forward, *right);
 }
 
@@ -92,8 +93,7 @@ void pan(OrbitCamera* orbit, double dx, double dy, uint32_t view_height) {
   orbit->target = add(orbit->target, add(scaled(right, -dx * per_pixel), scaled(down, -dy * per_pixel)));
 }
 
-OrbitCamera orbitFromView(const renderer::ViewCamera& camera, const std::array<double, 3>& centre,
-                          const UpAxis& up) {
+OrbitCamera orbitFromView(const renderer::ViewCamera& camera, const std::array<double, 3>& centre, const UpAxis& up) {
   OrbitCamera orbit;
   orbit.up = up;
   const OrbitAxes axes = orbitAxes(up);

@@ -1,8 +1,9 @@
 #pragma once
 // The viewer's orbit camera: pure math, no window. The eye circles `target` at `distance`,
 // with yaw about the world's `up` axis (+Z by default, the up axis of NeRF-synthetic captures;
-// app/orbit_axes.h) and pitch above the plane across it; pan moves the target in the view plane. It produces renderer::ViewCameras
-// (OpenCV axes: +x right, +y down, +z forward; rotation = world_from_camera, row-major).
+// app/orbit_axes.h) and pitch above the plane across it; pan moves the target in the view
+// plane. It produces renderer::ViewCameras (OpenCV axes: +x right, +y down, +z forward;
+// rotation = world_from_camera, row-major).
 
 #include <array>
 #include <cstdint>
@@ -18,10 +19,10 @@ inline constexpr double kMaxPitch = 1.5533430342749532;  // 89°: the view never
 struct OrbitCamera {
   std::array<double, 3> target{0, 0, 0};  // world space
   double distance = 1;                    // eye to target, world units, within the limits below
-  double yaw = 0;    // radians about `up`; 0 puts the eye on orbitAxes(up).ahead's side (+X for +Z)
-  double pitch = 0;  // radians above the plane across `up`, |pitch| ≤ kMaxPitch
-  UpAxis up;         // world axis that appears upwards in the view; +Z
-  double vertical_fov = 0.8;              // radians, of the whole view height
+  double yaw = 0;             // radians about `up`; 0 puts the eye on orbitAxes(up).ahead's side (+X for +Z)
+  double pitch = 0;           // radians above the plane across `up`, |pitch| ≤ kMaxPitch
+  UpAxis up;                  // world axis that appears upwards in the view; +Z
+  double vertical_fov = 0.8;  // radians, of the whole view height
   double min_distance = 1e-3, max_distance = 1e3;
 };
 

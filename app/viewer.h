@@ -19,7 +19,7 @@ struct ViewerOptions {
   std::string scene_path;
   std::string camera_path;  // transforms.json: start from frames[camera_frame]; empty: framed orbit
   uint32_t camera_frame = 0;
-  std::string up = "auto";  // --up: the orbit's axis (app/orbit_axes.h)
+  std::string up = "auto";              // --up: the orbit's axis (app/orbit_axes.h)
   uint32_t width = 1024, height = 768;  // window size, screen coordinates
   uint32_t terms = UINT32_MAX;          // initial term count (clamped to the file's K)
   renderer::RenderMode mode = renderer::RenderMode::MultiPass;
@@ -117,7 +117,7 @@ class Viewer {
   std::vector<renderer::Bc1Upload> uploads_;  // what T cycles through
   size_t upload_index_ = 0;
   OrbitCamera orbit_;
-  UpAxis up_;  // the orbit's axis, from options.up and the file
+  UpAxis up_;                                          // the orbit's axis, from options.up and the file
   std::optional<renderer::ViewCamera> start_view_;     // --camera, at its capture size
   std::optional<renderer::ViewCamera> captured_view_;  // shown until the first interaction
   uint32_t terms_ = UINT32_MAX;

@@ -4,9 +4,7 @@
 
 namespace lfm {
 
-std::string upAxisName(const UpAxis& up) {
-  return std::string(up.sign < 0 ? "-" : "+") + char('x' + up.axis);
-}
+std::string upAxisName(const UpAxis& up) { return std::string(up.sign < 0 ? "-" : "+") + char('x' + up.axis); }
 
 std::optional<UpAxis> parseUpAxis(const std::string& name) {
   const std::string letters = name.empty() || (name[0] != '+' && name[0] != '-') ? name : name.substr(1);

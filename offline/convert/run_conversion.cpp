@@ -59,9 +59,9 @@ nlohmann::json metadataJson(const ConvertInputs& in, const ConvertOptions& optio
 }
 
 Result<std::vector<CaptureFrame>> loadFrames(const ConvertInputs& in) {
-  LFM_ASSIGN_OR_RETURN(std::vector<CaptureFrame> frames,
-                       in.cameras.empty() ? loadColmapText(in.colmap, in.images)
-                                          : loadNerfTransforms(in.cameras, in.pose_keys));
+  LFM_ASSIGN_OR_RETURN(std::vector<CaptureFrame> frames, in.cameras.empty()
+                                                             ? loadColmapText(in.colmap, in.images)
+                                                             : loadNerfTransforms(in.cameras, in.pose_keys));
   if (frames.empty()) return invalidData("the camera file lists no frames");
   if (!in.masks.empty()) LFM_RETURN_IF_ERROR(assignMaskFolder(in.masks, in.images, &frames));
   return frames;
@@ -102,7 +102,8 @@ void appendImagesOf(const std::vector<CaptureFrame>& frames, const std::string& 
                     std::vector<cli::NamedPath>* inputs) {
   for (size_t i = 0; i < frames.size(); ++i) {
     inputs->push_back({role + " " + std::to_string(i) + "'s image", frames[i].image_path});
-    if (!frames[i].mask_path.empty()) inputs->push_back({role + " " + std::to_string(i) + "'s mask", frames[i].mask_path});
+    if (!frames[i].mask_path.empty())
+      inputs->push_back({role + " " + std::to_string(i) + "'s mask", frames[i].mask_path});
   }
 }
 

@@ -214,8 +214,8 @@ TEST(Benchmark, FailureAfterTheFirstRowsWritesThemMarkedIncomplete) {
   const fs::path out = scratch() / "partial";
   fs::create_directories(out);
   std::string log;
-  const std::string command = std::string(kFailAfterRowsVariable) + "=2 " +
-                              quickBenchmark(smallTestCapture().transforms_test, out);
+  const std::string command =
+      std::string(kFailAfterRowsVariable) + "=2 " + quickBenchmark(smallTestCapture().transforms_test, out);
   ASSERT_EQ(runCommand(command, &log), 14) << command << "\n" << log;
   EXPECT_NE(log.find("INCOMPLETE"), std::string::npos) << log;
   const nlohmann::json json = readJson(out / "b.json");
@@ -240,10 +240,10 @@ TEST(Benchmark, FailureAfterTheFirstRowsWritesThemMarkedIncomplete) {
   const fs::path none = scratch() / "none";
   fs::create_directories(none);
   log.clear();
-  ASSERT_EQ(runCommand(std::string(kFailAfterRowsVariable) + "=0 " +
-                           quickBenchmark(smallTestCapture().transforms_test, none),
-                       &log),
-            14)
+  ASSERT_EQ(
+      runCommand(std::string(kFailAfterRowsVariable) + "=0 " + quickBenchmark(smallTestCapture().transforms_test, none),
+                 &log),
+      14)
       << log;
   EXPECT_FALSE(fs::exists(none / "b.json"));
   EXPECT_FALSE(fs::exists(none / "b.csv"));
@@ -314,8 +314,8 @@ TEST(Benchmark, ReferencesWithoutAlphaAreLabelledAndMasksHonoured) {
   for (size_t i = 0; i < 3; ++i) {
     const std::string png = (rgb / ("shot_" + std::to_string(i) + ".png")).string();
     const std::string shot = std::string(LFMVIEW_PATH) + " --screenshot " + png + " " + smallTestCapture().lfm +
-                             " --camera " + (rgb / "transforms_test.json").string() + " --frame " +
-                             std::to_string(i) + " --terms 0 --format rgba8 --quiet";
+                             " --camera " + (rgb / "transforms_test.json").string() + " --frame " + std::to_string(i) +
+                             " --terms 0 --format rgba8 --quiet";
     ASSERT_EQ(runCommand(shot, &log), 0) << log;
     Result<Rgba8Image> render = readImageRgba8(png);
     Result<Rgba8Image> reference = readImageRgba8((rgb / ("test/view_" + std::to_string(i) + ".png")).string());
@@ -364,9 +364,9 @@ TEST(Benchmark, BadInputsGiveTheirExitCodes) {
 TEST(Benchmark, HelpDescribesEveryCommand) {
   std::string log;
   ASSERT_EQ(runCommand(std::string(LFMVIEW_PATH) + " --help", &log), 0) << log;
-  for (const char* option :
-       {"--benchmark", "--screenshot", "--reference", "--frames", "--warmup", "--modes", "--formats", "--json", "--csv",
-        "--plot", "--camera", "--terms", "--device", "--validation", "--list-devices", "--quiet", "--gpu-timeout-ms", "--up"}) {
+  for (const char* option : {"--benchmark", "--screenshot", "--reference", "--frames", "--warmup", "--modes",
+                             "--formats", "--json", "--csv", "--plot", "--camera", "--terms", "--device",
+                             "--validation", "--list-devices", "--quiet", "--gpu-timeout-ms", "--up"}) {
     EXPECT_NE(log.find(option), std::string::npos) << option;
   }
 }

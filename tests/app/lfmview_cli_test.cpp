@@ -109,8 +109,8 @@ TEST(LfmviewCli, HelpAfterTheCommandIsThatCommandsHelp) {
 // Every orbit command takes --up and refuses a value that is no axis as a usage error (exit 2),
 // the viewer before it looks for a display.
 TEST(LfmviewCli, UpThatIsNoAxisIsAUsageError) {
-  for (const std::string& command : {std::string(" --benchmark s.lfm"), std::string(" --screenshot o.png s.lfm"),
-                                     std::string(" s.lfm")}) {
+  for (const std::string& command :
+       {std::string(" --benchmark s.lfm"), std::string(" --screenshot o.png s.lfm"), std::string(" s.lfm")}) {
     std::string log;
     EXPECT_EQ(runCommand(std::string(LFMVIEW_PATH) + command + " --up sideways", &log), 2) << command << "\n" << log;
     EXPECT_NE(log.find("--up"), std::string::npos) << log;

@@ -33,8 +33,8 @@ fs::path writeTinyCapture(uint32_t views = 12, uint32_t size = 32, bool blob = f
   options.width = options.height = size;
   options.samples_per_pixel = 1;
   options.quiet = true;
-  Result<SynthDatasetReport> written = writeSynthDatasetForScene(dir.string(), blob ? makeTexturedScene(detail) : makeTorusScene(detail),
-                                                                        options);
+  Result<SynthDatasetReport> written =
+      writeSynthDatasetForScene(dir.string(), blob ? makeTexturedScene(detail) : makeTorusScene(detail), options);
   EXPECT_TRUE(written.isOk()) << written.status().toString();
   return dir;
 }
@@ -162,7 +162,8 @@ struct CaptureRun {
 TEST(RunConversion, AnOutputThatIsAnInputIsRefusedBeforeAnyWork) {
   CaptureRun c;
   const std::string mesh_bytes = contents(c.inputs.mesh), image_bytes = contents(c.dir / "train" / "r_0.png");
-  for (const std::string& out : {c.inputs.mesh, c.inputs.cameras, (c.dir / "train" / ".." / "train" / "r_0.png").string()}) {
+  for (const std::string& out :
+       {c.inputs.mesh, c.inputs.cameras, (c.dir / "train" / ".." / "train" / "r_0.png").string()}) {
     ConvertInputs inputs = c.inputs;
     inputs.out = out;
     Result<ConvertRun> run = runConversion(inputs, ConvertOptions{});
@@ -199,7 +200,8 @@ TEST(RunConversion, CamerasThatSeeTooLittleOfTheMeshAreInvalidDataAndWriteNothin
   for (nlohmann::json& frame : cameras["frames"]) {
     // Turned round (x and z axes negated, still a rotation): every camera looks away from the mesh.
     for (int row = 0; row < 3; ++row) {
-      for (int column : {0, 2}) frame["transform_matrix"][row][column] = -double(frame["transform_matrix"][row][column]);
+      for (int column : {0, 2})
+        frame["transform_matrix"][row][column] = -double(frame["transform_matrix"][row][column]);
     }
   }
   const fs::path moved = c.dir / "moved.json";
