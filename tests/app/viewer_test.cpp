@@ -218,6 +218,33 @@ TEST_F(WindowTest, KeysChangeTermsModeTexturesAndSaveScreenshots) {
   EXPECT_EQ(viewer_->run(), 0);  // closing the window exits 0
 }
 
+// The viewer's orbit turns around --up: the axis appears upwards (camera −y leans towards it by
+// the default pitch), +Z with auto on a file whose META records +z or nothing; a drag keeps it.
+TEST_F(WindowTest, OrbitTurnsAroundTheUpAxis) {
+  for (const std::string up : {"auto", "-x", "y"}) {
+    SCOPED_TRACE(up);
+    app::ViewerOptions options;
+    options.width = 128;
+    options.height = 96;
+    options.up = up;
+    openViewer(options);
+    const std::array<double, 3> axis = upVector(up == "auto" ? UpAxis{} : parseUpAxis(up).value());
+    for (const int key : {GLFW_KEY_F, GLFW_KEY_R, 0}) {
+      const renderer::ViewCamera camera = viewer_->cameraFor(128, 96);
+      double right_up = 0, down_up = 0;
+      for (size_t i = 0; i < 3; ++i) {
+        right_up += camera.rotation[i * 3] * axis[i];
+        down_up += camera.rotation[i * 3 + 1] * axis[i];
+      }
+      EXPECT_NEAR(right_up, 0, 1e-12) << "a level horizon";
+      EXPECT_LT(down_up, -0.5) << "the axis is up in the image";
+      if (key) viewer_->onKey(key);
+      presentFrames(1);
+    }
+    viewer_.reset();
+  }
+}
+
 TEST(ViewerProcess, RendersFramesWithValidationAndExitsZero) {
   const TestCapture& capture = smallTestCapture();
   ASSERT_FALSE(capture.lfm.empty());
