@@ -21,6 +21,8 @@ struct CaptureCamera {
                                 // when it has no extension); COLMAP: NAME against the image folder
   std::string name;             // for messages: "t.json: frames[3]", "sparse/0: image r_3.png"
   std::string distortion;       // "" for a pinhole camera, else its coefficients (distortionText)
+  std::string mask_path;        // transforms.json: the frame's mask_path; COLMAP: from --masks (mask_folder.h);
+                                // empty: the image's alpha marks foreground
 };
 
 struct CaptureCameraOptions {
@@ -30,6 +32,9 @@ struct CaptureCameraOptions {
   // The images must be found (--reference): a COLMAP model whose image folder does not exist, or
   // whose images are missing or not their cameras' size, is an error.
   bool need_images = false;
+  // A COLMAP model's masks by image name (lfmconvert --masks' rules, offline/capture/mask_folder.h);
+  // empty: none.
+  std::string masks;
   // Told, one line, when a COLMAP folder holds both encodings and which one is read.
   std::function<void(const std::string&)> note;
 };
