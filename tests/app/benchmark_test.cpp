@@ -341,6 +341,47 @@ TEST(Benchmark, ReferencesWithoutAlphaAreLabelledAndMasksHonoured) {
     EXPECT_NEAR(foreground["rows"][r]["psnr_db"].get<double>(), rgba["rows"][r]["psnr_db"].get<double>(), 1e-6);
 }
 
+// The same RGB references as a COLMAP model, with their masks given by folder (--masks, COLMAP's
+// NAME.png rule): the RGBA references' foreground PSNR again, to the printed digits.
+TEST(Benchmark, ColmapReferenceWithAMaskFolderMeasuresTheForeground) {
+  const fs::path rgb = rgbCapture("colmap_masked_capture", true);
+  Result<std::vector<CaptureFrame>> frames = loadNerfTransforms((rgb / "transforms_test.json").string());
+  ASSERT_TRUE(frames.isOk()) << frames.status().toString();
+  std::vector<std::string> names;
+  for (CaptureFrame& frame : frames.value()) {
+    const std::string name = fs::relative(frame.image_path, rgb).string();
+    names.push_back(name);
+    fs::create_directories((rgb / "masks" / name).parent_path());
+    fs::copy_file(frame.mask_path, rgb / "masks" / (name + ".png"));
+    frame.mask_path.clear();
+  }
+  const fs::path model = rgb / "sparse" / "0";
+  testing_colmap::writeColmapText(model, testing_colmap::colmapRecordsOf(frames.value(), names));
+
+  std::string log;
+  const fs::path rgba_out = scratch() / "colmap_rgba_run";
+  fs::create_directories(rgba_out);
+  ASSERT_EQ(runCommand(quickBenchmark(smallTestCapture().transforms_test, rgba_out), &log), 0) << log;
+  const nlohmann::json rgba = readJson(rgba_out / "b.json");
+
+  const std::string masked = quickBenchmark(model.string(), rgb) + " --images " + rgb.string() + " --masks " +
+                             (rgb / "masks").string();
+  log.clear();
+  ASSERT_EQ(runCommand(masked, &log), 0) << masked << "\n" << log;
+  const nlohmann::json foreground = readJson(rgb / "b.json");
+  ASSERT_TRUE(foreground.is_object() && rgba.is_object());
+  EXPECT_EQ(foreground["psnr_pixels"], "foreground");
+  EXPECT_EQ(foreground["reference"]["foreground_pixels"], rgba["reference"]["foreground_pixels"]);
+  ASSERT_EQ(foreground["rows"].size(), rgba["rows"].size());
+  for (size_t r = 0; r < rgba["rows"].size(); ++r)
+    EXPECT_NEAR(foreground["rows"][r]["psnr_db"].get<double>(), rgba["rows"][r]["psnr_db"].get<double>(), 1e-6);
+
+  log.clear();  // a mask folder that lacks an image's mask is an error naming it, before any frame
+  fs::remove(rgb / "masks" / (names[1] + ".png"));
+  EXPECT_EQ(runCommand(masked, &log), 4) << log;
+  EXPECT_NE(log.find("no mask"), std::string::npos) << log;
+}
+
 TEST(Benchmark, BadInputsGiveTheirExitCodes) {
   const fs::path out = scratch();
   std::string log;
