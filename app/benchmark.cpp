@@ -1,6 +1,7 @@
 #include "app/benchmark.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -13,6 +14,7 @@
 #include "app/png_io.h"
 #include "lfmformat/atomic_file.h"
 #include "lfmformat/cli/exit_codes.h"
+#include "lfmformat/cli/progress.h"
 #include "lfmformat/reader.h"
 #include "offline/capture/image_error.h"
 #include "renderer/frame_targets.h"
@@ -341,15 +343,20 @@ bool isSkippable(const Status& status) {
   }
 }
 
+// One line per row, which carries the row's result as well as the progress, so it is not a
+// ProgressPrinter bar; its time left comes from the same rule (lfmformat/cli/progress.h).
 struct Progress {
   bool quiet = false;
   size_t done = 0, total = 0;
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
   void row(const BenchmarkRow& r) {
     ++done;
-    if (!quiet) {
-      std::fprintf(stderr, "lfmview: [%zu/%zu] %s %s %u terms: %.3f ms median\n", done, total, r.format.c_str(),
-                   r.mode.c_str(), r.terms, r.frame_ms_median);
-    }
+    if (quiet) return;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double left = done < total ? secondsLeft(elapsed, done, total) : -1;
+    const std::string eta = left >= 0 ? " (about " + durationText(left) + " left)" : "";
+    std::fprintf(stderr, "lfmview: [%zu/%zu] %s %s %u terms: %.3f ms median%s\n", done, total, r.format.c_str(),
+                 r.mode.c_str(), r.terms, r.frame_ms_median, eta.c_str());
   }
 };
 
