@@ -148,6 +148,7 @@ Result<References> loadReferences(const BenchmarkOptions& options, const std::ve
   CaptureCameraOptions read;
   read.images = options.images;
   read.masks = options.masks;
+  read.pose_keys = options.pose_keys;
   read.need_images = true;
   read.note = [notes](const std::string& note) { notes->push_back(note); };
   LFM_ASSIGN_OR_RETURN(references.views, loadCaptureCameras(options.reference, read));
@@ -512,6 +513,7 @@ void addBenchmarkOptions(CLI::App& app, BenchmarkOptions* o) {
          "other files are measured in their atlas format (e.g. rgba16f)")
       ->option_text("LIST")
       ->check(cli::nameList({"bc1", "rgba8"}));
+  addPoseKeysOption(app, &o->pose_keys);
   app.add_option("--up", o->up, kUpOptionHelp)->option_text("AXIS")->check(cli::oneOf(upOptionNames()));
   app.add_option("--gpu-timeout-ms", o->gpu_timeout_ms,
                  "longest wait for one GPU submission, 1-86400000 ms [auto: 20000 x the\n"

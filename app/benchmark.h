@@ -27,6 +27,7 @@ struct BenchmarkOptions {
   bool formats_given = false;
   std::string json_path, csv_path, plot_path;  // --json, --csv, --plot; empty: not written
   uint32_t gpu_timeout_ms = 0;                 // --gpu-timeout-ms per submission; 0: gpuTimeoutMs's rule
+  PoseKeys pose_keys = PoseKeys::Reject;       // --pose-keys, for a --reference transforms.json
   std::string up = "auto";                     // --up: the orbit's axis (app/orbit_axes.h)
   CommonOptions common;
 };

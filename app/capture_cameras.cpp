@@ -84,7 +84,7 @@ std::string distortionWarning(const CaptureCamera& camera) {
 
 Result<std::vector<CaptureCamera>> loadCaptureCameras(const std::string& path, const CaptureCameraOptions& options) {
   if (isFolder(path)) return loadColmapCameras(path, options);
-  LFM_ASSIGN_OR_RETURN(std::vector<CaptureFrame> frames, loadNerfTransforms(path));
+  LFM_ASSIGN_OR_RETURN(std::vector<CaptureFrame> frames, loadNerfTransforms(path, options.pose_keys));
   std::vector<CaptureCamera> cameras;
   for (size_t i = 0; i < frames.size(); ++i) {
     cameras.push_back({pinholeViewCamera(frames[i].camera), std::move(frames[i].image_path),

@@ -11,6 +11,7 @@
 #include "lfmformat/cli/output_paths.h"
 #include "lfmformat/status.h"
 #include "offline/capture/camera.h"
+#include "offline/capture/cameras_nerf.h"
 #include "renderer/view_camera.h"
 
 namespace lfm::app {
@@ -35,6 +36,8 @@ struct CaptureCameraOptions {
   // A COLMAP model's masks by image name (lfmconvert --masks' rules, offline/capture/mask_folder.h);
   // empty: none.
   std::string masks;
+  // transforms.json's applied_transform, scale, offset (offline/capture/cameras_nerf.h): --pose-keys.
+  PoseKeys pose_keys = PoseKeys::Reject;
   // Told, one line, when a COLMAP folder holds both encodings and which one is read.
   std::function<void(const std::string&)> note;
 };

@@ -46,6 +46,18 @@ void addCommonOptions(CLI::App& app, CommonOptions* options) {
   app.add_flag("--quiet", options->quiet, "no progress on stderr");
 }
 
+void addPoseKeysOption(CLI::App& app, PoseKeys* pose_keys) {
+  app.add_option_function<std::string>(
+         "--pose-keys",
+         [pose_keys](const std::string& text) {
+           Result<PoseKeys> keys = parsePoseKeys(text);
+           if (!keys.isOk()) throw CLI::ValidationError(keys.status().message());
+           *pose_keys = keys.value();
+         },
+         "a transforms.json's applied_transform/scale/offset: reject, ignore or\nundo, as lfmconvert --pose-keys [reject]")
+      ->option_text("reject|ignore|undo");
+}
+
 std::string commonOptionsUsage() {
   CommonOptions unused;
   return commandOptionsHelp("Common options", [&](CLI::App& app) { addCommonOptions(app, &unused); });

@@ -11,6 +11,7 @@
 #include "lfmformat/cli/args.h"
 #include "lfmformat/cli/output_paths.h"
 #include "lfmformat/status.h"
+#include "offline/capture/cameras_nerf.h"
 #include "renderer/renderer.h"
 
 namespace lfm::app {
@@ -42,6 +43,10 @@ Status takeScene(const std::vector<std::string>& given, const std::string& none_
 // removes the temps that killed runs left beside them, one "lfmview: removed ..." line each on
 // stderr.
 Status prepareOutputs(const std::vector<cli::NamedPath>& outputs, const std::vector<cli::NamedPath>& inputs);
+
+// --pose-keys reject|ignore|undo for a command that reads a transforms.json (lfmconvert's option:
+// what to do with applied_transform, scale and offset; offline/capture/cameras_nerf.h).
+void addPoseKeysOption(CLI::App& app, PoseKeys* pose_keys);
 
 // A parser for one lfmview command: the house conventions (lfmview --version among them).
 void configureCommand(CLI::App* app);

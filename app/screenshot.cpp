@@ -33,6 +33,7 @@ Result<renderer::ViewCamera> chooseCamera(const ScreenshotOptions& options, cons
     return orbitCamera(frameOrbit(file, w, std::max(1u, h), up), w, std::max(1u, h), options.frame);
   }
   CaptureCameraOptions read;
+  read.pose_keys = options.pose_keys;
   read.note = [](const std::string& note) { std::fprintf(stderr, "lfmview: note: %s\n", note.c_str()); };
   LFM_ASSIGN_OR_RETURN(std::vector<CaptureCamera> views, loadCaptureCameras(options.camera, read));
   if (options.frame >= views.size()) {
@@ -67,6 +68,7 @@ void addScreenshotOptions(CLI::App& app, ScreenshotOptions* o) {
   app.add_option("--frame", o->frame, "which frame (or orbit stop), 0-1048576 [0]")
       ->option_text("i")
       ->check(cli::wholeNumber(0, 1u << 20));
+  addPoseKeysOption(app, &o->pose_keys);
   app.add_option("--up", o->up, std::string(kUpOptionHelp) + "; without --camera only")
       ->option_text("AXIS")
       ->check(cli::oneOf(upOptionNames()));

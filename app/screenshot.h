@@ -19,6 +19,7 @@ struct ScreenshotOptions {
   bool fused = false;              // --mode fused
   std::string format;              // --format bc1|rgba8 (BC1 sampled natively or decoded); empty: the device's default
   uint32_t width = 0, height = 0;  // --width/--height; 0: the camera's own (orbit: 1024 × 768)
+  PoseKeys pose_keys = PoseKeys::Reject;  // --pose-keys, for a --camera transforms.json
   std::string up = "auto";         // --up: the orbit's axis (app/orbit_axes.h); unused with --camera
   CommonOptions common;
 };

@@ -76,6 +76,7 @@ ViewerFailure Viewer::initialise(const ViewerOptions& options) {
   up_ = chooseUpAxis(options.up, file_).axis;
   if (!options.camera_path.empty()) {
     CaptureCameraOptions read;
+    read.pose_keys = options.pose_keys;
     read.note = [](const std::string& note) { std::fprintf(stderr, "lfmview: note: %s\n", note.c_str()); };
     Result<std::vector<CaptureCamera>> views = loadCaptureCameras(options.camera_path, read);
     if (!views.isOk()) return fromStatus(views.status());
@@ -438,6 +439,7 @@ void addViewerOptions(CLI::App& app, ViewerOptions* o) {
   app.add_option("--frame", o->camera_frame, "... its frames[I] (COLMAP: images sorted by NAME) [0]")
       ->option_text("I")
       ->check(cli::wholeNumber(0, UINT32_MAX));
+  addPoseKeysOption(app, &o->pose_keys);
   app.add_option("--up", o->up, kUpOptionHelp)->option_text("AXIS")->check(cli::oneOf(upOptionNames()));
   app.add_option("--width", o->width, "window width, 1-16384 [1024]")
       ->option_text("W")

@@ -11,6 +11,7 @@
 #include "app/orbit_camera.h"
 #include "app/png_io.h"
 #include "app/window_surface.h"
+#include "offline/capture/cameras_nerf.h"
 #include "renderer/renderer.h"
 
 namespace lfm::app {
@@ -19,6 +20,7 @@ struct ViewerOptions {
   std::string scene_path;
   std::string camera_path;  // transforms.json or COLMAP folder: start from frame camera_frame; empty: framed orbit
   uint32_t camera_frame = 0;
+  PoseKeys pose_keys = PoseKeys::Reject;  // --pose-keys, for a --camera transforms.json
   std::string up = "auto";              // --up: the orbit's axis (app/orbit_axes.h)
   uint32_t width = 1024, height = 768;  // window size, screen coordinates
   uint32_t terms = UINT32_MAX;          // initial term count (clamped to the file's K)

@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
 
 #include "app/app_test_capture.h"
 #include "app/app_test_colmap.h"
@@ -141,6 +144,41 @@ TEST(Screenshot, ColmapFolderRendersLikeItsTransformsJson) {
         << log;
     EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 1) << log;
   }
+}
+
+// A transforms.json whose poses were moved by a recorded applied_transform (nerfstudio) is refused
+// until --pose-keys says where the mesh is; undo renders the original cameras' pixels.
+TEST(Screenshot, PoseKeysDecideAnAppliedTransform) {
+  std::ifstream in(smallTestCapture().transforms_test);
+  nlohmann::json transforms = nlohmann::json::parse(in);
+  const double applied[3][4] = {{0, 1, 0, 5}, {1, 0, 0, -1}, {0, 0, -1, 2}};
+  for (nlohmann::json& frame : transforms["frames"]) {
+    const nlohmann::json m = frame["transform_matrix"];
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 4; ++c) {
+        double value = c == 3 ? applied[r][3] : 0.0;
+        for (int k = 0; k < 3; ++k) value += applied[r][k] * m[k][c].get<double>();
+        frame["transform_matrix"][r][c] = value;
+      }
+    }
+  }
+  transforms["applied_transform"] = {{0, 1, 0, 5}, {1, 0, 0, -1}, {0, 0, -1, 2}};
+  // Beside the original, so that its frames' relative file_paths still name the images.
+  const std::string moved = (fs::path(smallTestCapture().transforms_test).parent_path() / "transforms_applied.json").string();
+  std::ofstream(moved) << transforms.dump(2);
+
+  std::string log;
+  const std::string refused = std::string(LFMVIEW_PATH) + " --screenshot " + (scratch() / "refused.png").string() +
+                              " " + smallTestCapture().lfm + " --camera " + moved + " --frame 1";
+  EXPECT_EQ(runCommand(refused, &log), 3) << log;
+  EXPECT_NE(log.find("--pose-keys undo"), std::string::npos) << log;
+  const std::string which = " --frame 1 --terms 1";
+  const Rgba8Image expected = screenshot("--camera " + smallTestCapture().transforms_test + which);
+  ASSERT_GT(coveredPixels(expected), 100u);
+  const Rgba8Image undone = screenshot("--camera " + moved + " --pose-keys undo" + which);
+  EXPECT_TRUE(undone.pixels == expected.pixels);
+  const Rgba8Image as_given = screenshot("--camera " + moved + " --pose-keys ignore" + which);
+  EXPECT_FALSE(as_given.pixels == expected.pixels);  // cameras elsewhere: the object is not where it was
 }
 
 TEST(Screenshot, BadArgumentsGiveTheirExitCodes) {
