@@ -24,14 +24,7 @@ Result<std::string> colmapImageFolder(const std::string& model, const CaptureCam
       return ioError("--images " + options.images + ": no such folder");
     return options.images;
   }
-  const fs::path candidates[] = {(fs::path(model) / ".." / "images").lexically_normal(),
-                                 (fs::path(model) / ".." / ".." / "images").lexically_normal()};
-  for (const fs::path& candidate : candidates) {
-    if (isFolder(candidate.string())) return candidate.string();
-  }
-  if (!options.need_images) return candidates[0].string();  // paths only, never opened
-  return ioError(model + ": no folder of the COLMAP model's images (looked for " + candidates[0].string() + " and " +
-                 candidates[1].string() + "); give it with --images DIR");
+  return defaultColmapImageFolder(model, options.need_images);
 }
 
 Result<std::vector<CaptureCamera>> loadColmapCameras(const std::string& model, const CaptureCameraOptions& options) {

@@ -65,6 +65,18 @@ Result<ColmapModel> readColmapModel(const std::string& folder, std::string* note
   return found.encoding == ColmapEncoding::Binary ? readColmapBinary(folder) : readColmapText(folder);
 }
 
+Result<std::string> defaultColmapImageFolder(const std::string& model, bool must_exist) {
+  const std::filesystem::path candidates[] = {(std::filesystem::path(model) / ".." / "images").lexically_normal(),
+                                              (std::filesystem::path(model) / ".." / ".." / "images").lexically_normal()};
+  std::error_code error;
+  for (const std::filesystem::path& candidate : candidates) {
+    if (std::filesystem::is_directory(candidate, error)) return candidate.string();
+  }
+  if (!must_exist) return candidates[0].string();
+  return ioError(model + ": no folder of the COLMAP model's images (looked for " + candidates[0].string() + " and " +
+                 candidates[1].string() + "); give it with --images DIR");
+}
+
 Result<std::vector<CaptureFrame>> loadColmapModel(const std::string& folder, const ColmapFrameOptions& options,
                                                   std::string* note) {
   LFM_ASSIGN_OR_RETURN(ColmapModel model, readColmapModel(folder, note));

@@ -32,6 +32,12 @@ std::vector<std::string> colmapModelFiles(const std::string& folder);
 // folder's note (empty when there is none).
 Result<ColmapModel> readColmapModel(const std::string& folder, std::string* note);
 
+// Where a model's image NAMEs are found when no folder is given: the first that exists of
+// <model>/../images and <model>/../../images (COLMAP's project layout: images/ beside sparse/, or
+// two levels above sparse/0/). None: IoError naming both and --images when must_exist, else the
+// first (for paths only, never opened).
+Result<std::string> defaultColmapImageFolder(const std::string& model, bool must_exist);
+
 // readColmapModel, then colmapFrames (frames sorted by NAME).
 Result<std::vector<CaptureFrame>> loadColmapModel(const std::string& folder, const ColmapFrameOptions& options,
                                                   std::string* note = nullptr);

@@ -61,12 +61,17 @@ nlohmann::json metadataJson(const ConvertInputs& in, const ConvertOptions& optio
 // A COLMAP folder with both encodings is read as binary; options.warning is told so.
 Result<std::vector<CaptureFrame>> loadFrames(const ConvertInputs& in, const ConvertOptions& options) {
   std::string note;
+  std::string images = in.images;
+  if (in.cameras.empty() && images.empty()) {  // the model's own errors first, then where its images are
+    LFM_RETURN_IF_ERROR(findColmapModel(in.colmap).status());
+    LFM_ASSIGN_OR_RETURN(images, defaultColmapImageFolder(in.colmap, true));
+  }
   LFM_ASSIGN_OR_RETURN(std::vector<CaptureFrame> frames,
-                       in.cameras.empty() ? loadColmapModel(in.colmap, {in.images, true}, &note)
+                       in.cameras.empty() ? loadColmapModel(in.colmap, {images, true}, &note)
                                           : loadNerfTransforms(in.cameras, in.pose_keys));
   if (!note.empty() && options.warning) options.warning("note: " + note);
   if (frames.empty()) return invalidData("the camera file lists no frames");
-  if (!in.masks.empty()) LFM_RETURN_IF_ERROR(assignMaskFolder(in.masks, in.images, &frames));
+  if (!in.masks.empty()) LFM_RETURN_IF_ERROR(assignMaskFolder(in.masks, images, &frames));
   return frames;
 }
 

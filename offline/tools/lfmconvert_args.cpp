@@ -30,7 +30,7 @@ void addInputOptions(CLI::App& app, Arguments* args) {
   app.add_option("--cameras", args->cameras, "NeRF transforms.json (images relative to it)")->option_text("PATH");
   app.add_option("--colmap", args->colmap, "COLMAP model folder (cameras+images .txt, or .bin) ...")
       ->option_text("DIR");
-  app.add_option("--images", args->images, "... and the folder its image names are relative to")->option_text("DIR");
+  app.add_option("--images", args->images, "... and the folder its image names are relative to\n[<model>/../images, else <model>/../../images]")->option_text("DIR");
   app.add_option("--masks", args->masks,
                  "... and foreground masks: NAME.png or STEM.png per image NAME, white = object (docs/lfmconvert.md)")
       ->option_text("DIR");
@@ -229,7 +229,6 @@ void addReportOptions(CLI::App& app, Arguments* args) {
 
 Status checkInputs(const Arguments& args) {
   if (args.cameras.empty() == args.colmap.empty()) return invalidArgument("give exactly one of --cameras or --colmap");
-  if (!args.colmap.empty() && args.images.empty()) return invalidArgument("--colmap needs --images");
   if (!args.cameras.empty() && !args.images.empty())
     return invalidArgument("--images goes with --colmap, not --cameras");
   if (!args.cameras.empty() && !args.masks.empty())

@@ -12,9 +12,11 @@
 #include <nlohmann/json.hpp>
 
 #include "capture_test_files.h"
+#include "colmap_test_models.h"
 #include "lfmformat/reader.h"
 #include "lfmformat/validate.h"
 #include "lfmformat/writer.h"
+#include "offline/capture/cameras_nerf.h"
 #include "offline/convert/quality_auto.h"
 
 namespace lfm {
@@ -86,7 +88,7 @@ TEST(LfmconvertCli, BadArgumentsExitTwo) {
   EXPECT_EQ(run("--mesh m.glb --cameras t.json --out x.lfm --terms 65").exit_code, 2);
   EXPECT_EQ(run("--mesh m.glb --cameras t.json --out x.lfm --method svd").exit_code, 2);
   EXPECT_EQ(run("--mesh m.glb --cameras t.json --out x.lfm --max-error -1").exit_code, 2);
-  EXPECT_EQ(run("--mesh m.glb --colmap sparse --out x.lfm").exit_code, 2);  // no --images
+  EXPECT_EQ(run("--mesh m.glb --colmap sparse --out x.lfm").exit_code, 4);  // no --images: none beside it either
   EXPECT_EQ(run("--mesh m.glb --cameras t.json --masks m --out x.lfm").exit_code, 2);  // masks: COLMAP only
   EXPECT_EQ(run("--mesh m.glb --cameras t.json --pose-keys apply --out x.lfm").exit_code, 2);
   EXPECT_EQ(run("--mesh m.glb --cameras t.json --out x.lfm --bogus 1").exit_code, 2);
@@ -190,6 +192,31 @@ TEST(LfmconvertCli, ColmapFolderWithoutAModelSaysWhatItLookedFor) {
   EXPECT_NE(r.out.find(empty.string() + ": no COLMAP model (cameras.txt+images.txt or cameras.bin+images.bin)"),
             std::string::npos)
       << r.out;
+}
+
+// COLMAP's project layout: images/ beside sparse/, the model in sparse/0. Without --images the
+// converter looks two levels up, as the viewer does; with neither there, it says where it looked.
+TEST(LfmconvertCli, ColmapImagesAreFoundBesideTheModelsFolder) {
+  const fs::path project = testing_files::freshTempFolder() / "project", cap = tinyCapture();
+  Result<std::vector<CaptureFrame>> frames = loadNerfTransforms((cap / "transforms_train.json").string());
+  ASSERT_TRUE(frames.isOk()) << frames.status().toString();
+  std::vector<std::string> names;
+  for (const CaptureFrame& frame : frames.value()) names.push_back(fs::path(frame.image_path).filename().string());
+  const fs::path model = project / "sparse" / "0";
+  testing_colmap::writeColmapText(model, frames.value(), names);
+  const std::string convert = "--mesh " + (cap / "mesh.glb").string() + " --colmap " + model.string() + " --out " +
+                              (project / "x.lfm").string() + " --quiet --terms 1 --quality off";
+  CliRun r = run(convert);
+  EXPECT_EQ(r.exit_code, 4) << r.out;
+  EXPECT_NE(r.out.find("no folder of the COLMAP model's images"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find((project / "images").string()), std::string::npos) << r.out;
+
+  fs::create_directories(project / "images");
+  for (const CaptureFrame& frame : frames.value())
+    fs::copy_file(frame.image_path, project / "images" / fs::path(frame.image_path).filename());
+  r = run(convert);
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_TRUE(fs::exists(project / "x.lfm"));
 }
 
 TEST(LfmconvertCli, QualityAndThresholdsExcludeEachOther) {
