@@ -131,21 +131,37 @@ Status checkImageForWrite(const std::string& path, const Image& image) {
   return Status::ok();
 }
 
-// Encodes pixels with OpenImageIO into memory, then replaces path atomically: OIIO's own writers
-// write in place, so a crash mid-write would leave a torn file under the final name.
-Status encodeAndWrite(const std::string& path, const char* format_name, const OIIO::ImageSpec& spec,
-                      OIIO::TypeDesc pixel_type, const void* pixels) {
+// Encodes pixels with OpenImageIO into memory: OIIO's own writers write in place, so a crash
+// mid-write would leave a torn file under the final name.
+Result<std::vector<uint8_t>> encodeToMemory(const std::string& path, const char* format_name,
+                                            const OIIO::ImageSpec& spec, OIIO::TypeDesc pixel_type,
+                                            const void* pixels) {
   std::vector<unsigned char> bytes;
   OIIO::Filesystem::IOVecOutput proxy(bytes);
   std::unique_ptr<OIIO::ImageOutput> output = OIIO::ImageOutput::create(format_name);
-  if (!output) return {StatusCode::Internal, path + ": OpenImageIO has no " + format_name + " writer"};
+  if (!output) return Status{StatusCode::Internal, path + ": OpenImageIO has no " + format_name + " writer"};
   if (!output->set_ioproxy(&proxy)) {
-    return {StatusCode::Internal, path + ": the " + std::string(format_name) + " writer cannot write to memory"};
+    return Status{StatusCode::Internal, path + ": the " + std::string(format_name) + " writer cannot write to memory"};
   }
   if (!output->open(path, spec) || !output->write_image(pixel_type, pixels) || !output->close()) {
     return ioError(path + ": cannot encode " + format_name + ": " + output->geterror());
   }
-  return writeFileAtomically(path, std::span<const uint8_t>(bytes.data(), bytes.size()));
+  return bytes;  // uint8_t is unsigned char
+}
+
+// encodeToMemory, then replaces path atomically.
+Status encodeAndWrite(const std::string& path, const char* format_name, const OIIO::ImageSpec& spec,
+                      OIIO::TypeDesc pixel_type, const void* pixels) {
+  LFM_ASSIGN_OR_RETURN(std::vector<uint8_t> bytes, encodeToMemory(path, format_name, spec, pixel_type, pixels));
+  return writeFileAtomically(path, bytes);
+}
+
+OIIO::ImageSpec exrSpec(const Image& image, ExrPixelType pixel_type) {
+  OIIO::TypeDesc stored = pixel_type == ExrPixelType::Half ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT;
+  OIIO::ImageSpec spec(int(image.width), int(image.height), 4, stored);
+  spec.attribute("oiio:ColorSpace", "Linear");
+  spec.attribute("compression", "zip");
+  return spec;
 }
 
 uint8_t quantise8(float value) {
@@ -230,11 +246,25 @@ Status writeExr(const std::string& path, const Image& image) { return writeExr(p
 
 Status writeExr(const std::string& path, const Image& image, ExrPixelType pixel_type) {
   LFM_RETURN_IF_ERROR(checkImageForWrite(path, image));
-  OIIO::TypeDesc stored = pixel_type == ExrPixelType::Half ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT;
-  OIIO::ImageSpec spec(int(image.width), int(image.height), 4, stored);
-  spec.attribute("oiio:ColorSpace", "Linear");
-  spec.attribute("compression", "zip");
-  return encodeAndWrite(path, "openexr", spec, OIIO::TypeDesc::FLOAT, image.rgba.data());
+  return encodeAndWrite(path, "openexr", exrSpec(image, pixel_type), OIIO::TypeDesc::FLOAT, image.rgba.data());
+}
+
+Result<std::vector<uint8_t>> encodePngBytes(const std::string& name, const Rgba8Image& image) {
+  if (image.width == 0 || image.height == 0 || image.width > kMaxImageDimension || image.height > kMaxImageDimension ||
+      image.pixels.size() != size_t(image.width) * image.height * 4) {
+    return invalidArgument(name + ": cannot encode a " + std::to_string(image.width) + "x" +
+                           std::to_string(image.height) + " image from " + std::to_string(image.pixels.size()) +
+                           " bytes");
+  }
+  OIIO::ImageSpec spec(int(image.width), int(image.height), 4, OIIO::TypeDesc::UINT8);
+  spec.attribute("oiio:ColorSpace", "sRGB");
+  spec.attribute("oiio:UnassociatedAlpha", 1);  // colour is straight already: OIIO must not divide by alpha
+  return encodeToMemory(name, "png", spec, OIIO::TypeDesc::UINT8, image.pixels.data());
+}
+
+Result<std::vector<uint8_t>> encodeExrBytes(const std::string& name, const Image& image, ExrPixelType pixel_type) {
+  LFM_RETURN_IF_ERROR(checkImageForWrite(name, image));
+  return encodeToMemory(name, "openexr", exrSpec(image, pixel_type), OIIO::TypeDesc::FLOAT, image.rgba.data());
 }
 
 }  // namespace lfm

@@ -84,4 +84,10 @@ enum class ExrPixelType {
 Status writeExr(const std::string& path, const Image& image);
 Status writeExr(const std::string& path, const Image& image, ExrPixelType pixel_type);
 
+// The bytes of such files, for outputs that commit together (an OutputBatch) or are embedded
+// (a glTF texture). `name` only labels error messages. encodePngBytes stores `image` as it is:
+// the caller has encoded it (toSrgb8) already.
+Result<std::vector<uint8_t>> encodePngBytes(const std::string& name, const Rgba8Image& image);
+Result<std::vector<uint8_t>> encodeExrBytes(const std::string& name, const Image& image, ExrPixelType pixel_type);
+
 }  // namespace lfm

@@ -1,10 +1,11 @@
 # The command-line tools. Each main parses its arguments, calls into the rooms below and prints.
 add_library(lfm_tools STATIC
+  lfminfo_export.cpp
   lfminfo_report.cpp
   progress.cpp
 )
 target_include_directories(lfm_tools PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(lfm_tools PUBLIC lfmformat lfm_cli PRIVATE lfm_capture lfm_warnings PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(lfm_tools PUBLIC lfmformat lfm_cli PRIVATE lfm_capture lfm_export lfm_warnings PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(lfminfo lfminfo_main.cpp)
 target_link_libraries(lfminfo PRIVATE lfm_cli lfm_tools lfm_warnings)
