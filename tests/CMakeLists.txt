@@ -153,3 +153,15 @@ target_compile_definitions(hostile_cli_tests PRIVATE
   LFMCONVERT_PATH="$<TARGET_FILE:lfmconvert>" LFMSYNTH_PATH="$<TARGET_FILE:lfmsynth>"
   LFMINFO_PATH="$<TARGET_FILE:lfminfo>" LFMVIEW_PATH="$<TARGET_FILE:lfmview>" LFMSAMPLE_PATH="$<TARGET_FILE:lfmsample>")
 add_dependencies(hostile_cli_tests lfmconvert lfmsynth lfminfo lfmview lfmsample)
+
+# lfminfo's exports (glTF, DDS/EXR atlases): read back with tinygltf and OpenImageIO. TinyGLTF
+# comes first on the link line (offline/capture/CMakeLists.txt says why).
+lfm_add_test_suite(export_tests
+  SOURCES
+    offline/atlas_export_test.cpp
+    offline/gltf_export_test.cpp
+    offline/lfminfo_export_test.cpp
+  LIBS TinyGLTF::TinyGLTF lfm_export lfm_decode lfm_tools OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
+  LABELS cpu)
+target_compile_definitions(export_tests PRIVATE LFMINFO_PATH="$<TARGET_FILE:lfminfo>")
+add_dependencies(export_tests lfminfo)
