@@ -1,6 +1,8 @@
 #include "offline/export/atlas_export.h"
 
+#include <charconv>
 #include <cstdio>
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 
 #include "lfmformat/half_float.h"
@@ -52,9 +54,20 @@ Result<std::vector<uint8_t>> encodeAtlas(const Atlas& atlas, const std::string& 
                         atlas.format == TexelFormat::Rgba16f ? ExrPixelType::Half : ExrPixelType::Float);
 }
 
+// The double whose shortest decimal form is the float's ("0.1", not "0.10000000149011612"):
+// a third of the index's size, and a reader that parses it to float gets the stored value back.
+double shortest(float value) {
+  char text[32];
+  const std::to_chars_result end = std::to_chars(text, text + sizeof text, value);
+  return std::strtod(std::string(text, end.ptr).c_str(), nullptr);
+}
+
 // Scale RGB then bias RGB, as ATLS and TERM store them.
 json scaleBias(const ScaleBias& sb) {
-  return json::array({sb.scale[0], sb.scale[1], sb.scale[2], sb.bias[0], sb.bias[1], sb.bias[2]});
+  json values = json::array();
+  for (float v : {sb.scale[0], sb.scale[1], sb.scale[2], sb.bias[0], sb.bias[1], sb.bias[2]})
+    values.push_back(shortest(v));
+  return values;
 }
 
 json reference(const TileRef& ref) { return ref.isNone() ? json(nullptr) : json::array({ref.atlas, ref.tile}); }
@@ -88,12 +101,8 @@ json termEntry(const TermRecord& t) {
 
 json buildIndex(const LfmFile& file, const std::string& source) {
   const uint32_t triangles = file.geometry.triangleCount(), vertices = file.geometry.vertexCount();
-  json index = {{"lfm_atlas_index", 1},
-                {"source", source},
-                {"triangles", triangles},
-                {"vertices", vertices},
-                {"atlases", json::array()},
-                {"terms", json::array()}};
+  json index = {{"lfm_atlas_index", 1}, {"source", source},         {"triangles", triangles},
+                {"vertices", vertices}, {"atlases", json::array()}, {"terms", json::array()}};
   for (uint32_t a = 0; a < file.atlases.size(); ++a) index["atlases"].push_back(atlasEntry(file.atlases[a], a));
   for (const TermRecord& t : file.terms) index["terms"].push_back(termEntry(t));
   if (!file.diffuse.empty()) {

@@ -22,11 +22,11 @@ std::vector<uint8_t> encodeDdsBc1(const Atlas& atlas) {
   putU32(&out, kHeaderFlags);
   putU32(&out, atlas.height);
   putU32(&out, atlas.width);
-  putU32(&out, uint32_t(atlas.texels.size()));  // dwPitchOrLinearSize: bytes of the top level
-  putU32(&out, 0);                              // dwDepth
-  putU32(&out, 1);                              // dwMipMapCount
+  putU32(&out, uint32_t(atlas.texels.size()));   // dwPitchOrLinearSize: bytes of the top level
+  putU32(&out, 0);                               // dwDepth
+  putU32(&out, 1);                               // dwMipMapCount
   for (int i = 0; i < 11; ++i) putU32(&out, 0);  // dwReserved1
-  putU32(&out, 32);                             // DDS_PIXELFORMAT.dwSize
+  putU32(&out, 32);                              // DDS_PIXELFORMAT.dwSize
   putU32(&out, kPixelFormatFourCc);
   out.insert(out.end(), {'D', 'X', 'T', '1'});
   for (int i = 0; i < 5; ++i) putU32(&out, 0);  // bit count and the four masks: unused with FourCC

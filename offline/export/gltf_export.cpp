@@ -13,8 +13,8 @@ namespace lfm {
 namespace {
 
 constexpr const char* kUnlit = "KHR_materials_unlit";
-constexpr int kLinear = 9729;          // glTF sampler filter LINEAR
-constexpr int kClampToEdge = 33071;    // glTF sampler wrap CLAMP_TO_EDGE
+constexpr int kLinear = 9729;        // glTF sampler filter LINEAR
+constexpr int kClampToEdge = 33071;  // glTF sampler wrap CLAMP_TO_EDGE
 constexpr uint32_t kNoAtlas = TileRef::kNone;
 
 // Appends bytes to the single buffer as a new bufferView, 4-byte aligned as accessors of
@@ -63,8 +63,9 @@ CornerVertices cornerVertices(const LfmFile& file, const std::vector<uint32_t>& 
         const Vec3& n = file.frames[v].normal;
         out.normals.insert(out.normals.end(), {n.x, n.y, n.z});
       }
-      if (atlas) out.texcoords.insert(out.texcoords.end(), {texels[c][0] / float(atlas->width),
-                                                            texels[c][1] / float(atlas->height)});
+      if (atlas)
+        out.texcoords.insert(out.texcoords.end(),
+                             {texels[c][0] / float(atlas->width), texels[c][1] / float(atlas->height)});
     }
   }
   return out;
@@ -88,8 +89,8 @@ tinygltf::Primitive addPrimitive(tinygltf::Model* model, const CornerVertices& v
   primitive.attributes["POSITION"] = position;
   if (!v.normals.empty()) primitive.attributes["NORMAL"] = addVec(model, v.normals, TINYGLTF_TYPE_VEC3, 3);
   if (!v.texcoords.empty()) primitive.attributes["TEXCOORD_0"] = addVec(model, v.texcoords, TINYGLTF_TYPE_VEC2, 2);
-  const int indices = addBufferView(model, v.indices.data(), v.indices.size() * sizeof(uint32_t),
-                                    TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+  const int indices =
+      addBufferView(model, v.indices.data(), v.indices.size() * sizeof(uint32_t), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
   primitive.indices =
       addAccessor(model, indices, v.indices.size(), TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR);
   primitive.material = material;
@@ -191,8 +192,9 @@ Result<std::vector<uint8_t>> exportDiffuseGlb(const LfmFile& file) {
   for (const TileRef& ref : file.diffuse) any_map = any_map || !ref.isNone();
   if (!any_map)
     return Status(StatusCode::Unsupported,
-                  file.diffuse.empty() ? "has no diffuse layer (no DIFF chunk): a glTF export shows the diffuse layer only"
-                                       : "its diffuse layer (DIFF) maps no triangle: a glTF export would be all black");
+                  file.diffuse.empty()
+                      ? "has no diffuse layer (no DIFF chunk): a glTF export shows the diffuse layer only"
+                      : "its diffuse layer (DIFF) maps no triangle: a glTF export would be all black");
   LFM_ASSIGN_OR_RETURN(tinygltf::Model model, buildModel(file));
   std::ostringstream glb;
   tinygltf::TinyGLTF writer;

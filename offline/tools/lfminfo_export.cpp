@@ -25,7 +25,8 @@ struct PlannedOutput {
 Status checkAtlasFolder(const std::string& dir, const std::string& input, bool* exists) {
   std::error_code error;
   *exists = fs::exists(dir, error);
-  if (*exists && !fs::is_directory(dir, error)) return ioError(dir + ": --export-atlases needs a folder, this is a file");
+  if (*exists && !fs::is_directory(dir, error))
+    return ioError(dir + ": --export-atlases needs a folder, this is a file");
   if (*exists) return Status::ok();
   return cli::checkOutputPaths({{"--export-atlases", dir}}, {{"the .lfm file", input}});
 }
@@ -41,7 +42,8 @@ Result<std::vector<PlannedOutput>> buildOutputs(const LfmFile& file, const std::
   if (!options.atlas_dir.empty()) {
     Result<std::vector<ExportedFile>> files = exportAtlases(file, fs::path(path).filename().string());
     if (!files.isOk()) return Status(files.status().code(), path + ": --export-atlases: " + files.status().message());
-    for (ExportedFile& f : files.value()) outputs.push_back({(fs::path(options.atlas_dir) / f.name).string(), std::move(f.bytes)});
+    for (ExportedFile& f : files.value())
+      outputs.push_back({(fs::path(options.atlas_dir) / f.name).string(), std::move(f.bytes)});
   }
   return outputs;
 }

@@ -21,7 +21,7 @@ const char* kDescription =
 
 const char* kFooter =
     "Exit codes: 0 ok, 1 internal error, 2 bad arguments, 3 invalid or unsupported file,\n"
-    "4 file could not be read.\n";
+    "4 a file could not be read or written (an existing output is left untouched).\n";
 
 }  // namespace
 

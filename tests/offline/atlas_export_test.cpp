@@ -54,7 +54,7 @@ ReadBack readWithOiio(const std::string& path, OIIO::TypeDesc type) {
 constexpr int kBc1CodeValues = 1;
 
 TEST(AtlasExport, EveryAtlasReadsBackAsStored) {
-  LfmFile file = export_testing::sampleWithBc1Diffuse();  // BC1, RGBA8 and RGBA16F atlases
+  LfmFile file = export_testing::sampleWithBc1Diffuse();                          // BC1, RGBA8 and RGBA16F atlases
   file.atlases.push_back(export_testing::diffuseAtlas(TexelFormat::Rgba16f, 9));  // random halves
   Result<std::vector<ExportedFile>> files = exportAtlases(file, "sample.lfm");
   ASSERT_TRUE(files.isOk()) << files.status().message();
@@ -140,7 +140,8 @@ TEST(AtlasExport, IndexListsAtlasesAndEveryReference) {
     return ref.isNone() ? j.is_null() : j == json::array({ref.atlas, ref.tile});
   };
   ASSERT_EQ(index["diffuse"].size(), file.geometry.triangleCount());
-  for (uint32_t t = 0; t < file.geometry.triangleCount(); ++t) EXPECT_TRUE(same(index["diffuse"][t], file.diffuse[t])) << t;
+  for (uint32_t t = 0; t < file.geometry.triangleCount(); ++t)
+    EXPECT_TRUE(same(index["diffuse"][t], file.diffuse[t])) << t;
   EXPECT_TRUE(index["diffuse"][7].is_null());
   ASSERT_EQ(index["terms"].size(), file.terms.size());
   for (uint32_t k = 0; k < file.terms.size(); ++k) {

@@ -139,10 +139,12 @@ Comparison compare(const LfmFile& file, const tinygltf::Model& m, const std::vec
           };
           shown = viewerLookup(image, uv(0), uv(1));
         } else {
-          for (int c = 0; c < 3; ++c) shown[size_t(c)] = srgbCode(float(material.pbrMetallicRoughness.baseColorFactor[size_t(c)]));
+          for (int c = 0; c < 3; ++c)
+            shown[size_t(c)] = srgbCode(float(material.pbrMetallicRoughness.baseColorFactor[size_t(c)]));
         }
         for (int c = 0; c < 3; ++c)
-          result.max_difference = std::max(result.max_difference, std::fabs(shown[size_t(c)] - srgbCode(expected[size_t(c)])));
+          result.max_difference =
+              std::max(result.max_difference, std::fabs(shown[size_t(c)] - srgbCode(expected[size_t(c)])));
         ++result.points;
       }
     }
@@ -270,14 +272,12 @@ TEST(GltfExport, OpensInBlenderWhenInstalled) {
   Result<std::vector<uint8_t>> glb = exportDiffuseGlb(sampleWithBc1Diffuse());
   ASSERT_TRUE(glb.isOk());
   ASSERT_TRUE(writeFileAtomically(glb_path, glb.value()).isOk());
-  const std::string script =
-      "import bpy; r = bpy.ops.import_scene.gltf(filepath='" + glb_path +
-      "'); meshes = [o for o in bpy.data.objects if o.type == 'MESH']; "
-      "print('LFM_IMPORT', r, len(meshes), sum(len(o.data.polygons) for o in meshes))";
+  const std::string script = "import bpy; r = bpy.ops.import_scene.gltf(filepath='" + glb_path +
+                             "'); meshes = [o for o in bpy.data.objects if o.type == 'MESH']; "
+                             "print('LFM_IMPORT', r, len(meshes), sum(len(o.data.polygons) for o in meshes))";
   const std::string log = (folder / "blender.log").string();
-  const int status = std::system(("blender -b --factory-startup --python-exit-code 1 --python-expr \"" + script +
-                                  "\" >" + log + " 2>&1")
-                                     .c_str());
+  const int status = std::system(
+      ("blender -b --factory-startup --python-exit-code 1 --python-expr \"" + script + "\" >" + log + " 2>&1").c_str());
   std::ifstream in(log);
   const std::string output{std::istreambuf_iterator<char>(in), {}};
   EXPECT_EQ(status, 0) << output;

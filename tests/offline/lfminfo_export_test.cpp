@@ -67,7 +67,8 @@ TEST_F(LfminfoExport, WritesTheGlbAndTheAtlasFolderInOneRun) {
   const nlohmann::json index = nlohmann::json::parse(slurp(dir / "atlases.json"));
   EXPECT_EQ(index["source"], "sample.lfm");
   ASSERT_EQ(index["atlases"].size(), 5u);
-  for (const nlohmann::json& atlas : index["atlases"]) EXPECT_TRUE(fs::is_regular_file(dir / atlas["file"].get<std::string>()));
+  for (const nlohmann::json& atlas : index["atlases"])
+    EXPECT_TRUE(fs::is_regular_file(dir / atlas["file"].get<std::string>()));
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 6);  // no temp left
 }
 
