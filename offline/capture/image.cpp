@@ -264,7 +264,9 @@ Result<std::vector<uint8_t>> encodePngBytes(const std::string& name, const Rgba8
 
 Result<std::vector<uint8_t>> encodeExrBytes(const std::string& name, const Image& image, ExrPixelType pixel_type) {
   LFM_RETURN_IF_ERROR(checkImageForWrite(name, image));
-  return encodeToMemory(name, "openexr", exrSpec(image, pixel_type), OIIO::TypeDesc::FLOAT, image.rgba.data());
+  OIIO::ImageSpec spec = exrSpec(image, pixel_type);
+  spec.attribute("DateTime", "");  // else OIIO stamps the time: one input would give new bytes every second
+  return encodeToMemory(name, "openexr", spec, OIIO::TypeDesc::FLOAT, image.rgba.data());
 }
 
 }  // namespace lfm

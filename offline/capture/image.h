@@ -86,7 +86,8 @@ Status writeExr(const std::string& path, const Image& image, ExrPixelType pixel_
 
 // The bytes of such files, for outputs that commit together (an OutputBatch) or are embedded
 // (a glTF texture). `name` only labels error messages. encodePngBytes stores `image` as it is:
-// the caller has encoded it (toSrgb8) already.
+// the caller has encoded it (toSrgb8) already. Both give the same bytes for the same pixels
+// (encodeExrBytes writes no time stamp).
 Result<std::vector<uint8_t>> encodePngBytes(const std::string& name, const Rgba8Image& image);
 Result<std::vector<uint8_t>> encodeExrBytes(const std::string& name, const Image& image, ExrPixelType pixel_type);
 

@@ -236,6 +236,8 @@ TEST(GltfExport, NormalsComeFromTheVertexFrames) {
   for (uint32_t t = 0; t < 8; ++t)
     for (uint32_t c = 0; c < 3; ++c) {
       const Vec3& n = file.frames[file.geometry.indices[t * 3 + c]].normal;
+      EXPECT_EQ(normals[(t * 3 + c) * 3], n.x) << t << " " << c;
+      EXPECT_EQ(normals[(t * 3 + c) * 3 + 1], n.y) << t << " " << c;
       EXPECT_EQ(normals[(t * 3 + c) * 3 + 2], n.z) << t << " " << c;
     }
 }
@@ -272,16 +274,23 @@ TEST(GltfExport, OpensInBlenderWhenInstalled) {
   Result<std::vector<uint8_t>> glb = exportDiffuseGlb(sampleWithBc1Diffuse());
   ASSERT_TRUE(glb.isOk());
   ASSERT_TRUE(writeFileAtomically(glb_path, glb.value()).isOk());
-  const std::string script = "import bpy; r = bpy.ops.import_scene.gltf(filepath='" + glb_path +
-                             "'); meshes = [o for o in bpy.data.objects if o.type == 'MESH']; "
-                             "print('LFM_IMPORT', r, len(meshes), sum(len(o.data.polygons) for o in meshes))";
+  // Blender 3.4's importer (Debian 12's) fails on any glTF with its default shading option
+  // under numpy 1.24 (np.bool: KhronosGroup/glTF-Blender-IO#1844, fixed in 3.5), so the
+  // script picks "SMOOTH" where the option exists; later Blenders have no such option.
+  const std::string script =
+      "import bpy; bpy.ops.wm.read_factory_settings(use_empty=True); op = bpy.ops.import_scene.gltf; "
+      "kw = {'import_shading': 'SMOOTH'} if 'import_shading' in op.get_rna_type().properties.keys() else {}; "
+      "r = op(filepath='" + glb_path + "', **kw); meshes = [o for o in bpy.data.objects if o.type == 'MESH']; "
+      "print('LFM_IMPORT', r, len(meshes), sum(len(o.data.polygons) for o in meshes), "
+      "sorted(len(m.node_tree.nodes) > 0 for m in bpy.data.materials if m.name.startswith('diffuse atlas')))";
   const std::string log = (folder / "blender.log").string();
   const int status = std::system(
       ("blender -b --factory-startup --python-exit-code 1 --python-expr \"" + script + "\" >" + log + " 2>&1").c_str());
   std::ifstream in(log);
   const std::string output{std::istreambuf_iterator<char>(in), {}};
   EXPECT_EQ(status, 0) << output;
-  EXPECT_NE(output.find("LFM_IMPORT {'FINISHED'} 1 8"), std::string::npos) << output;
+  // One mesh object of 8 triangles; the two atlas materials made it in with their node trees.
+  EXPECT_NE(output.find("LFM_IMPORT {'FINISHED'} 1 8 [True, True]"), std::string::npos) << output;
 }
 
 }  // namespace
