@@ -280,7 +280,9 @@ TEST(GltfExport, OpensInBlenderWhenInstalled) {
   const std::string script =
       "import bpy; bpy.ops.wm.read_factory_settings(use_empty=True); op = bpy.ops.import_scene.gltf; "
       "kw = {'import_shading': 'SMOOTH'} if 'import_shading' in op.get_rna_type().properties.keys() else {}; "
-      "r = op(filepath='" + glb_path + "', **kw); meshes = [o for o in bpy.data.objects if o.type == 'MESH']; "
+      "r = op(filepath='" +
+      glb_path +
+      "', **kw); meshes = [o for o in bpy.data.objects if o.type == 'MESH']; "
       "print('LFM_IMPORT', r, len(meshes), sum(len(o.data.polygons) for o in meshes), "
       "sorted(len(m.node_tree.nodes) > 0 for m in bpy.data.materials if m.name.startswith('diffuse atlas')))";
   const std::string log = (folder / "blender.log").string();

@@ -5,8 +5,10 @@
 #include <sys/wait.h>
 #include <tiny_gltf.h>
 
+#include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -36,11 +38,16 @@ class LfminfoExport : public testing::Test {
     sample_ = folder_ / "sample.lfm";
     ASSERT_TRUE(writeLfmFile(sample_.string(), export_testing::sampleWithBc1Diffuse()).isOk());
   }
-  ProcessResult run(const std::string& args) {
+  // exit_code -9: killed by SIGKILL.
+  ProcessResult run(const std::string& args, const std::string& environment = "") {
     const fs::path out = folder_ / "stdout.txt", err = folder_ / "stderr.txt";
-    const int status =
-        std::system((std::string(LFMINFO_PATH) + " " + args + " >" + out.string() + " 2>" + err.string()).c_str());
+    const int status = std::system(
+        (environment + " " + LFMINFO_PATH + " " + args + " >" + out.string() + " 2>" + err.string()).c_str());
     ProcessResult r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+    // Killed: reported by the shell (128 + signal) or, where it exec'd the tool, by wait().
+    if ((WIFEXITED(status) && WEXITSTATUS(status) == 128 + SIGKILL) ||
+        (WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL))
+      r.exit_code = -SIGKILL;
     fs::remove(out);
     fs::remove(err);
     return r;
@@ -113,6 +120,38 @@ TEST_F(LfminfoExport, BadOutputPathsAreRefusedBeforeReading) {
   r = run("--json --export-gltf " + (folder_ / "x.glb").string() + " " + sample_.string());
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_FALSE(fs::exists(folder_ / "x.glb"));
+}
+
+// kill -9 at steps of the write (LFM_TEST_KILL_AT_WRITE_STEP, atomic_file.h numbers them) while
+// replacing an earlier export: every output is its old or its new bytes, never a mix, and the
+// next normal run removes the killed runs' temps.
+TEST_F(LfminfoExport, KillDuringTheWriteLeavesEveryOutputOldOrNew) {
+  const fs::path glb = folder_ / "out.glb", dir = folder_ / "atlases";
+  const std::string args =
+      "--export-gltf " + glb.string() + " --export-atlases " + dir.string() + " " + sample_.string();
+  ASSERT_EQ(run(args).exit_code, 0);
+  std::map<fs::path, std::string> fresh;  // what a run writes (exports are deterministic)
+  fresh[glb] = slurp(glb);
+  for (const fs::directory_entry& e : fs::directory_iterator(dir)) fresh[e.path()] = slurp(e.path());
+  ASSERT_EQ(run(args).exit_code, 0);
+  for (const auto& [path, bytes] : fresh) ASSERT_EQ(slurp(path), bytes) << path << ": not deterministic";
+  for (const auto& [path, bytes] : fresh) testing_files::writeTextFile(path, "old " + path.filename().string());
+  // 7 files: 4 steps each before the renames (create, write, fsync, close), then 3 each.
+  for (int step : {0, 3, 4, 11, 27, 28, 29, 35, 48}) {
+    SCOPED_TRACE("kill at write step " + std::to_string(step));
+    const ProcessResult killed = run(args, "LFM_TEST_KILL_AT_WRITE_STEP=" + std::to_string(step));
+    EXPECT_EQ(killed.exit_code, -SIGKILL) << killed.err;
+    for (const auto& [path, bytes] : fresh) {
+      const std::string now = slurp(path);
+      EXPECT_TRUE(now == bytes || now == "old " + path.filename().string()) << path << " is torn";
+    }
+  }
+  const ProcessResult normal = run(args);
+  ASSERT_EQ(normal.exit_code, 0) << normal.err;
+  for (const auto& [path, bytes] : fresh) EXPECT_EQ(slurp(path), bytes) << path;
+  for (const fs::path& where : {folder_, dir})
+    for (const fs::directory_entry& e : fs::directory_iterator(where))
+      EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << "left " << e.path();
 }
 
 }  // namespace
