@@ -16,6 +16,7 @@
 #include "capture_test_files.h"
 #include "export_test_files.h"
 #include "lfmformat/atomic_file.h"
+#include "lfmformat/reader.h"
 #include "offline/capture/image.h"
 #include "offline/decode/reference_decoder.h"
 
@@ -262,6 +263,28 @@ TEST(GltfExport, InvalidModelIsRejectedNotExported) {
   Result<std::vector<uint8_t>> glb = exportDiffuseGlb(file);
   ASSERT_FALSE(glb.isOk());
   EXPECT_EQ(glb.status().code(), StatusCode::InvalidData) << glb.status().message();
+}
+
+// The same comparison on a converted file of one's own (docs/lfminfo.md's measurements):
+// LFM_EXPORT_TEST_FILE=F.lfm export_tests --gtest_filter=GltfExport.AgreesOnTheFileNamedByTheEnvironment
+TEST(GltfExport, AgreesOnTheFileNamedByTheEnvironment) {
+  const char* path = std::getenv("LFM_EXPORT_TEST_FILE");
+  if (!path) GTEST_SKIP() << "LFM_EXPORT_TEST_FILE is not set";
+  Result<LfmFile> file = readLfmFile(path);
+  ASSERT_TRUE(file.isOk()) << file.status().message();
+  ASSERT_FALSE(file.value().diffuse.empty());
+  Result<std::vector<uint8_t>> glb = exportDiffuseGlb(file.value());
+  ASSERT_TRUE(glb.isOk()) << glb.status().message();
+  const tinygltf::Model m = loadGlb(glb.value());
+  expectUnlit(m);
+  // The nodes of the first diffuse tile's size (the converter gives every diffuse tile one size).
+  const Atlas& first = file.value().atlases.at(file.value().diffuse.at(0).atlas);
+  const uint32_t nodes = first.tile_width - 2 * first.gutter;
+  for (const std::vector<std::array<float, 2>>& points : {insidePoints(), nodePoints(nodes)}) {
+    const Comparison c = compare(file.value(), m, points);
+    EXPECT_LE(c.max_difference, kSrgbSteps);
+    std::printf("%s: max |glTF - decoder| = %.3f sRGB steps over %zu points\n", path, c.max_difference, c.points);
+  }
 }
 
 // The done-point: the export opens in Blender. Blender is 87 MB+ of Debian packages and
