@@ -21,6 +21,7 @@ lfm_add_test_suite(lfmformat_tests
     lfmformat/check_test.cpp
     lfmformat/cli_validators_test.cpp
     lfmformat/output_paths_test.cpp
+    lfmformat/progress_test.cpp
     lfmformat/crc32_test.cpp
     lfmformat/exit_codes_test.cpp
     lfmformat/frame_codec_test.cpp
@@ -46,8 +47,12 @@ lfm_add_test_suite(offline_tests
   SOURCES
     offline/camera_layouts_test.cpp
     offline/camera_test.cpp
+    offline/cameras_colmap_binary_test.cpp
     offline/cameras_colmap_test.cpp
+    offline/colmap_folder_test.cpp
+    offline/file_cursor_test.cpp
     offline/cameras_nerf_test.cpp
+    offline/mask_folder_test.cpp
     offline/image_error_test.cpp
     offline/image_test.cpp
     offline/json_limits_test.cpp
@@ -100,8 +105,10 @@ lfm_add_test_suite(maps_tests
 
 lfm_add_test_suite(convert_tests
   SOURCES
+    offline/capture_sanity_test.cpp
     offline/conversion_mesh_test.cpp
     offline/convert_test.cpp
+    offline/colmap_model_converter_test.cpp
     offline/lfmconvert_cli_test.cpp
     offline/quality_auto_test.cpp
     offline/resample_test.cpp
@@ -118,17 +125,20 @@ add_dependencies(convert_tests lfmconvert lfmsynth)
 
 # The capture readers' fuzz harnesses over their stored inputs (tests/fuzz/fuzz_stored_inputs.h).
 # Each harness defines libFuzzer's LLVMFuzzerTestOneInput; here they are renamed apart so that
-# one executable holds all three. Source properties hold in this directory only, so the fuzz
+# one executable holds all four. Source properties hold in this directory only, so the fuzz
 # executables built in fuzz/ keep libFuzzer's name.
 set_source_files_properties(fuzz/fuzz_nerf_transforms.cpp PROPERTIES COMPILE_DEFINITIONS
   LLVMFuzzerTestOneInput=fuzzNerfTransforms)
 set_source_files_properties(fuzz/fuzz_colmap_text.cpp PROPERTIES COMPILE_DEFINITIONS
   LLVMFuzzerTestOneInput=fuzzColmapText)
+set_source_files_properties(fuzz/fuzz_colmap_binary.cpp PROPERTIES COMPILE_DEFINITIONS
+  LLVMFuzzerTestOneInput=fuzzColmapBinary)
 set_source_files_properties(fuzz/fuzz_mesh_loader.cpp PROPERTIES COMPILE_DEFINITIONS
   LLVMFuzzerTestOneInput=fuzzMeshLoader)
 lfm_add_test_suite(capture_fuzz_tests
   SOURCES
     fuzz/capture_fuzz_regressions_test.cpp
+    fuzz/fuzz_colmap_binary.cpp
     fuzz/fuzz_colmap_text.cpp
     fuzz/fuzz_mesh_loader.cpp
     fuzz/fuzz_nerf_transforms.cpp

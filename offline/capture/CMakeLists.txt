@@ -4,11 +4,16 @@
 add_library(lfm_capture STATIC
   camera.cpp
   cameras_colmap.cpp
+  cameras_colmap_binary.cpp
+  colmap_folder.cpp
+  colmap_model.cpp
+  file_cursor.cpp
   cameras_nerf.cpp
   capture_views.cpp
   image.cpp
   image_error.cpp
   json_limits.cpp
+  mask_folder.cpp
   mesh_cleanup.cpp
   mesh_gltf.cpp
   mesh_gltf_write.cpp

@@ -2,7 +2,6 @@
 add_library(lfm_tools STATIC
   lfminfo_export.cpp
   lfminfo_report.cpp
-  progress.cpp
 )
 target_include_directories(lfm_tools PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lfm_tools PUBLIC lfmformat lfm_cli PRIVATE lfm_capture lfm_export lfm_warnings PRIVATE nlohmann_json::nlohmann_json)

@@ -49,6 +49,8 @@ TEST(LfmconvertCli, HelpListsEveryOptionWithItsDefault) {
                              "--cameras",
                              "--colmap",
                              "--images",
+                             "--masks",
+                             "--pose-keys",
                              "--out",
                              "--terms",
                              "--method",
@@ -85,6 +87,8 @@ TEST(LfmconvertCli, BadArgumentsExitTwo) {
   EXPECT_EQ(run("--mesh m.glb --cameras t.json --out x.lfm --method svd").exit_code, 2);
   EXPECT_EQ(run("--mesh m.glb --cameras t.json --out x.lfm --max-error -1").exit_code, 2);
   EXPECT_EQ(run("--mesh m.glb --colmap sparse --out x.lfm").exit_code, 2);  // no --images
+  EXPECT_EQ(run("--mesh m.glb --cameras t.json --masks m --out x.lfm").exit_code, 2);  // masks: COLMAP only
+  EXPECT_EQ(run("--mesh m.glb --cameras t.json --pose-keys apply --out x.lfm").exit_code, 2);
   EXPECT_EQ(run("--mesh m.glb --cameras t.json --out x.lfm --bogus 1").exit_code, 2);
 }
 
@@ -173,6 +177,19 @@ nlohmann::json convertReport(const std::string& options, CliRun* run_out, fs::pa
   if (run_out->exit_code != 0) return {};
   std::ifstream in(report);
   return nlohmann::json::parse(in);
+}
+
+// --colmap at a folder without a model names what it looked for (it used to say only
+// "cameras.txt: cannot open file").
+TEST(LfmconvertCli, ColmapFolderWithoutAModelSaysWhatItLookedFor) {
+  const fs::path empty = testing_files::freshTempFolder() / "sparse";
+  fs::create_directories(empty);
+  const CliRun r = run("--mesh " + (tinyCapture() / "mesh.glb").string() + " --colmap " + empty.string() +
+                       " --images " + tinyCapture().string() + " --out " + (empty / "x.lfm").string() + " --quiet");
+  EXPECT_EQ(r.exit_code, 4) << r.out;
+  EXPECT_NE(r.out.find(empty.string() + ": no COLMAP model (cameras.txt+images.txt or cameras.bin+images.bin)"),
+            std::string::npos)
+      << r.out;
 }
 
 TEST(LfmconvertCli, QualityAndThresholdsExcludeEachOther) {
