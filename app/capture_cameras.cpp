@@ -5,6 +5,7 @@
 
 #include "offline/capture/cameras_nerf.h"
 #include "offline/capture/colmap_folder.h"
+#include "offline/capture/mask_folder.h"
 
 namespace lfm::app {
 namespace {
@@ -38,11 +39,12 @@ Result<std::vector<CaptureCamera>> loadColmapCameras(const std::string& model, c
   std::string note;
   LFM_ASSIGN_OR_RETURN(std::vector<CaptureFrame> frames, loadColmapModel(model, {images, options.need_images}, &note));
   if (!note.empty() && options.note) options.note(note);
+  if (!options.masks.empty()) LFM_RETURN_IF_ERROR(assignMaskFolder(options.masks, images, &frames));
   std::vector<CaptureCamera> cameras;
   for (CaptureFrame& frame : frames) {
     const std::string name = fs::path(frame.image_path).lexically_relative(images).string();
     cameras.push_back({pinholeViewCamera(frame.camera), std::move(frame.image_path), model + ": image " + name,
-                       distortionText(frame.camera.intrinsics)});
+                       distortionText(frame.camera.intrinsics), std::move(frame.mask_path)});
   }
   return cameras;
 }
@@ -86,7 +88,8 @@ Result<std::vector<CaptureCamera>> loadCaptureCameras(const std::string& path, c
   std::vector<CaptureCamera> cameras;
   for (size_t i = 0; i < frames.size(); ++i) {
     cameras.push_back({pinholeViewCamera(frames[i].camera), std::move(frames[i].image_path),
-                       path + ": frames[" + std::to_string(i) + "]", distortionText(frames[i].camera.intrinsics)});
+                       path + ": frames[" + std::to_string(i) + "]", distortionText(frames[i].camera.intrinsics),
+                       std::move(frames[i].mask_path)});
   }
   return cameras;
 }
