@@ -17,7 +17,9 @@ namespace lfm {
 //   stored in the binary chunk), sampled LINEAR without mipmaps and clamped to the edge, as the
 //   decoder samples it; triangles keep their order within a primitive;
 // - every triangle corner its own vertex (its UV is its tile's; diffuseCornerTexels / size),
-//   positions as stored (world space, no axis swap), normals from FRAM when the file has it;
+//   positions and normals (FRAM's, when the file has them) as stored, in world space; the one
+//   node's rotation turns the capture's up (META capture.up_axis, else +z, as lfmview's orbit)
+//   to glTF's +y, so the object stands upright in a viewer;
 // - triangles without a diffuse map ("no map": black in the decoder) in one last primitive
 //   with a black unlit material.
 // Errors: InvalidData when validateModel fails; Unsupported when the file has no diffuse layer

@@ -18,6 +18,7 @@
 #include "lfmformat/atomic_file.h"
 #include "lfmformat/reader.h"
 #include "offline/capture/image.h"
+#include "offline/capture/up_axis.h"
 #include "offline/decode/reference_decoder.h"
 
 namespace lfm {
@@ -241,6 +242,38 @@ TEST(GltfExport, NormalsComeFromTheVertexFrames) {
       EXPECT_EQ(normals[(t * 3 + c) * 3 + 1], n.y) << t << " " << c;
       EXPECT_EQ(normals[(t * 3 + c) * 3 + 2], n.z) << t << " " << c;
     }
+}
+
+// q · v · q⁻¹ for a unit quaternion (x, y, z, w); none (empty) is the identity.
+std::array<double, 3> rotate(const std::vector<double>& q, const std::array<double, 3>& v) {
+  if (q.empty()) return v;
+  const std::array<double, 3> u{q[0], q[1], q[2]};
+  auto cross = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
+    return std::array<double, 3>{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+  };
+  const std::array<double, 3> t = cross(u, v), tt = cross(u, t);
+  return {v[0] + 2 * (q[3] * t[0] + tt[0]), v[1] + 2 * (q[3] * t[1] + tt[1]), v[2] + 2 * (q[3] * t[2] + tt[2])};
+}
+
+// The node turns the capture's up to glTF's +y, whichever axis META records; +z without one.
+TEST(GltfExport, TheNodeTurnsTheCapturesUpToGltfUp) {
+  for (const char* name : {"+x", "-x", "+y", "-y", "+z", "-z", "", "sideways"}) {
+    SCOPED_TRACE(name);
+    LfmFile file = makeSampleLfm();
+    file.metadata_json = *name ? std::string("{\"capture\": {\"up_axis\": \"") + name + "\"}}" : "";
+    const tinygltf::Model m = loadGlb(exportDiffuseGlb(file).value());
+    ASSERT_EQ(m.nodes.size(), 1u);
+    const std::vector<double>& q = m.nodes[0].rotation;
+    const UpAxis up = parseUpAxis(name).value_or(UpAxis{});  // "" and "sideways": +z, as lfmview's orbit
+    const std::array<double, 3> turned = rotate(q, upVector(up));
+    // Tolerance: the quaternion's √½ components in double; a wrong turn is off by 1 or more.
+    EXPECT_NEAR(turned[0], 0, 1e-12);
+    EXPECT_NEAR(turned[1], 1, 1e-12);
+    EXPECT_NEAR(turned[2], 0, 1e-12);
+    if (!q.empty()) {
+      EXPECT_NEAR(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3], 1, 1e-12);
+    }
+  }
 }
 
 TEST(GltfExport, FileWithoutDiffuseLayerIsUnsupported) {
