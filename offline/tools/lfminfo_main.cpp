@@ -37,7 +37,8 @@ int main(int argc, char** argv) {
   lfm::ExportOptions exports;
   app.add_option("--export-gltf", exports.gltf_path,
                  "write the mesh with its diffuse layer as a glTF binary: an unlit material\n"
-                 "(KHR_materials_unlit) per diffuse atlas, baked to an sRGB PNG texture; exit 3\n"
+                 "(KHR_materials_unlit) per diffuse atlas, baked to an sRGB PNG texture, turned\n"
+                 "so that the capture's up (META capture.up_axis, else +z) is glTF's +y; exit 3\n"
                  "if the file has no diffuse layer")
       ->type_name("OUT.glb");
   app.add_option("--export-atlases", exports.atlas_dir,
