@@ -1,8 +1,5 @@
 #include "app/orbit_axes.h"
 
-#include <nlohmann/json.hpp>
-
-#include "offline/capture/json_limits.h"
 
 namespace lfm::app {
 
@@ -15,19 +12,8 @@ UpChoice chooseUpAxis(const std::string& option, const LfmFile& file) {
   if (option != "auto") {
     if (const std::optional<UpAxis> given = parseUpAxis(option)) return {*given, "--up"};
   }
-  // Bounded: META is a file's text, and a deeply nested one must not exhaust the stack.
-  Result<nlohmann::json> parsed = parseBoundedJson(file.metadata_json, "META");
-  const nlohmann::json meta = parsed.isOk() ? std::move(parsed).value() : nlohmann::json();
-  const nlohmann::json* recorded = nullptr;
-  if (meta.is_object() && meta.contains("capture") && meta["capture"].is_object() &&
-      meta["capture"].contains("up_axis"))
-    recorded = &meta["capture"]["up_axis"];
-  if (!recorded) return {UpAxis{}, "default: the file records no capture up axis"};
-  if (recorded->is_string()) {
-    if (const std::optional<UpAxis> up = parseUpAxis(recorded->get<std::string>()))
-      return {*up, "the file's META capture.up_axis"};
-  }
-  return {UpAxis{}, "default: the file's META capture.up_axis " + jsonExcerpt(*recorded) + " is not an axis name"};
+  const RecordedUpAxis recorded = recordedUpAxis(file.metadata_json);
+  return {recorded.axis, recorded.source};
 }
 
 OrbitAxes orbitAxes(const UpAxis& up) {

@@ -2,7 +2,27 @@
 
 #include <cmath>
 
+#include <nlohmann/json.hpp>
+
+#include "offline/capture/json_limits.h"
+
 namespace lfm {
+
+RecordedUpAxis recordedUpAxis(const std::string& metadata_json) {
+  // Bounded: META is a file's text, and a deeply nested one must not exhaust the stack.
+  Result<nlohmann::json> parsed = parseBoundedJson(metadata_json, "META");
+  const nlohmann::json meta = parsed.isOk() ? std::move(parsed).value() : nlohmann::json();
+  const nlohmann::json* recorded = nullptr;
+  if (meta.is_object() && meta.contains("capture") && meta["capture"].is_object() &&
+      meta["capture"].contains("up_axis"))
+    recorded = &meta["capture"]["up_axis"];
+  if (!recorded) return {UpAxis{}, "default: the file records no capture up axis"};
+  if (recorded->is_string()) {
+    if (const std::optional<UpAxis> up = parseUpAxis(recorded->get<std::string>()))
+      return {*up, "the file's META capture.up_axis"};
+  }
+  return {UpAxis{}, "default: the file's META capture.up_axis " + jsonExcerpt(*recorded) + " is not an axis name"};
+}
 
 std::string upAxisName(const UpAxis& up) { return std::string(up.sign < 0 ? "-" : "+") + char('x' + up.axis); }
 

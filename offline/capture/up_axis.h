@@ -29,6 +29,15 @@ std::array<double, 3> upVector(const UpAxis& up);
 // the first axis). nullopt for a zero or non-finite vector.
 std::optional<UpAxis> nearestUpAxis(const std::array<double, 3>& direction);
 
+// The up axis a .lfm's META records (capture.up_axis), else +z, with why, for the viewer's and
+// the exports' "auto": "the file's META capture.up_axis", "default: the file records no capture up
+// axis", or "default: ... is not an axis name". metadata_json is parsed with bounded nesting.
+struct RecordedUpAxis {
+  UpAxis axis;
+  std::string source;
+};
+RecordedUpAxis recordedUpAxis(const std::string& metadata_json);
+
 // A camera's up in world space: −y of its OpenCV axes (camera.h), −(second column of rotation).
 std::array<double, 3> cameraUp(const Camera& camera);
 

@@ -7,7 +7,6 @@
 #include <string>
 
 #include "lfmformat/validate.h"
-#include "offline/capture/json_limits.h"
 #include "offline/capture/up_axis.h"
 #include "offline/export/diffuse_texture.h"
 
@@ -148,16 +147,6 @@ TrianglesByAtlas groupTriangles(const LfmFile& file) {
   return groups;
 }
 
-// The capture's up as META records it (capture.up_axis), else +z: the axis lfmview --up auto
-// orbits around (docs/lfm-format.md).
-UpAxis recordedUpAxis(const LfmFile& file) {
-  Result<nlohmann::json> meta = parseBoundedJson(file.metadata_json, "META");  // bounded nesting
-  if (!meta.isOk() || !meta.value().is_object()) return UpAxis{};
-  const nlohmann::json& capture = meta.value().value("capture", nlohmann::json());
-  if (!capture.is_object() || !capture.contains("up_axis") || !capture["up_axis"].is_string()) return UpAxis{};
-  return parseUpAxis(capture["up_axis"].get<std::string>()).value_or(UpAxis{});
-}
-
 // The quaternion (x, y, z, w) of the quarter or half turn that takes `up` to glTF's +Y.
 std::vector<double> rotationToGltfUp(const UpAxis& up) {
   const double h = std::sqrt(0.5);
@@ -197,9 +186,10 @@ Result<tinygltf::Model> buildModel(const LfmFile& file) {
                                                " bytes, beyond a .glb's 4 GiB");
   model.meshes.push_back(std::move(mesh));
   tinygltf::Node node;
-  node.name = "lfm (" + upAxisName(recordedUpAxis(file)) + " up, turned to glTF's +y)";
+  const UpAxis up = recordedUpAxis(file.metadata_json).axis;
+  node.name = "lfm (" + upAxisName(up) + " up, turned to glTF's +y)";
   node.mesh = 0;
-  node.rotation = rotationToGltfUp(recordedUpAxis(file));  // the buffers keep world coordinates
+  node.rotation = rotationToGltfUp(up);  // the buffers keep world coordinates
   model.nodes.push_back(node);
   model.scenes.emplace_back().nodes = {0};
   model.defaultScene = 0;
