@@ -12,6 +12,7 @@ add_library(lfm_capture STATIC
   capture_views.cpp
   image.cpp
   image_error.cpp
+  gltf_buffers.cpp
   json_limits.cpp
   mask_folder.cpp
   mesh_cleanup.cpp

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "lfmformat/atomic_file.h"
+#include "offline/capture/gltf_buffers.h"
 #include "offline/capture/mesh_gltf.h"
 
 namespace lfm {
@@ -32,30 +33,9 @@ Status checkWritable(const std::string& path, const TriangleMesh& m) {
   return Status::ok();
 }
 
-// Appends values to the single buffer as a new bufferView; returns its index.
 template <typename T>
 int addBufferView(tinygltf::Model* model, const std::vector<T>& values, int target) {
-  std::vector<unsigned char>& data = model->buffers[0].data;
-  tinygltf::BufferView view;
-  view.buffer = 0;
-  view.byteOffset = data.size();
-  view.byteLength = values.size() * sizeof(T);
-  view.target = target;
-  const auto* bytes = reinterpret_cast<const unsigned char*>(values.data());
-  data.insert(data.end(), bytes, bytes + view.byteLength);
-  model->bufferViews.push_back(view);
-  return int(model->bufferViews.size() - 1);
-}
-
-int addAccessor(tinygltf::Model* model, int view, size_t byte_offset, size_t count, int component_type, int type) {
-  tinygltf::Accessor accessor;
-  accessor.bufferView = view;
-  accessor.byteOffset = byte_offset;
-  accessor.count = count;
-  accessor.componentType = component_type;
-  accessor.type = type;
-  model->accessors.push_back(accessor);
-  return int(model->accessors.size() - 1);
+  return appendBufferView(model, values.data(), values.size() * sizeof(T), target);
 }
 
 // POSITION, NORMAL and TEXCOORD_0 accessors shared by every primitive (glTF requires POSITION's bounds).
@@ -63,7 +43,7 @@ std::map<std::string, int> addVertexAttributes(tinygltf::Model* model, const Tri
   std::map<std::string, int> attributes;
   const int positions = addBufferView(model, m.positions, TINYGLTF_TARGET_ARRAY_BUFFER);
   const int position =
-      addAccessor(model, positions, 0, m.vertexCount(), TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3);
+      appendAccessor(model, positions, 0, m.vertexCount(), TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3);
   tinygltf::Accessor& a = model->accessors[size_t(position)];
   a.minValues.assign(3, INFINITY);
   a.maxValues.assign(3, -INFINITY);
@@ -73,10 +53,10 @@ std::map<std::string, int> addVertexAttributes(tinygltf::Model* model, const Tri
   }
   attributes["POSITION"] = position;
   if (!m.normals.empty())
-    attributes["NORMAL"] = addAccessor(model, addBufferView(model, m.normals, TINYGLTF_TARGET_ARRAY_BUFFER), 0,
+    attributes["NORMAL"] = appendAccessor(model, addBufferView(model, m.normals, TINYGLTF_TARGET_ARRAY_BUFFER), 0,
                                        m.vertexCount(), TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3);
   if (!m.texcoords.empty())
-    attributes["TEXCOORD_0"] = addAccessor(model, addBufferView(model, m.texcoords, TINYGLTF_TARGET_ARRAY_BUFFER), 0,
+    attributes["TEXCOORD_0"] = appendAccessor(model, addBufferView(model, m.texcoords, TINYGLTF_TARGET_ARRAY_BUFFER), 0,
                                            m.vertexCount(), TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2);
   return attributes;
 }
@@ -91,7 +71,7 @@ void addPrimitives(tinygltf::Model* model, const TriangleMesh& m, const std::map
     for (end = first + 1; end < m.triangleCount() && material_of(end) == material_of(first);) ++end;
     tinygltf::Primitive primitive;
     primitive.attributes = attributes;
-    primitive.indices = addAccessor(model, indices, first * 3 * sizeof(uint32_t), (end - first) * 3,
+    primitive.indices = appendAccessor(model, indices, first * 3 * sizeof(uint32_t), (end - first) * 3,
                                     TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR);
     primitive.material = m.materials.empty() ? -1 : int(material_of(first));
     primitive.mode = TINYGLTF_MODE_TRIANGLES;

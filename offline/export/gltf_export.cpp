@@ -7,6 +7,7 @@
 #include <string>
 
 #include "lfmformat/validate.h"
+#include "offline/capture/gltf_buffers.h"
 #include "offline/capture/up_axis.h"
 #include "offline/export/diffuse_texture.h"
 
@@ -18,30 +19,8 @@ constexpr int kLinear = 9729;        // glTF sampler filter LINEAR
 constexpr int kClampToEdge = 33071;  // glTF sampler wrap CLAMP_TO_EDGE
 constexpr uint32_t kNoAtlas = TileRef::kNone;
 
-// Appends bytes to the single buffer as a new bufferView, 4-byte aligned as accessors of
-// floats and u32 need; returns its index.
-int addBufferView(tinygltf::Model* model, const void* bytes, size_t size, int target) {
-  std::vector<unsigned char>& data = model->buffers[0].data;
-  data.resize((data.size() + 3) / 4 * 4, 0);
-  tinygltf::BufferView view;
-  view.buffer = 0;
-  view.byteOffset = data.size();
-  view.byteLength = size;
-  view.target = target;
-  const auto* begin = static_cast<const unsigned char*>(bytes);
-  data.insert(data.end(), begin, begin + size);
-  model->bufferViews.push_back(view);
-  return int(model->bufferViews.size() - 1);
-}
-
 int addAccessor(tinygltf::Model* model, int view, size_t count, int component_type, int type) {
-  tinygltf::Accessor accessor;
-  accessor.bufferView = view;
-  accessor.count = count;
-  accessor.componentType = component_type;
-  accessor.type = type;
-  model->accessors.push_back(accessor);
-  return int(model->accessors.size() - 1);
+  return appendAccessor(model, view, 0, count, component_type, type);
 }
 
 // One primitive's vertices, one per triangle corner.
@@ -73,7 +52,7 @@ CornerVertices cornerVertices(const LfmFile& file, const std::vector<uint32_t>& 
 }
 
 int addVec(tinygltf::Model* model, const std::vector<float>& values, int type, int components) {
-  const int view = addBufferView(model, values.data(), values.size() * sizeof(float), TINYGLTF_TARGET_ARRAY_BUFFER);
+  const int view = appendBufferView(model, values.data(), values.size() * sizeof(float), TINYGLTF_TARGET_ARRAY_BUFFER);
   return addAccessor(model, view, values.size() / size_t(components), TINYGLTF_COMPONENT_TYPE_FLOAT, type);
 }
 
@@ -91,7 +70,7 @@ tinygltf::Primitive addPrimitive(tinygltf::Model* model, const CornerVertices& v
   if (!v.normals.empty()) primitive.attributes["NORMAL"] = addVec(model, v.normals, TINYGLTF_TYPE_VEC3, 3);
   if (!v.texcoords.empty()) primitive.attributes["TEXCOORD_0"] = addVec(model, v.texcoords, TINYGLTF_TYPE_VEC2, 2);
   const int indices =
-      addBufferView(model, v.indices.data(), v.indices.size() * sizeof(uint32_t), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+      appendBufferView(model, v.indices.data(), v.indices.size() * sizeof(uint32_t), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
   primitive.indices =
       addAccessor(model, indices, v.indices.size(), TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR);
   primitive.material = material;
@@ -122,7 +101,7 @@ Result<int> addAtlasMaterial(tinygltf::Model* model, const Atlas& atlas, uint32_
   tinygltf::Image image;
   image.name = name;
   image.mimeType = "image/png";
-  image.bufferView = addBufferView(model, png.data(), png.size(), 0);
+  image.bufferView = appendBufferView(model, png.data(), png.size(), 0);
   model->images.push_back(std::move(image));
   tinygltf::Texture texture;
   texture.sampler = 0;
