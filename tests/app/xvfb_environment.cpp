@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -49,6 +50,18 @@ bool acceptsConnections(int display) {
   const bool connected = connect(fd, reinterpret_cast<const sockaddr*>(&address), sizeof(address)) == 0;
   close(fd);
   return connected;
+}
+
+// The pid in display's lock file (/tmp/.X<N>-lock, the server's pid as text), or −1. Two test
+// processes can pick the same free number at once; the one whose server lost the race must not
+// take the winner's socket for its own (the winner stops it when its tests end).
+pid_t lockOwner(int display) {
+  std::FILE* lock = std::fopen(("/tmp/.X" + std::to_string(display) + "-lock").c_str(), "r");
+  if (!lock) return -1;
+  long pid = -1;
+  if (std::fscanf(lock, "%ld", &pid) != 1) pid = -1;
+  std::fclose(lock);
+  return pid_t(pid);
 }
 
 // Waits for `pid` at most `timeout`; true when it exited.
@@ -107,7 +120,7 @@ class XvfbEnvironment : public ::testing::Environment {
     if (spawned != 0) return false;
     const auto deadline = std::chrono::steady_clock::now() + kStartTimeout;
     while (std::chrono::steady_clock::now() < deadline) {
-      if (acceptsConnections(display)) {
+      if (acceptsConnections(display) && lockOwner(display) == pid) {
         pid_ = pid;
         return true;
       }
