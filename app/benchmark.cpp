@@ -381,6 +381,10 @@ Status measureFormat(renderer::Renderer& renderer, const BenchOrbit& orbit, cons
     plan.format = &format;
     plan.mode = mode_name == "fused" ? renderer::RenderMode::Fused : renderer::RenderMode::MultiPass;
     plan.mode_name = mode_name == "fused" ? "fused" : "multipass";
+    if (plan.mode == renderer::RenderMode::Fused)
+      report->notes.push_back(format.name + " fused: " +
+                              (renderer.sceneFusedDirect() ? "direct bindings (one atlas per term and kind)"
+                                                           : "every atlas bound, a switch per fetch"));
     for (uint32_t terms = 0; terms <= renderer.sceneTermCount(); ++terms) {
       plan.terms = terms;
       LFM_RETURN_IF_ERROR(injectedFailure(report->rows.size()));

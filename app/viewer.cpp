@@ -339,8 +339,14 @@ FrameOutcome Viewer::drawFrame(bool capture, bool overlay, std::vector<uint8_t>*
     return FrameOutcome::Skipped;
   }
   const renderer::Device& device = renderer_->device();
+  // Two frames in flight: the slot's acquire semaphore is free once its previous frame is done.
+  auto slot = renderer_->waitForFrameSlot();
+  if (!slot.isOk()) {
+    fail(slot.status());
+    return FrameOutcome::Failed;
+  }
   uint32_t index = 0;
-  auto acquired = acquireImage(device, swapchain_, kAcquireTimeoutNs, &index);
+  auto acquired = acquireImage(device, swapchain_, slot.value(), kAcquireTimeoutNs, &index);
   if (!acquired.isOk()) {
     fail(acquired.status());
     return FrameOutcome::Failed;
@@ -363,7 +369,7 @@ FrameOutcome Viewer::drawFrame(bool capture, bool overlay, std::vector<uint8_t>*
   image.image = swapchain_.images[index];
   image.format = swapchain_.format;
   image.extent = extent;
-  image.wait = swapchain_.acquired;
+  image.wait = swapchain_.acquired[slot.value()];
   image.signal = swapchain_.render_done[index];
   image.overlay = rects;
   image.capture = capture && swapchain_.can_capture;
@@ -372,7 +378,7 @@ FrameOutcome Viewer::drawFrame(bool capture, bool overlay, std::vector<uint8_t>*
     fail(rendered.status());
     return FrameOutcome::Failed;
   }
-  render_seconds_ = rendered.value().seconds;
+  if (rendered.value().seconds > 0) render_seconds_ = rendered.value().seconds;  // an earlier frame's, two in flight
   last_draws_ = rendered.value().draws;
   if (capture) {
     if (image.capture) {

@@ -97,7 +97,9 @@ Status createSwapchainObjects(const renderer::Device& device, VkSurfaceKHR surfa
   LFM_VK_RETURN_IF_ERROR(vkGetSwapchainImagesKHR(device.device, out->swapchain, &count, out->images.data()));
   out->render_done.assign(count, VK_NULL_HANDLE);
   for (VkSemaphore& semaphore : out->render_done) LFM_RETURN_IF_ERROR(createSemaphore(device, &semaphore));
-  return createSemaphore(device, &out->acquired);
+  out->acquired.assign(renderer::kFramesInFlight, VK_NULL_HANDLE);
+  for (VkSemaphore& semaphore : out->acquired) LFM_RETURN_IF_ERROR(createSemaphore(device, &semaphore));
+  return Status::ok();
 }
 
 Result<SwapchainState> stateOf(VkResult result, const char* what) {
@@ -187,16 +189,17 @@ Result<Swapchain> createSwapchain(const renderer::Device& device, VkSurfaceKHR s
 }
 
 void destroySwapchain(const renderer::Device& device, Swapchain* swapchain) {
-  if (swapchain->acquired != VK_NULL_HANDLE) vkDestroySemaphore(device.device, swapchain->acquired, nullptr);
+  for (VkSemaphore semaphore : swapchain->acquired)
+    if (semaphore != VK_NULL_HANDLE) vkDestroySemaphore(device.device, semaphore, nullptr);
   for (VkSemaphore semaphore : swapchain->render_done)
     if (semaphore != VK_NULL_HANDLE) vkDestroySemaphore(device.device, semaphore, nullptr);
   if (swapchain->swapchain != VK_NULL_HANDLE) vkDestroySwapchainKHR(device.device, swapchain->swapchain, nullptr);
   *swapchain = Swapchain{};
 }
 
-Result<SwapchainState> acquireImage(const renderer::Device& device, const Swapchain& swapchain, uint64_t timeout_ns,
-                                    uint32_t* image_index) {
-  const VkResult result = vkAcquireNextImageKHR(device.device, swapchain.swapchain, timeout_ns, swapchain.acquired,
+Result<SwapchainState> acquireImage(const renderer::Device& device, const Swapchain& swapchain, uint32_t slot,
+                                    uint64_t timeout_ns, uint32_t* image_index) {
+  const VkResult result = vkAcquireNextImageKHR(device.device, swapchain.swapchain, timeout_ns, swapchain.acquired[slot],
                                                 VK_NULL_HANDLE, image_index);
   if (result == VK_TIMEOUT || result == VK_NOT_READY)
     return Status(StatusCode::Timeout,

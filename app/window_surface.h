@@ -11,6 +11,7 @@
 
 #include "lfmformat/status.h"
 #include "renderer/device.h"
+#include "renderer/present_target.h"
 #include "renderer/vk_status.h"
 
 struct GLFWwindow;
@@ -38,7 +39,9 @@ struct Swapchain {
   bool can_capture = false;                           // images have TRANSFER_SRC usage (window screenshots)
   std::vector<VkImage> images;                        // owned by the swapchain
   std::vector<VkSemaphore> render_done;               // one per image: reused only once its image is re-acquired
-  VkSemaphore acquired = VK_NULL_HANDLE;              // one frame in flight: free again after the frame's fence
+  // One per frame slot (renderer::kFramesInFlight): free again once Renderer::waitForFrameSlot
+  // returns that slot, i.e. after the fence of the frame that waited on it.
+  std::vector<VkSemaphore> acquired;
   int framebuffer_width = 0, framebuffer_height = 0;  // glfwGetFramebufferSize when created
 };
 
@@ -62,10 +65,11 @@ enum class SwapchainState {
   OutOfDate,   // unusable: recreate before drawing
 };
 
-// Acquires the next image (signalling swapchain.acquired), waiting at most timeout_ns.
-// Errors: Timeout, DeviceLost, Vulkan failures (the state is then meaningless).
-Result<SwapchainState> acquireImage(const renderer::Device& device, const Swapchain& swapchain, uint64_t timeout_ns,
-                                    uint32_t* image_index);
+// Acquires the next image, signalling swapchain.acquired[slot] (slot < renderer::kFramesInFlight),
+// waiting at most timeout_ns. Errors: Timeout, DeviceLost, Vulkan failures (the state is then
+// meaningless).
+Result<SwapchainState> acquireImage(const renderer::Device& device, const Swapchain& swapchain, uint32_t slot,
+                                    uint64_t timeout_ns, uint32_t* image_index);
 // Presents `image_index` once render_done[image_index] is signalled.
 Result<SwapchainState> presentImage(const renderer::Device& device, const Swapchain& swapchain, uint32_t image_index);
 

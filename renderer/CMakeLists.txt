@@ -5,6 +5,7 @@ find_package(Vulkan REQUIRED)
 add_library(renderer STATIC
   atlas_textures.cpp
   device.cpp
+  direct_atlases.cpp
   frame_commands.cpp
   frame_targets.cpp
   gpu_memory.cpp

@@ -33,16 +33,19 @@ void push(VkCommandBuffer commands, VkPipelineLayout layout, const gpu::GpuPush&
   vkCmdPushConstants(commands, layout, kPushStages, 0, sizeof(values), &values);
 }
 
-// The whole frame in one draw per segment, every atlas bound.
+// The whole frame in one draw per segment: each term's atlas pair in its own slot where the file
+// allows it (GpuScene::direct_set), else every atlas bound.
 uint32_t recordFusedPass(VkCommandBuffer commands, const Pipelines& pipelines, const GpuScene& scene,
                          const FramePlan& plan) {
   gpu::GpuPush values = plan.push;
   values.pass = LFM_PASS_FUSED;
   values.term_count = plan.term_count;
-  const VkDescriptorSet sets[2] = {scene.scene_set, scene.all_atlases_set};
-  vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.fused_layout, 0, 2, sets, 0, nullptr);
-  vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.fused);
-  push(commands, pipelines.fused_layout, values);
+  const bool direct = scene.direct_set != VK_NULL_HANDLE;
+  const VkPipelineLayout layout = direct ? pipelines.direct_layout : pipelines.fused_layout;
+  const VkDescriptorSet sets[2] = {scene.scene_set, direct ? scene.direct_set : scene.all_atlases_set};
+  vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 2, sets, 0, nullptr);
+  vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, direct ? pipelines.fused_direct : pipelines.fused);
+  push(commands, layout, values);
   for (uint32_t s : plan.segment_order) drawList(commands, scene.tables.segment_lists[s]);
   return uint32_t(plan.segment_order.size());
 }

@@ -16,7 +16,8 @@ namespace lfm::renderer {
 
 enum class RenderMode {
   MultiPass,  // texture-centric term passes (the default, and the design's)
-  Fused,      // every term in one pass, all atlases bound (DeviceCapabilities::fused_mode)
+  Fused,      // every term in one pass (DeviceCapabilities::fused_mode): one slot per term's atlas
+              // pair where the file allows it (directAtlasSlots), else all atlases bound
 };
 
 struct FramePlan {

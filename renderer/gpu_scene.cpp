@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "renderer/direct_atlases.h"
+
 namespace lfm::renderer {
 
 namespace {
@@ -72,10 +74,10 @@ Status createDescriptors(const Device& device, const Pipelines& pipelines, GpuSc
   const bool fused = scene->textures.atlases.size() <= LFM_FUSED_MAX_ATLASES && pipelines.fused != VK_NULL_HANDLE;
   const VkDescriptorPoolSize sizes[] = {
       {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, LFM_SCENE_BINDING_COUNT},
-      {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, uint32_t(2 * scene->pairs.size() + LFM_FUSED_MAX_ATLASES)}};
+      {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, uint32_t(2 * scene->pairs.size() + LFM_FUSED_MAX_ATLASES + LFM_DIRECT_SLOTS)}};
   VkDescriptorPoolCreateInfo pool{};
   pool.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
-  pool.maxSets = uint32_t(scene->pairs.size() + 2);
+  pool.maxSets = uint32_t(scene->pairs.size() + 3);
   pool.poolSizeCount = 2;
   pool.pPoolSizes = sizes;
   LFM_VK_RETURN_IF_ERROR(vkCreateDescriptorPool(device.device, &pool, nullptr, &scene->pool));
@@ -97,6 +99,15 @@ Status createDescriptors(const Device& device, const Pipelines& pipelines, GpuSc
     for (uint32_t i = 0; i < LFM_FUSED_MAX_ATLASES; ++i) images[i] = atlasImage(scene->textures, i);
     const VkWriteDescriptorSet write =
         imageWrite(scene->all_atlases_set, LFM_BINDING_ALL_ATLASES, LFM_FUSED_MAX_ATLASES, images);
+    vkUpdateDescriptorSets(device.device, 1, &write, 0, nullptr);
+  }
+  const std::optional<std::vector<uint32_t>> slots = directAtlasSlots(scene->tables);
+  if (slots && pipelines.fused_direct != VK_NULL_HANDLE) {
+    LFM_ASSIGN_OR_RETURN(scene->direct_set, allocateSet(device, scene->pool, pipelines.direct_set_layout));
+    // A slot no map reads (LFM_NO_ATLAS) gets the placeholder, as atlasImage gives for any id past the atlases.
+    VkDescriptorImageInfo images[LFM_DIRECT_SLOTS];
+    for (uint32_t i = 0; i < LFM_DIRECT_SLOTS; ++i) images[i] = atlasImage(scene->textures, (*slots)[i]);
+    const VkWriteDescriptorSet write = imageWrite(scene->direct_set, LFM_BINDING_DIRECT_ATLASES, LFM_DIRECT_SLOTS, images);
     vkUpdateDescriptorSets(device.device, 1, &write, 0, nullptr);
   }
   return Status::ok();

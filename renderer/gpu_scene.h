@@ -18,6 +18,9 @@ struct GpuScene {
   std::vector<AtlasPair> pairs;                      // boundAtlasPairs(tables)
   std::vector<VkDescriptorSet> pair_sets;            // one per entry of pairs
   VkDescriptorSet all_atlases_set = VK_NULL_HANDLE;  // null when the file has > LFM_FUSED_MAX_ATLASES
+  // The direct fused pass's slots (directAtlasSlots); null when the file does not qualify. The
+  // fused mode prefers it to all_atlases_set.
+  VkDescriptorSet direct_set = VK_NULL_HANDLE;
 };
 
 // The set binding `pair` (one of scene.pairs).

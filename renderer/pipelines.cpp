@@ -62,6 +62,8 @@ Status createLayouts(const Device& device, Pipelines* out) {
   LFM_ASSIGN_OR_RETURN(out->pair_set_layout, createSetLayout(device, pair, 2));
   const VkDescriptorSetLayoutBinding all = samplerBinding(LFM_BINDING_ALL_ATLASES, LFM_FUSED_MAX_ATLASES);
   LFM_ASSIGN_OR_RETURN(out->all_atlases_set_layout, createSetLayout(device, &all, 1));
+  const VkDescriptorSetLayoutBinding direct = samplerBinding(LFM_BINDING_DIRECT_ATLASES, LFM_DIRECT_SLOTS);
+  LFM_ASSIGN_OR_RETURN(out->direct_set_layout, createSetLayout(device, &direct, 1));
   const VkDescriptorSetLayoutBinding accumulation = samplerBinding(LFM_BINDING_ACCUMULATION, 1);
   LFM_ASSIGN_OR_RETURN(out->resolve_set_layout, createSetLayout(device, &accumulation, 1));
 
@@ -69,6 +71,8 @@ Status createLayouts(const Device& device, Pipelines* out) {
   LFM_ASSIGN_OR_RETURN(out->pair_layout, createLayout(device, pair_sets, 2));
   const VkDescriptorSetLayout fused_sets[2] = {out->scene_set_layout, out->all_atlases_set_layout};
   LFM_ASSIGN_OR_RETURN(out->fused_layout, createLayout(device, fused_sets, 2));
+  const VkDescriptorSetLayout direct_sets[2] = {out->scene_set_layout, out->direct_set_layout};
+  LFM_ASSIGN_OR_RETURN(out->direct_layout, createLayout(device, direct_sets, 2));
   LFM_ASSIGN_OR_RETURN(out->resolve_layout, createLayout(device, &out->resolve_set_layout, 1));
   return Status::ok();
 }
@@ -98,6 +102,10 @@ Status createAll(const Device& device, Pipelines* out) {
     fused.fragment = ShaderId::FusedFragment;
     fused.layout = out->fused_layout;
     LFM_ASSIGN_OR_RETURN(out->fused, createGraphicsPipeline(device, fused));
+    static_assert(LFM_DIRECT_SLOTS <= LFM_FUSED_MAX_ATLASES, "fused_mode must cover the direct pass's samplers");
+    fused.fragment = ShaderId::FusedDirectFragment;
+    fused.layout = out->direct_layout;
+    LFM_ASSIGN_OR_RETURN(out->fused_direct, createGraphicsPipeline(device, fused));
   }
 
   GraphicsPipelineDesc resolve;
@@ -122,12 +130,13 @@ Result<Pipelines> createPipelines(const Device& device) {
 }
 
 void destroyPipelines(const Device& device, Pipelines* p) {
-  for (VkPipeline pipeline : {p->resolve, p->fused, p->term, p->diffuse})
+  for (VkPipeline pipeline : {p->resolve, p->fused_direct, p->fused, p->term, p->diffuse})
     if (pipeline != VK_NULL_HANDLE) vkDestroyPipeline(device.device, pipeline, nullptr);
-  for (VkPipelineLayout layout : {p->resolve_layout, p->fused_layout, p->pair_layout})
+  for (VkPipelineLayout layout : {p->resolve_layout, p->direct_layout, p->fused_layout, p->pair_layout})
     if (layout != VK_NULL_HANDLE) vkDestroyPipelineLayout(device.device, layout, nullptr);
   for (VkDescriptorSetLayout layout :
-       {p->resolve_set_layout, p->all_atlases_set_layout, p->pair_set_layout, p->scene_set_layout})
+       {p->resolve_set_layout, p->direct_set_layout, p->all_atlases_set_layout, p->pair_set_layout,
+        p->scene_set_layout})
     if (layout != VK_NULL_HANDLE) vkDestroyDescriptorSetLayout(device.device, layout, nullptr);
   *p = Pipelines{};
 }

@@ -17,13 +17,16 @@ struct Pipelines {
   VkDescriptorSetLayout scene_set_layout = VK_NULL_HANDLE;        // lfm_scene.glsl's set 0: the tables
   VkDescriptorSetLayout pair_set_layout = VK_NULL_HANDLE;         // set 1: surface (or diffuse) + view atlas
   VkDescriptorSetLayout all_atlases_set_layout = VK_NULL_HANDLE;  // set 1 of the fused pass
+  VkDescriptorSetLayout direct_set_layout = VK_NULL_HANDLE;       // set 1 of the direct fused pass
   VkDescriptorSetLayout resolve_set_layout = VK_NULL_HANDLE;      // the accumulation image
   VkPipelineLayout pair_layout = VK_NULL_HANDLE;                  // diffuse and term pipelines
   VkPipelineLayout fused_layout = VK_NULL_HANDLE;                 // fused pipeline
+  VkPipelineLayout direct_layout = VK_NULL_HANDLE;                // fused_direct pipeline
   VkPipelineLayout resolve_layout = VK_NULL_HANDLE;
   VkPipeline diffuse = VK_NULL_HANDLE;  // depth LESS_OR_EQUAL, write; no blending
   VkPipeline term = VK_NULL_HANDLE;     // depth EQUAL, no write; blend ONE + ONE
   VkPipeline fused = VK_NULL_HANDLE;    // as diffuse; VK_NULL_HANDLE when the device lacks fused_mode
+  VkPipeline fused_direct = VK_NULL_HANDLE;  // as fused, direct bindings (lfm_fused_direct.frag)
   VkPipeline resolve = VK_NULL_HANDLE;  // full-screen, into kOutputFormat
 };
 

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstring>
-#include <string>
 
 #include "renderer/graphics_pipeline.h"
 #include "renderer/pipelines.h"
@@ -194,8 +193,7 @@ Status recordPresent(VkCommandBuffer commands, const Device& device, PresentTarg
   return Status::ok();
 }
 
-Status submitPresent(const Device& device, VkCommandBuffer commands, VkFence fence, const PresentImage& image,
-                     uint64_t timeout_ns) {
+Status submitPresent(const Device& device, VkCommandBuffer commands, VkFence fence, const PresentImage& image) {
   LFM_VK_RETURN_IF_ERROR(vkEndCommandBuffer(commands));
   LFM_VK_RETURN_IF_ERROR(vkResetFences(device.device, 1, &fence));
   VkCommandBufferSubmitInfo command_info{};
@@ -218,11 +216,6 @@ Status submitPresent(const Device& device, VkCommandBuffer commands, VkFence fen
   submit.signalSemaphoreInfoCount = image.signal != VK_NULL_HANDLE ? 1 : 0;
   submit.pSignalSemaphoreInfos = &signal;
   LFM_VK_RETURN_IF_ERROR(vkQueueSubmit2(device.queue, 1, &submit, fence));
-  const VkResult waited = vkWaitForFences(device.device, 1, &fence, VK_TRUE, timeout_ns);
-  if (waited == VK_TIMEOUT)
-    return {StatusCode::Timeout,
-            "the GPU did not finish a presented frame within " + std::to_string(timeout_ns / 1000000) + " ms"};
-  if (waited != VK_SUCCESS) return statusFromVk(waited, "vkWaitForFences");
   return Status::ok();
 }
 

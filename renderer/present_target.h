@@ -15,6 +15,11 @@
 
 namespace lfm::renderer {
 
+// Presented frames the CPU may have submitted and not yet seen finish: while the GPU draws one,
+// the CPU records the next. Each has its own commands, targets and PresentTarget (Renderer), and
+// the window its own acquire semaphore (app/window_surface.h).
+inline constexpr uint32_t kFramesInFlight = 2;
+
 // One overlay rectangle (text is made of them: stb_easy_font draws axis-aligned bars). The
 // instance attributes of shaders/lfm_overlay.vert; 4-byte floats only, offsets static_asserted.
 struct OverlayRect {
@@ -52,15 +57,14 @@ void destroyPresentTarget(const Device& device, PresentTarget* target);
 // Records (1)–(4) after recordFrame(readback off), which leaves `targets.output` in
 // COLOR_ATTACHMENT_OPTIMAL; the output ends in TRANSFER_SRC_OPTIMAL, `image.image` in
 // PRESENT_SRC_KHR. Grows the target's buffers first (hence not const), so it must not be called
-// while a previous presented frame is still executing. Errors: Vulkan allocation failures.
+// while a previous frame recorded with this target is still executing (one target per frame in
+// flight). Errors: Vulkan allocation failures.
 Status recordPresent(VkCommandBuffer commands, const Device& device, PresentTarget* target, const FrameTargets& targets,
                      const PresentImage& image);
 
-// Ends `commands`, submits them waiting on image.wait (at the transfer stage) and signalling
-// image.signal, and waits for `fence` at most timeout_ns. Errors: Timeout, DeviceLost, Vulkan
-// failures.
-Status submitPresent(const Device& device, VkCommandBuffer commands, VkFence fence, const PresentImage& image,
-                     uint64_t timeout_ns);
+// Ends `commands` and submits them waiting on image.wait (at the transfer stage), signalling
+// image.signal and `fence` (reset here); returns without waiting. Errors: Vulkan failures.
+Status submitPresent(const Device& device, VkCommandBuffer commands, VkFence fence, const PresentImage& image);
 
 // The captured image as RGBA8 rows top to bottom (BGRA formats swizzled); after submitPresent.
 void copyCapturedPixels(const PresentTarget& target, const PresentImage& image, uint8_t* rgba);

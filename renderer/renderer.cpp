@@ -11,6 +11,14 @@
 
 namespace lfm::renderer {
 
+namespace {
+
+double nowSeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace
+
 Result<std::unique_ptr<Renderer>> Renderer::create(const RendererOptions& options) {
   std::unique_ptr<Renderer> r(new Renderer);
   r->options_ = options;
@@ -36,7 +44,11 @@ Result<std::unique_ptr<Renderer>> Renderer::create(const RendererOptions& option
 
 Renderer::~Renderer() {
   if (device_.device != VK_NULL_HANDLE) vkDeviceWaitIdle(device_.device);  // a lost device returns at once
-  if (present_) destroyPresentTarget(device_, present_.get());
+  for (FrameSlot& slot : slots_) {
+    if (slot.present) destroyPresentTarget(device_, slot.present.get());
+    if (slot.targets) destroyFrameTargets(device_, slot.targets.get());
+    if (slot.commands.pool != VK_NULL_HANDLE) destroyCommandContext(device_, &slot.commands);
+  }
   if (targets_) destroyFrameTargets(device_, targets_.get());
   if (scene_) destroyScene(device_, scene_.get());
   if (device_.device != VK_NULL_HANDLE) {
@@ -50,6 +62,7 @@ Renderer::~Renderer() {
 }
 
 Status Renderer::loadScene(const LfmFile& file) {
+  LFM_RETURN_IF_ERROR(waitForSwapchainFrames());  // they read the scene about to be replaced
   if (scene_) {
     destroyScene(device_, scene_.get());
     scene_.reset();
@@ -62,6 +75,7 @@ Status Renderer::loadScene(const LfmFile& file) {
 
 uint32_t Renderer::sceneTermCount() const { return scene_ ? scene_->tables.term_count : 0; }
 uint32_t Renderer::sceneSegmentCount() const { return scene_ ? uint32_t(scene_->tables.segments.size()) : 0; }
+bool Renderer::sceneFusedDirect() const { return scene_ && scene_->direct_set != VK_NULL_HANDLE; }
 uint32_t Renderer::sceneTriangleCount() const { return scene_ ? uint32_t(scene_->tables.triangles.size()) : 0; }
 
 SceneBounds Renderer::sceneBounds() const {
@@ -97,7 +111,8 @@ Result<FramePlan> Renderer::plan(const ViewCamera& camera, const FrameSettings& 
     return Status(StatusCode::MissingFeature,
                   std::string("render: the fused mode binds ") + std::to_string(LFM_FUSED_MAX_ATLASES) +
                       " samplers per stage, more than \"" + device_.properties.deviceName + "\" allows");
-  if (settings.mode == RenderMode::Fused && scene_->all_atlases_set == VK_NULL_HANDLE)
+  if (settings.mode == RenderMode::Fused && scene_->all_atlases_set == VK_NULL_HANDLE &&
+      scene_->direct_set == VK_NULL_HANDLE)
     return Status(StatusCode::Unsupported, "render: the fused mode binds at most " +
                                                std::to_string(LFM_FUSED_MAX_ATLASES) + " atlases; this file has " +
                                                std::to_string(scene_->textures.atlases.size()));
@@ -139,12 +154,34 @@ Result<FramePlan> Renderer::plan(const ViewCamera& camera, const FrameSettings& 
   return plan;
 }
 
-Status Renderer::ensureTargets(uint32_t width, uint32_t height) {
-  if (targets_ && targets_->width == width && targets_->height == height) return Status::ok();
-  if (targets_) destroyFrameTargets(device_, targets_.get());  // idle: every frame waits for its fence
-  targets_.reset();
-  LFM_ASSIGN_OR_RETURN(FrameTargets targets, createFrameTargets(device_, pipelines_, width, height));
-  targets_ = std::make_unique<FrameTargets>(targets);
+Status Renderer::ensureTargets(std::unique_ptr<FrameTargets>* targets, uint32_t width, uint32_t height) {
+  if (*targets && (*targets)->width == width && (*targets)->height == height) return Status::ok();
+  if (*targets) destroyFrameTargets(device_, targets->get());
+  targets->reset();
+  LFM_ASSIGN_OR_RETURN(FrameTargets created, createFrameTargets(device_, pipelines_, width, height));
+  *targets = std::make_unique<FrameTargets>(created);
+  return Status::ok();
+}
+
+Status Renderer::waitForSlot(FrameSlot* slot, double* seconds) {
+  if (!slot->pending) return Status::ok();
+  const VkResult waited = vkWaitForFences(device_.device, 1, &slot->commands.fence, VK_TRUE, options_.fence_timeout_ns);
+  if (waited == VK_TIMEOUT)
+    return {StatusCode::Timeout, "the GPU did not finish a presented frame within " +
+                                     std::to_string(options_.fence_timeout_ns / 1000000) + " ms"};
+  if (waited != VK_SUCCESS) return statusFromVk(waited, "vkWaitForFences");
+  slot->pending = false;
+  if (seconds) *seconds = nowSeconds() - slot->submitted_at;
+  return Status::ok();
+}
+
+Result<uint32_t> Renderer::waitForFrameSlot() {
+  LFM_RETURN_IF_ERROR(waitForSlot(&slots_[next_slot_], nullptr));
+  return next_slot_;
+}
+
+Status Renderer::waitForSwapchainFrames() {
+  for (FrameSlot& slot : slots_) LFM_RETURN_IF_ERROR(waitForSlot(&slot, nullptr));
   return Status::ok();
 }
 
@@ -164,30 +201,37 @@ Result<FrameImages> Renderer::renderToSwapchainImage(const ViewCamera& camera, c
                   "renderToSwapchainImage: cannot copy or blit R8G8B8A8_SRGB into format " +
                       std::to_string(int(image.format)) + " on \"" + device_.properties.deviceName +
                       "\" (supported: R8G8B8A8_SRGB, R8G8B8A8_UNORM, B8G8R8A8_SRGB with blits)");
-  LFM_RETURN_IF_ERROR(ensureTargets(camera.width, camera.height));
-  if (!present_) {
-    LFM_ASSIGN_OR_RETURN(PresentTarget target, createPresentTarget(device_));
-    present_ = std::make_unique<PresentTarget>(target);
-  }
-  LFM_RETURN_IF_ERROR(beginCommands(device_, commands_));
   FrameImages out;
   out.width = camera.width;
   out.height = camera.height;
-  out.draws = recordFrame(commands_.commands, pipelines_, *scene_, *targets_, frame);
-  LFM_RETURN_IF_ERROR(recordPresent(commands_.commands, device_, present_.get(), *targets_, image));
-  const auto start = std::chrono::steady_clock::now();
-  LFM_RETURN_IF_ERROR(submitPresent(device_, commands_.commands, commands_.fence, image, options_.fence_timeout_ns));
-  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  FrameSlot& slot = slots_[next_slot_];
+  LFM_RETURN_IF_ERROR(waitForSlot(&slot, &out.seconds));  // its targets and buffers are free after
+  if (slot.commands.pool == VK_NULL_HANDLE) {
+    LFM_ASSIGN_OR_RETURN(slot.commands, createCommandContext(device_));
+  }
+  if (!slot.present) {
+    LFM_ASSIGN_OR_RETURN(PresentTarget target, createPresentTarget(device_));
+    slot.present = std::make_unique<PresentTarget>(target);
+  }
+  LFM_RETURN_IF_ERROR(ensureTargets(&slot.targets, camera.width, camera.height));
+  LFM_RETURN_IF_ERROR(beginCommands(device_, slot.commands));
+  out.draws = recordFrame(slot.commands.commands, pipelines_, *scene_, *slot.targets, frame);
+  LFM_RETURN_IF_ERROR(recordPresent(slot.commands.commands, device_, slot.present.get(), *slot.targets, image));
+  slot.submitted_at = nowSeconds();
+  LFM_RETURN_IF_ERROR(submitPresent(device_, slot.commands.commands, slot.commands.fence, image));
+  slot.pending = true;
+  next_slot_ = (next_slot_ + 1) % kFramesInFlight;
   if (image.capture) {
+    LFM_RETURN_IF_ERROR(waitForSlot(&slot, &out.seconds));
     out.output.resize(size_t(out.width) * out.height * 4);
-    copyCapturedPixels(*present_, image, out.output.data());
+    copyCapturedPixels(*slot.present, image, out.output.data());
   }
   return out;
 }
 
 Result<FrameImages> Renderer::render(const ViewCamera& camera, const FrameSettings& settings) {
   LFM_ASSIGN_OR_RETURN(FramePlan frame, plan(camera, settings));
-  LFM_RETURN_IF_ERROR(ensureTargets(camera.width, camera.height));
+  LFM_RETURN_IF_ERROR(ensureTargets(&targets_, camera.width, camera.height));
   LFM_RETURN_IF_ERROR(beginCommands(device_, commands_));
   FrameImages out;
   out.width = camera.width;

@@ -75,13 +75,22 @@ class Renderer {
 
   // Renders the loaded scene as render() does (settings.readback is ignored: nothing is read
   // back) and puts it into `image` (present_target.h): overlay, copy or blit, PRESENT_SRC_KHR
-  // layout; the submission waits on image.wait and signals image.signal, and returns after its
-  // fence (one frame in flight). FrameImages: size, draws, seconds; output holds the image's
-  // pixels as RGBA8 when image.capture, else it is empty. Errors: render()'s; InvalidArgument when
-  // image.extent differs from the camera's size or image.image is null; MissingFeature for a
-  // format presentFormatSupported() rejects.
+  // layout; the submission waits on image.wait and signals image.signal. Up to kFramesInFlight
+  // frames run at once: the call records into frame slot waitForFrameSlot() (waiting for that
+  // slot's previous frame) and returns after submitting, except with image.capture, where it
+  // waits for its own frame. FrameImages: size, draws; seconds is submission to observed end of
+  // the frame waited for (this one with capture, else the slot's previous one; 0 when none);
+  // output holds the image's pixels as RGBA8 when image.capture, else it is empty. Errors:
+  // render()'s; InvalidArgument when image.extent differs from the camera's size or image.image
+  // is null; MissingFeature for a format presentFormatSupported() rejects.
   Result<FrameImages> renderToSwapchainImage(const ViewCamera& camera, const FrameSettings& settings,
                                              const PresentImage& image);
+  // The frame slot (0 … kFramesInFlight − 1) the next renderToSwapchainImage records into, once
+  // the frame it held last has finished; the caller's per-slot objects (the acquire semaphore
+  // that frame waited on) are free again after it. Errors: Timeout, DeviceLost.
+  Result<uint32_t> waitForFrameSlot();
+  // Waits for every submitted swapchain frame (loadScene does, before replacing the scene).
+  Status waitForSwapchainFrames();
 
   const Device& device() const { return device_; }
   VkInstance instance() const { return instance_.instance; }
@@ -89,6 +98,9 @@ class Renderer {
   bool validationEnabled() const { return instance_.validation_enabled; }
   uint32_t sceneTermCount() const;
   uint32_t sceneSegmentCount() const;
+  // Whether the fused mode draws the loaded scene with direct bindings (directAtlasSlots), one
+  // slot per term's atlas pair, rather than selecting among every atlas per fetch.
+  bool sceneFusedDirect() const;
   uint32_t sceneTriangleCount() const;
   // The union of the segments' bounds; all zero when no scene is loaded.
   SceneBounds sceneBounds() const;
@@ -106,7 +118,8 @@ class Renderer {
  private:
   Renderer() = default;
   Result<FramePlan> plan(const ViewCamera& camera, const FrameSettings& settings) const;
-  Status ensureTargets(uint32_t width, uint32_t height);  // (re)creates targets_ for this size
+  // (Re)creates *targets for this size; the targets must be idle.
+  Status ensureTargets(std::unique_ptr<FrameTargets>* targets, uint32_t width, uint32_t height);
 
   RendererOptions options_;
   Instance instance_;
@@ -116,7 +129,17 @@ class Renderer {
   Pipelines pipelines_;
   std::unique_ptr<GpuScene> scene_;
   std::unique_ptr<FrameTargets> targets_;
-  std::unique_ptr<PresentTarget> present_;   // made by the first renderToSwapchainImage
+  // The swapchain frames in flight, one slot each, made by the first renderToSwapchainImage.
+  struct FrameSlot {
+    CommandContext commands;
+    std::unique_ptr<FrameTargets> targets;
+    std::unique_ptr<PresentTarget> present;  // per slot: its overlay buffer is written by the host
+    bool pending = false;                    // submitted, fence not yet waited for
+    double submitted_at = 0;                 // steady-clock seconds
+  };
+  Status waitForSlot(FrameSlot* slot, double* seconds);
+  FrameSlot slots_[kFramesInFlight];
+  uint32_t next_slot_ = 0;
   VkQueryPool timestamps_ = VK_NULL_HANDLE;  // 2 queries: frame start, frame end
 };
 

@@ -1,6 +1,7 @@
 #include "renderer/shader_library.h"
 
 #include "shaders/lfm_diffuse_frag.h"
+#include "shaders/lfm_fused_direct_frag.h"
 #include "shaders/lfm_fused_frag.h"
 #include "shaders/lfm_overlay_frag.h"
 #include "shaders/lfm_overlay_vert.h"
@@ -17,6 +18,7 @@ std::span<const uint32_t> shaderSpirv(ShaderId id) {
     case ShaderId::DiffuseFragment: return lfm_diffuse_frag;
     case ShaderId::TermFragment: return lfm_term_frag;
     case ShaderId::FusedFragment: return lfm_fused_frag;
+    case ShaderId::FusedDirectFragment: return lfm_fused_direct_frag;
     case ShaderId::ResolveVertex: return lfm_resolve_vert;
     case ShaderId::ResolveFragment: return lfm_resolve_frag;
     case ShaderId::OverlayVertex: return lfm_overlay_vert;

@@ -8,6 +8,7 @@ set(LFM_SHADER_SOURCES
   lfm_diffuse.frag
   lfm_term.frag
   lfm_fused.frag
+  lfm_fused_direct.frag
   lfm_resolve.vert
   lfm_resolve.frag
   lfm_overlay.vert

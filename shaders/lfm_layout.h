@@ -34,6 +34,12 @@ struct alignas(16) mat4 { float m[16] = {}; };  // column-major, as GLSL
 // indexed only by constants (a switch), which needs no indexing feature.
 #define LFM_BINDING_ALL_ATLASES 0
 #define LFM_FUSED_MAX_ATLASES 24  // ≤ 32, lavapipe's maxPerStageDescriptorSamplers
+// Set 1 of the fused pass with direct bindings (files with at most one atlas per term and kind,
+// renderer/direct_atlases.h): sampler2D[LFM_DIRECT_SLOTS], slot 0 the diffuse atlas, slot
+// 1 + 2k term k's surface atlas, 2 + 2k its view atlas; read with constant indices, no switch.
+#define LFM_BINDING_DIRECT_ATLASES 0
+#define LFM_DIRECT_MAX_TERMS 8
+#define LFM_DIRECT_SLOTS (1 + 2 * LFM_DIRECT_MAX_TERMS)  // 17 ≤ LFM_FUSED_MAX_ATLASES: fused_mode suffices
 // Set 0 of the resolve pass:
 #define LFM_BINDING_ACCUMULATION 0  // sampler2D: the RGBA16F accumulation image (texelFetch only)
 

@@ -46,6 +46,36 @@ TEST_F(WindowTest, OpensAndRendersFrames) {
   EXPECT_NE(lines[3].find("GPU textures"), std::string::npos) << lines[3];
 }
 
+// Two frames in flight (renderer::kFramesInFlight): consecutive frames record into alternating
+// slots, and the overlap stays clean under synchronisation validation (TearDown checks its
+// messages) through what touches in-flight resources: a resize (new targets and swapchain), a
+// texture reload (T: the scene replaced) and a window screenshot (a frame waited for).
+TEST_F(WindowTest, TwoFramesInFlightAlternateSlotsCleanlyUnderSynchronisationValidation) {
+  static_assert(renderer::kFramesInFlight == 2);
+  app::ViewerOptions options;
+  options.width = 160;
+  options.height = 120;
+  options.vsync = false;
+  options.synchronization_validation = true;
+  options.screenshot_dir = ::testing::TempDir();
+  openViewer(options);
+  for (uint32_t frame = 0; frame < 6; ++frame) {
+    auto slot = viewer_->renderer().waitForFrameSlot();
+    ASSERT_TRUE(slot.isOk()) << slot.status().toString();
+    EXPECT_EQ(slot.value(), frame % 2) << "frame " << frame;
+    ASSERT_EQ(viewer_->frame(), app::FrameOutcome::Presented) << viewer_->failure().message;
+  }
+  glfwSetWindowSize(viewer_->window(), 200, 150);
+  presentFrames(3);
+  viewer_->onKey(GLFW_KEY_T);  // reloads the scene (or notes that one upload exists) with a frame pending
+  presentFrames(3);
+  auto shot = viewer_->screenshotFromWindow(false);
+  ASSERT_TRUE(shot.isOk()) << shot.status().toString();
+  EXPECT_GT(coveredPixels(shot.value().pixels), 0u);
+  presentFrames(2);
+  expectSwapchainMatchesFramebuffer(*viewer_);
+}
+
 TEST_F(WindowTest, SurvivesAResizeStorm) {
   app::ViewerOptions options;
   options.width = 200;

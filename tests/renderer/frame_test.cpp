@@ -102,6 +102,31 @@ TEST_F(VulkanTest, FusedAndMultiPassAgreeWithinHalfPrecisionRounding) {
   }
 }
 
+// The same bound for the fused pass with direct bindings (a file with one atlas per term and kind).
+TEST_F(VulkanTest, FusedDirectAndMultiPassAgreeWithinHalfPrecisionRounding) {
+  createRenderer();
+  ASSERT_TRUE(renderer_);
+  WavyGridOptions options;
+  options.max_atlas_size = 1024;
+  ASSERT_TRUE(renderer_->loadScene(makeWavyGrid(options)).isOk());
+  ASSERT_TRUE(renderer_->sceneFusedDirect());
+  for (uint32_t terms = 0; terms <= 3; ++terms) {
+    FrameSettings multi, fused;
+    multi.term_count = fused.term_count = terms;
+    fused.mode = RenderMode::Fused;
+    const FrameImages a = renderOrFail(*renderer_, {-2.8, -1.5, 2.2}, multi);
+    const FrameImages b = renderOrFail(*renderer_, {-2.8, -1.5, 2.2}, fused);
+    ASSERT_EQ(a.accumulation.size(), b.accumulation.size());
+    double covered = 0;
+    for (size_t i = 0; i < a.accumulation.size(); ++i) {
+      const double bound = (2 * terms + 2) * std::ldexp(std::max(std::abs(a.accumulation[i]), 0.5f), -11);
+      ASSERT_LE(std::abs(a.accumulation[i] - b.accumulation[i]), bound) << "texel " << i << " terms " << terms;
+      covered += (i % 4 == 3) ? b.accumulation[i] : 0.0;
+    }
+    EXPECT_GT(covered, 100.0) << "the grid should cover part of the view";
+  }
+}
+
 // Draws of the multi-pass frame: diffuse per segment (one diffuse atlas here), then per term and
 // segment one draw per atlas pair; the last term exists only on the first two segments.
 TEST_F(VulkanTest, TermPassesSkipSegmentsWithFewerTerms) {

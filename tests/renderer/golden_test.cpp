@@ -48,6 +48,7 @@ struct GoldenCase {
   uint32_t terms = 0;
   std::array<double, 3> eye;
   renderer::Bc1Upload bc1 = renderer::Bc1Upload::DecodeToRgba8;  // the CPU's decode: device-independent
+  bool fused_direct = false;  // Fused mode: whether the file must take the direct-binding path
 };
 
 void PrintTo(const GoldenCase& c, std::ostream* os) { *os << c.name; }
@@ -62,11 +63,21 @@ Result<LfmFile> bc1WavyGrid() {
   return toBc1Atlases(makeWavyGrid(options));
 }
 
+// One atlas per term and kind: the fused mode's direct-binding path (renderer/direct_atlases.h). Its
+// golden was blessed byte-identical to fused_three_terms (same maps and eye, other atlas packing).
+Result<LfmFile> wavyGridOneAtlasPerTermAndKind() {
+  WavyGridOptions options;
+  options.max_atlas_size = 1024;
+  return makeWavyGrid(options);
+}
+
 const GoldenCase kCases[] = {
     {"multipass_diffuse_only", wavyGrid, RenderMode::MultiPass, 0, {2.5, 1.0, 3.0}},
     {"multipass_three_terms", wavyGrid, RenderMode::MultiPass, 3, {-2.8, -1.5, 2.2}},
     {"fused_three_terms", wavyGrid, RenderMode::Fused, 3, {0.5, 3.2, 1.4}},
     {"bc1_multipass_three_terms", bc1WavyGrid, RenderMode::MultiPass, 3, {2.5, 1.0, 3.0}},
+    {"fused_direct_three_terms", wavyGridOneAtlasPerTermAndKind, RenderMode::Fused, 3, {0.5, 3.2, 1.4},
+     renderer::Bc1Upload::DecodeToRgba8, true},
 };
 
 std::string goldenPath(const GoldenCase& c) {
@@ -155,6 +166,9 @@ TEST_P(GoldenTest, MatchesGoldenImage) {
   renderer_->setBc1Upload(c.bc1);
   const Status loaded = renderer_->loadScene(file.value());
   ASSERT_TRUE(loaded.isOk()) << loaded.toString();
+  if (c.mode == RenderMode::Fused) {
+    ASSERT_EQ(renderer_->sceneFusedDirect(), c.fused_direct);
+  }
   Camera camera = cameraLookingAtOrigin(c.eye, kHeight);
   camera.intrinsics.width = kWidth;
   camera.intrinsics.cx = kWidth / 2.0;

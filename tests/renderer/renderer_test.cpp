@@ -195,6 +195,31 @@ TEST_F(VulkanTest, FusedMatchesReferenceDecoder) {
   ASSERT_TRUE(renderer_);
   if (!renderer_->device().capabilities.fused_mode) GTEST_SKIP() << "device has no non-uniform sampler indexing";
   expectMatchesReference(*renderer_, makeWavyGrid(), RenderMode::Fused, "fused_rgba16f");
+  EXPECT_FALSE(renderer_->sceneFusedDirect()) << "terms span several atlases here: the switch path";
+}
+
+// The fused pass with direct bindings (one slot per term's atlas pair), same tolerances and why.
+LfmFile oneAtlasPerTermAndKind() {
+  WavyGridOptions options;
+  options.max_atlas_size = 1024;
+  return makeWavyGrid(options);
+}
+
+TEST_F(VulkanTest, FusedDirectMatchesReferenceDecoderFloat16Atlases) {
+  createRenderer();
+  ASSERT_TRUE(renderer_);
+  if (!renderer_->device().capabilities.fused_mode) GTEST_SKIP() << "device has too few samplers per stage";
+  expectMatchesReference(*renderer_, oneAtlasPerTermAndKind(), RenderMode::Fused, "fused_direct_rgba16f");
+  EXPECT_TRUE(renderer_->sceneFusedDirect());
+}
+
+TEST_F(VulkanTest, FusedDirectMatchesReferenceDecoderRgba8Atlases) {
+  createRenderer();
+  ASSERT_TRUE(renderer_);
+  if (!renderer_->device().capabilities.fused_mode) GTEST_SKIP() << "device has too few samplers per stage";
+  expectMatchesReference(*renderer_, toRgba8Atlases(oneAtlasPerTermAndKind()), RenderMode::Fused,
+                         "fused_direct_rgba8", 8.0);
+  EXPECT_TRUE(renderer_->sceneFusedDirect());
 }
 
 }  // namespace
