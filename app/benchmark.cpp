@@ -504,7 +504,8 @@ void addBenchmarkOptions(CLI::App& app, BenchmarkOptions* o) {
          [o](const std::string& v) {
            o->modes = cli::parseNameList("", v, {"multipass", "fused"}).value();
          },
-         "multipass, fused; one the device or file cannot do is skipped [both]")
+         "multipass, fused (direct bindings on a file with one atlas per term and kind, said in the notes); "
+         "one the device or file cannot do is skipped [both]")
       ->option_text("LIST")
       ->check(cli::nameList({"multipass", "fused"}));
   app.add_option_function<std::string>(

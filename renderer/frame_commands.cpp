@@ -44,7 +44,9 @@ uint32_t recordFusedPass(VkCommandBuffer commands, const Pipelines& pipelines, c
   const VkPipelineLayout layout = direct ? pipelines.direct_layout : pipelines.fused_layout;
   const VkDescriptorSet sets[2] = {scene.scene_set, direct ? scene.direct_set : scene.all_atlases_set};
   vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 2, sets, 0, nullptr);
-  vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, direct ? pipelines.fused_direct : pipelines.fused);
+  vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                    direct ? pipelines.fused_direct[std::min(plan.term_count, uint32_t(LFM_DIRECT_MAX_TERMS))]
+                           : pipelines.fused);  // a direct scene has ≤ LFM_DIRECT_MAX_TERMS terms
   push(commands, layout, values);
   for (uint32_t s : plan.segment_order) drawList(commands, scene.tables.segment_lists[s]);
   return uint32_t(plan.segment_order.size());

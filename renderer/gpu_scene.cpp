@@ -102,7 +102,7 @@ Status createDescriptors(const Device& device, const Pipelines& pipelines, GpuSc
     vkUpdateDescriptorSets(device.device, 1, &write, 0, nullptr);
   }
   const std::optional<std::vector<uint32_t>> slots = directAtlasSlots(scene->tables);
-  if (slots && pipelines.fused_direct != VK_NULL_HANDLE) {
+  if (slots && pipelines.fused_direct[0] != VK_NULL_HANDLE) {
     LFM_ASSIGN_OR_RETURN(scene->direct_set, allocateSet(device, scene->pool, pipelines.direct_set_layout));
     // A slot no map reads (LFM_NO_ATLAS) gets the placeholder, as atlasImage gives for any id past the atlases.
     VkDescriptorImageInfo images[LFM_DIRECT_SLOTS];

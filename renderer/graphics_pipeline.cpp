@@ -40,6 +40,7 @@ Result<VkPipeline> createWithModules(const Device& device, const GraphicsPipelin
   stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
   stages[1].module = fragment;
   stages[1].pName = "main";
+  stages[1].pSpecializationInfo = desc.fragment_specialization;
 
   VkPipelineVertexInputStateCreateInfo input{};
   input.sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO;

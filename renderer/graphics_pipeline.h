@@ -33,6 +33,8 @@ struct GraphicsPipelineDesc {
   VkCompareOp depth_compare = VK_COMPARE_OP_LESS_OR_EQUAL;
   bool depth_write = false;
   Blend blend = Blend::None;
+  // The fragment stage's specialisation constants; null: none (the shader's defaults).
+  const VkSpecializationInfo* fragment_specialization = nullptr;
 };
 
 // The SPIR-V of `id` as a module; the caller destroys it.

@@ -105,7 +105,12 @@ Status createAll(const Device& device, Pipelines* out) {
     static_assert(LFM_DIRECT_SLOTS <= LFM_FUSED_MAX_ATLASES, "fused_mode must cover the direct pass's samplers");
     fused.fragment = ShaderId::FusedDirectFragment;
     fused.layout = out->direct_layout;
-    LFM_ASSIGN_OR_RETURN(out->fused_direct, createGraphicsPipeline(device, fused));
+    for (uint32_t terms = 0; terms <= LFM_DIRECT_MAX_TERMS; ++terms) {
+      const VkSpecializationMapEntry entry{LFM_DIRECT_TERMS_CONSTANT_ID, 0, sizeof(uint32_t)};
+      const VkSpecializationInfo specialization{1, &entry, sizeof(uint32_t), &terms};
+      fused.fragment_specialization = &specialization;
+      LFM_ASSIGN_OR_RETURN(out->fused_direct[terms], createGraphicsPipeline(device, fused));
+    }
   }
 
   GraphicsPipelineDesc resolve;
@@ -130,7 +135,9 @@ Result<Pipelines> createPipelines(const Device& device) {
 }
 
 void destroyPipelines(const Device& device, Pipelines* p) {
-  for (VkPipeline pipeline : {p->resolve, p->fused_direct, p->fused, p->term, p->diffuse})
+  for (VkPipeline pipeline : p->fused_direct)
+    if (pipeline != VK_NULL_HANDLE) vkDestroyPipeline(device.device, pipeline, nullptr);
+  for (VkPipeline pipeline : {p->resolve, p->fused, p->term, p->diffuse})
     if (pipeline != VK_NULL_HANDLE) vkDestroyPipeline(device.device, pipeline, nullptr);
   for (VkPipelineLayout layout : {p->resolve_layout, p->direct_layout, p->fused_layout, p->pair_layout})
     if (layout != VK_NULL_HANDLE) vkDestroyPipelineLayout(device.device, layout, nullptr);

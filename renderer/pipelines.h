@@ -5,6 +5,7 @@
 #include <vulkan/vulkan.h>
 
 #include "renderer/device.h"
+#include "renderer/gpu_layout.h"
 #include "renderer/vk_status.h"
 
 namespace lfm::renderer {
@@ -26,7 +27,9 @@ struct Pipelines {
   VkPipeline diffuse = VK_NULL_HANDLE;  // depth LESS_OR_EQUAL, write; no blending
   VkPipeline term = VK_NULL_HANDLE;     // depth EQUAL, no write; blend ONE + ONE
   VkPipeline fused = VK_NULL_HANDLE;    // as diffuse; VK_NULL_HANDLE when the device lacks fused_mode
-  VkPipeline fused_direct = VK_NULL_HANDLE;  // as fused, direct bindings (lfm_fused_direct.frag)
+  // As fused, direct bindings (lfm_fused_direct.frag), [k]: k terms summed (a specialisation
+  // constant, so that no unused term costs anything).
+  VkPipeline fused_direct[LFM_DIRECT_MAX_TERMS + 1] = {};
   VkPipeline resolve = VK_NULL_HANDLE;  // full-screen, into kOutputFormat
 };
 

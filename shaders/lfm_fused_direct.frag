@@ -4,7 +4,12 @@
 // for files whose every term reads one surface and one view atlas (renderer/direct_atlases.h).
 // Each term's pair has its own slot, so every fetch names its sampler by a constant: no switch
 // (lfm_all_atlases.glsl) and no indexing feature. Same arithmetic as lfm_fused.frag, term by term.
+// The term count is a specialisation constant (one pipeline per count), not a branch: lavapipe
+// runs both sides of a branch under a lane mask, so a loop bounded at run time would cost every
+// term it could reach; terms past a triangle's own count have no maps and add 0.
 #include "lfm_scene.glsl"
+
+layout(constant_id = LFM_DIRECT_TERMS_CONSTANT_ID) const uint kTerms = LFM_DIRECT_MAX_TERMS;
 
 layout(set = LFM_SET_ATLASES, binding = LFM_BINDING_DIRECT_ATLASES) uniform sampler2D slots[LFM_DIRECT_SLOTS];
 
@@ -32,14 +37,15 @@ vec3 termSum(uint term, GpuTriangle t, sampler2D surface_atlas, sampler2D view_a
 #if LFM_DIRECT_MAX_TERMS != 8
 #error "main below adds one line per term: update it with LFM_DIRECT_MAX_TERMS"
 #endif
-// Term k's line: a constant slot pair, so the sampler is chosen at compile time.
-#define LFM_ADD_TERM(k) if (terms > uint(k)) sum += termSum(uint(k), t, slots[1 + 2 * k], slots[2 + 2 * k])
+// Term k's line: a constant slot pair, so the sampler is chosen at compile time; a constant
+// condition, removed when the pipeline's kTerms is ≤ k.
+#define LFM_ADD_TERM(k) if (kTerms > uint(k)) sum += termSum(uint(k), t, slots[1 + 2 * k], slots[2 + 2 * k])
 
 void main() {
-  const GpuMapRef dref = diffuse_refs[v_triangle];
-  vec3 sum = dref.atlas == LFM_NO_ATLAS ? vec3(0.0) : sampleMap(slots[0], dref, v_barycentric);
+  // The diffuse layer as the diffuse pass computes it, from the vertex stage's varyings (a
+  // per-fragment table read costs more on lavapipe than the whole diffuse layer).
+  vec3 sum = textureLod(slots[0], v_diffuse_uv, 0.0).rgb * v_diffuse_scale + v_diffuse_bias;
   const GpuTriangle t = triangles[v_triangle];
-  const uint terms = min(push.term_count, t.term_count);
   LFM_ADD_TERM(0);
   LFM_ADD_TERM(1);
   LFM_ADD_TERM(2);

@@ -40,6 +40,8 @@ struct alignas(16) mat4 { float m[16] = {}; };  // column-major, as GLSL
 #define LFM_BINDING_DIRECT_ATLASES 0
 #define LFM_DIRECT_MAX_TERMS 8
 #define LFM_DIRECT_SLOTS (1 + 2 * LFM_DIRECT_MAX_TERMS)  // 17 ≤ LFM_FUSED_MAX_ATLASES: fused_mode suffices
+// Its specialisation constant: the terms summed, 0 … LFM_DIRECT_MAX_TERMS, one pipeline each.
+#define LFM_DIRECT_TERMS_CONSTANT_ID 0
 // Set 0 of the resolve pass:
 #define LFM_BINDING_ACCUMULATION 0  // sampler2D: the RGBA16F accumulation image (texelFetch only)
 
