@@ -29,6 +29,14 @@ void bindAtlases(VkCommandBuffer commands, const Pipelines& pipelines, const Gpu
                           nullptr);
 }
 
+// Query `index` of plan.pass_timestamps, when the plan times its passes: written once every
+// command before it has finished (lavapipe then rasterises what it has binned so far).
+void markPass(VkCommandBuffer commands, const FramePlan& plan, uint32_t index) {
+  if (plan.pass_timestamps == VK_NULL_HANDLE) return;
+  const VkPipelineStageFlags2 stage = index == 0 ? VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT : VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+  vkCmdWriteTimestamp2(commands, stage, plan.pass_timestamps, index);
+}
+
 void push(VkCommandBuffer commands, VkPipelineLayout layout, const gpu::GpuPush& values) {
   vkCmdPushConstants(commands, layout, kPushStages, 0, sizeof(values), &values);
 }
@@ -91,16 +99,23 @@ uint32_t recordTermPasses(VkCommandBuffer commands, const Pipelines& pipelines, 
         ++draws;
       }
     }
+    markPass(commands, plan, 2 + k);  // term k done (query 1 ended the diffuse pass)
   }
   return draws;
 }
 
 uint32_t recordScenePasses(VkCommandBuffer commands, const Pipelines& pipelines, const GpuScene& scene,
                            const FramePlan& plan) {
-  if (plan.mode == RenderMode::Fused) return recordFusedPass(commands, pipelines, scene, plan);
+  if (plan.mode == RenderMode::Fused) {
+    const uint32_t fused_draws = recordFusedPass(commands, pipelines, scene, plan);
+    markPass(commands, plan, 1);
+    return fused_draws;
+  }
   vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.pair_layout, LFM_SET_SCENE, 1,
                           &scene.scene_set, 0, nullptr);
-  return recordDiffusePass(commands, pipelines, scene, plan) + recordTermPasses(commands, pipelines, scene, plan);
+  const uint32_t diffuse_draws = recordDiffusePass(commands, pipelines, scene, plan);
+  markPass(commands, plan, 1);
+  return diffuse_draws + recordTermPasses(commands, pipelines, scene, plan);
 }
 
 // The pixels the scene can cover: the bounds of its box's 8 corners projected, plus a pixel of
@@ -158,8 +173,17 @@ void recordReadback(VkCommandBuffer commands, const FrameTargets& t) {
 
 }  // namespace
 
+std::vector<std::string> framePassNames(const FramePlan& plan) {
+  if (plan.mode == RenderMode::Fused) return {"fused", "resolve"};
+  std::vector<std::string> names{"diffuse"};
+  for (uint32_t k = 1; k <= plan.term_count; ++k) names.push_back("term" + std::to_string(k));
+  names.push_back("resolve");
+  return names;
+}
+
 uint32_t recordFrame(VkCommandBuffer commands, const Pipelines& pipelines, const GpuScene& scene, const FrameTargets& t,
                      const FramePlan& plan) {
+  markPass(commands, plan, 0);
   transitionImage(commands, t.accumulation.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                   VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_NONE,
                   VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
@@ -185,7 +209,13 @@ uint32_t recordFrame(VkCommandBuffer commands, const Pipelines& pipelines, const
   rendering.pDepthAttachment = &depth;
   vkCmdBeginRendering(commands, &rendering);
   setViewport(commands, t.width, t.height);
-  const uint32_t draws = plan.draw_scene ? recordScenePasses(commands, pipelines, scene, plan) : 0;
+  uint32_t draws = 0;
+  if (plan.draw_scene) {
+    draws = recordScenePasses(commands, pipelines, scene, plan);
+  } else {  // the passes are empty, but each still has its timestamp
+    const uint32_t passes = uint32_t(framePassNames(plan).size());
+    for (uint32_t i = 1; i < passes; ++i) markPass(commands, plan, i);
+  }
   vkCmdEndRendering(commands);
 
   transitionImage(commands, t.accumulation.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
@@ -210,6 +240,7 @@ uint32_t recordFrame(VkCommandBuffer commands, const Pipelines& pipelines, const
   vkCmdPushConstants(commands, pipelines.resolve_layout, kPushStages, 0, sizeof(plan.push), &plan.push);
   vkCmdDraw(commands, 3, 1, 0, 0);
   vkCmdEndRendering(commands);
+  markPass(commands, plan, uint32_t(framePassNames(plan).size()));
 
   if (plan.readback) recordReadback(commands, t);
   return draws + 1;

@@ -7,6 +7,7 @@
 // The fused mode replaces (1) and (2) by one pass that sums every term.
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "renderer/frame_targets.h"
@@ -22,11 +23,18 @@ enum class RenderMode {
 struct FramePlan {
   RenderMode mode = RenderMode::MultiPass;
   uint32_t term_count = 0;              // terms drawn, ≤ the scene's K
-  std::vector<uint32_t> segment_order;  // a permutation of the scene's segments
+  std::vector<uint32_t> segment_order;  // the scene's segments to draw, in order (culled ones left out)
   gpu::GpuPush push{};                  // clip_from_world, eye, exposure, counts filled in
   bool readback = true;
   bool draw_scene = true;  // false: clear and resolve only
+  // When set (reset by the caller, framePassNames(plan).size() + 1 queries): query 0 at the
+  // frame's start, query i + 1 once pass i has finished.
+  VkQueryPool pass_timestamps = VK_NULL_HANDLE;
 };
+
+// The passes recordFrame records for `plan`, in order: "fused" or "diffuse", "term1" … "termN"
+// (N = plan.term_count), then "resolve".
+std::vector<std::string> framePassNames(const FramePlan& plan);
 
 // Records into `commands` (begun by the caller). Layouts: every target starts UNDEFINED (its
 // previous contents are discarded) and ends in TRANSFER_SRC (readback) or SHADER_READ_ONLY

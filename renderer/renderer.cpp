@@ -41,6 +41,7 @@ Renderer::~Renderer() {
   if (scene_) destroyScene(device_, scene_.get());
   if (device_.device != VK_NULL_HANDLE) {
     if (timestamps_ != VK_NULL_HANDLE) vkDestroyQueryPool(device_.device, timestamps_, nullptr);
+    if (pass_timestamps_ != VK_NULL_HANDLE) vkDestroyQueryPool(device_.device, pass_timestamps_, nullptr);
     destroyPipelines(device_, &pipelines_);
     destroyCommandContext(device_, &commands_);
   }
@@ -118,6 +119,8 @@ Result<FramePlan> Renderer::plan(const ViewCamera& camera, const FrameSettings& 
     all_hi = {std::max(all_hi.x, s.bounds_max.x), std::max(all_hi.y, s.bounds_max.y),
               std::max(all_hi.z, s.bounds_max.z)};
   }
+  double near_z = 0, far_z = 0;
+  depthRange(camera, all_lo, all_hi, &near_z, &far_z);
   if (settings.segment_order.empty()) {
     plan.segment_order = frontToBack(camera, lo, hi);
   } else {
@@ -129,8 +132,10 @@ Result<FramePlan> Renderer::plan(const ViewCamera& camera, const FrameSettings& 
                                                        std::to_string(tables.segments.size()) + " segments");
     plan.segment_order = settings.segment_order;
   }
-  double near_z = 0, far_z = 0;
-  depthRange(camera, all_lo, all_hi, &near_z, &far_z);
+  if (settings.cull_segments) {
+    std::erase_if(plan.segment_order,
+                  [&](uint32_t s) { return boxOutsideView(camera, lo[s], hi[s], near_z, far_z); });
+  }
   plan.push.clip_from_world = clipFromWorld(camera, near_z, far_z);
   plan.push.eye = {float(camera.position[0]), float(camera.position[1]), float(camera.position[2]), 1.0f};
   plan.push.triangle_count = uint32_t(tables.triangles.size());
@@ -146,6 +151,35 @@ Status Renderer::ensureTargets(uint32_t width, uint32_t height) {
   LFM_ASSIGN_OR_RETURN(FrameTargets targets, createFrameTargets(device_, pipelines_, width, height));
   targets_ = std::make_unique<FrameTargets>(targets);
   return Status::ok();
+}
+
+Status Renderer::ensurePassTimestamps(uint32_t queries) {
+  if (pass_timestamps_ != VK_NULL_HANDLE && pass_timestamp_count_ >= queries) return Status::ok();
+  if (pass_timestamps_ != VK_NULL_HANDLE) vkDestroyQueryPool(device_.device, pass_timestamps_, nullptr);  // idle
+  pass_timestamps_ = VK_NULL_HANDLE;
+  pass_timestamp_count_ = 0;
+  VkQueryPoolCreateInfo info{};
+  info.sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO;
+  info.queryType = VK_QUERY_TYPE_TIMESTAMP;
+  info.queryCount = queries;
+  const VkResult created = vkCreateQueryPool(device_.device, &info, nullptr, &pass_timestamps_);
+  if (created != VK_SUCCESS) return statusFromVk(created, "creating the per-pass timestamp query pool");
+  pass_timestamp_count_ = queries;
+  return Status::ok();
+}
+
+void Renderer::readPassTimes(const FramePlan& plan, FrameImages* out) const {
+  const std::vector<std::string> names = framePassNames(plan);
+  std::vector<uint64_t> ticks(names.size() + 1);
+  if (vkGetQueryPoolResults(device_.device, pass_timestamps_, 0, uint32_t(ticks.size()), ticks.size() * sizeof(uint64_t),
+                            ticks.data(), sizeof(uint64_t), VK_QUERY_RESULT_64_BIT) != VK_SUCCESS)
+    return;  // not available: no per-pass times rather than wrong ones
+  // Differences modulo 2^validBits, so that a counter wrapping between two queries still subtracts.
+  const uint64_t mask = device_.timestamp_valid_bits >= 64 ? ~0ull : (1ull << device_.timestamp_valid_bits) - 1;
+  for (size_t i = 0; i < names.size(); ++i) {
+    const double seconds = double((ticks[i + 1] - ticks[i]) & mask) * device_.properties.limits.timestampPeriod * 1e-9;
+    out->gpu_passes.push_back({names[i], seconds});
+  }
 }
 
 Result<FrameImages> Renderer::renderToSwapchainImage(const ViewCamera& camera, const FrameSettings& settings,
@@ -173,6 +207,7 @@ Result<FrameImages> Renderer::renderToSwapchainImage(const ViewCamera& camera, c
   FrameImages out;
   out.width = camera.width;
   out.height = camera.height;
+  out.segments_drawn = uint32_t(frame.segment_order.size());
   out.draws = recordFrame(commands_.commands, pipelines_, *scene_, *targets_, frame);
   LFM_RETURN_IF_ERROR(recordPresent(commands_.commands, device_, present_.get(), *targets_, image));
   const auto start = std::chrono::steady_clock::now();
@@ -188,11 +223,18 @@ Result<FrameImages> Renderer::renderToSwapchainImage(const ViewCamera& camera, c
 Result<FrameImages> Renderer::render(const ViewCamera& camera, const FrameSettings& settings) {
   LFM_ASSIGN_OR_RETURN(FramePlan frame, plan(camera, settings));
   LFM_RETURN_IF_ERROR(ensureTargets(camera.width, camera.height));
+  const bool time_passes = settings.pass_timestamps && timestamps_ != VK_NULL_HANDLE;
+  if (time_passes) {
+    LFM_RETURN_IF_ERROR(ensurePassTimestamps(uint32_t(framePassNames(frame).size()) + 1));
+    frame.pass_timestamps = pass_timestamps_;
+  }
   LFM_RETURN_IF_ERROR(beginCommands(device_, commands_));
   FrameImages out;
   out.width = camera.width;
   out.height = camera.height;
-  // Timestamps only at the frame's ends: between term passes they would force lavapipe to flush.
+  out.segments_drawn = uint32_t(frame.segment_order.size());
+  if (time_passes) vkCmdResetQueryPool(commands_.commands, pass_timestamps_, 0, pass_timestamp_count_);
+  // Timestamps only at the frame's ends unless asked: between passes they force lavapipe to flush.
   if (timestamps_ != VK_NULL_HANDLE) {
     vkCmdResetQueryPool(commands_.commands, timestamps_, 0, 2);
     vkCmdWriteTimestamp2(commands_.commands, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, timestamps_, 0);
@@ -211,6 +253,7 @@ Result<FrameImages> Renderer::render(const ViewCamera& camera, const FrameSettin
       out.gpu_seconds = double((ticks[1] - ticks[0]) & mask) * device_.properties.limits.timestampPeriod * 1e-9;
     }
   }
+  if (time_passes) readPassTimes(frame, &out);
   if (!settings.readback) return out;
 
   const size_t pixels = size_t(out.width) * out.height;

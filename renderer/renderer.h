@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "lfmformat/model.h"
@@ -43,6 +44,18 @@ struct FrameSettings {
   std::vector<uint32_t> segment_order;  // empty: front to back from the camera
   bool readback = true;                 // copy the images back (off for timing)
   bool draw_scene = true;               // false: clear and resolve only (a benchmark's fixed cost)
+  // Skip segments whose stored box is wholly outside the view (boxOutsideView): no pass draws
+  // them. The images are bit-identical either way (they add nothing to any pixel); off for timing.
+  bool cull_segments = true;
+  // A GPU timestamp after every pass (FrameImages::gpu_passes). Each one makes lavapipe finish
+  // the pass's rasterisation before the next starts, so such a frame is slower than one without.
+  bool pass_timestamps = false;
+};
+
+// GPU time of one pass of a frame (framePassNames: "diffuse", "term1" … "termK", "resolve").
+struct GpuPassTime {
+  std::string name;
+  double seconds = 0;
 };
 
 struct FrameImages {
@@ -52,6 +65,10 @@ struct FrameImages {
   uint32_t draws = 0;               // draw calls recorded (resolve included)
   double seconds = 0;               // submission to fence signal, wall clock
   double gpu_seconds = -1;          // GPU timestamps at the frame's start and end; −1: unsupported
+  uint32_t segments_drawn = 0;      // segments left after culling (FrameSettings::cull_segments)
+  // With FrameSettings::pass_timestamps on a device with timestamps: every pass in order (the
+  // first includes the clears; readback copies are in none); empty otherwise.
+  std::vector<GpuPassTime> gpu_passes;
 };
 
 class Renderer {
@@ -76,7 +93,7 @@ class Renderer {
   // Renders the loaded scene as render() does (settings.readback is ignored: nothing is read
   // back) and puts it into `image` (present_target.h): overlay, copy or blit, PRESENT_SRC_KHR
   // layout; the submission waits on image.wait and signals image.signal, and returns after its
-  // fence (one frame in flight). FrameImages: size, draws, seconds; output holds the image's
+  // fence (one frame in flight). FrameImages: size, draws, segments_drawn, seconds; output holds the image's
   // pixels as RGBA8 when image.capture, else it is empty. Errors: render()'s; InvalidArgument when
   // image.extent differs from the camera's size or image.image is null; MissingFeature for a
   // format presentFormatSupported() rejects.
@@ -107,6 +124,8 @@ class Renderer {
   Renderer() = default;
   Result<FramePlan> plan(const ViewCamera& camera, const FrameSettings& settings) const;
   Status ensureTargets(uint32_t width, uint32_t height);  // (re)creates targets_ for this size
+  Status ensurePassTimestamps(uint32_t queries);          // (re)creates pass_timestamps_ with ≥ queries
+  void readPassTimes(const FramePlan& plan, FrameImages* out) const;
 
   RendererOptions options_;
   Instance instance_;
@@ -118,6 +137,8 @@ class Renderer {
   std::unique_ptr<FrameTargets> targets_;
   std::unique_ptr<PresentTarget> present_;   // made by the first renderToSwapchainImage
   VkQueryPool timestamps_ = VK_NULL_HANDLE;  // 2 queries: frame start, frame end
+  VkQueryPool pass_timestamps_ = VK_NULL_HANDLE;  // FrameSettings::pass_timestamps: one per pass + 1
+  uint32_t pass_timestamp_count_ = 0;             // queries in pass_timestamps_
 };
 
 }  // namespace lfm::renderer

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <numeric>
 
 namespace lfm::renderer {
@@ -63,6 +64,26 @@ std::vector<uint32_t> frontToBack(const ViewCamera& c, const std::vector<Vec3>& 
   std::iota(order.begin(), order.end(), 0u);
   std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return distance[a] < distance[b]; });
   return order;
+}
+
+bool boxOutsideView(const ViewCamera& c, const Vec3& lo, const Vec3& hi, double near_z, double far_z) {
+  // Homogeneous half-spaces in camera coordinates (x, y, z), each ≥ 0 inside: u = (fx x + cx z) / z
+  // within [−m, W + m], likewise v, and z within the widened depth range. Testing them with z
+  // as the homogeneous weight also rejects corners behind the eye correctly.
+  const double m = kCullMarginPixels, depth_margin = kCullDepthMargin * far_z;
+  bool inside_some[6] = {};
+  for (int i = 0; i < 8; ++i) {
+    const double w[3] = {(i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z};
+    double p[3] = {0, 0, 0};  // camera = Rᵀ (world − C)
+    for (int r = 0; r < 3; ++r)
+      for (int k = 0; k < 3; ++k) p[r] += c.rotation[size_t(k * 3 + r)] * (w[k] - c.position[size_t(k)]);
+    const double x = p[0], y = p[1], z = p[2];
+    const double planes[6] = {c.fx * x + (c.cx + m) * z,          (c.width + m - c.cx) * z - c.fx * x,
+                              c.fy * y + (c.cy + m) * z,          (c.height + m - c.cy) * z - c.fy * y,
+                              z - (near_z - depth_margin),        (far_z + depth_margin) - z};
+    for (int k = 0; k < 6; ++k) inside_some[k] = inside_some[k] || planes[k] >= 0;
+  }
+  return !std::all_of(std::begin(inside_some), std::end(inside_some), [](bool b) { return b; });
 }
 
 }  // namespace lfm::renderer

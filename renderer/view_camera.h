@@ -33,4 +33,13 @@ void depthRange(const ViewCamera& camera, const Vec3& bounds_min, const Vec3& bo
 std::vector<uint32_t> frontToBack(const ViewCamera& camera, const std::vector<Vec3>& bounds_min,
                                   const std::vector<Vec3>& bounds_max);
 
+// Whether the box lies wholly outside the view volume of clipFromWorld(camera, near_z, far_z):
+// all 8 corners beyond one of its planes. Conservative, so that culling such a box never changes
+// a pixel: the side planes are moved kCullMarginPixels out and near/far kCullDepthMargin × far_z,
+// far more than the float rounding of the vertex stage, and a box that straddles is kept.
+inline constexpr double kCullMarginPixels = 1.0;
+inline constexpr double kCullDepthMargin = 1e-3;
+bool boxOutsideView(const ViewCamera& camera, const Vec3& bounds_min, const Vec3& bounds_max, double near_z,
+                    double far_z);
+
 }  // namespace lfm::renderer

@@ -61,6 +61,85 @@ TEST_F(VulkanTest, SegmentOrderDoesNotChangeTheImage) {
   }
 }
 
+// Frustum culling leaves out only segments that add nothing to any pixel, and the others keep
+// their order, so every pixel gets the same additions in the same order: bit-identical images
+// (no tolerance), in both modes. The camera's principal point is moved off the image so that the
+// grid's bands on one side fall outside it: the first such view that culls some segments but not
+// all is used. The eye lies above the grid's x axis, so that the bands (rows of constant y) run
+// along the image's x axis and moving the principal point along y hides whole bands.
+TEST_F(VulkanTest, CullingLeavesTheImageBitIdentical) {
+  createRenderer();
+  ASSERT_TRUE(renderer_);
+  ASSERT_TRUE(renderer_->loadScene(makeWavyGrid()).isOk());
+  renderer::ViewCamera camera;
+  bool found = false;
+  const double centre = 0.5 * kSize, off = -0.2 * kSize, beyond = 1.2 * kSize;
+  for (const auto& [cx, cy] : {std::pair{off, centre}, std::pair{centre, off}, std::pair{beyond, centre},
+                               std::pair{centre, beyond}}) {
+    camera = toViewCamera(cameraLookingAtOrigin({0.0, -0.5, 2.5}, kSize));
+    camera.cx = cx, camera.cy = cy;
+    FrameSettings probe;
+    probe.readback = false;
+    auto frame = renderer_->render(camera, probe);
+    ASSERT_TRUE(frame.isOk()) << frame.status().toString();
+    found = frame.value().segments_drawn > 0 && frame.value().segments_drawn < 4;
+    if (found) break;
+  }
+  ASSERT_TRUE(found) << "no view of the grid culls some of its 4 segments but not all";
+  std::vector<RenderMode> modes{RenderMode::MultiPass};
+  if (renderer_->device().capabilities.fused_mode) modes.push_back(RenderMode::Fused);
+  for (RenderMode mode : modes) {
+    FrameSettings culled, unculled;
+    culled.mode = unculled.mode = mode;
+    unculled.cull_segments = false;
+    auto a = renderer_->render(camera, culled);
+    auto b = renderer_->render(camera, unculled);
+    ASSERT_TRUE(a.isOk() && b.isOk()) << a.status().toString() << b.status().toString();
+    EXPECT_EQ(b.value().segments_drawn, 4u);
+    ASSERT_GT(a.value().segments_drawn, 0u) << "the camera should see part of the grid";
+    ASSERT_LT(a.value().segments_drawn, 4u) << "the camera should leave some segment outside";
+    EXPECT_LT(a.value().draws, b.value().draws);
+    size_t covered = 0;  // the kept segments are drawn: not an empty image compared with an empty one
+    for (size_t p = 3; p < a.value().output.size(); p += 4) covered += a.value().output[p] > 0;
+    EXPECT_GT(covered, 0u);
+    EXPECT_EQ(maxDifference(a.value().accumulation, b.value().accumulation), 0.0);
+    EXPECT_EQ(a.value().output, b.value().output);
+  }
+}
+
+// Per-pass timestamps: one per pass, named in order; they bracket a sub-interval of the frame's
+// own timestamps (same clock, written inside them), so their sum cannot exceed the frame's GPU
+// time (up to one tick of rounding per pass); and they change no pixel.
+TEST_F(VulkanTest, PassTimestampsNameEveryPassAndChangeNoPixel) {
+  createRenderer();
+  ASSERT_TRUE(renderer_);
+  ASSERT_TRUE(renderer_->loadScene(makeWavyGrid()).isOk());
+  if (renderer_->device().timestamp_valid_bits == 0) GTEST_SKIP() << "the queue has no timestamps";
+  const double tick = renderer_->device().properties.limits.timestampPeriod * 1e-9;
+  std::vector<std::pair<RenderMode, std::vector<std::string>>> cases{
+      {RenderMode::MultiPass, {"diffuse", "term1", "term2", "term3", "resolve"}}};
+  if (renderer_->device().capabilities.fused_mode) cases.push_back({RenderMode::Fused, {"fused", "resolve"}});
+  for (const auto& [mode, names] : cases) {
+    FrameSettings plain, timed;
+    plain.mode = timed.mode = mode;
+    timed.pass_timestamps = true;
+    const FrameImages a = renderOrFail(*renderer_, {2.5, 1.0, 3.0}, plain);
+    const FrameImages b = renderOrFail(*renderer_, {2.5, 1.0, 3.0}, timed);
+    EXPECT_TRUE(a.gpu_passes.empty());
+    ASSERT_EQ(b.gpu_passes.size(), names.size());
+    double sum = 0;
+    for (size_t i = 0; i < names.size(); ++i) {
+      EXPECT_EQ(b.gpu_passes[i].name, names[i]);
+      EXPECT_GE(b.gpu_passes[i].seconds, 0.0);
+      sum += b.gpu_passes[i].seconds;
+    }
+    EXPECT_GT(sum, 0.0);
+    EXPECT_LE(sum, b.gpu_seconds + tick * double(names.size() + 1));
+    EXPECT_EQ(maxDifference(a.accumulation, b.accumulation), 0.0);
+    EXPECT_EQ(a.output, b.output);
+  }
+}
+
 TEST(FrontToBack, SortsSegmentsByDistanceToTheirBoxes) {
   renderer::ViewCamera camera;
   camera.position = {0, 0, 10};
@@ -217,7 +296,13 @@ TEST_F(VulkanTest, SynchronizationValidationIsClean) {
   FrameSettings fused;
   fused.mode = RenderMode::Fused;
   renderOrFail(*renderer_, {-1.0, 2.0, 3.0}, fused, 64);
+  FrameSettings timed;  // timestamps between passes, and a new pool for more passes after the reload
+  timed.pass_timestamps = true;
+  timed.term_count = 1;
+  renderOrFail(*renderer_, {2.5, 1.0, 3.0}, timed);
   ASSERT_TRUE(renderer_->loadScene(toRgba8Atlases(makeWavyGrid())).isOk());
+  timed.term_count = 3;
+  renderOrFail(*renderer_, {-1.0, 2.0, 3.0}, timed, 64);
   renderOrFail(*renderer_, {-1.0, 2.0, 3.0}, {}, 64);
 }
 

@@ -45,6 +45,47 @@ TEST(ViewCamera, DepthRangeKeepsPrecisionWithTheEyeInsideTheBox) {
   EXPECT_GE(near_z, far_z * 1e-4);
 }
 
+// A camera at the origin looking along +z (OpenCV axes), 200 × 200 pixels, f = 100: pixel
+// u = 100 x / z + 100. Boxes at z = 1 … 2 unless said.
+ViewCamera straightAhead() {
+  ViewCamera view;
+  view.width = view.height = 200;
+  view.fx = view.fy = 100;
+  view.cx = view.cy = 100;
+  return view;
+}
+
+TEST(BoxOutsideView, KeepsBoxesInsideOrStraddlingAndCullsThoseBeyondAPlane) {
+  const ViewCamera view = straightAhead();
+  const double near_z = 0.5, far_z = 10;
+  EXPECT_FALSE(boxOutsideView(view, {-0.1f, -0.1f, 1}, {0.1f, 0.1f, 2}, near_z, far_z));  // centred
+  EXPECT_FALSE(boxOutsideView(view, {0.5f, -0.1f, 1}, {1.5f, 0.1f, 1}, near_z, far_z));   // across the right edge
+  EXPECT_FALSE(boxOutsideView(view, {-1, -1, -1}, {1, 1, 1}, near_z, far_z));              // around the eye
+  EXPECT_TRUE(boxOutsideView(view, {5, -0.1f, 1}, {6, 0.1f, 2}, near_z, far_z));           // right
+  EXPECT_TRUE(boxOutsideView(view, {-6, -0.1f, 1}, {-5, 0.1f, 2}, near_z, far_z));         // left
+  EXPECT_TRUE(boxOutsideView(view, {-0.1f, 5, 1}, {0.1f, 6, 2}, near_z, far_z));           // below (+y down)
+  EXPECT_TRUE(boxOutsideView(view, {-0.1f, -6, 1}, {0.1f, -5, 2}, near_z, far_z));         // above
+  EXPECT_TRUE(boxOutsideView(view, {-0.1f, -0.1f, 20}, {0.1f, 0.1f, 30}, near_z, far_z));  // beyond far
+  // Behind the eye and wide: every side plane has a corner inside it, only the near plane culls.
+  EXPECT_TRUE(boxOutsideView(view, {-5, -5, -2}, {5, 5, -1}, near_z, far_z));
+}
+
+// The side planes are moved kCullMarginPixels (1) out: a box whose nearest corner lands half a
+// pixel past the right edge (u = 200.5) is kept, one two pixels past it (u = 202) is culled.
+TEST(BoxOutsideView, KeepsAPixelOfMarginAtTheEdges) {
+  const ViewCamera view = straightAhead();
+  EXPECT_FALSE(boxOutsideView(view, {1.005f, 0, 1}, {2, 0.1f, 1}, 0.5, 10));
+  EXPECT_TRUE(boxOutsideView(view, {1.02f, 0, 1}, {2, 0.1f, 1}, 0.5, 10));
+}
+
+// A rotated, translated camera: the box around the point it looks at is kept, the same box
+// moved behind the eye is culled.
+TEST(BoxOutsideView, FollowsTheCameraPose) {
+  const ViewCamera view = render_testing::toViewCamera(render_testing::cameraLookingAtOrigin({2.5, 1.0, 3.0}, 64));
+  EXPECT_FALSE(boxOutsideView(view, {-0.2f, -0.2f, -0.2f}, {0.2f, 0.2f, 0.2f}, 0.1, 20));
+  EXPECT_TRUE(boxOutsideView(view, {4.8f, 1.8f, 5.8f}, {5.2f, 2.2f, 6.2f}, 0.1, 20));  // 2 × eye
+}
+
 TEST(HalfToFloat, KnownValues) {
   EXPECT_EQ(halfToFloat(0x3C00), 1.0f);
   EXPECT_EQ(halfToFloat(0xC000), -2.0f);
