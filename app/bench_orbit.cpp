@@ -139,7 +139,7 @@ renderer::ViewCamera orbitCamera(const BenchOrbit& orbit, uint32_t width, uint32
   camera.width = width;
   camera.height = height;
   camera.fy = camera.fx = focalFor(height);
-  camera.cx = 0.5 * width;
+  camera.cx = orbit.half_outside ? 0.0 : 0.5 * width;
   camera.cy = 0.5 * height;
   const double azimuth = 2 * std::numbers::pi * (stop % kOrbitStops) / kOrbitStops;
   const double elevation = kOrbitElevationDegrees * std::numbers::pi / 180;

@@ -28,6 +28,9 @@ struct BenchOrbit {
   double coverage = 0;         // estimated mean fraction of the frame the object covers
   double sphere_fraction = 0;  // the bounding sphere's projected diameter / image height
   UpAxis up;                   // the axis the stops circle; stop 0 looks from orbitAxes(up).ahead's side
+  // --orbit half-out: the principal point at the image's left edge, so the centre lands there
+  // and about half the object is outside the frame at every stop (what frustum culling is for).
+  bool half_outside = false;
 };
 
 // Chooses the distance for frames of width × height: the mean silhouette coverage over the

@@ -17,7 +17,8 @@ json numberOrNull(double value) { return std::isfinite(value) ? json(value) : js
 
 const BenchmarkRow* findRow(const BenchmarkReport& report, const BenchmarkRow& like, uint32_t terms) {
   for (const BenchmarkRow& row : report.rows) {
-    if (row.mode == like.mode && row.format == like.format && row.terms == terms) return &row;
+    if (row.mode == like.mode && row.format == like.format && row.culling == like.culling && row.terms == terms)
+      return &row;
   }
   return nullptr;
 }
@@ -46,10 +47,29 @@ std::string csvNumber(double value) {
   return text;
 }
 
+// "multipass/bc1", with "/nocull" for rows measured without frustum culling.
+std::string seriesName(const BenchmarkRow& row) { return row.mode + "/" + row.format + (row.culling ? "" : "/nocull"); }
+
+json passesJson(const BenchmarkRow& row) {
+  json out = json::array();
+  for (const PassMs& p : row.gpu_ms_per_pass) out.push_back({{"pass", p.pass}, {"ms", numberOrNull(p.ms)}});
+  return out;
+}
+
+// "diffuse=1.25;term1=2.5;resolve=0.5": one CSV field, so that the column count stays fixed.
+std::string passesCsv(const BenchmarkRow& row) {
+  std::string out;
+  for (const PassMs& p : row.gpu_ms_per_pass) out += (out.empty() ? "" : ";") + p.pass + "=" + csvNumber(p.ms);
+  return out;
+}
+
 json rowJson(const BenchmarkRow& row) {
   json out = {{"terms", row.terms},
               {"mode", row.mode},
               {"format", row.format},
+              {"culling", row.culling},
+              {"segments_drawn", row.segments_drawn},
+              {"gpu_ms_per_pass", passesJson(row)},
               {"frames", row.frames},
               {"fps", numberOrNull(row.fps)},
               {"frame_ms_median", numberOrNull(row.frame_ms_median)},
@@ -74,13 +94,13 @@ std::string perFetchSummary(const BenchmarkReport& report) {
   std::string out;
   std::vector<std::string> seen;
   for (const BenchmarkRow& first : report.rows) {
-    const std::string name = first.mode + "/" + first.format;
+    const std::string name = seriesName(first);
     if (std::find(seen.begin(), seen.end(), name) != seen.end()) continue;
     seen.push_back(name);
     std::string ratios;
     double worst = NAN;
     for (const BenchmarkRow& row : report.rows) {
-      if (row.mode != first.mode || row.format != first.format || row.terms == 0) continue;
+      if (seriesName(row) != name || row.terms == 0) continue;
       ratios += (ratios.empty() ? "" : ", ") + fixed(row.per_fetch_ratio, 2);
       if (std::isfinite(row.per_fetch_ratio))
         worst = std::isnan(worst) ? row.per_fetch_ratio : std::max(worst, row.per_fetch_ratio);
@@ -93,6 +113,27 @@ std::string perFetchSummary(const BenchmarkReport& report) {
            "\n";
   }
   return out;
+}
+
+// One line per row with per-pass times: each pass's median and their sum beside the frame's.
+std::string passTable(const BenchmarkReport& report) {
+  std::string out;
+  for (const BenchmarkRow& row : report.rows) {
+    if (row.gpu_ms_per_pass.empty()) continue;
+    double sum = 0;
+    std::string passes;
+    for (const PassMs& p : row.gpu_ms_per_pass) {
+      passes += " " + p.pass + " " + fixed(p.ms, 3);
+      sum += p.ms;
+    }
+    out += "  " + seriesName(row) + " " + std::to_string(row.terms) + " terms:" + passes + "; sum " + fixed(sum, 3) +
+           " (frame gpu_ms " + fixed(row.gpu_ms_median, 3) + ")\n";
+  }
+  if (out.empty()) return out;
+  return "\nGPU ms per pass (median of " + std::to_string(report.pass_frames) +
+         " frames per row with a timestamp after every pass; on lavapipe each one flushes the binned work, so "
+         "the sum exceeds the frame's gpu_ms):\n" +
+         out;
 }
 
 }  // namespace
@@ -139,14 +180,14 @@ std::string formatTable(const BenchmarkReport& report) {
                   all ? "pixels, background included: the references mark no background" : "foreground pixels");
     out += line;
   }
-  std::snprintf(line, sizeof line, "\n%-8s %-9s %5s %8s %9s %9s %9s %9s %9s %9s %9s %8s %9s %7s\n", "format", "mode",
-                "terms", "fps", "median_ms", "p10_ms", "p90_ms", "gpu_ms", "covered", "Mpx*t/s", "tex_MiB", "layer_ms",
-                "fetch_rat", "psnr_db");
+  std::snprintf(line, sizeof line, "\n%-8s %-9s %4s %5s %5s %8s %9s %9s %9s %9s %9s %9s %9s %8s %9s %7s\n", "format",
+                "mode", "cull", "segs", "terms", "fps", "median_ms", "p10_ms", "p90_ms", "gpu_ms", "covered", "Mpx*t/s",
+                "tex_MiB", "layer_ms", "fetch_rat", "psnr_db");
   out += line;
   for (const BenchmarkRow& row : report.rows) {
-    std::snprintf(line, sizeof line, "%-8s %-9s %5u %8s %9s %9s %9s %9s %9.0f %9s %9s %8s %9s %7s  ape %s\n",
-                  row.format.c_str(), row.mode.c_str(), row.terms, fixed(row.fps, 2).c_str(),
-                  fixed(row.frame_ms_median, 3).c_str(), fixed(row.frame_ms_p10, 3).c_str(),
+    std::snprintf(line, sizeof line, "%-8s %-9s %4s %5.0f %5u %8s %9s %9s %9s %9s %9.0f %9s %9s %8s %9s %7s  ape %s\n",
+                  row.format.c_str(), row.mode.c_str(), row.culling ? "on" : "off", row.segments_drawn, row.terms,
+                  fixed(row.fps, 2).c_str(), fixed(row.frame_ms_median, 3).c_str(), fixed(row.frame_ms_p10, 3).c_str(),
                   fixed(row.frame_ms_p90, 3).c_str(), fixed(row.gpu_ms_median, 3).c_str(), row.covered_pixels,
                   fixed(row.mpixel_terms_per_s, 2).c_str(), fixed(double(row.gpu_bytes) / (1 << 20), 2).c_str(),
                   fixed(row.layer_ms, 3).c_str(), fixed(row.per_fetch_ratio, 2).c_str(), fixed(row.psnr_db, 2).c_str(),
@@ -157,6 +198,7 @@ std::string formatTable(const BenchmarkReport& report) {
       "\nfetch_rat: a term pass's cost per texture fetch (6 per pixel) over the diffuse pass's (1 per pixel);\n"
       "layer_ms: t(k) - t(k-1), for 0 terms t(0) - t(baseline). Mpx*t/s: covered pixels x terms per second.\n";
   out += perFetchSummary(report);
+  out += passTable(report);
   for (const std::string& note : report.notes) out += "note: " + note + "\n";
   if (!report.complete)
     out += "INCOMPLETE: the run ended after " + std::to_string(report.rows.size()) + " rows: " + report.error + "\n";
@@ -174,10 +216,12 @@ std::string formatJson(const BenchmarkReport& report) {
       {"term_count", report.term_count},
       {"frames", report.frames},
       {"warmup", report.warmup},
+      {"pass_frames", report.pass_frames},
       {"baseline_ms", numberOrNull(report.baseline_ms)},
       {"gpu_timeout_ms", report.gpu_timeout_ms},
       {"camera_path",
        {{"stops", report.path_stops},
+        {"orbit", report.orbit},
         {"up_axis", report.up_axis},
         {"up_axis_source", report.up_axis_source},
         {"elevation_deg", report.elevation_degrees},
@@ -213,7 +257,8 @@ std::string formatJson(const BenchmarkReport& report) {
 std::string formatCsv(const BenchmarkReport& report) {
   std::string out =
       "terms,mode,format,frames,fps,frame_ms_median,frame_ms_p10,frame_ms_p90,gpu_ms_median,covered_pixels,"
-      "layer_pixels,mpixel_terms_per_s,gpu_bytes,buffer_bytes,layer_ms,per_fetch_ratio,psnr_db,ape\n";
+      "layer_pixels,mpixel_terms_per_s,gpu_bytes,buffer_bytes,layer_ms,per_fetch_ratio,psnr_db,ape,culling,"
+      "segments_drawn,gpu_ms_per_pass\n";
   for (const BenchmarkRow& row : report.rows) {
     out += std::to_string(row.terms) + "," + row.mode + "," + row.format + "," + std::to_string(row.frames);
     for (double value : {row.fps, row.frame_ms_median, row.frame_ms_p10, row.frame_ms_p90, row.gpu_ms_median,
@@ -222,7 +267,8 @@ std::string formatCsv(const BenchmarkReport& report) {
     }
     out += "," + std::to_string(row.gpu_bytes) + "," + std::to_string(row.buffer_bytes);
     for (double value : {row.layer_ms, row.per_fetch_ratio, row.psnr_db, row.ape}) out += "," + csvNumber(value);
-    out += "\n";
+    out += std::string(",") + (row.culling ? "on" : "off") + "," + csvNumber(row.segments_drawn) + "," +
+           passesCsv(row) + "\n";
   }
   // After the rows, so that a reader that skips '#' lines (or stops at the first short line) keeps them.
   if (!report.complete) out += "# incomplete: " + oneLine(report.error) + "\n";

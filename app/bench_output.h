@@ -12,14 +12,25 @@ namespace lfm::app {
 // One measured configuration: a term count, a render mode, a texture format.
 // Times are milliseconds per frame over the timed frames of the orbit path; NaN where a value
 // does not exist (no GPU timestamps, no reference, a ratio without a previous row).
+// GPU time of one pass (renderer::framePassNames), median over the row's pass-timing frames.
+struct PassMs {
+  std::string pass;
+  double ms = 0;
+};
+
 struct BenchmarkRow {
   uint32_t terms = 0;
   std::string mode;    // "multipass" | "fused"
+  bool culling = true;  // frustum culling of segments (--culling)
   std::string format;  // "bc1" | "rgba8" (BC1 decoded at upload) | a non-BC1 file's atlas format ("rgba16f")
   uint32_t frames = 0;
   double fps = 0;                                                  // 1000 / frame_ms_median
   double frame_ms_median = 0, frame_ms_p10 = 0, frame_ms_p90 = 0;  // wall clock around a fenced submit
   double gpu_ms_median = NAN;                                      // GPU timestamps; NaN: unsupported
+  double segments_drawn = 0;                                       // mean over the timed frames, after culling
+  // Per pass, from separate frames with a timestamp after each pass (those flush lavapipe between
+  // passes, so their sum exceeds gpu_ms_median somewhat); empty without GPU timestamps.
+  std::vector<PassMs> gpu_ms_per_pass;
   double covered_pixels = 0;  // mean over the path's coverage frames: output alpha > 0
   // Pixels this row's last layer shades, mean over the same frames: the covered pixels for 0 terms
   // (the diffuse pass), else the pixels term `terms` is drawn on (its segments' visible pixels).
@@ -49,6 +60,8 @@ struct BenchmarkReport {
   std::string up_axis = "+z";  // the orbit's axis ("+z", "-y", ...) and why it is that one
   std::string up_axis_source;
   uint32_t path_stops = 0;
+  std::string orbit = "framed";      // --orbit: "framed" | "half-out"
+  uint32_t pass_frames = 0;          // frames per row timed with a timestamp after every pass
   double orbit_distance = 0;         // eye to the orbit's centre, world units
   double orbit_coverage = 0;         // estimated mean fraction of the frame the object covers
   double orbit_sphere_fraction = 0;  // the bounding sphere's projected diameter / image height

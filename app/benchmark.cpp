@@ -211,6 +211,7 @@ Status checkFrameSizes(const renderer::Device& device, const BenchmarkOptions& o
 
 struct FrameTimes {
   std::vector<double> wall_ms, gpu_ms;  // gpu_ms empty when the device has no timestamps
+  double segments_drawn = 0;            // mean over the timed frames
 };
 
 // `warmup` discarded frames, then `frames` timed ones, along the orbit.
@@ -223,12 +224,36 @@ Result<FrameTimes> timeFrames(renderer::Renderer& renderer, const BenchOrbit& or
     const renderer::ViewCamera camera = orbitCamera(orbit, options.width, options.height, i % kOrbitStops);
     LFM_ASSIGN_OR_RETURN(renderer::FrameImages frame, renderer.render(camera, settings));
     if (i < options.warmup) continue;
+    times.segments_drawn += double(frame.segments_drawn) / options.frames;
     times.wall_ms.push_back(1000 * frame.seconds);
     gpu = gpu && frame.gpu_seconds >= 0;
     times.gpu_ms.push_back(1000 * frame.gpu_seconds);
   }
   if (!gpu) times.gpu_ms.clear();
   return times;
+}
+
+// Per pass, the median GPU time over up to kMaxPassTimingFrames frames of the orbit with a
+// timestamp after every pass; empty when the device has no timestamps.
+Result<std::vector<PassMs>> timePasses(renderer::Renderer& renderer, const BenchOrbit& orbit,
+                                       const BenchmarkOptions& options, renderer::FrameSettings settings) {
+  settings.readback = false;
+  settings.pass_timestamps = true;
+  std::vector<std::vector<double>> ms;  // [pass][frame]
+  std::vector<PassMs> passes;
+  for (uint32_t i = 0; i < std::min(options.frames, kMaxPassTimingFrames); ++i) {
+    const renderer::ViewCamera camera = orbitCamera(orbit, options.width, options.height, i % kOrbitStops);
+    LFM_ASSIGN_OR_RETURN(renderer::FrameImages frame, renderer.render(camera, settings));
+    if (frame.gpu_passes.empty()) return std::vector<PassMs>{};
+    if (passes.empty()) {
+      for (const renderer::GpuPassTime& p : frame.gpu_passes) passes.push_back({p.name, 0});
+      ms.resize(passes.size());
+    }
+    for (size_t p = 0; p < passes.size() && p < frame.gpu_passes.size(); ++p)
+      ms[p].push_back(1000 * frame.gpu_passes[p].seconds);
+  }
+  for (size_t p = 0; p < passes.size(); ++p) passes[p].ms = ms[p].empty() ? NAN : percentile(ms[p], 0.5);
+  return passes;
 }
 
 // The pixels each layer shades, as means over up to kCoverageFrames stops spread over the timed
@@ -297,6 +322,7 @@ Result<ImageErrorSums> referenceError(renderer::Renderer& renderer, const Refere
 
 struct RowPlan {
   uint32_t terms = 0;
+  bool culling = true;
   renderer::RenderMode mode = renderer::RenderMode::MultiPass;
   const char* mode_name = "multipass";
   const FormatChoice* format = nullptr;
@@ -307,9 +333,13 @@ Result<BenchmarkRow> measureRow(renderer::Renderer& renderer, const BenchOrbit& 
   renderer::FrameSettings settings;
   settings.mode = plan.mode;
   settings.term_count = plan.terms;
+  settings.cull_segments = plan.culling;
   LFM_ASSIGN_OR_RETURN(FrameTimes times, timeFrames(renderer, orbit, options, settings));
   BenchmarkRow row;
   row.terms = plan.terms;
+  row.culling = plan.culling;
+  row.segments_drawn = times.segments_drawn;
+  LFM_ASSIGN_OR_RETURN(row.gpu_ms_per_pass, timePasses(renderer, orbit, options, settings));
   row.mode = plan.mode_name;
   row.format = plan.format->name;
   row.frames = options.frames;
@@ -356,8 +386,8 @@ struct Progress {
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double left = done < total ? secondsLeft(elapsed, done, total) : -1;
     const std::string eta = left >= 0 ? " (about " + durationText(left) + " left)" : "";
-    std::fprintf(stderr, "lfmview: [%zu/%zu] %s %s %u terms: %.3f ms median%s\n", done, total, r.format.c_str(),
-                 r.mode.c_str(), r.terms, r.frame_ms_median, eta.c_str());
+    std::fprintf(stderr, "lfmview: [%zu/%zu] %s %s%s %u terms: %.3f ms median%s\n", done, total, r.format.c_str(),
+                 r.mode.c_str(), r.culling ? "" : " (no culling)", r.terms, r.frame_ms_median, eta.c_str());
   }
 };
 
@@ -372,27 +402,30 @@ Status injectedFailure(size_t rows) {
                                          kFailAfterRowsVariable + " is set)");
 }
 
-// Every row of one uploaded format: each mode, 0 … K terms.
+// Every row of one uploaded format: each mode and culling choice, 0 … K terms.
 Status measureFormat(renderer::Renderer& renderer, const BenchOrbit& orbit, const BenchmarkOptions& options,
                      const References* references, const LayerPixels& layers, const FormatChoice& format,
                      Progress* progress, BenchmarkReport* report) {
   for (const std::string& mode_name : options.modes) {
-    RowPlan plan;
-    plan.format = &format;
-    plan.mode = mode_name == "fused" ? renderer::RenderMode::Fused : renderer::RenderMode::MultiPass;
-    plan.mode_name = mode_name == "fused" ? "fused" : "multipass";
-    for (uint32_t terms = 0; terms <= renderer.sceneTermCount(); ++terms) {
-      plan.terms = terms;
-      LFM_RETURN_IF_ERROR(injectedFailure(report->rows.size()));
-      Result<BenchmarkRow> row = measureRow(renderer, orbit, options, references, layers, plan);
-      if (!row.isOk() && terms == 0 && isSkippable(row.status())) {
-        report->notes.push_back(format.name + " " + mode_name + " skipped: " + row.status().toString());
-        progress->total -= renderer.sceneTermCount() + 1;
-        break;
+    for (const std::string& culling : options.culling) {
+      RowPlan plan;
+      plan.format = &format;
+      plan.mode = mode_name == "fused" ? renderer::RenderMode::Fused : renderer::RenderMode::MultiPass;
+      plan.mode_name = mode_name == "fused" ? "fused" : "multipass";
+      plan.culling = culling == "on";
+      for (uint32_t terms = 0; terms <= renderer.sceneTermCount(); ++terms) {
+        plan.terms = terms;
+        LFM_RETURN_IF_ERROR(injectedFailure(report->rows.size()));
+        Result<BenchmarkRow> row = measureRow(renderer, orbit, options, references, layers, plan);
+        if (!row.isOk() && terms == 0 && isSkippable(row.status())) {
+          report->notes.push_back(format.name + " " + mode_name + " skipped: " + row.status().toString());
+          progress->total -= renderer.sceneTermCount() + 1;
+          break;
+        }
+        if (!row.isOk()) return row.status();
+        progress->row(row.value());
+        report->rows.push_back(std::move(row).value());
       }
-      if (!row.isOk()) return row.status();
-      progress->row(row.value());
-      report->rows.push_back(std::move(row).value());
     }
   }
   return Status::ok();
@@ -408,11 +441,13 @@ Result<double> measureBaseline(renderer::Renderer& renderer, const BenchOrbit& o
 Status measureAll(renderer::Renderer& renderer, const LfmFile& file, const BenchmarkOptions& options,
                   const References* references, BenchmarkReport* report) {
   const std::vector<FormatChoice> formats = formatChoices(file, options, &report->notes);
-  Progress progress{options.common.quiet, 0, formats.size() * options.modes.size() * (file.terms.size() + 1)};
+  const size_t rows_per_format = options.modes.size() * options.culling.size() * (file.terms.size() + 1);
+  Progress progress{options.common.quiet, 0, formats.size() * rows_per_format};
   const UpChoice up = chooseUpAxis(options.up, file);
   report->up_axis = upAxisName(up.axis);
   report->up_axis_source = up.source;
-  const BenchOrbit orbit = frameOrbit(file, options.width, options.height, up.axis);
+  BenchOrbit orbit = frameOrbit(file, options.width, options.height, up.axis);
+  orbit.half_outside = options.orbit == "half-out";
   report->orbit_distance = orbit.distance;
   report->orbit_coverage = orbit.coverage;
   report->orbit_sphere_fraction = orbit.sphere_fraction;
@@ -423,7 +458,7 @@ Status measureAll(renderer::Renderer& renderer, const LfmFile& file, const Bench
     const Status loaded = renderer.loadScene(file);
     if (!loaded.isOk() && format.upload == renderer::Bc1Upload::Native && loaded.code() == StatusCode::MissingFeature) {
       report->notes.push_back("bc1 skipped: the device cannot sample BC1 (" + loaded.message() + ")");
-      progress.total -= options.modes.size() * (file.terms.size() + 1);
+      progress.total -= rows_per_format;
       continue;
     }
     LFM_RETURN_IF_ERROR(loaded);
@@ -513,6 +548,19 @@ void addBenchmarkOptions(CLI::App& app, BenchmarkOptions* o) {
          "other files are measured in their atlas format (e.g. rgba16f)")
       ->option_text("LIST")
       ->check(cli::nameList({"bc1", "rgba8"}));
+  app.add_option_function<std::string>(
+         "--culling",
+         [o](const std::string& v) {
+           o->culling = cli::parseNameList("", v, {"on", "off"}).value();
+         },
+         "frustum culling of segments: on, off, or on,off for a row of each\n(the images are identical) [on]")
+      ->option_text("LIST")
+      ->check(cli::nameList({"on", "off"}));
+  app.add_option("--orbit", o->orbit,
+                 "framed: the object in the middle of the frame; half-out: its centre\n"
+                 "on the frame's left edge, about half of it outside (to measure culling) [framed]")
+      ->option_text("NAME")
+      ->check(cli::oneOf({"framed", "half-out"}));
   addPoseKeysOption(app, &o->pose_keys);
   app.add_option("--up", o->up, kUpOptionHelp)->option_text("AXIS")->check(cli::oneOf(upOptionNames()));
   app.add_option("--gpu-timeout-ms", o->gpu_timeout_ms,
@@ -534,6 +582,7 @@ std::string benchmarkUsage() {
   return "lfmview --benchmark scene.lfm [--reference transforms_test.json|COLMAP_DIR [--images DIR] [--masks DIR]]\n"
          "        [--accept-distortion] [--width 1024 --height 768]\n"
          "        [--frames N] [--warmup W] [--modes multipass,fused] [--formats bc1,rgba8] [--up AXIS]\n"
+         "        [--culling on|off|on,off] [--orbit framed|half-out]\n"
          "        [--json bench.json] [--csv bench.csv] [--plot bench.png] [common options]\n"
          "  Times offscreen frames for every term count 0...K, render mode and texture format on an\n"
          "  orbit of 24 cameras around the up axis (--up; world +Z unless the file records another; 30 deg\n"
@@ -541,7 +590,9 @@ std::string benchmarkUsage() {
          "  view, at the distance where the object covers about a third of the frame, but never so close\n"
          "  that it is cut off at any stop). Frame times are\n"
          "  the wall clock around a fenced submit (and GPU timestamps where the device has them),\n"
-         "  median/p10/p90 over the timed frames; a clear + resolve baseline gives each layer's cost.\n" +
+         "  median/p10/p90 over the timed frames; a clear + resolve baseline gives each layer's cost.\n"
+         "  GPU time per pass (diffuse, each term, resolve) comes from up to 8 more frames per row with\n"
+         "  a timestamp after every pass.\n" +
          commandOptionsHelp("Benchmark options", [&](CLI::App& app) { addBenchmarkOptions(app, &unused); });
 }
 
@@ -625,6 +676,8 @@ int runBenchmark(const BenchmarkOptions& options) {
   report.fov_y_degrees = kOrbitFovYDegrees;
   report.elevation_degrees = kOrbitElevationDegrees;
   report.path_stops = kOrbitStops;
+  report.orbit = options.orbit;
+  report.pass_frames = std::min(options.frames, kMaxPassTimingFrames);
   std::optional<References> references;
   if (!options.reference.empty()) {
     Result<References> loaded = loadReferences(options, outputs, &report.notes);

@@ -24,6 +24,8 @@ struct BenchmarkOptions {
   uint32_t frames = 24, warmup = 3;                         // --frames timed per row, --warmup discarded before them
   std::vector<std::string> modes = {"multipass", "fused"};  // --modes
   std::vector<std::string> formats = {"bc1", "rgba8"};      // --formats (BC1 files only)
+  std::vector<std::string> culling = {"on"};                // --culling: on, off or both (rows for each)
+  std::string orbit = "framed";                             // --orbit framed | half-out (BenchOrbit::half_outside)
   bool formats_given = false;
   std::string json_path, csv_path, plot_path;  // --json, --csv, --plot; empty: not written
   uint32_t gpu_timeout_ms = 0;                 // --gpu-timeout-ms per submission; 0: gpuTimeoutMs's rule
@@ -47,6 +49,10 @@ inline constexpr const char* kFailAfterRowsVariable = "LFM_TEST_BENCHMARK_FAIL_A
 // InvalidArgument naming the option.
 Result<BenchmarkOptions> parseBenchmarkArguments(const std::vector<std::string>& args);
 std::string benchmarkUsage();
+
+// Frames per row timed again with a timestamp after every pass (BenchmarkRow::gpu_ms_per_pass):
+// apart from the timed frames, because those timestamps slow lavapipe down.
+inline constexpr uint32_t kMaxPassTimingFrames = 8;
 
 // Runs the benchmark and writes its outputs; returns the process exit code. A failure after the
 // first row still writes the rows measured so far, marked incomplete (BenchmarkReport::complete),

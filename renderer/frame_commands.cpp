@@ -33,7 +33,8 @@ void bindAtlases(VkCommandBuffer commands, const Pipelines& pipelines, const Gpu
 // command before it has finished (lavapipe then rasterises what it has binned so far).
 void markPass(VkCommandBuffer commands, const FramePlan& plan, uint32_t index) {
   if (plan.pass_timestamps == VK_NULL_HANDLE) return;
-  const VkPipelineStageFlags2 stage = index == 0 ? VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT : VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+  const VkPipelineStageFlags2 stage =
+      index == 0 ? VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT : VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
   vkCmdWriteTimestamp2(commands, stage, plan.pass_timestamps, index);
 }
 

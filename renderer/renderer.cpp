@@ -133,8 +133,7 @@ Result<FramePlan> Renderer::plan(const ViewCamera& camera, const FrameSettings& 
     plan.segment_order = settings.segment_order;
   }
   if (settings.cull_segments) {
-    std::erase_if(plan.segment_order,
-                  [&](uint32_t s) { return boxOutsideView(camera, lo[s], hi[s], near_z, far_z); });
+    std::erase_if(plan.segment_order, [&](uint32_t s) { return boxOutsideView(camera, lo[s], hi[s], near_z, far_z); });
   }
   plan.push.clip_from_world = clipFromWorld(camera, near_z, far_z);
   plan.push.eye = {float(camera.position[0]), float(camera.position[1]), float(camera.position[2]), 1.0f};
@@ -171,8 +170,9 @@ Status Renderer::ensurePassTimestamps(uint32_t queries) {
 void Renderer::readPassTimes(const FramePlan& plan, FrameImages* out) const {
   const std::vector<std::string> names = framePassNames(plan);
   std::vector<uint64_t> ticks(names.size() + 1);
-  if (vkGetQueryPoolResults(device_.device, pass_timestamps_, 0, uint32_t(ticks.size()), ticks.size() * sizeof(uint64_t),
-                            ticks.data(), sizeof(uint64_t), VK_QUERY_RESULT_64_BIT) != VK_SUCCESS)
+  if (vkGetQueryPoolResults(device_.device, pass_timestamps_, 0, uint32_t(ticks.size()),
+                            ticks.size() * sizeof(uint64_t), ticks.data(), sizeof(uint64_t),
+                            VK_QUERY_RESULT_64_BIT) != VK_SUCCESS)
     return;  // not available: no per-pass times rather than wrong ones
   // Differences modulo 2^validBits, so that a counter wrapping between two queries still subtracts.
   const uint64_t mask = device_.timestamp_valid_bits >= 64 ? ~0ull : (1ull << device_.timestamp_valid_bits) - 1;

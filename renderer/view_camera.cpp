@@ -78,9 +78,9 @@ bool boxOutsideView(const ViewCamera& c, const Vec3& lo, const Vec3& hi, double 
     for (int r = 0; r < 3; ++r)
       for (int k = 0; k < 3; ++k) p[r] += c.rotation[size_t(k * 3 + r)] * (w[k] - c.position[size_t(k)]);
     const double x = p[0], y = p[1], z = p[2];
-    const double planes[6] = {c.fx * x + (c.cx + m) * z,          (c.width + m - c.cx) * z - c.fx * x,
-                              c.fy * y + (c.cy + m) * z,          (c.height + m - c.cy) * z - c.fy * y,
-                              z - (near_z - depth_margin),        (far_z + depth_margin) - z};
+    const double planes[6] = {c.fx * x + (c.cx + m) * z,   (c.width + m - c.cx) * z - c.fx * x,
+                              c.fy * y + (c.cy + m) * z,   (c.height + m - c.cy) * z - c.fy * y,
+                              z - (near_z - depth_margin), (far_z + depth_margin) - z};
     for (int k = 0; k < 6; ++k) inside_some[k] = inside_some[k] || planes[k] >= 0;
   }
   return !std::all_of(std::begin(inside_some), std::end(inside_some), [](bool b) { return b; });

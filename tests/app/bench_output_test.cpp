@@ -113,6 +113,49 @@ TEST(BenchOutput, CsvHasTheSameRowsAndColumns) {
   EXPECT_NE(lines[2].find(",inf,"), std::string::npos) << "infinite PSNR: " << lines[2];
 }
 
+// Rows without culling are a series of their own: their layer costs come from their own rows, and
+// every output says which rows they are; per-pass GPU times appear in all three outputs.
+TEST(BenchOutput, CullingRowsAndPassTimesInEveryOutput) {
+  BenchmarkReport report = sampleReport();
+  report.rows.resize(2);  // multipass 0 and 1 terms, culling on
+  for (int i = 0; i < 2; ++i) {
+    BenchmarkRow off = report.rows[size_t(i)];
+    off.culling = false;
+    off.frame_ms_median *= 2;
+    report.rows.push_back(off);
+  }
+  report.rows[1].gpu_ms_per_pass = {{"diffuse", 1.5}, {"term1", 2.25}, {"resolve", 0.5}};
+  report.pass_frames = 3;
+  computeLayerCosts(&report);
+  EXPECT_NEAR(report.rows[1].layer_ms, 4.2 - 3.0, 1e-12);
+  EXPECT_NEAR(report.rows[3].layer_ms, 8.4 - 6.0, 1e-12) << "against the row without culling";
+
+  const nlohmann::json json = nlohmann::json::parse(formatJson(report));
+  EXPECT_EQ(json["rows"][1]["culling"], true);
+  EXPECT_EQ(json["rows"][3]["culling"], false);
+  EXPECT_EQ(json["pass_frames"], 3);
+  ASSERT_EQ(json["rows"][1]["gpu_ms_per_pass"].size(), 3u);
+  EXPECT_EQ(json["rows"][1]["gpu_ms_per_pass"][1]["pass"], "term1");
+  EXPECT_DOUBLE_EQ(json["rows"][1]["gpu_ms_per_pass"][1]["ms"].get<double>(), 2.25);
+  EXPECT_TRUE(json["rows"][0]["gpu_ms_per_pass"].empty());
+
+  std::istringstream csv(formatCsv(report));
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_NE(header.find(",culling,segments_drawn,gpu_ms_per_pass"), std::string::npos) << header;
+  std::vector<std::string> lines;
+  while (std::getline(csv, line)) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 4u);
+  EXPECT_NE(lines[1].find(",on,0,diffuse=1.5;term1=2.25;resolve=0.5"), std::string::npos) << lines[1];
+  EXPECT_NE(lines[3].find(",off,0,"), std::string::npos) << lines[3];
+
+  const std::string table = formatTable(report);
+  EXPECT_NE(table.find("multipass/bc1 1 terms: diffuse 1.500 term1 2.250 resolve 0.500; sum 4.250"),
+            std::string::npos)
+      << table;
+  EXPECT_NE(table.find("per-fetch cost ratio multipass/bc1/nocull"), std::string::npos) << table;
+}
+
 TEST(BenchOutput, TableHasALinePerRow) {
   BenchmarkReport report = sampleReport();
   report.notes.push_back("fused skipped: because");

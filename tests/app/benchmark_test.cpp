@@ -459,12 +459,63 @@ TEST(Benchmark, ColmapReferenceAndDistortion) {
   EXPECT_NE(log.find("--accept-distortion goes with --reference"), std::string::npos) << log;
 }
 
+// --culling on,off on the half-out orbit: a row pair per term count, fewer segments drawn with
+// culling than without, per-pass GPU times named diffuse, term1 … termK, resolve where the device
+// has timestamps. Validation on. The capture is converted with small atlases here, which makes
+// many small segments (the default file has one), so that half the object outside the frame
+// leaves whole segments outside it.
+TEST(Benchmark, CullingRowPairsOnTheHalfOutOrbit) {
+  const auto& capture = smallTestCapture();
+  const fs::path out = scratch() / "culling";
+  fs::create_directories(out);
+  const std::string lfm = (out / "small_atlases.lfm").string();
+  std::string log;
+  ASSERT_EQ(runCommand(std::string(LFMCONVERT_PATH) + " --quiet --quality off --max-atlas-size 256 --mesh " +
+                           capture.folder + "/mesh.glb --cameras " + capture.folder + "/transforms_train.json --out " +
+                           lfm,
+                       &log),
+            0)
+      << log;
+  const std::string command = std::string(LFMVIEW_PATH) + " --benchmark " + lfm +
+                              " --width 128 --height 96 --frames 2 --warmup 1 --modes multipass --formats rgba8"
+                              " --culling on,off --orbit half-out --validation --json " +
+                              (out / "c.json").string();
+  ASSERT_EQ(runCommand(command, &log), 0) << log;
+  std::ifstream json_file(out / "c.json");
+  const nlohmann::json j = nlohmann::json::parse(json_file, nullptr, false);
+  ASSERT_TRUE(j.is_object()) << log;
+  EXPECT_EQ(j["camera_path"]["orbit"], "half-out");
+  Result<LfmFile> file = readLfmFile(lfm);
+  ASSERT_TRUE(file.isOk());
+  const uint32_t k = uint32_t(file.value().terms.size());
+  const size_t segments = file.value().segments.size();
+  ASSERT_GT(segments, 1u) << "the test capture should have several segments";
+  ASSERT_EQ(j["rows"].size(), 2 * (k + 1));
+  for (uint32_t t = 0; t <= k; ++t) {
+    const nlohmann::json& on = j["rows"][t];
+    const nlohmann::json& off = j["rows"][k + 1 + t];
+    ASSERT_EQ(on["culling"], true);
+    ASSERT_EQ(off["culling"], false);
+    EXPECT_EQ(on["terms"], t);
+    EXPECT_EQ(off["terms"], t);
+    EXPECT_DOUBLE_EQ(off["segments_drawn"].get<double>(), double(segments));
+    EXPECT_LT(on["segments_drawn"].get<double>(), double(segments));
+    EXPECT_GT(on["segments_drawn"].get<double>(), 0.0);
+    if (on["gpu_ms_median"].is_null()) continue;  // no timestamps: no per-pass times either
+    ASSERT_EQ(on["gpu_ms_per_pass"].size(), t + 2);
+    EXPECT_EQ(on["gpu_ms_per_pass"][0]["pass"], "diffuse");
+    EXPECT_EQ(on["gpu_ms_per_pass"][t + 1]["pass"], "resolve");
+    for (const auto& pass : on["gpu_ms_per_pass"]) EXPECT_GE(pass["ms"].get<double>(), 0.0) << pass.dump();
+  }
+}
+
 TEST(Benchmark, HelpDescribesEveryCommand) {
   std::string log;
   ASSERT_EQ(runCommand(std::string(LFMVIEW_PATH) + " --help", &log), 0) << log;
   for (const char* option : {"--benchmark", "--screenshot", "--reference", "--frames", "--warmup", "--modes",
                              "--formats", "--json", "--csv", "--plot", "--camera", "--terms", "--device",
-                             "--validation", "--list-devices", "--quiet", "--gpu-timeout-ms", "--up"}) {
+                             "--validation", "--list-devices", "--quiet", "--gpu-timeout-ms", "--up", "--culling",
+                             "--orbit"}) {
     EXPECT_NE(log.find(option), std::string::npos) << option;
   }
 }

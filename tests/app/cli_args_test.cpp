@@ -84,7 +84,23 @@ TEST(CliArgs, BenchmarkDefaultsFollowTheProtocol) {
   EXPECT_EQ(o.height, 768u);
   EXPECT_EQ(o.modes, (std::vector<std::string>{"multipass", "fused"}));
   EXPECT_EQ(o.formats, (std::vector<std::string>{"bc1", "rgba8"}));
+  EXPECT_EQ(o.culling, std::vector<std::string>{"on"});
+  EXPECT_EQ(o.orbit, "framed");
   EXPECT_FALSE(o.common.validation);
+}
+
+TEST(CliArgs, BenchmarkCullingAndOrbit) {
+  Result<BenchmarkOptions> parsed = parseBenchmark({"s.lfm", "--culling", "on,off", "--orbit", "half-out"});
+  ASSERT_TRUE(parsed.isOk()) << parsed.status().toString();
+  EXPECT_EQ(parsed.value().culling, (std::vector<std::string>{"on", "off"}));
+  EXPECT_EQ(parsed.value().orbit, "half-out");
+  for (const std::vector<std::string>& bad :
+       {std::vector<std::string>{"s.lfm", "--culling", "maybe"}, std::vector<std::string>{"s.lfm", "--culling", "on,on"},
+        std::vector<std::string>{"s.lfm", "--orbit", "sideways"}}) {
+    Result<BenchmarkOptions> refused = parseBenchmark(bad);
+    ASSERT_FALSE(refused.isOk()) << bad[2];
+    expectError(refused.status(), bad[1]);
+  }
 }
 
 TEST(CliArgs, BenchmarkParsesEveryOption) {

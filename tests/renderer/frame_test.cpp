@@ -74,8 +74,8 @@ TEST_F(VulkanTest, CullingLeavesTheImageBitIdentical) {
   renderer::ViewCamera camera;
   bool found = false;
   const double centre = 0.5 * kSize, off = -0.2 * kSize, beyond = 1.2 * kSize;
-  for (const auto& [cx, cy] : {std::pair{off, centre}, std::pair{centre, off}, std::pair{beyond, centre},
-                               std::pair{centre, beyond}}) {
+  for (const auto& [cx, cy] :
+       {std::pair{off, centre}, std::pair{centre, off}, std::pair{beyond, centre}, std::pair{centre, beyond}}) {
     camera = toViewCamera(cameraLookingAtOrigin({0.0, -0.5, 2.5}, kSize));
     camera.cx = cx, camera.cy = cy;
     FrameSettings probe;

@@ -58,8 +58,8 @@ ViewCamera straightAhead() {
 TEST(BoxOutsideView, KeepsBoxesInsideOrStraddlingAndCullsThoseBeyondAPlane) {
   const ViewCamera view = straightAhead();
   const double near_z = 0.5, far_z = 10;
-  EXPECT_FALSE(boxOutsideView(view, {-0.1f, -0.1f, 1}, {0.1f, 0.1f, 2}, near_z, far_z));  // centred
-  EXPECT_FALSE(boxOutsideView(view, {0.5f, -0.1f, 1}, {1.5f, 0.1f, 1}, near_z, far_z));   // across the right edge
+  EXPECT_FALSE(boxOutsideView(view, {-0.1f, -0.1f, 1}, {0.1f, 0.1f, 2}, near_z, far_z));   // centred
+  EXPECT_FALSE(boxOutsideView(view, {0.5f, -0.1f, 1}, {1.5f, 0.1f, 1}, near_z, far_z));    // across the right edge
   EXPECT_FALSE(boxOutsideView(view, {-1, -1, -1}, {1, 1, 1}, near_z, far_z));              // around the eye
   EXPECT_TRUE(boxOutsideView(view, {5, -0.1f, 1}, {6, 0.1f, 2}, near_z, far_z));           // right
   EXPECT_TRUE(boxOutsideView(view, {-6, -0.1f, 1}, {-5, 0.1f, 2}, near_z, far_z));         // left
