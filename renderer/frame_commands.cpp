@@ -29,13 +29,15 @@ void bindAtlases(VkCommandBuffer commands, const Pipelines& pipelines, const Gpu
                           nullptr);
 }
 
-// Query `index` of plan.pass_timestamps, when the plan times its passes: written once every
-// command before it has finished (lavapipe then rasterises what it has binned so far).
+// Marker `index` of plan.pass_timestamps (query 2 × index), when the plan times its passes: taken
+// once every command before it has finished. Each marker is followed by a spare query (2 × index
+// + 1, not read) because lavapipe runs a timestamp with the batch of work recorded after it: the
+// spare one closes a batch that holds the marker alone, so the marker is taken when the pass ends
+// rather than when the next one does. On other devices the spare query costs nothing.
 void markPass(VkCommandBuffer commands, const FramePlan& plan, uint32_t index) {
   if (plan.pass_timestamps == VK_NULL_HANDLE) return;
-  const VkPipelineStageFlags2 stage =
-      index == 0 ? VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT : VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
-  vkCmdWriteTimestamp2(commands, stage, plan.pass_timestamps, index);
+  vkCmdWriteTimestamp2(commands, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, plan.pass_timestamps, 2 * index);
+  vkCmdWriteTimestamp2(commands, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, plan.pass_timestamps, 2 * index + 1);
 }
 
 void push(VkCommandBuffer commands, VkPipelineLayout layout, const gpu::GpuPush& values) {

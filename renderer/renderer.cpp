@@ -169,11 +169,13 @@ Status Renderer::ensurePassTimestamps(uint32_t queries) {
 
 void Renderer::readPassTimes(const FramePlan& plan, FrameImages* out) const {
   const std::vector<std::string> names = framePassNames(plan);
-  std::vector<uint64_t> ticks(names.size() + 1);
-  if (vkGetQueryPoolResults(device_.device, pass_timestamps_, 0, uint32_t(ticks.size()),
-                            ticks.size() * sizeof(uint64_t), ticks.data(), sizeof(uint64_t),
+  std::vector<uint64_t> queries(2 * (names.size() + 1));  // the markers and their spares (recordFrame)
+  if (vkGetQueryPoolResults(device_.device, pass_timestamps_, 0, uint32_t(queries.size()),
+                            queries.size() * sizeof(uint64_t), queries.data(), sizeof(uint64_t),
                             VK_QUERY_RESULT_64_BIT) != VK_SUCCESS)
     return;  // not available: no per-pass times rather than wrong ones
+  std::vector<uint64_t> ticks(names.size() + 1);
+  for (size_t i = 0; i < ticks.size(); ++i) ticks[i] = queries[2 * i];
   // Differences modulo 2^validBits, so that a counter wrapping between two queries still subtracts.
   const uint64_t mask = device_.timestamp_valid_bits >= 64 ? ~0ull : (1ull << device_.timestamp_valid_bits) - 1;
   for (size_t i = 0; i < names.size(); ++i) {
@@ -225,7 +227,7 @@ Result<FrameImages> Renderer::render(const ViewCamera& camera, const FrameSettin
   LFM_RETURN_IF_ERROR(ensureTargets(camera.width, camera.height));
   const bool time_passes = settings.pass_timestamps && timestamps_ != VK_NULL_HANDLE;
   if (time_passes) {
-    LFM_RETURN_IF_ERROR(ensurePassTimestamps(uint32_t(framePassNames(frame).size()) + 1));
+    LFM_RETURN_IF_ERROR(ensurePassTimestamps(2 * (uint32_t(framePassNames(frame).size()) + 1)));
     frame.pass_timestamps = pass_timestamps_;
   }
   LFM_RETURN_IF_ERROR(beginCommands(device_, commands_));

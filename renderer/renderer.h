@@ -137,7 +137,7 @@ class Renderer {
   std::unique_ptr<FrameTargets> targets_;
   std::unique_ptr<PresentTarget> present_;   // made by the first renderToSwapchainImage
   VkQueryPool timestamps_ = VK_NULL_HANDLE;  // 2 queries: frame start, frame end
-  VkQueryPool pass_timestamps_ = VK_NULL_HANDLE;  // FrameSettings::pass_timestamps: one per pass + 1
+  VkQueryPool pass_timestamps_ = VK_NULL_HANDLE;  // FrameSettings::pass_timestamps: 2 per pass + 2
   uint32_t pass_timestamp_count_ = 0;             // queries in pass_timestamps_
 };
 

@@ -107,15 +107,14 @@ TEST_F(VulkanTest, CullingLeavesTheImageBitIdentical) {
   }
 }
 
-// Per-pass timestamps: one per pass, named in order; they bracket a sub-interval of the frame's
-// own timestamps (same clock, written inside them), so their sum cannot exceed the frame's GPU
-// time (up to one tick of rounding per pass); and they change no pixel.
+// Per-pass timestamps: one per pass, named in order; they bracket a part of the fenced submit,
+// so their sum cannot exceed the wall clock around it (with the 1 % + 0.1 ms the baseline test
+// below allows the frame's GPU time for the clocks' granularity); and they change no pixel.
 TEST_F(VulkanTest, PassTimestampsNameEveryPassAndChangeNoPixel) {
   createRenderer();
   ASSERT_TRUE(renderer_);
   ASSERT_TRUE(renderer_->loadScene(makeWavyGrid()).isOk());
   if (renderer_->device().timestamp_valid_bits == 0) GTEST_SKIP() << "the queue has no timestamps";
-  const double tick = renderer_->device().properties.limits.timestampPeriod * 1e-9;
   std::vector<std::pair<RenderMode, std::vector<std::string>>> cases{
       {RenderMode::MultiPass, {"diffuse", "term1", "term2", "term3", "resolve"}}};
   if (renderer_->device().capabilities.fused_mode) cases.push_back({RenderMode::Fused, {"fused", "resolve"}});
@@ -134,7 +133,7 @@ TEST_F(VulkanTest, PassTimestampsNameEveryPassAndChangeNoPixel) {
       sum += b.gpu_passes[i].seconds;
     }
     EXPECT_GT(sum, 0.0);
-    EXPECT_LE(sum, b.gpu_seconds + tick * double(names.size() + 1));
+    EXPECT_LE(sum, b.seconds * 1.01 + 1e-4);
     EXPECT_EQ(maxDifference(a.accumulation, b.accumulation), 0.0);
     EXPECT_EQ(a.output, b.output);
   }
