@@ -45,10 +45,11 @@ struct FrameSettings {
   bool readback = true;                 // copy the images back (off for timing)
   bool draw_scene = true;               // false: clear and resolve only (a benchmark's fixed cost)
   // Skip segments whose stored box is wholly outside the view (boxOutsideView): no pass draws
-  // them. The images are bit-identical either way (they add nothing to any pixel); off for timing.
+  // them. The images are bit-identical either way (they add nothing to any pixel); off only to
+  // measure what culling saves.
   bool cull_segments = true;
-  // A GPU timestamp after every pass (FrameImages::gpu_passes). Each one makes lavapipe finish
-  // the pass's rasterisation before the next starts, so such a frame is slower than one without.
+  // render() only: a GPU timestamp after every pass (FrameImages::gpu_passes). Each one makes
+  // lavapipe finish the work before it, so such a frame is slower than one without.
   bool pass_timestamps = false;
 };
 
