@@ -28,6 +28,7 @@ struct BenchmarkRow {
   double frame_ms_median = 0, frame_ms_p10 = 0, frame_ms_p90 = 0;  // wall clock around a fenced submit
   double gpu_ms_median = NAN;                                      // GPU timestamps; NaN: unsupported
   double segments_drawn = 0;                                       // mean over the timed frames, after culling
+  double chunks_culled = 0;  // of the renderer's culling chunks (kCullChunkTriangles), mean likewise
   // Per pass, from separate frames with a timestamp after each pass (those flush lavapipe between
   // passes, so their sum exceeds gpu_ms_median somewhat); empty without GPU timestamps.
   std::vector<PassMs> gpu_ms_per_pass;

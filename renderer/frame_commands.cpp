@@ -18,9 +18,27 @@ void setViewport(VkCommandBuffer commands, uint32_t width, uint32_t height) {
   vkCmdSetScissor(commands, 0, 1, &scissor);
 }
 
-// One draw of a triangle list: lfm_triangle.vert reads triangle draw_triangles[gl_VertexIndex / 3].
-void drawList(VkCommandBuffer commands, const DrawList& list) {
-  vkCmdDraw(commands, list.count * 3, 1, list.first * 3, 0);
+// Draws a triangle list (lfm_triangle.vert reads triangle draw_triangles[gl_VertexIndex / 3]):
+// one draw per run of its visible chunks (FramePlan::visible_chunks), in order, so that the
+// triangles drawn keep their order. Returns the number of draws.
+uint32_t drawList(VkCommandBuffer commands, const FramePlan& plan, const DrawList& list) {
+  if (plan.visible_chunks.empty()) {
+    vkCmdDraw(commands, list.count * 3, 1, list.first * 3, 0);
+    return 1;
+  }
+  const uint32_t end = list.first + list.count;
+  auto visible = [&](uint32_t t) { return plan.visible_chunks[t / kCullChunkTriangles] != 0; };
+  auto nextChunk = [&](uint32_t t) { return std::min(end, (t / kCullChunkTriangles + 1) * kCullChunkTriangles); };
+  uint32_t draws = 0;
+  for (uint32_t t = list.first; t < end;) {
+    while (t < end && !visible(t)) t = nextChunk(t);
+    const uint32_t run = t;
+    while (t < end && visible(t)) t = nextChunk(t);
+    if (t == run) break;
+    vkCmdDraw(commands, (t - run) * 3, 1, run * 3, 0);
+    ++draws;
+  }
+  return draws;
 }
 
 void bindAtlases(VkCommandBuffer commands, const Pipelines& pipelines, const GpuScene& scene, AtlasPair pair) {
@@ -54,8 +72,9 @@ uint32_t recordFusedPass(VkCommandBuffer commands, const Pipelines& pipelines, c
   vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.fused_layout, 0, 2, sets, 0, nullptr);
   vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.fused);
   push(commands, pipelines.fused_layout, values);
-  for (uint32_t s : plan.segment_order) drawList(commands, scene.tables.segment_lists[s]);
-  return uint32_t(plan.segment_order.size());
+  uint32_t draws = 0;
+  for (uint32_t s : plan.segment_order) draws += drawList(commands, plan, scene.tables.segment_lists[s]);
+  return draws;
 }
 
 // Per segment, one draw per diffuse atlas (SceneTables::diffuse_lists: triangles without a
@@ -74,8 +93,7 @@ uint32_t recordDiffusePass(VkCommandBuffer commands, const Pipelines& pipelines,
     for (size_t i = 0; i < lists.size(); ++i) {
       const uint32_t atlas = atlases.empty() ? LFM_NO_ATLAS : atlases[i];
       bindAtlases(commands, pipelines, scene, {atlas, atlas});
-      drawList(commands, lists[i]);
-      ++draws;
+      draws += drawList(commands, plan, lists[i]);
     }
   }
   return draws;
@@ -98,8 +116,7 @@ uint32_t recordTermPasses(VkCommandBuffer commands, const Pipelines& pipelines, 
         values.view_atlas = pairs[i].view_atlas;
         bindAtlases(commands, pipelines, scene, pairs[i]);
         push(commands, pipelines.pair_layout, values);
-        drawList(commands, scene.tables.term_lists[k][s][i]);
-        ++draws;
+        draws += drawList(commands, plan, scene.tables.term_lists[k][s][i]);
       }
     }
     markPass(commands, plan, 2 + k);  // term k done (query 1 ended the diffuse pass)

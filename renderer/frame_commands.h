@@ -24,6 +24,9 @@ struct FramePlan {
   RenderMode mode = RenderMode::MultiPass;
   uint32_t term_count = 0;              // terms drawn, ≤ the scene's K
   std::vector<uint32_t> segment_order;  // the scene's segments to draw, in order (culled ones left out)
+  // [chunk of SceneTables::draw_triangles]: 1 where it may be seen; empty: all. Each draw list is
+  // drawn as its runs of visible chunks, in order (one draw when none is culled).
+  std::vector<uint8_t> visible_chunks;
   gpu::GpuPush push{};                  // clip_from_world, eye, exposure, counts filled in
   bool readback = true;
   bool draw_scene = true;  // false: clear and resolve only

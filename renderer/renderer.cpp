@@ -134,6 +134,10 @@ Result<FramePlan> Renderer::plan(const ViewCamera& camera, const FrameSettings& 
   }
   if (settings.cull_segments) {
     std::erase_if(plan.segment_order, [&](uint32_t s) { return boxOutsideView(camera, lo[s], hi[s], near_z, far_z); });
+    plan.visible_chunks.resize(tables.chunk_bounds_min.size());
+    for (size_t c = 0; c < plan.visible_chunks.size(); ++c)
+      plan.visible_chunks[c] =
+          !boxOutsideView(camera, tables.chunk_bounds_min[c], tables.chunk_bounds_max[c], near_z, far_z);
   }
   plan.push.clip_from_world = clipFromWorld(camera, near_z, far_z);
   plan.push.eye = {float(camera.position[0]), float(camera.position[1]), float(camera.position[2]), 1.0f};
@@ -210,6 +214,7 @@ Result<FrameImages> Renderer::renderToSwapchainImage(const ViewCamera& camera, c
   out.width = camera.width;
   out.height = camera.height;
   out.segments_drawn = uint32_t(frame.segment_order.size());
+  out.chunks_culled = uint32_t(std::count(frame.visible_chunks.begin(), frame.visible_chunks.end(), 0));
   out.draws = recordFrame(commands_.commands, pipelines_, *scene_, *targets_, frame);
   LFM_RETURN_IF_ERROR(recordPresent(commands_.commands, device_, present_.get(), *targets_, image));
   const auto start = std::chrono::steady_clock::now();
@@ -235,6 +240,7 @@ Result<FrameImages> Renderer::render(const ViewCamera& camera, const FrameSettin
   out.width = camera.width;
   out.height = camera.height;
   out.segments_drawn = uint32_t(frame.segment_order.size());
+  out.chunks_culled = uint32_t(std::count(frame.visible_chunks.begin(), frame.visible_chunks.end(), 0));
   if (time_passes) vkCmdResetQueryPool(commands_.commands, pass_timestamps_, 0, pass_timestamp_count_);
   // Timestamps only at the frame's ends unless asked: between passes they force lavapipe to flush.
   if (timestamps_ != VK_NULL_HANDLE) {

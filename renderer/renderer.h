@@ -44,7 +44,8 @@ struct FrameSettings {
   std::vector<uint32_t> segment_order;  // empty: front to back from the camera
   bool readback = true;                 // copy the images back (off for timing)
   bool draw_scene = true;               // false: clear and resolve only (a benchmark's fixed cost)
-  // Skip segments whose stored box is wholly outside the view (boxOutsideView): no pass draws
+  // Skip segments whose stored box is wholly outside the view (boxOutsideView), and the parts of
+  // draw lists in a culling chunk outside it (SceneTables::chunk_bounds_min/max): no pass draws
   // them. The images are bit-identical either way (they add nothing to any pixel); off only to
   // measure what culling saves.
   bool cull_segments = true;
@@ -67,6 +68,7 @@ struct FrameImages {
   double seconds = 0;               // submission to fence signal, wall clock
   double gpu_seconds = -1;          // GPU timestamps at the frame's start and end; −1: unsupported
   uint32_t segments_drawn = 0;      // segments left after culling (FrameSettings::cull_segments)
+  uint32_t chunks_culled = 0;       // of SceneTables' culling chunks (kCullChunkTriangles each)
   // With FrameSettings::pass_timestamps on a device with timestamps: every pass in order (the
   // first includes the clears; readback copies are in none); empty otherwise.
   std::vector<GpuPassTime> gpu_passes;
@@ -94,10 +96,10 @@ class Renderer {
   // Renders the loaded scene as render() does (settings.readback is ignored: nothing is read
   // back) and puts it into `image` (present_target.h): overlay, copy or blit, PRESENT_SRC_KHR
   // layout; the submission waits on image.wait and signals image.signal, and returns after its
-  // fence (one frame in flight). FrameImages: size, draws, segments_drawn, seconds; output holds the image's
-  // pixels as RGBA8 when image.capture, else it is empty. Errors: render()'s; InvalidArgument when
-  // image.extent differs from the camera's size or image.image is null; MissingFeature for a
-  // format presentFormatSupported() rejects.
+  // fence (one frame in flight). FrameImages: size, draws, segments_drawn, chunks_culled,
+  // seconds; output holds the image's pixels as RGBA8 when image.capture, else it is empty.
+  // Errors: render()'s; InvalidArgument when image.extent differs from the camera's size or
+  // image.image is null; MissingFeature for a format presentFormatSupported() rejects.
   Result<FrameImages> renderToSwapchainImage(const ViewCamera& camera, const FrameSettings& settings,
                                              const PresentImage& image);
 

@@ -1,6 +1,7 @@
 #include "renderer/scene_tables.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "lfmformat/validate.h"
@@ -189,6 +190,22 @@ void fillDrawLists(const LfmFile& file, SceneTables* out) {
   }
 }
 
+void fillChunkBounds(const LfmFile& file, SceneTables* out) {
+  const std::vector<float>& p = file.geometry.positions;
+  const size_t chunks = (out->draw_triangles.size() + kCullChunkTriangles - 1) / kCullChunkTriangles;
+  out->chunk_bounds_min.assign(chunks, Vec3{INFINITY, INFINITY, INFINITY});
+  out->chunk_bounds_max.assign(chunks, Vec3{-INFINITY, -INFINITY, -INFINITY});
+  for (size_t i = 0; i < out->draw_triangles.size(); ++i) {
+    Vec3& lo = out->chunk_bounds_min[i / kCullChunkTriangles];
+    Vec3& hi = out->chunk_bounds_max[i / kCullChunkTriangles];
+    for (size_t c = 0; c < 3; ++c) {
+      const float* v = &p[size_t(file.geometry.indices[size_t(out->draw_triangles[i]) * 3 + c]) * 3];
+      lo = {std::min(lo.x, v[0]), std::min(lo.y, v[1]), std::min(lo.z, v[2])};
+      hi = {std::max(hi.x, v[0]), std::max(hi.y, v[1]), std::max(hi.z, v[2])};
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<AtlasPair> boundAtlasPairs(const SceneTables& tables) {
@@ -216,6 +233,7 @@ Result<SceneTables> buildSceneTables(const LfmFile& file) {
   LFM_RETURN_IF_ERROR(fillTerms(file, &out));
   fillSegments(file, &out);
   fillDrawLists(file, &out);
+  fillChunkBounds(file, &out);
   for (const Atlas& atlas : file.atlases)
     out.atlas_texel_size.push_back({1.0f / float(atlas.width), 1.0f / float(atlas.height)});
   return out;

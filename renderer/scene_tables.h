@@ -56,7 +56,17 @@ struct SceneTables {
   // without a diffuse map added to i = 0; one list when diffuse_atlases[segment] is empty.
   std::vector<std::vector<DrawList>> diffuse_lists;
   std::vector<DrawList> segment_lists;  // [segment]: all its triangles (the fused pass)
+  // Culling units finer than a segment (whose pieces can be spread over the object): chunk c is
+  // draw_triangles[c · kCullChunkTriangles …] (kCullChunkTriangles entries, fewer in the last),
+  // and its box holds every corner of those triangles, so any part of a draw list in chunk c lies
+  // in it. ceil(#draw_triangles / kCullChunkTriangles) entries each.
+  std::vector<Vec3> chunk_bounds_min, chunk_bounds_max;
 };
+
+// Small enough that a chunk is a compact patch (consecutive triangles of a segment in the
+// converter's order), large enough that the per-frame box tests and the extra draws where a list
+// is split stay negligible.
+inline constexpr uint32_t kCullChunkTriangles = 256;
 
 // Every atlas pair some draw binds: the term pairs, and (d, d) for each diffuse atlas d, plus
 // (LFM_NO_ATLAS, LFM_NO_ATLAS) for segments without diffuse maps; in order of first use.

@@ -142,12 +142,12 @@ TEST(BenchOutput, CullingRowsAndPassTimesInEveryOutput) {
   std::istringstream csv(formatCsv(report));
   std::string header, line;
   std::getline(csv, header);
-  EXPECT_NE(header.find(",culling,segments_drawn,gpu_ms_per_pass"), std::string::npos) << header;
+  EXPECT_NE(header.find(",culling,segments_drawn,chunks_culled,gpu_ms_per_pass"), std::string::npos) << header;
   std::vector<std::string> lines;
   while (std::getline(csv, line)) lines.push_back(line);
   ASSERT_EQ(lines.size(), 4u);
-  EXPECT_NE(lines[1].find(",on,0,diffuse=1.5;term1=2.25;resolve=0.5"), std::string::npos) << lines[1];
-  EXPECT_NE(lines[3].find(",off,0,"), std::string::npos) << lines[3];
+  EXPECT_NE(lines[1].find(",on,0,0,diffuse=1.5;term1=2.25;resolve=0.5"), std::string::npos) << lines[1];
+  EXPECT_NE(lines[3].find(",off,0,0,"), std::string::npos) << lines[3];
 
   const std::string table = formatTable(report);
   EXPECT_NE(table.find("multipass/bc1 1 terms: diffuse 1.500 term1 2.250 resolve 0.500; sum 4.250"),

@@ -107,6 +107,46 @@ TEST_F(VulkanTest, CullingLeavesTheImageBitIdentical) {
   }
 }
 
+// Culling chunks inside a segment: a finer grid (1152 triangles, rows in order) as one segment,
+// and a view with the principal point moved along y that keeps the segment but culls some of
+// its chunks; the images stay bit-identical (same argument as above), in both modes.
+TEST_F(VulkanTest, ChunkCullingLeavesTheImageBitIdentical) {
+  createRenderer();
+  ASSERT_TRUE(renderer_);
+  WavyGridOptions options;
+  options.quads = 24;
+  options.segments = 1;           // one segment across the view: only chunks can be culled
+  options.max_atlas_size = 4096;  // few enough atlases for the fused mode
+  ASSERT_TRUE(renderer_->loadScene(makeWavyGrid(options)).isOk());
+  renderer::ViewCamera camera;
+  bool found = false;
+  const double centre = 0.5 * kSize;
+  for (double shift : {-0.2, -0.1, 0.0, 0.1, 0.2, 1.0, 1.1, 1.2}) {
+    camera = toViewCamera(cameraLookingAtOrigin({0.0, -0.5, 2.5}, kSize));
+    camera.cx = centre, camera.cy = shift * kSize;
+    FrameSettings probe;
+    probe.readback = false;
+    auto frame = renderer_->render(camera, probe);
+    ASSERT_TRUE(frame.isOk()) << frame.status().toString();
+    found = frame.value().segments_drawn == 1 && frame.value().chunks_culled > 0;  // the segment kept
+    if (found) break;
+  }
+  ASSERT_TRUE(found) << "no view culls chunks of the segments it draws";
+  std::vector<RenderMode> modes{RenderMode::MultiPass};
+  if (renderer_->device().capabilities.fused_mode) modes.push_back(RenderMode::Fused);
+  for (RenderMode mode : modes) {
+    FrameSettings culled, unculled;
+    culled.mode = unculled.mode = mode;
+    unculled.cull_segments = false;
+    auto a = renderer_->render(camera, culled);
+    auto b = renderer_->render(camera, unculled);
+    ASSERT_TRUE(a.isOk() && b.isOk()) << a.status().toString() << b.status().toString();
+    EXPECT_EQ(b.value().chunks_culled, 0u);
+    EXPECT_EQ(maxDifference(a.value().accumulation, b.value().accumulation), 0.0);
+    EXPECT_EQ(a.value().output, b.value().output);
+  }
+}
+
 // Per-pass timestamps: one per pass, named in order; they bracket a part of the fenced submit,
 // so their sum cannot exceed the wall clock around it (with the 1 % + 0.1 ms the baseline test
 // below allows the frame's GPU time for the clocks' granularity); and they change no pixel.

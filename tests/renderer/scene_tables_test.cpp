@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <algorithm>
 
 #include "renderer/render_test_scenes.h"
@@ -148,6 +150,38 @@ TEST(SceneTables, DrawListsHoldExactlyTheTrianglesEachDrawCovers) {
   ASSERT_EQ(t.atlas_texel_size.size(), file.atlases.size());
   EXPECT_EQ(t.atlas_texel_size[1].x, 1.0f / float(file.atlases[1].width));
   EXPECT_EQ(t.atlas_texel_size[1].y, 1.0f / float(file.atlases[1].height));
+}
+
+// Every culling chunk's box is exactly the bounds of the corners of its draw_triangles entries
+// (known answer from the file's positions), and the chunks cover draw_triangles: culling a chunk
+// whose box is outside the view then drops only triangles outside it.
+TEST(SceneTables, CullingChunksBoundTheirTriangles) {
+  WavyGridOptions options;
+  options.quads = 24;  // 1152 triangles: several chunks per segment
+  const LfmFile file = makeWavyGrid(options);
+  auto tables = buildSceneTables(file);
+  ASSERT_TRUE(tables.isOk());
+  const SceneTables& t = tables.value();
+  const size_t chunks = (t.draw_triangles.size() + kCullChunkTriangles - 1) / kCullChunkTriangles;
+  ASSERT_GT(chunks, t.segments.size());
+  ASSERT_EQ(t.chunk_bounds_min.size(), chunks);
+  ASSERT_EQ(t.chunk_bounds_max.size(), chunks);
+  for (size_t c = 0; c < chunks; ++c) {
+    float lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    for (size_t i = c * kCullChunkTriangles; i < std::min(t.draw_triangles.size(), (c + 1) * kCullChunkTriangles); ++i)
+      for (uint32_t corner = 0; corner < 3; ++corner)
+        for (int a = 0; a < 3; ++a) {
+          const float v = file.geometry.positions[file.geometry.indices[t.draw_triangles[i] * 3 + corner] * 3 + a];
+          lo[a] = std::min(lo[a], v);
+          hi[a] = std::max(hi[a], v);
+        }
+    EXPECT_EQ(t.chunk_bounds_min[c].x, lo[0]) << c;
+    EXPECT_EQ(t.chunk_bounds_min[c].y, lo[1]) << c;
+    EXPECT_EQ(t.chunk_bounds_min[c].z, lo[2]) << c;
+    EXPECT_EQ(t.chunk_bounds_max[c].x, hi[0]) << c;
+    EXPECT_EQ(t.chunk_bounds_max[c].y, hi[1]) << c;
+    EXPECT_EQ(t.chunk_bounds_max[c].z, hi[2]) << c;
+  }
 }
 
 TEST(SceneTables, RejectsAFileTheValidatorRejects) {
