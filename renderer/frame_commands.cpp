@@ -18,15 +18,44 @@ void setViewport(VkCommandBuffer commands, uint32_t width, uint32_t height) {
   vkCmdSetScissor(commands, 0, 1, &scissor);
 }
 
-// One draw of a triangle list: lfm_triangle.vert reads triangle draw_triangles[gl_VertexIndex / 3].
-void drawList(VkCommandBuffer commands, const DrawList& list) {
-  vkCmdDraw(commands, list.count * 3, 1, list.first * 3, 0);
+// Draws a triangle list (lfm_triangle.vert reads triangle draw_triangles[gl_VertexIndex / 3]):
+// one draw per run of its visible chunks (FramePlan::visible_chunks), in order, so that the
+// triangles drawn keep their order. Returns the number of draws.
+uint32_t drawList(VkCommandBuffer commands, const FramePlan& plan, const DrawList& list) {
+  if (plan.visible_chunks.empty()) {
+    vkCmdDraw(commands, list.count * 3, 1, list.first * 3, 0);
+    return 1;
+  }
+  const uint32_t end = list.first + list.count;
+  auto visible = [&](uint32_t t) { return plan.visible_chunks[t / kCullChunkTriangles] != 0; };
+  auto nextChunk = [&](uint32_t t) { return std::min(end, (t / kCullChunkTriangles + 1) * kCullChunkTriangles); };
+  uint32_t draws = 0;
+  for (uint32_t t = list.first; t < end;) {
+    while (t < end && !visible(t)) t = nextChunk(t);
+    const uint32_t run = t;
+    while (t < end && visible(t)) t = nextChunk(t);
+    if (t == run) break;
+    vkCmdDraw(commands, (t - run) * 3, 1, run * 3, 0);
+    ++draws;
+  }
+  return draws;
 }
 
 void bindAtlases(VkCommandBuffer commands, const Pipelines& pipelines, const GpuScene& scene, AtlasPair pair) {
   const VkDescriptorSet set = pairSet(scene, pair);
   vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.pair_layout, LFM_SET_ATLASES, 1, &set, 0,
                           nullptr);
+}
+
+// Marker `index` of plan.pass_timestamps (query 2 × index), when the plan times its passes: taken
+// once every command before it has finished. Each marker is followed by a spare query (2 × index
+// + 1, not read) because lavapipe runs a timestamp with the batch of work recorded after it: the
+// spare one closes a batch that holds the marker alone, so the marker is taken when the pass ends
+// rather than when the next one does. On other devices the spare query costs nothing.
+void markPass(VkCommandBuffer commands, const FramePlan& plan, uint32_t index) {
+  if (plan.pass_timestamps == VK_NULL_HANDLE) return;
+  vkCmdWriteTimestamp2(commands, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, plan.pass_timestamps, 2 * index);
+  vkCmdWriteTimestamp2(commands, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, plan.pass_timestamps, 2 * index + 1);
 }
 
 void push(VkCommandBuffer commands, VkPipelineLayout layout, const gpu::GpuPush& values) {
@@ -48,8 +77,9 @@ uint32_t recordFusedPass(VkCommandBuffer commands, const Pipelines& pipelines, c
                     direct ? pipelines.fused_direct[std::min(plan.term_count, uint32_t(LFM_DIRECT_MAX_TERMS))]
                            : pipelines.fused);  // a direct scene has ≤ LFM_DIRECT_MAX_TERMS terms
   push(commands, layout, values);
-  for (uint32_t s : plan.segment_order) drawList(commands, scene.tables.segment_lists[s]);
-  return uint32_t(plan.segment_order.size());
+  uint32_t draws = 0;
+  for (uint32_t s : plan.segment_order) draws += drawList(commands, plan, scene.tables.segment_lists[s]);
+  return draws;
 }
 
 // Per segment, one draw per diffuse atlas (SceneTables::diffuse_lists: triangles without a
@@ -68,8 +98,7 @@ uint32_t recordDiffusePass(VkCommandBuffer commands, const Pipelines& pipelines,
     for (size_t i = 0; i < lists.size(); ++i) {
       const uint32_t atlas = atlases.empty() ? LFM_NO_ATLAS : atlases[i];
       bindAtlases(commands, pipelines, scene, {atlas, atlas});
-      drawList(commands, lists[i]);
-      ++draws;
+      draws += drawList(commands, plan, lists[i]);
     }
   }
   return draws;
@@ -92,20 +121,26 @@ uint32_t recordTermPasses(VkCommandBuffer commands, const Pipelines& pipelines, 
         values.view_atlas = pairs[i].view_atlas;
         bindAtlases(commands, pipelines, scene, pairs[i]);
         push(commands, pipelines.pair_layout, values);
-        drawList(commands, scene.tables.term_lists[k][s][i]);
-        ++draws;
+        draws += drawList(commands, plan, scene.tables.term_lists[k][s][i]);
       }
     }
+    markPass(commands, plan, 2 + k);  // term k done (query 1 ended the diffuse pass)
   }
   return draws;
 }
 
 uint32_t recordScenePasses(VkCommandBuffer commands, const Pipelines& pipelines, const GpuScene& scene,
                            const FramePlan& plan) {
-  if (plan.mode == RenderMode::Fused) return recordFusedPass(commands, pipelines, scene, plan);
+  if (plan.mode == RenderMode::Fused) {
+    const uint32_t fused_draws = recordFusedPass(commands, pipelines, scene, plan);
+    markPass(commands, plan, 1);
+    return fused_draws;
+  }
   vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.pair_layout, LFM_SET_SCENE, 1,
                           &scene.scene_set, 0, nullptr);
-  return recordDiffusePass(commands, pipelines, scene, plan) + recordTermPasses(commands, pipelines, scene, plan);
+  const uint32_t diffuse_draws = recordDiffusePass(commands, pipelines, scene, plan);
+  markPass(commands, plan, 1);
+  return diffuse_draws + recordTermPasses(commands, pipelines, scene, plan);
 }
 
 // The pixels the scene can cover: the bounds of its box's 8 corners projected, plus a pixel of
@@ -163,8 +198,17 @@ void recordReadback(VkCommandBuffer commands, const FrameTargets& t) {
 
 }  // namespace
 
+std::vector<std::string> framePassNames(const FramePlan& plan) {
+  if (plan.mode == RenderMode::Fused) return {"fused", "resolve"};
+  std::vector<std::string> names{"diffuse"};
+  for (uint32_t k = 1; k <= plan.term_count; ++k) names.push_back("term" + std::to_string(k));
+  names.push_back("resolve");
+  return names;
+}
+
 uint32_t recordFrame(VkCommandBuffer commands, const Pipelines& pipelines, const GpuScene& scene, const FrameTargets& t,
                      const FramePlan& plan) {
+  markPass(commands, plan, 0);
   transitionImage(commands, t.accumulation.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                   VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_NONE,
                   VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
@@ -190,7 +234,13 @@ uint32_t recordFrame(VkCommandBuffer commands, const Pipelines& pipelines, const
   rendering.pDepthAttachment = &depth;
   vkCmdBeginRendering(commands, &rendering);
   setViewport(commands, t.width, t.height);
-  const uint32_t draws = plan.draw_scene ? recordScenePasses(commands, pipelines, scene, plan) : 0;
+  uint32_t draws = 0;
+  if (plan.draw_scene) {
+    draws = recordScenePasses(commands, pipelines, scene, plan);
+  } else {  // the passes are empty, but each still has its timestamp
+    const uint32_t passes = uint32_t(framePassNames(plan).size());
+    for (uint32_t i = 1; i < passes; ++i) markPass(commands, plan, i);
+  }
   vkCmdEndRendering(commands);
 
   transitionImage(commands, t.accumulation.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
@@ -215,6 +265,7 @@ uint32_t recordFrame(VkCommandBuffer commands, const Pipelines& pipelines, const
   vkCmdPushConstants(commands, pipelines.resolve_layout, kPushStages, 0, sizeof(plan.push), &plan.push);
   vkCmdDraw(commands, 3, 1, 0, 0);
   vkCmdEndRendering(commands);
+  markPass(commands, plan, uint32_t(framePassNames(plan).size()));
 
   if (plan.readback) recordReadback(commands, t);
   return draws + 1;

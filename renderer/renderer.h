@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "lfmformat/model.h"
@@ -43,6 +44,20 @@ struct FrameSettings {
   std::vector<uint32_t> segment_order;  // empty: front to back from the camera
   bool readback = true;                 // copy the images back (off for timing)
   bool draw_scene = true;               // false: clear and resolve only (a benchmark's fixed cost)
+  // Skip segments whose stored box is wholly outside the view (boxOutsideView), and the parts of
+  // draw lists in a culling chunk outside it (SceneTables::chunk_bounds_min/max): no pass draws
+  // them. The images are bit-identical either way (they add nothing to any pixel); off only to
+  // measure what culling saves.
+  bool cull_segments = true;
+  // render() only: a GPU timestamp after every pass (FrameImages::gpu_passes). Each one makes
+  // lavapipe finish the work before it, so such a frame is slower than one without.
+  bool pass_timestamps = false;
+};
+
+// GPU time of one pass of a frame (framePassNames: "diffuse", "term1" … "termK", "resolve").
+struct GpuPassTime {
+  std::string name;
+  double seconds = 0;
 };
 
 struct FrameImages {
@@ -52,6 +67,11 @@ struct FrameImages {
   uint32_t draws = 0;               // draw calls recorded (resolve included)
   double seconds = 0;               // submission to fence signal, wall clock
   double gpu_seconds = -1;          // GPU timestamps at the frame's start and end; −1: unsupported
+  uint32_t segments_drawn = 0;      // segments left after culling (FrameSettings::cull_segments)
+  uint32_t chunks_culled = 0;       // of SceneTables' culling chunks (kCullChunkTriangles each)
+  // With FrameSettings::pass_timestamps on a device with timestamps: every pass in order (the
+  // first includes the clears; readback copies are in none); empty otherwise.
+  std::vector<GpuPassTime> gpu_passes;
 };
 
 class Renderer {
@@ -78,7 +98,7 @@ class Renderer {
   // layout; the submission waits on image.wait and signals image.signal. Up to kFramesInFlight
   // frames run at once: the call records into frame slot waitForFrameSlot() (waiting for that
   // slot's previous frame) and returns after submitting, except with image.capture, where it
-  // waits for its own frame. FrameImages: size, draws; seconds is submission to observed end of
+  // waits for its own frame. FrameImages: size, draws, segments_drawn, chunks_culled; seconds is submission to observed end of
   // the frame waited for (this one with capture, else the slot's previous one; 0 when none);
   // output holds the image's pixels as RGBA8 when image.capture, else it is empty. Errors:
   // render()'s; InvalidArgument when image.extent differs from the camera's size or image.image
@@ -120,6 +140,8 @@ class Renderer {
   Result<FramePlan> plan(const ViewCamera& camera, const FrameSettings& settings) const;
   // (Re)creates *targets for this size; the targets must be idle.
   Status ensureTargets(std::unique_ptr<FrameTargets>* targets, uint32_t width, uint32_t height);
+  Status ensurePassTimestamps(uint32_t queries);  // (re)creates pass_timestamps_ with ≥ queries
+  void readPassTimes(const FramePlan& plan, FrameImages* out) const;
 
   RendererOptions options_;
   Instance instance_;
@@ -141,6 +163,8 @@ class Renderer {
   FrameSlot slots_[kFramesInFlight];
   uint32_t next_slot_ = 0;
   VkQueryPool timestamps_ = VK_NULL_HANDLE;  // 2 queries: frame start, frame end
+  VkQueryPool pass_timestamps_ = VK_NULL_HANDLE;  // FrameSettings::pass_timestamps: 2 per pass + 2
+  uint32_t pass_timestamp_count_ = 0;             // queries in pass_timestamps_
 };
 
 }  // namespace lfm::renderer
