@@ -32,7 +32,7 @@ void addInputOptions(CLI::App& app, Arguments* args) {
       ->option_text("DIR");
   app.add_option("--images", args->images, "... and the folder its image names are relative to\n[<model>/../images, else <model>/../../images]")->option_text("DIR");
   app.add_option("--masks", args->masks,
-                 "... and foreground masks: NAME.png or STEM.png per image NAME, white = object (docs/lfmconvert.md)")
+                 "... and foreground masks: NAME.png or STEM.png per image NAME,\nwhite = object (docs/conventions.md)")
       ->option_text("DIR");
   app.add_option_function<std::string>(
          "--pose-keys",
@@ -41,8 +41,8 @@ void addInputOptions(CLI::App& app, Arguments* args) {
            if (!keys.isOk()) throw CLI::ValidationError(keys.status().message());
            args->pose_keys = keys.value();
          },
-         "transforms.json's applied_transform/scale/offset: reject, ignore (the mesh is in the poses' frame) or "
-         "undo (the mesh is in the frame before applied_transform) [reject]")
+         "transforms.json's applied_transform/scale/offset: reject, ignore\n(the mesh is in the poses' frame) or "
+         "undo (the mesh is in the frame\nbefore applied_transform) [reject]")
       ->option_text("reject|ignore|undo");
   app.add_option("--out", args->out, "the .lfm to write (replaced atomically) (required)")
       ->option_text("PATH")
