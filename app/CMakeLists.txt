@@ -16,6 +16,7 @@ add_library(lfmview_lib STATIC
   benchmark.cpp
   bench_output.cpp
   bench_plot.cpp
+  bench_references.cpp
   screenshot.cpp
   # the window
   orbit_camera.cpp
