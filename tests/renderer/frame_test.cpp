@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <numeric>
 
 #include "lfmformat/cli/exit_codes.h"
@@ -61,6 +62,27 @@ TEST_F(VulkanTest, SegmentOrderDoesNotChangeTheImage) {
   }
 }
 
+// The same view with culling on and off, in every mode the device has: bit-identical
+// accumulation and output (culling changes which draws run, never a pixel's additions or their
+// order); `check` adds each test's own expectations on the pair.
+void expectCullingChangesNoPixel(renderer::Renderer& renderer, const renderer::ViewCamera& camera,
+                                 const std::function<void(const FrameImages&, const FrameImages&)>& check) {
+  std::vector<RenderMode> modes{RenderMode::MultiPass};
+  if (renderer.device().capabilities.fused_mode) modes.push_back(RenderMode::Fused);
+  for (RenderMode mode : modes) {
+    SCOPED_TRACE(mode == RenderMode::Fused ? "fused" : "multipass");
+    FrameSettings culled, unculled;
+    culled.mode = unculled.mode = mode;
+    unculled.cull_segments = false;
+    auto a = renderer.render(camera, culled);
+    auto b = renderer.render(camera, unculled);
+    ASSERT_TRUE(a.isOk() && b.isOk()) << a.status().toString() << b.status().toString();
+    EXPECT_EQ(maxDifference(a.value().accumulation, b.value().accumulation), 0.0);
+    EXPECT_EQ(a.value().output, b.value().output);
+    check(a.value(), b.value());
+  }
+}
+
 // Frustum culling leaves out only segments that add nothing to any pixel, and the others keep
 // their order, so every pixel gets the same additions in the same order: bit-identical images
 // (no tolerance), in both modes. The camera's principal point is moved off the image so that the
@@ -86,25 +108,15 @@ TEST_F(VulkanTest, CullingLeavesTheImageBitIdentical) {
     if (found) break;
   }
   ASSERT_TRUE(found) << "no view of the grid culls some of its 4 segments but not all";
-  std::vector<RenderMode> modes{RenderMode::MultiPass};
-  if (renderer_->device().capabilities.fused_mode) modes.push_back(RenderMode::Fused);
-  for (RenderMode mode : modes) {
-    FrameSettings culled, unculled;
-    culled.mode = unculled.mode = mode;
-    unculled.cull_segments = false;
-    auto a = renderer_->render(camera, culled);
-    auto b = renderer_->render(camera, unculled);
-    ASSERT_TRUE(a.isOk() && b.isOk()) << a.status().toString() << b.status().toString();
-    EXPECT_EQ(b.value().segments_drawn, 4u);
-    ASSERT_GT(a.value().segments_drawn, 0u) << "the camera should see part of the grid";
-    ASSERT_LT(a.value().segments_drawn, 4u) << "the camera should leave some segment outside";
-    EXPECT_LT(a.value().draws, b.value().draws);
+  expectCullingChangesNoPixel(*renderer_, camera, [](const FrameImages& culled, const FrameImages& unculled) {
+    EXPECT_EQ(unculled.segments_drawn, 4u);
+    EXPECT_GT(culled.segments_drawn, 0u) << "the camera should see part of the grid";
+    EXPECT_LT(culled.segments_drawn, 4u) << "the camera should leave some segment outside";
+    EXPECT_LT(culled.draws, unculled.draws);
     size_t covered = 0;  // the kept segments are drawn: not an empty image compared with an empty one
-    for (size_t p = 3; p < a.value().output.size(); p += 4) covered += a.value().output[p] > 0;
+    for (size_t p = 3; p < culled.output.size(); p += 4) covered += culled.output[p] > 0;
     EXPECT_GT(covered, 0u);
-    EXPECT_EQ(maxDifference(a.value().accumulation, b.value().accumulation), 0.0);
-    EXPECT_EQ(a.value().output, b.value().output);
-  }
+  });
 }
 
 // Culling chunks inside a segment: a finer grid (1152 triangles, rows in order) as one segment,
@@ -132,19 +144,10 @@ TEST_F(VulkanTest, ChunkCullingLeavesTheImageBitIdentical) {
     if (found) break;
   }
   ASSERT_TRUE(found) << "no view culls chunks of the segments it draws";
-  std::vector<RenderMode> modes{RenderMode::MultiPass};
-  if (renderer_->device().capabilities.fused_mode) modes.push_back(RenderMode::Fused);
-  for (RenderMode mode : modes) {
-    FrameSettings culled, unculled;
-    culled.mode = unculled.mode = mode;
-    unculled.cull_segments = false;
-    auto a = renderer_->render(camera, culled);
-    auto b = renderer_->render(camera, unculled);
-    ASSERT_TRUE(a.isOk() && b.isOk()) << a.status().toString() << b.status().toString();
-    EXPECT_EQ(b.value().chunks_culled, 0u);
-    EXPECT_EQ(maxDifference(a.value().accumulation, b.value().accumulation), 0.0);
-    EXPECT_EQ(a.value().output, b.value().output);
-  }
+  expectCullingChangesNoPixel(*renderer_, camera, [](const FrameImages& culled, const FrameImages& unculled) {
+    EXPECT_GT(culled.chunks_culled, 0u);
+    EXPECT_EQ(unculled.chunks_culled, 0u);
+  });
 }
 
 // Per-pass timestamps: one per pass, named in order; they bracket a part of the fenced submit,
