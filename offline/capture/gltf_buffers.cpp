@@ -1,5 +1,8 @@
 #include "offline/capture/gltf_buffers.h"
 
+#include <sstream>
+#include <string>
+
 namespace lfm {
 
 int appendBufferView(tinygltf::Model* model, const void* bytes, size_t size, int target) {
@@ -25,6 +28,20 @@ int appendAccessor(tinygltf::Model* model, int view, size_t byte_offset, size_t 
   accessor.type = type;
   model->accessors.push_back(accessor);
   return int(model->accessors.size() - 1);
+}
+
+Result<std::vector<uint8_t>> glbBytes(const tinygltf::Model& model) {
+  std::ostringstream glb;
+  tinygltf::TinyGLTF writer;
+  bool ok = false;
+  try {
+    ok = writer.WriteGltfSceneToStream(&model, glb, false, true);
+  } catch (const std::exception& e) {
+    return Status(StatusCode::Internal, std::string("glTF serialisation failed: ") + e.what());
+  }
+  if (!ok) return Status(StatusCode::Internal, "glTF serialisation failed");
+  const std::string bytes = std::move(glb).str();
+  return std::vector<uint8_t>(bytes.begin(), bytes.end());
 }
 
 }  // namespace lfm

@@ -5,6 +5,10 @@
 #include <tiny_gltf.h>
 
 #include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "lfmformat/status.h"
 
 namespace lfm {
 
@@ -15,5 +19,9 @@ int appendBufferView(tinygltf::Model* model, const void* bytes, size_t size, int
 // A new accessor of `count` elements of component_type × type at byte_offset in `view`; returns
 // its index.
 int appendAccessor(tinygltf::Model* model, int view, size_t byte_offset, size_t count, int component_type, int type);
+
+// The model as .glb bytes (embedded buffer, no pretty-printing). Error: Internal when tinygltf
+// fails or throws.
+Result<std::vector<uint8_t>> glbBytes(const tinygltf::Model& model);
 
 }  // namespace lfm

@@ -3,7 +3,6 @@
 #include <tiny_gltf.h>
 
 #include <map>
-#include <sstream>
 
 #include "lfmformat/atomic_file.h"
 #include "offline/capture/gltf_buffers.h"
@@ -107,17 +106,9 @@ tinygltf::Model buildModel(const TriangleMesh& m) {
 Status writeGlb(const std::string& path, const TriangleMesh& mesh) {
   LFM_RETURN_IF_ERROR(checkWritable(path, mesh));
   const tinygltf::Model model = buildModel(mesh);
-  std::ostringstream glb;
-  tinygltf::TinyGLTF writer;
-  bool ok = false;
-  try {
-    ok = writer.WriteGltfSceneToStream(&model, glb, false, true);
-  } catch (const std::exception& e) {
-    return {StatusCode::Internal, path + ": glTF serialisation failed: " + e.what()};
-  }
-  if (!ok) return {StatusCode::Internal, path + ": glTF serialisation failed"};
-  const std::string bytes = std::move(glb).str();
-  return writeFileAtomically(path, {reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()});
+  Result<std::vector<uint8_t>> bytes = glbBytes(model);
+  if (!bytes.isOk()) return {bytes.status().code(), path + ": " + bytes.status().message()};
+  return writeFileAtomically(path, bytes.value());
 }
 
 }  // namespace lfm

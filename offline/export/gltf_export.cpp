@@ -3,7 +3,6 @@
 #include <tiny_gltf.h>
 
 #include <cmath>
-#include <sstream>
 #include <string>
 
 #include "lfmformat/validate.h"
@@ -186,18 +185,8 @@ Result<std::vector<uint8_t>> exportDiffuseGlb(const LfmFile& file) {
                   file.diffuse.empty()
                       ? "has no diffuse layer (no DIFF chunk): a glTF export shows the diffuse layer only"
                       : "its diffuse layer (DIFF) maps no triangle: a glTF export would be all black");
-  LFM_ASSIGN_OR_RETURN(tinygltf::Model model, buildModel(file));
-  std::ostringstream glb;
-  tinygltf::TinyGLTF writer;
-  bool ok = false;
-  try {
-    ok = writer.WriteGltfSceneToStream(&model, glb, false, true);
-  } catch (const std::exception& e) {
-    return Status(StatusCode::Internal, std::string("glTF serialisation failed: ") + e.what());
-  }
-  if (!ok) return Status(StatusCode::Internal, "glTF serialisation failed");
-  const std::string bytes = std::move(glb).str();
-  return std::vector<uint8_t>(bytes.begin(), bytes.end());
+  LFM_ASSIGN_OR_RETURN(const tinygltf::Model model, buildModel(file));
+  return glbBytes(model);
 }
 
 }  // namespace lfm
