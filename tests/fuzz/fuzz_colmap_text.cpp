@@ -15,18 +15,7 @@ namespace {
 
 constexpr std::string_view kSeparator = "\n%%\n";
 
-std::filesystem::path makeColmapFolder() {
-  const std::filesystem::path folder = lfm::fuzz::scratchFolder("colmap_text");
-  lfm::fuzz::writeFixturePng(folder / "images" / "view.png", 4, 3);
-  lfm::fuzz::writeFixturePng(folder / "images" / "small.png", 2, 2);
-  std::filesystem::create_directories(folder / "model");
-  return folder;
-}
-
-const std::filesystem::path& colmapFolder() {
-  static const std::filesystem::path folder = makeColmapFolder();
-  return folder;
-}
+const std::filesystem::path& colmapFolder() { return lfm::fuzz::colmapFixtureFolder("colmap_text"); }
 
 }  // namespace
 

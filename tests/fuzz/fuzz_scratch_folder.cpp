@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <string_view>
 
 #include "offline/capture/image.h"
@@ -72,6 +73,18 @@ void writeScratchFile(const std::filesystem::path& path, const uint8_t* data, si
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out.write(reinterpret_cast<const char*>(data), std::streamsize(size));
   if (!out) std::abort();
+}
+
+const std::filesystem::path& colmapFixtureFolder(const std::string& name) {
+  static std::map<std::string, std::filesystem::path> folders;  // one per harness a binary links
+  auto [it, made] = folders.try_emplace(name);
+  if (made) {
+    it->second = scratchFolder(name);
+    writeFixturePng(it->second / "images" / "view.png", 4, 3);
+    writeFixturePng(it->second / "images" / "small.png", 2, 2);
+    std::filesystem::create_directories(it->second / "model");
+  }
+  return it->second;
 }
 
 void writeFixturePng(const std::filesystem::path& path, uint32_t width, uint32_t height) {

@@ -23,6 +23,11 @@ void writeScratchFile(const std::filesystem::path& path, const uint8_t* data, si
 // A width × height grey PNG at path, for camera files to refer to.
 void writeFixturePng(const std::filesystem::path& path, uint32_t width, uint32_t height);
 
+// A COLMAP project for the COLMAP harnesses, made once per process under scratchFolder(name):
+// images/view.png (4×3) and images/small.png (2×2) for the models to name, and an empty model/
+// for each input's files.
+const std::filesystem::path& colmapFixtureFolder(const std::string& name);
+
 // Aborts unless a loaded frame keeps camera.h's convention: usable intrinsics, a proper rotation,
 // a finite position, and an image (and mask, if any) of the intrinsics' size.
 void requireValidFrame(const CaptureFrame& frame);
