@@ -250,30 +250,37 @@ TEST_F(WindowTest, KeysChangeTermsModeTexturesAndSaveScreenshots) {
 
 // The viewer's orbit turns around --up: the axis appears upwards (camera −y leans towards it by
 // the default pitch), +Z with auto on a file whose META records +z or nothing; a drag keeps it.
-TEST_F(WindowTest, OrbitTurnsAroundTheUpAxis) {
-  for (const std::string up : {"auto", "-x", "y"}) {
-    SCOPED_TRACE(up);
-    app::ViewerOptions options;
-    options.width = 128;
-    options.height = 96;
-    options.up = up;
-    openViewer(options);
-    const std::array<double, 3> axis = upVector(up == "auto" ? UpAxis{} : parseUpAxis(up).value());
-    for (const int key : {GLFW_KEY_F, GLFW_KEY_R, 0}) {
-      const renderer::ViewCamera camera = viewer_->cameraFor(128, 96);
-      double right_up = 0, down_up = 0;
-      for (size_t i = 0; i < 3; ++i) {
-        right_up += camera.rotation[i * 3] * axis[i];
-        down_up += camera.rotation[i * 3 + 1] * axis[i];
-      }
-      EXPECT_NEAR(right_up, 0, 1e-12) << "a level horizon";
-      EXPECT_LT(down_up, -0.5) << "the axis is up in the image";
-      if (key) viewer_->onKey(key);
-      presentFrames(1);
+// One axis per test, so that each opens one viewer in its own process (and Xvfb) like every other
+// window test: a process that opened and closed several had its display fail to open now and then.
+class OrbitUpAxisTest : public WindowTest, public ::testing::WithParamInterface<std::string> {};
+
+TEST_P(OrbitUpAxisTest, OrbitTurnsAroundTheUpAxis) {
+  const std::string up = GetParam();
+  app::ViewerOptions options;
+  options.width = 128;
+  options.height = 96;
+  options.up = up;
+  openViewer(options);
+  if (HasFatalFailure()) return;
+  const std::array<double, 3> axis = upVector(up == "auto" ? UpAxis{} : parseUpAxis(up).value());
+  for (const int key : {GLFW_KEY_F, GLFW_KEY_R, 0}) {
+    const renderer::ViewCamera camera = viewer_->cameraFor(128, 96);
+    double right_up = 0, down_up = 0;
+    for (size_t i = 0; i < 3; ++i) {
+      right_up += camera.rotation[i * 3] * axis[i];
+      down_up += camera.rotation[i * 3 + 1] * axis[i];
     }
-    viewer_.reset();
+    EXPECT_NEAR(right_up, 0, 1e-12) << "a level horizon";
+    EXPECT_LT(down_up, -0.5) << "the axis is up in the image";
+    if (key) viewer_->onKey(key);
+    presentFrames(1);
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Axes, OrbitUpAxisTest, ::testing::Values("auto", "-x", "y"),
+                         [](const ::testing::TestParamInfo<std::string>& axis) {
+                           return axis.param[0] == '-' ? "minus_" + axis.param.substr(1) : axis.param;
+                         });
 
 TEST(ViewerProcess, RendersFramesWithValidationAndExitsZero) {
   const TestCapture& capture = smallTestCapture();
