@@ -70,6 +70,7 @@ json rowJson(const BenchmarkRow& row) {
               {"culling", row.culling},
               {"segments_drawn", row.segments_drawn},
               {"chunks_culled", row.chunks_culled},
+              {"draws", row.draws},
               {"gpu_ms_per_pass", passesJson(row)},
               {"frames", row.frames},
               {"fps", numberOrNull(row.fps)},
@@ -259,7 +260,7 @@ std::string formatCsv(const BenchmarkReport& report) {
   std::string out =
       "terms,mode,format,frames,fps,frame_ms_median,frame_ms_p10,frame_ms_p90,gpu_ms_median,covered_pixels,"
       "layer_pixels,mpixel_terms_per_s,gpu_bytes,buffer_bytes,layer_ms,per_fetch_ratio,psnr_db,ape,culling,"
-      "segments_drawn,chunks_culled,gpu_ms_per_pass\n";
+      "segments_drawn,chunks_culled,gpu_ms_per_pass,draws\n";
   for (const BenchmarkRow& row : report.rows) {
     out += std::to_string(row.terms) + "," + row.mode + "," + row.format + "," + std::to_string(row.frames);
     for (double value : {row.fps, row.frame_ms_median, row.frame_ms_p10, row.frame_ms_p90, row.gpu_ms_median,
@@ -269,7 +270,7 @@ std::string formatCsv(const BenchmarkReport& report) {
     out += "," + std::to_string(row.gpu_bytes) + "," + std::to_string(row.buffer_bytes);
     for (double value : {row.layer_ms, row.per_fetch_ratio, row.psnr_db, row.ape}) out += "," + csvNumber(value);
     out += std::string(",") + (row.culling ? "on" : "off") + "," + csvNumber(row.segments_drawn) + "," +
-           csvNumber(row.chunks_culled) + "," + passesCsv(row) + "\n";
+           csvNumber(row.chunks_culled) + "," + passesCsv(row) + "," + csvNumber(row.draws) + "\n";
   }
   // After the rows, so that a reader that skips '#' lines (or stops at the first short line) keeps them.
   if (!report.complete) out += "# incomplete: " + oneLine(report.error) + "\n";

@@ -29,6 +29,7 @@ struct BenchmarkRow {
   double gpu_ms_median = NAN;                                      // GPU timestamps; NaN: unsupported
   double segments_drawn = 0;                                       // mean over the timed frames, after culling
   double chunks_culled = 0;  // of the renderer's culling chunks (kCullChunkTriangles), mean likewise
+  double draws = 0;          // draw calls per frame (one per visible run of a list's chunks), mean likewise
   // Per pass, from separate frames with a timestamp after each pass (those flush lavapipe between
   // passes, so their sum exceeds gpu_ms_median somewhat); empty without GPU timestamps.
   std::vector<PassMs> gpu_ms_per_pass;

@@ -103,6 +103,7 @@ struct FrameTimes {
   std::vector<double> wall_ms, gpu_ms;  // gpu_ms empty when the device has no timestamps
   double segments_drawn = 0;            // mean over the timed frames
   double chunks_culled = 0;             // likewise
+  double draws = 0;                     // likewise
 };
 
 // `warmup` discarded frames, then `frames` timed ones, along the orbit.
@@ -117,6 +118,7 @@ Result<FrameTimes> timeFrames(renderer::Renderer& renderer, const BenchOrbit& or
     if (i < options.warmup) continue;
     times.segments_drawn += double(frame.segments_drawn) / options.frames;
     times.chunks_culled += double(frame.chunks_culled) / options.frames;
+    times.draws += double(frame.draws) / options.frames;
     times.wall_ms.push_back(1000 * frame.seconds);
     gpu = gpu && frame.gpu_seconds >= 0;
     times.gpu_ms.push_back(1000 * frame.gpu_seconds);
@@ -232,6 +234,7 @@ Result<BenchmarkRow> measureRow(renderer::Renderer& renderer, const BenchOrbit& 
   row.culling = plan.culling;
   row.segments_drawn = times.segments_drawn;
   row.chunks_culled = times.chunks_culled;
+  row.draws = times.draws;
   LFM_ASSIGN_OR_RETURN(row.gpu_ms_per_pass, timePasses(renderer, orbit, options, settings));
   row.mode = plan.mode_name;
   row.format = plan.format->name;

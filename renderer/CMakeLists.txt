@@ -4,6 +4,7 @@ find_package(Vulkan REQUIRED)
 
 add_library(renderer STATIC
   atlas_textures.cpp
+  cull_clusters.cpp
   device.cpp
   direct_atlases.cpp
   frame_commands.cpp

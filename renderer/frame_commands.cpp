@@ -21,21 +21,21 @@ void setViewport(VkCommandBuffer commands, uint32_t width, uint32_t height) {
 // Draws a triangle list (lfm_triangle.vert reads triangle draw_triangles[gl_VertexIndex / 3]):
 // one draw per run of its visible chunks (FramePlan::visible_chunks), in order, so that the
 // triangles drawn keep their order. Returns the number of draws.
-uint32_t drawList(VkCommandBuffer commands, const FramePlan& plan, const DrawList& list) {
+uint32_t drawList(VkCommandBuffer commands, const FramePlan& plan, const SceneTables& tables, const DrawList& list) {
   if (plan.visible_chunks.empty()) {
     vkCmdDraw(commands, list.count * 3, 1, list.first * 3, 0);
     return 1;
   }
+  const std::vector<uint32_t>& first = tables.chunk_first;  // the list starts a chunk
   const uint32_t end = list.first + list.count;
-  auto visible = [&](uint32_t t) { return plan.visible_chunks[t / kCullChunkTriangles] != 0; };
-  auto nextChunk = [&](uint32_t t) { return std::min(end, (t / kCullChunkTriangles + 1) * kCullChunkTriangles); };
+  size_t chunk = size_t(std::lower_bound(first.begin(), first.end(), list.first) - first.begin());
   uint32_t draws = 0;
-  for (uint32_t t = list.first; t < end;) {
-    while (t < end && !visible(t)) t = nextChunk(t);
-    const uint32_t run = t;
-    while (t < end && visible(t)) t = nextChunk(t);
-    if (t == run) break;
-    vkCmdDraw(commands, (t - run) * 3, 1, run * 3, 0);
+  while (chunk + 1 < first.size() && first[chunk] < end) {
+    while (chunk + 1 < first.size() && first[chunk] < end && !plan.visible_chunks[chunk]) ++chunk;
+    const size_t run = chunk;
+    while (chunk + 1 < first.size() && first[chunk] < end && plan.visible_chunks[chunk]) ++chunk;
+    if (chunk == run) break;
+    vkCmdDraw(commands, (first[chunk] - first[run]) * 3, 1, first[run] * 3, 0);
     ++draws;
   }
   return draws;
@@ -78,7 +78,7 @@ uint32_t recordFusedPass(VkCommandBuffer commands, const Pipelines& pipelines, c
                            : pipelines.fused);  // a direct scene has ≤ LFM_DIRECT_MAX_TERMS terms
   push(commands, layout, values);
   uint32_t draws = 0;
-  for (uint32_t s : plan.segment_order) draws += drawList(commands, plan, scene.tables.segment_lists[s]);
+  for (uint32_t s : plan.segment_order) draws += drawList(commands, plan, scene.tables, scene.tables.segment_lists[s]);
   return draws;
 }
 
@@ -98,7 +98,7 @@ uint32_t recordDiffusePass(VkCommandBuffer commands, const Pipelines& pipelines,
     for (size_t i = 0; i < lists.size(); ++i) {
       const uint32_t atlas = atlases.empty() ? LFM_NO_ATLAS : atlases[i];
       bindAtlases(commands, pipelines, scene, {atlas, atlas});
-      draws += drawList(commands, plan, lists[i]);
+      draws += drawList(commands, plan, scene.tables, lists[i]);
     }
   }
   return draws;
@@ -121,7 +121,7 @@ uint32_t recordTermPasses(VkCommandBuffer commands, const Pipelines& pipelines, 
         values.view_atlas = pairs[i].view_atlas;
         bindAtlases(commands, pipelines, scene, pairs[i]);
         push(commands, pipelines.pair_layout, values);
-        draws += drawList(commands, plan, scene.tables.term_lists[k][s][i]);
+        draws += drawList(commands, plan, scene.tables, scene.tables.term_lists[k][s][i]);
       }
     }
     markPass(commands, plan, 2 + k);  // term k done (query 1 ended the diffuse pass)

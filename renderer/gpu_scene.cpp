@@ -140,9 +140,9 @@ Status uploadAll(const Device& device, const CommandContext& commands, const Pip
 }  // namespace
 
 Result<GpuScene> uploadScene(const Device& device, const CommandContext& commands, const Pipelines& pipelines,
-                             const LfmFile& file, Bc1Upload bc1, uint64_t timeout_ns) {
+                             const LfmFile& file, Bc1Upload bc1, TriangleOrder order, uint64_t timeout_ns) {
   GpuScene scene;
-  LFM_ASSIGN_OR_RETURN(scene.tables, buildSceneTables(file));
+  LFM_ASSIGN_OR_RETURN(scene.tables, buildSceneTables(file, order));
   const Status status = uploadAll(device, commands, pipelines, file, bc1, timeout_ns, &scene);
   if (!status.isOk()) {
     destroyScene(device, &scene);

@@ -69,7 +69,7 @@ Status Renderer::loadScene(const LfmFile& file) {
     scene_.reset();
   }
   LFM_ASSIGN_OR_RETURN(GpuScene scene, uploadScene(device_, commands_, pipelines_, file, options_.bc1_upload,
-                                                   options_.fence_timeout_ns));
+                                                   options_.triangle_order, options_.fence_timeout_ns));
   scene_ = std::make_unique<GpuScene>(std::move(scene));
   return Status::ok();
 }

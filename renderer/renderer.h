@@ -25,6 +25,7 @@ struct RendererOptions {
   DeviceOptions device;
   uint64_t fence_timeout_ns = 20'000'000'000ull;  // per submission; lavapipe at 4K needs seconds
   Bc1Upload bc1_upload = Bc1Upload::Auto;         // how loadScene uploads BC1 atlases
+  TriangleOrder triangle_order = TriangleOrder::Clustered;  // of loadScene's draw lists (same image)
   // For a window: called once the instance exists (with instance.extensions enabled), before the
   // device is chosen; the surface it returns becomes device.present_surface and is owned by the
   // renderer from then on (destroyed after the device, before the instance), also when create
@@ -134,6 +135,7 @@ class Renderer {
   void setFenceTimeoutForTesting(uint64_t timeout_ns) { setFenceTimeout(timeout_ns); }
   // Applies to the next loadScene.
   void setBc1Upload(Bc1Upload bc1) { options_.bc1_upload = bc1; }
+  void setTriangleOrder(TriangleOrder order) { options_.triangle_order = order; }
 
  private:
   Renderer() = default;

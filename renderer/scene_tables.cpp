@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <string>
 
 #include "lfmformat/validate.h"
+#include "renderer/cull_clusters.h"
 
 namespace lfm::renderer {
 
@@ -190,19 +192,41 @@ void fillDrawLists(const LfmFile& file, SceneTables* out) {
   }
 }
 
+// Reorders every draw list as `order` says and cuts it into culling chunks (chunk_first).
+void fillChunks(const LfmFile& file, TriangleOrder order, SceneTables* out) {
+  std::vector<DrawList> lists = out->segment_lists;
+  for (const auto& segment : out->diffuse_lists) lists.insert(lists.end(), segment.begin(), segment.end());
+  for (const auto& term : out->term_lists)
+    for (const auto& segment : term) lists.insert(lists.end(), segment.begin(), segment.end());
+  std::sort(lists.begin(), lists.end(), [](const DrawList& a, const DrawList& b) { return a.first < b.first; });
+  out->chunk_first.clear();
+  for (const DrawList& list : lists) {
+    const std::span<uint32_t> triangles(out->draw_triangles.data() + list.first, list.count);
+    std::vector<uint32_t> starts;
+    if (order == TriangleOrder::Clustered) {
+      starts = clusterTriangles(triangles, file.geometry.indices, file.geometry.positions, kCullChunkTriangles);
+    } else {
+      for (uint32_t i = 0; i < list.count; i += kCullChunkTriangles) starts.push_back(i);
+    }
+    for (uint32_t start : starts) out->chunk_first.push_back(list.first + start);
+  }
+  out->chunk_first.push_back(uint32_t(out->draw_triangles.size()));
+}
+
 void fillChunkBounds(const LfmFile& file, SceneTables* out) {
   const std::vector<float>& p = file.geometry.positions;
-  const size_t chunks = (out->draw_triangles.size() + kCullChunkTriangles - 1) / kCullChunkTriangles;
+  const size_t chunks = out->chunk_first.size() - 1;
   out->chunk_bounds_min.assign(chunks, Vec3{INFINITY, INFINITY, INFINITY});
   out->chunk_bounds_max.assign(chunks, Vec3{-INFINITY, -INFINITY, -INFINITY});
-  for (size_t i = 0; i < out->draw_triangles.size(); ++i) {
-    Vec3& lo = out->chunk_bounds_min[i / kCullChunkTriangles];
-    Vec3& hi = out->chunk_bounds_max[i / kCullChunkTriangles];
-    for (size_t c = 0; c < 3; ++c) {
-      const float* v = &p[size_t(file.geometry.indices[size_t(out->draw_triangles[i]) * 3 + c]) * 3];
-      lo = {std::min(lo.x, v[0]), std::min(lo.y, v[1]), std::min(lo.z, v[2])};
-      hi = {std::max(hi.x, v[0]), std::max(hi.y, v[1]), std::max(hi.z, v[2])};
-    }
+  for (size_t chunk = 0; chunk < chunks; ++chunk) {
+    Vec3& lo = out->chunk_bounds_min[chunk];
+    Vec3& hi = out->chunk_bounds_max[chunk];
+    for (uint32_t i = out->chunk_first[chunk]; i < out->chunk_first[chunk + 1]; ++i)
+      for (size_t c = 0; c < 3; ++c) {
+        const float* v = &p[size_t(file.geometry.indices[size_t(out->draw_triangles[i]) * 3 + c]) * 3];
+        lo = {std::min(lo.x, v[0]), std::min(lo.y, v[1]), std::min(lo.z, v[2])};
+        hi = {std::max(hi.x, v[0]), std::max(hi.y, v[1]), std::max(hi.z, v[2])};
+      }
   }
 }
 
@@ -223,7 +247,7 @@ std::vector<AtlasPair> boundAtlasPairs(const SceneTables& tables) {
   return pairs;
 }
 
-Result<SceneTables> buildSceneTables(const LfmFile& file) {
+Result<SceneTables> buildSceneTables(const LfmFile& file, TriangleOrder order) {
   const Status valid = validateModel(file);
   if (!valid.isOk()) return valid;  // InvalidData, naming the field: the exit code of a bad file
   if (file.frames.size() != file.geometry.vertexCount())
@@ -233,6 +257,7 @@ Result<SceneTables> buildSceneTables(const LfmFile& file) {
   LFM_RETURN_IF_ERROR(fillTerms(file, &out));
   fillSegments(file, &out);
   fillDrawLists(file, &out);
+  fillChunks(file, order, &out);
   fillChunkBounds(file, &out);
   for (const Atlas& atlas : file.atlases)
     out.atlas_texel_size.push_back({1.0f / float(atlas.width), 1.0f / float(atlas.height)});

@@ -47,7 +47,7 @@ struct SceneTables {
   std::vector<std::vector<uint32_t>> diffuse_atlases;
 
   // The draws' triangle ids, so that a draw runs the vertex stage only for the triangles it
-  // covers (ascending ids within a list). All lists are ranges of draw_triangles:
+  // covers (within a list in the order TriangleOrder says). All lists are ranges of draw_triangles:
   std::vector<uint32_t> draw_triangles;
   // [term][segment][i]: the triangles with a corner in atlas_pairs[term][segment][i] (a triangle
   // whose corners use several pairs is in several lists; each draw adds only its pair's corners).
@@ -57,23 +57,31 @@ struct SceneTables {
   std::vector<std::vector<DrawList>> diffuse_lists;
   std::vector<DrawList> segment_lists;  // [segment]: all its triangles (the fused pass)
   // Culling units finer than a segment (whose pieces can be spread over the object): chunk c is
-  // draw_triangles[c · kCullChunkTriangles …] (kCullChunkTriangles entries, fewer in the last),
-  // and its box holds every corner of those triangles, so any part of a draw list in chunk c lies
-  // in it. ceil(#draw_triangles / kCullChunkTriangles) entries each.
-  std::vector<Vec3> chunk_bounds_min, chunk_bounds_max;
+  // draw_triangles[chunk_first[c] … chunk_first[c + 1]), at most kCullChunkTriangles entries of
+  // one draw list; every list starts a chunk and the chunks tile draw_triangles (chunk_first has
+  // #chunks + 1 entries, the last #draw_triangles; just {0} when there is no triangle). Chunk c's
+  // box holds every corner of its triangles, so culling it drops only triangles outside the view.
+  std::vector<uint32_t> chunk_first;
+  std::vector<Vec3> chunk_bounds_min, chunk_bounds_max;  // #chunks each
 };
 
-// Small enough that a chunk is a compact patch (consecutive triangles of a segment in the
-// converter's order), large enough that the per-frame box tests and the extra draws where a list
-// is split stay negligible.
+// Measured on the half-out orbit (docs/results.md, "Frustum culling"): smaller chunks cull more
+// of a list but add a draw per visible run and a box test per chunk.
 inline constexpr uint32_t kCullChunkTriangles = 256;
+
+// The order of the triangles within each draw list, and so what a culling chunk holds.
+enum class TriangleOrder {
+  Clustered,  // spatially compact clusters of ≤ kCullChunkTriangles (clusterTriangles), one chunk each
+  Converter,  // ascending ids (the converter's order), cut into chunks of kCullChunkTriangles
+};
 
 // Every atlas pair some draw binds: the term pairs, and (d, d) for each diffuse atlas d, plus
 // (LFM_NO_ATLAS, LFM_NO_ATLAS) for segments without diffuse maps; in order of first use.
 std::vector<AtlasPair> boundAtlasPairs(const SceneTables& tables);
 
 // Errors (InvalidData): what validateModel rejects, a file without frames, a tile too small for
-// its term's map and gutter (lookups would read a neighbour).
-Result<SceneTables> buildSceneTables(const LfmFile& file);
+// its term's map and gutter (lookups would read a neighbour). Both orders render the same image
+// (docs/renderer.md, "Culling chunks").
+Result<SceneTables> buildSceneTables(const LfmFile& file, TriangleOrder order = TriangleOrder::Clustered);
 
 }  // namespace lfm::renderer

@@ -134,6 +134,50 @@ TEST_F(VulkanTest, ConvertedCaptureMatchesReferenceDecoderInBothModes) {
   std::printf("converted torus: worst PSNR against the CPU decoder %.2f dB\n", worst);
 }
 
+// Values that differ (all of them when the sizes do), so a failure prints a count, not images.
+template <typename T>
+size_t differing(const std::vector<T>& a, const std::vector<T>& b) {
+  if (a.size() != b.size()) return std::max(a.size(), b.size());
+  size_t count = 0;
+  for (size_t i = 0; i < a.size(); ++i) count += !(a[i] == b[i]);
+  return count;
+}
+
+// The converter's own triangle order against the clustered one (what loadScene uses): a torus
+// occludes itself, so the diffuse and fused passes meet several fragments per pixel, and the
+// nearest must win in either order (frame_test's
+// ClusteredTriangleOrderRendersTheConvertersImageBitIdentically gives the argument). Bit-identical
+// accumulation and output, both modes, every term count, culled as by default.
+TEST_F(VulkanTest, ConvertedCaptureRendersBitIdenticallyInClusteredOrder) {
+  const ConvertedCapture& capture = convertedCapture();
+  ASSERT_FALSE(capture.file.terms.empty());
+  createRenderer();
+  ASSERT_TRUE(renderer_);
+  std::vector<FrameImages> converter;
+  for (renderer::TriangleOrder order : {renderer::TriangleOrder::Converter, renderer::TriangleOrder::Clustered}) {
+    renderer_->setTriangleOrder(order);
+    ASSERT_TRUE(renderer_->loadScene(capture.file).isOk());
+    size_t i = 0;
+    for (const CaptureView& view : capture.test)
+      for (uint32_t terms = 0; terms <= capture.file.terms.size(); ++terms)
+        for (RenderMode mode : {RenderMode::MultiPass, RenderMode::Fused}) {
+          FrameSettings settings;
+          settings.mode = mode;
+          settings.term_count = terms;
+          auto frame = renderer_->render(toViewCamera(doubled(view.camera)), settings);
+          ASSERT_TRUE(frame.isOk()) << frame.status().toString();
+          if (order == renderer::TriangleOrder::Converter) {
+            converter.push_back(std::move(frame).value());
+            continue;
+          }
+          SCOPED_TRACE("case " + std::to_string(i) + (mode == RenderMode::Fused ? " fused" : " multi-pass"));
+          EXPECT_EQ(differing(frame.value().accumulation, converter[i].accumulation), 0u);
+          EXPECT_EQ(differing(frame.value().output, converter[i].output), 0u);
+          ++i;
+        }
+  }
+}
+
 // Novel views: PSNR against the generator's ground truth does not fall from 0 to K terms
 // (0.1 dB: the noise of three 64² images, as in convert_test). The level itself is low (~15 dB
 // measured, the CPU decoder's too): a mirror-like torus from 32 sparse views at N = 16.

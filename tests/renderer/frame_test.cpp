@@ -150,6 +150,53 @@ TEST_F(VulkanTest, ChunkCullingLeavesTheImageBitIdentical) {
   });
 }
 
+// Clustering reorders the triangles within each draw, never the draws (renderer/cull_clusters.h).
+// Term passes (depth EQUAL, no write) give each pixel one fragment per draw, from the one
+// triangle whose depth the diffuse pass kept there, so its additions and their order stay the
+// same. The diffuse and fused passes (LESS_OR_EQUAL, depth write) keep the nearest fragment,
+// whatever the order, unless two triangles meet a pixel at exactly the same depth, which a mesh
+// without overlapping coplanar faces does not have (shared edges go to one triangle by the
+// rasteriser's top-left rule). So the images must be bit-identical to the converter's order,
+// in both modes, culled and unculled, from views where the wavy grid hides parts of itself.
+TEST_F(VulkanTest, ClusteredTriangleOrderRendersTheConvertersImageBitIdentically) {
+  createRenderer();
+  ASSERT_TRUE(renderer_);
+  WavyGridOptions options;
+  options.quads = 24;             // 1152 triangles: lists longer than a chunk get reordered
+  options.segments = 1;
+  options.max_atlas_size = 4096;  // few enough atlases for the fused mode
+  const LfmFile file = makeWavyGrid(options);
+  std::vector<RenderMode> modes{RenderMode::MultiPass};
+  if (renderer_->device().capabilities.fused_mode) modes.push_back(RenderMode::Fused);
+  const std::vector<std::array<double, 3>> eyes{{2.5, 1.0, 3.0}, {0.0, -0.5, 2.5}, {-2.0, 0.3, 0.4}, {0.2, 2.6, 0.25}};
+  std::vector<FrameImages> converter;
+  for (renderer::TriangleOrder order : {renderer::TriangleOrder::Converter, renderer::TriangleOrder::Clustered}) {
+    renderer_->setTriangleOrder(order);
+    ASSERT_TRUE(renderer_->loadScene(file).isOk());
+    size_t i = 0;
+    for (RenderMode mode : modes)
+      for (const auto& eye : eyes)
+        for (bool cull : {false, true}) {
+          FrameSettings settings;
+          settings.mode = mode;
+          settings.cull_segments = cull;
+          FrameImages frame = renderOrFail(*renderer_, eye, settings);
+          if (order == renderer::TriangleOrder::Converter) {
+            converter.push_back(std::move(frame));
+            continue;
+          }
+          SCOPED_TRACE(std::string(mode == RenderMode::Fused ? "fused" : "multipass") + " case " + std::to_string(i) +
+                       (cull ? " culled" : ""));
+          EXPECT_EQ(maxDifference(frame.accumulation, converter[i].accumulation), 0.0);
+          EXPECT_EQ(frame.output, converter[i].output);
+          ++i;
+        }
+  }
+  size_t covered = 0;  // not an empty image compared with an empty one
+  for (size_t p = 3; p < converter.front().output.size(); p += 4) covered += converter.front().output[p] > 0;
+  EXPECT_GT(covered, kSize * kSize / 10);
+}
+
 // Per-pass timestamps: one per pass, named in order; they bracket a part of the fenced submit,
 // so their sum cannot exceed the wall clock around it (with the 1 % + 0.1 ms the baseline test
 // below allows the frame's GPU time for the clocks' granularity); and they change no pixel.

@@ -99,25 +99,42 @@ TEST(SceneTables, AtlasPairsCoverEveryCornerOnce) {
   EXPECT_EQ(bound.front(), (AtlasPair{file.diffuse[0].atlas, file.diffuse[0].atlas}));
 }
 
-std::vector<uint32_t> listed(const SceneTables& t, const DrawList& list) {
+std::vector<uint32_t> heldBy(const SceneTables& t, const DrawList& list) {
   return {t.draw_triangles.begin() + list.first, t.draw_triangles.begin() + list.first + list.count};
 }
 
+// A list's triangles in the converter's (ascending) order, whatever order the tables hold.
+std::vector<uint32_t> ascending(std::vector<uint32_t> triangles) {
+  std::sort(triangles.begin(), triangles.end());
+  return triangles;
+}
+
 // Each term draw runs the vertex stage only for its triangles: exactly those of the segment with
-// a corner in the draw's pair, ascending. The diffuse lists partition the segment (unmapped
-// triangles with the first), and the fused pass's lists are the segments.
-TEST(SceneTables, DrawListsHoldExactlyTheTrianglesEachDrawCovers) {
-  const LfmFile file = makeWavyGrid();
-  auto tables = buildSceneTables(file);
+// a corner in the draw's pair (ascending in the converter's order; the same set, reordered, in
+// the clustered one). The diffuse lists partition the segment (unmapped triangles with the
+// first), and the fused pass's lists are the segments.
+class DrawListsTest : public ::testing::TestWithParam<TriangleOrder> {};
+
+TEST_P(DrawListsTest, HoldExactlyTheTrianglesEachDrawCovers) {
+  WavyGridOptions options;
+  options.quads = 24;  // 1152 triangles: lists longer than a chunk, which clustering reorders
+  const LfmFile file = makeWavyGrid(options);
+  auto tables = buildSceneTables(file, GetParam());
   ASSERT_TRUE(tables.isOk());
   const SceneTables& t = tables.value();
+  size_t reordered = 0;
+  auto listed = [&](const DrawList& list) {
+    const std::vector<uint32_t> held = heldBy(t, list);
+    reordered += held != ascending(held);
+    return GetParam() == TriangleOrder::Converter ? held : ascending(held);
+  };
   const uint32_t triangles = file.geometry.triangleCount(), vertices = file.geometry.vertexCount();
   size_t shorter = 0;
   for (size_t s = 0; s < t.segments.size(); ++s) {
     const DrawSegment& seg = t.segments[s];
     std::vector<uint32_t> all(seg.triangle_count);
     for (uint32_t i = 0; i < seg.triangle_count; ++i) all[i] = seg.first_triangle + i;
-    EXPECT_EQ(listed(t, t.segment_lists[s]), all);
+    EXPECT_EQ(listed(t.segment_lists[s]), all);
     for (uint32_t k = 0; k < t.term_count; ++k) {
       ASSERT_EQ(t.term_lists[k][s].size(), t.atlas_pairs[k][s].size());
       for (size_t i = 0; i < t.atlas_pairs[k][s].size(); ++i) {
@@ -131,14 +148,14 @@ TEST(SceneTables, DrawListsHoldExactlyTheTrianglesEachDrawCovers) {
               break;
             }
           }
-        EXPECT_EQ(listed(t, t.term_lists[k][s][i]), expected) << "term " << k << " segment " << s << " pair " << i;
+        EXPECT_EQ(listed(t.term_lists[k][s][i]), expected) << "term " << k << " segment " << s << " pair " << i;
         shorter += expected.size() < all.size();
       }
     }
     ASSERT_EQ(t.diffuse_lists[s].size(), std::max<size_t>(t.diffuse_atlases[s].size(), 1));
     std::vector<uint32_t> union_of_lists;
     for (size_t i = 0; i < t.diffuse_lists[s].size(); ++i)
-      for (uint32_t tri : listed(t, t.diffuse_lists[s][i])) {
+      for (uint32_t tri : listed(t.diffuse_lists[s][i])) {
         const uint32_t atlas = t.diffuse_refs[tri].atlas;
         EXPECT_TRUE(atlas == t.diffuse_atlases[s][i] || (i == 0 && atlas == LFM_NO_ATLAS)) << tri;
         union_of_lists.push_back(tri);
@@ -147,28 +164,56 @@ TEST(SceneTables, DrawListsHoldExactlyTheTrianglesEachDrawCovers) {
     EXPECT_EQ(union_of_lists, all);
   }
   EXPECT_GT(shorter, 0u) << "the test scene should have draws that skip triangles";
+  if (GetParam() == TriangleOrder::Converter) {
+    EXPECT_EQ(reordered, 0u);
+  } else {
+    EXPECT_GT(reordered, 0u) << "clustering should reorder long lists";
+  }
   ASSERT_EQ(t.atlas_texel_size.size(), file.atlases.size());
   EXPECT_EQ(t.atlas_texel_size[1].x, 1.0f / float(file.atlases[1].width));
   EXPECT_EQ(t.atlas_texel_size[1].y, 1.0f / float(file.atlases[1].height));
 }
 
-// Every culling chunk's box is exactly the bounds of the corners of its draw_triangles entries
-// (known answer from the file's positions), and the chunks cover draw_triangles: culling a chunk
-// whose box is outside the view then drops only triangles outside it.
-TEST(SceneTables, CullingChunksBoundTheirTriangles) {
+INSTANTIATE_TEST_SUITE_P(SceneTables, DrawListsTest,
+                         ::testing::Values(TriangleOrder::Converter, TriangleOrder::Clustered));
+
+// The culling chunks tile draw_triangles, each within one draw list (every list starts one) and
+// at most kCullChunkTriangles long, and each chunk's box is exactly the bounds of the corners of
+// its triangles (known answer from the file's positions): culling a chunk whose box is outside
+// the view then drops only triangles outside it. In both orders.
+class CullingChunksTest : public ::testing::TestWithParam<TriangleOrder> {};
+
+TEST_P(CullingChunksTest, TileTheListsAndBoundTheirTriangles) {
   WavyGridOptions options;
   options.quads = 24;  // 1152 triangles: several chunks per segment
   const LfmFile file = makeWavyGrid(options);
-  auto tables = buildSceneTables(file);
+  auto tables = buildSceneTables(file, GetParam());
   ASSERT_TRUE(tables.isOk());
   const SceneTables& t = tables.value();
-  const size_t chunks = (t.draw_triangles.size() + kCullChunkTriangles - 1) / kCullChunkTriangles;
+  const std::vector<uint32_t>& first = t.chunk_first;
+  ASSERT_GE(first.size(), 2u);
+  const size_t chunks = first.size() - 1;
   ASSERT_GT(chunks, t.segments.size());
   ASSERT_EQ(t.chunk_bounds_min.size(), chunks);
   ASSERT_EQ(t.chunk_bounds_max.size(), chunks);
+  EXPECT_EQ(first.front(), 0u);
+  EXPECT_EQ(first.back(), t.draw_triangles.size());
+  for (size_t c = 0; c < chunks; ++c) {
+    EXPECT_LT(first[c], first[c + 1]) << c;
+    EXPECT_LE(first[c + 1] - first[c], kCullChunkTriangles) << c;
+  }
+  std::vector<DrawList> lists = t.segment_lists;
+  for (const auto& segment : t.diffuse_lists) lists.insert(lists.end(), segment.begin(), segment.end());
+  for (const auto& term : t.term_lists)
+    for (const auto& segment : term) lists.insert(lists.end(), segment.begin(), segment.end());
+  for (const DrawList& list : lists) {
+    if (list.count == 0) continue;
+    EXPECT_TRUE(std::binary_search(first.begin(), first.end(), list.first)) << "a list starts inside a chunk";
+    EXPECT_TRUE(std::binary_search(first.begin(), first.end(), list.first + list.count)) << "a chunk spans lists";
+  }
   for (size_t c = 0; c < chunks; ++c) {
     float lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-    for (size_t i = c * kCullChunkTriangles; i < std::min(t.draw_triangles.size(), (c + 1) * kCullChunkTriangles); ++i)
+    for (size_t i = first[c]; i < first[c + 1]; ++i)
       for (uint32_t corner = 0; corner < 3; ++corner)
         for (int a = 0; a < 3; ++a) {
           const float v = file.geometry.positions[file.geometry.indices[t.draw_triangles[i] * 3 + corner] * 3 + a];
@@ -183,6 +228,9 @@ TEST(SceneTables, CullingChunksBoundTheirTriangles) {
     EXPECT_EQ(t.chunk_bounds_max[c].z, hi[2]) << c;
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(SceneTables, CullingChunksTest,
+                         ::testing::Values(TriangleOrder::Converter, TriangleOrder::Clustered));
 
 TEST(SceneTables, RejectsAFileTheValidatorRejects) {
   LfmFile file = makeWavyGrid();

@@ -3,6 +3,7 @@
 # is labelled vulkan because lavapipe under ASan is too slow for the cpu run.
 lfm_add_test_suite(renderer_tests
   SOURCES
+    renderer/cull_clusters_test.cpp
     renderer/direct_atlases_test.cpp
     renderer/frame_targets_test.cpp
     renderer/render_test_scenes.cpp
