@@ -69,7 +69,7 @@ struct FrameImages {
   double seconds = 0;               // submission to fence signal, wall clock
   double gpu_seconds = -1;          // GPU timestamps at the frame's start and end; −1: unsupported
   uint32_t segments_drawn = 0;      // segments left after culling (FrameSettings::cull_segments)
-  uint32_t chunks_culled = 0;       // of SceneTables' culling chunks (kCullChunkTriangles each)
+  uint32_t chunks_culled = 0;       // of SceneTables' culling chunks (≤ kCullChunkTriangles each)
   // With FrameSettings::pass_timestamps on a device with timestamps: every pass in order (the
   // first includes the clears; readback copies are in none); empty otherwise.
   std::vector<GpuPassTime> gpu_passes;

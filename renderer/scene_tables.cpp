@@ -193,22 +193,40 @@ void fillDrawLists(const LfmFile& file, SceneTables* out) {
 }
 
 // Reorders every draw list as `order` says and cuts it into culling chunks (chunk_first).
+// Clustered: the mesh's triangles are clustered once (clusterTriangles), every list is sorted by
+// (cluster, id) and a chunk is a list's run within one cluster. Clustering each list on its own
+// culls less (chess, half-out orbit, chunks of 256: 18 % of the drawn triangles against 23 %): a
+// term or atlas-pair list holds a sparse subset spread over the object, whose own clusters of
+// kCullChunkTriangles span more of it.
 void fillChunks(const LfmFile& file, TriangleOrder order, SceneTables* out) {
   std::vector<DrawList> lists = out->segment_lists;
   for (const auto& segment : out->diffuse_lists) lists.insert(lists.end(), segment.begin(), segment.end());
   for (const auto& term : out->term_lists)
     for (const auto& segment : term) lists.insert(lists.end(), segment.begin(), segment.end());
   std::sort(lists.begin(), lists.end(), [](const DrawList& a, const DrawList& b) { return a.first < b.first; });
+  std::vector<uint32_t> cluster_of(out->triangles.size(), 0);
+  if (order == TriangleOrder::Clustered) {
+    std::vector<uint32_t> all(out->triangles.size());
+    for (uint32_t t = 0; t < all.size(); ++t) all[t] = t;
+    const std::vector<uint32_t> starts =
+        clusterTriangles(all, file.geometry.indices, file.geometry.positions, kCullChunkTriangles);
+    for (size_t c = 0; c < starts.size(); ++c)
+      for (size_t i = starts[c]; i < (c + 1 < starts.size() ? starts[c + 1] : all.size()); ++i)
+        cluster_of[all[i]] = uint32_t(c);
+  }
   out->chunk_first.clear();
   for (const DrawList& list : lists) {
-    const std::span<uint32_t> triangles(out->draw_triangles.data() + list.first, list.count);
-    std::vector<uint32_t> starts;
-    if (order == TriangleOrder::Clustered) {
-      starts = clusterTriangles(triangles, file.geometry.indices, file.geometry.positions, kCullChunkTriangles);
-    } else {
-      for (uint32_t i = 0; i < list.count; i += kCullChunkTriangles) starts.push_back(i);
+    uint32_t* begin = out->draw_triangles.data() + list.first;
+    std::sort(begin, begin + list.count, [&](uint32_t a, uint32_t b) {
+      return cluster_of[a] < cluster_of[b] || (cluster_of[a] == cluster_of[b] && a < b);
+    });
+    // A new chunk where the cluster changes, and every kCullChunkTriangles (which only the
+    // converter's order, all in "cluster" 0, reaches: a list holds a triangle once).
+    for (uint32_t i = 0, in_chunk = 0; i < list.count; ++i, ++in_chunk) {
+      if (i > 0 && cluster_of[begin[i]] == cluster_of[begin[i - 1]] && in_chunk < kCullChunkTriangles) continue;
+      out->chunk_first.push_back(list.first + i);
+      in_chunk = 0;
     }
-    for (uint32_t start : starts) out->chunk_first.push_back(list.first + start);
   }
   out->chunk_first.push_back(uint32_t(out->draw_triangles.size()));
 }

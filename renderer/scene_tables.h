@@ -65,13 +65,17 @@ struct SceneTables {
   std::vector<Vec3> chunk_bounds_min, chunk_bounds_max;  // #chunks each
 };
 
-// Measured on the half-out orbit (docs/results.md, "Frustum culling"): smaller chunks cull more
-// of a list but add a draw per visible run and a box test per chunk.
-inline constexpr uint32_t kCullChunkTriangles = 256;
+// Chosen on chess's half-out orbit (docs/renderer.md, "Culling chunks"): of the triangles drawn,
+// chunks of 32 / 64 / 128 / 256 cull 39 / 35 / 24 / 23 % (47 % lie wholly outside the view), at
+// 73 / 54 / 34 / 26 draws per 4-term frame (11 unculled): smaller chunks cull more of a list but
+// add a draw per visible run and a box test per chunk.
+inline constexpr uint32_t kCullChunkTriangles = 64;
 
 // The order of the triangles within each draw list, and so what a culling chunk holds.
 enum class TriangleOrder {
-  Clustered,  // spatially compact clusters of ≤ kCullChunkTriangles (clusterTriangles), one chunk each
+  // The mesh's triangles cut once into spatially compact clusters of ≤ kCullChunkTriangles
+  // (clusterTriangles); each list sorted by (cluster, id), a chunk being its run in one cluster.
+  Clustered,
   Converter,  // ascending ids (the converter's order), cut into chunks of kCullChunkTriangles
 };
 
