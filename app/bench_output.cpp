@@ -78,6 +78,7 @@ json rowJson(const BenchmarkRow& row) {
               {"frame_ms_p10", numberOrNull(row.frame_ms_p10)},
               {"frame_ms_p90", numberOrNull(row.frame_ms_p90)},
               {"gpu_ms_median", numberOrNull(row.gpu_ms_median)},
+              {"cpu_ms_median", numberOrNull(row.cpu_ms_median)},
               {"covered_pixels", row.covered_pixels},
               {"layer_pixels", row.layer_pixels},
               {"mpixel_terms_per_s", numberOrNull(row.mpixel_terms_per_s)},
@@ -260,7 +261,7 @@ std::string formatCsv(const BenchmarkReport& report) {
   std::string out =
       "terms,mode,format,frames,fps,frame_ms_median,frame_ms_p10,frame_ms_p90,gpu_ms_median,covered_pixels,"
       "layer_pixels,mpixel_terms_per_s,gpu_bytes,buffer_bytes,layer_ms,per_fetch_ratio,psnr_db,ape,culling,"
-      "segments_drawn,chunks_culled,gpu_ms_per_pass,draws\n";
+      "segments_drawn,chunks_culled,gpu_ms_per_pass,draws,cpu_ms_median\n";
   for (const BenchmarkRow& row : report.rows) {
     out += std::to_string(row.terms) + "," + row.mode + "," + row.format + "," + std::to_string(row.frames);
     for (double value : {row.fps, row.frame_ms_median, row.frame_ms_p10, row.frame_ms_p90, row.gpu_ms_median,
@@ -270,7 +271,8 @@ std::string formatCsv(const BenchmarkReport& report) {
     out += "," + std::to_string(row.gpu_bytes) + "," + std::to_string(row.buffer_bytes);
     for (double value : {row.layer_ms, row.per_fetch_ratio, row.psnr_db, row.ape}) out += "," + csvNumber(value);
     out += std::string(",") + (row.culling ? "on" : "off") + "," + csvNumber(row.segments_drawn) + "," +
-           csvNumber(row.chunks_culled) + "," + passesCsv(row) + "," + csvNumber(row.draws) + "\n";
+           csvNumber(row.chunks_culled) + "," + passesCsv(row) + "," + csvNumber(row.draws) + "," +
+           csvNumber(row.cpu_ms_median) + "\n";
   }
   // After the rows, so that a reader that skips '#' lines (or stops at the first short line) keeps them.
   if (!report.complete) out += "# incomplete: " + oneLine(report.error) + "\n";

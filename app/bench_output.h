@@ -27,6 +27,9 @@ struct BenchmarkRow {
   double fps = 0;                                                  // 1000 / frame_ms_median
   double frame_ms_median = 0, frame_ms_p10 = 0, frame_ms_p90 = 0;  // wall clock around a fenced submit
   double gpu_ms_median = NAN;                                      // GPU timestamps; NaN: unsupported
+  // The process's CPU time around each frame's render, median: on a software device (lavapipe)
+  // the work done, which other jobs on the machine disturb far less than the wall clock.
+  double cpu_ms_median = NAN;
   double segments_drawn = 0;                                       // mean over the timed frames, after culling
   double chunks_culled = 0;  // of the renderer's culling chunks (kCullChunkTriangles), mean likewise
   double draws = 0;          // draw calls per frame (one per visible run of a list's chunks), mean likewise

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <numbers>
 #include <optional>
@@ -99,8 +100,16 @@ Status checkFrameSizes(const renderer::Device& device, const BenchmarkOptions& o
   return Status::ok();
 }
 
+// CPU time of the whole process (lavapipe's threads included), in seconds.
+double processCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
 struct FrameTimes {
   std::vector<double> wall_ms, gpu_ms;  // gpu_ms empty when the device has no timestamps
+  std::vector<double> cpu_ms;           // the process's CPU time around each render
   double segments_drawn = 0;            // mean over the timed frames
   double chunks_culled = 0;             // likewise
   double draws = 0;                     // likewise
@@ -114,8 +123,11 @@ Result<FrameTimes> timeFrames(renderer::Renderer& renderer, const BenchOrbit& or
   bool gpu = true;
   for (uint32_t i = 0; i < options.warmup + options.frames; ++i) {
     const renderer::ViewCamera camera = orbitCamera(orbit, options.width, options.height, i % kOrbitStops);
+    const double cpu_start = processCpuSeconds();
     LFM_ASSIGN_OR_RETURN(renderer::FrameImages frame, renderer.render(camera, settings));
+    const double cpu_seconds = processCpuSeconds() - cpu_start;
     if (i < options.warmup) continue;
+    times.cpu_ms.push_back(1000 * cpu_seconds);
     times.segments_drawn += double(frame.segments_drawn) / options.frames;
     times.chunks_culled += double(frame.chunks_culled) / options.frames;
     times.draws += double(frame.draws) / options.frames;
@@ -244,6 +256,7 @@ Result<BenchmarkRow> measureRow(renderer::Renderer& renderer, const BenchOrbit& 
   row.frame_ms_p90 = percentile(times.wall_ms, 0.9);
   row.fps = 1000 / row.frame_ms_median;
   if (!times.gpu_ms.empty()) row.gpu_ms_median = percentile(times.gpu_ms, 0.5);
+  row.cpu_ms_median = percentile(times.cpu_ms, 0.5);
   row.gpu_bytes = renderer.sceneTextureBytes();
   row.buffer_bytes = renderer.sceneBufferBytes();
   row.covered_pixels = layers.pixels[0];

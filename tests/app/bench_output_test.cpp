@@ -125,6 +125,8 @@ TEST(BenchOutput, CullingRowsAndPassTimesInEveryOutput) {
     report.rows.push_back(off);
   }
   report.rows[1].gpu_ms_per_pass = {{"diffuse", 1.5}, {"term1", 2.25}, {"resolve", 0.5}};
+  report.rows[1].draws = 7.5;
+  report.rows[1].cpu_ms_median = 12.25;
   report.pass_frames = 3;
   computeLayerCosts(&report);
   EXPECT_NEAR(report.rows[1].layer_ms, 4.2 - 3.0, 1e-12);
@@ -138,15 +140,17 @@ TEST(BenchOutput, CullingRowsAndPassTimesInEveryOutput) {
   EXPECT_EQ(json["rows"][1]["gpu_ms_per_pass"][1]["pass"], "term1");
   EXPECT_DOUBLE_EQ(json["rows"][1]["gpu_ms_per_pass"][1]["ms"].get<double>(), 2.25);
   EXPECT_TRUE(json["rows"][0]["gpu_ms_per_pass"].empty());
+  EXPECT_DOUBLE_EQ(json["rows"][1]["draws"].get<double>(), 7.5);
+  EXPECT_DOUBLE_EQ(json["rows"][1]["cpu_ms_median"].get<double>(), 12.25);
 
   std::istringstream csv(formatCsv(report));
   std::string header, line;
   std::getline(csv, header);
-  EXPECT_NE(header.find(",culling,segments_drawn,chunks_culled,gpu_ms_per_pass"), std::string::npos) << header;
+  EXPECT_NE(header.find(",culling,segments_drawn,chunks_culled,gpu_ms_per_pass,draws,cpu_ms_median"), std::string::npos) << header;
   std::vector<std::string> lines;
   while (std::getline(csv, line)) lines.push_back(line);
   ASSERT_EQ(lines.size(), 4u);
-  EXPECT_NE(lines[1].find(",on,0,0,diffuse=1.5;term1=2.25;resolve=0.5"), std::string::npos) << lines[1];
+  EXPECT_NE(lines[1].find(",on,0,0,diffuse=1.5;term1=2.25;resolve=0.5,7.5,12.25"), std::string::npos) << lines[1];
   EXPECT_NE(lines[3].find(",off,0,0,"), std::string::npos) << lines[3];
 
   const std::string table = formatTable(report);

@@ -500,6 +500,8 @@ TEST(Benchmark, CullingRowPairsOnTheHalfOutOrbit) {
     EXPECT_EQ(off["terms"], t);
     EXPECT_DOUBLE_EQ(off["segments_drawn"].get<double>(), double(segments));
     EXPECT_EQ(off["chunks_culled"].get<double>(), 0.0);
+    EXPECT_GE(off["draws"].get<double>(), double(segments) + 1) << "a draw per segment at least, and the resolve";
+    EXPECT_GT(on["cpu_ms_median"].get<double>(), 0.0);
     EXPECT_LT(on["segments_drawn"].get<double>(), double(segments));
     EXPECT_GT(on["segments_drawn"].get<double>(), 0.0);
     if (on["gpu_ms_median"].is_null()) continue;  // no timestamps: no per-pass times either

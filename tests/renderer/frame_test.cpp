@@ -157,7 +157,7 @@ TEST_F(VulkanTest, ChunkCullingLeavesTheImageBitIdentical) {
 // whatever the order, unless two triangles meet a pixel at exactly the same depth, which a mesh
 // without overlapping coplanar faces does not have (shared edges go to one triangle by the
 // rasteriser's top-left rule). So the images must be bit-identical to the converter's order,
-// in both modes, culled and unculled, from views where the wavy grid hides parts of itself.
+// in both modes, culled and unculled, from four views of the wavy grid (two of them grazing).
 TEST_F(VulkanTest, ClusteredTriangleOrderRendersTheConvertersImageBitIdentically) {
   createRenderer();
   ASSERT_TRUE(renderer_);
