@@ -25,7 +25,8 @@ struct RendererOptions {
   DeviceOptions device;
   uint64_t fence_timeout_ns = 20'000'000'000ull;  // per submission; lavapipe at 4K needs seconds
   Bc1Upload bc1_upload = Bc1Upload::Auto;         // how loadScene uploads BC1 atlases
-  TriangleOrder triangle_order = TriangleOrder::Clustered;  // of loadScene's draw lists (same image)
+  // The order of loadScene's draw lists within each draw (the image is the same either way).
+  TriangleOrder triangle_order = TriangleOrder::Clustered;
   // For a window: called once the instance exists (with instance.extensions enabled), before the
   // device is chosen; the surface it returns becomes device.present_surface and is owned by the
   // renderer from then on (destroyed after the device, before the instance), also when create

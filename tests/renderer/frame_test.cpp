@@ -162,7 +162,7 @@ TEST_F(VulkanTest, ClusteredTriangleOrderRendersTheConvertersImageBitIdentically
   createRenderer();
   ASSERT_TRUE(renderer_);
   WavyGridOptions options;
-  options.quads = 24;             // 1152 triangles: lists longer than a chunk get reordered
+  options.quads = 24;  // 1152 triangles: lists longer than a chunk get reordered
   options.segments = 1;
   options.max_atlas_size = 4096;  // few enough atlases for the fused mode
   const LfmFile file = makeWavyGrid(options);
