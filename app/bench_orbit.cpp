@@ -134,6 +134,14 @@ BenchOrbit frameOrbit(const LfmFile& file, uint32_t width, uint32_t height, cons
   return orbit;
 }
 
+BenchOrbit farOrbit(const BenchOrbit& framed, uint32_t height) {
+  BenchOrbit far = framed;
+  far.distance = framed.distance * kFarOrbitDistanceScale;
+  far.coverage = framed.coverage / (kFarOrbitDistanceScale * kFarOrbitDistanceScale);
+  far.sphere_fraction = std::tan(std::asin(std::min(1.0, far.radius / far.distance))) * 2 * focalFor(height) / height;
+  return far;
+}
+
 renderer::ViewCamera orbitCamera(const BenchOrbit& orbit, uint32_t width, uint32_t height, uint32_t stop) {
   renderer::ViewCamera camera;
   camera.width = width;

@@ -40,6 +40,13 @@ struct BenchOrbit {
 // object is never cut off; a flat or thin object then covers less (see `coverage`).
 BenchOrbit frameOrbit(const LfmFile& file, uint32_t width, uint32_t height, const UpAxis& up = UpAxis{});
 
+// --orbit far: the framed orbit moved kFarOrbitDistanceScale times as far out, so the object is
+// small and distant (about 1 / scale² of the framed coverage), what term LOD is for.
+constexpr double kFarOrbitDistanceScale = 4;
+// `framed` at kFarOrbitDistanceScale × its distance; coverage scaled by 1 / scale² (an estimate:
+// coverage goes as 1 / distance²) and sphere_fraction recomputed for frames `height` tall.
+BenchOrbit farOrbit(const BenchOrbit& framed, uint32_t height);
+
 // Whether every vertex is in front of the camera and projects inside its image, at least
 // kOrbitMargin of the smaller side away from the edges.
 bool projectsInside(const Geometry& geometry, const renderer::ViewCamera& camera);

@@ -17,7 +17,8 @@ json numberOrNull(double value) { return std::isfinite(value) ? json(value) : js
 
 const BenchmarkRow* findRow(const BenchmarkReport& report, const BenchmarkRow& like, uint32_t terms) {
   for (const BenchmarkRow& row : report.rows) {
-    if (row.mode == like.mode && row.format == like.format && row.culling == like.culling && row.terms == terms)
+    if (row.mode == like.mode && row.format == like.format && row.culling == like.culling &&
+        row.term_lod == like.term_lod && row.terms == terms)
       return &row;
   }
   return nullptr;
@@ -47,8 +48,11 @@ std::string csvNumber(double value) {
   return text;
 }
 
-// "multipass/bc1", with "/nocull" for rows measured without frustum culling.
-std::string seriesName(const BenchmarkRow& row) { return row.mode + "/" + row.format + (row.culling ? "" : "/nocull"); }
+// "multipass/bc1", with "/nocull" for rows measured without frustum culling and "/lod" for rows
+// with term LOD.
+std::string seriesName(const BenchmarkRow& row) {
+  return row.mode + "/" + row.format + (row.culling ? "" : "/nocull") + (row.term_lod ? "/lod" : "");
+}
 
 json passesJson(const BenchmarkRow& row) {
   json out = json::array();
@@ -70,6 +74,10 @@ json rowJson(const BenchmarkRow& row) {
               {"culling", row.culling},
               {"segments_drawn", row.segments_drawn},
               {"chunks_culled", row.chunks_culled},
+              {"term_lod", row.term_lod},
+              {"mean_terms_drawn", row.mean_terms_drawn},
+              {"segments_reduced", row.segments_reduced},
+              {"psnr_vs_full_db", numberOrNull(row.psnr_vs_full_db)},
               {"gpu_ms_per_pass", passesJson(row)},
               {"frames", row.frames},
               {"fps", numberOrNull(row.fps)},
@@ -87,6 +95,7 @@ json rowJson(const BenchmarkRow& row) {
               {"psnr_db", numberOrNull(row.psnr_db)},
               {"ape", numberOrNull(row.ape)}};
   if (std::isinf(row.psnr_db)) out["psnr_infinite"] = true;
+  if (std::isinf(row.psnr_vs_full_db)) out["psnr_vs_full_infinite"] = true;
   return out;
 }
 
@@ -181,23 +190,27 @@ std::string formatTable(const BenchmarkReport& report) {
                   all ? "pixels, background included: the references mark no background" : "foreground pixels");
     out += line;
   }
-  std::snprintf(line, sizeof line, "\n%-8s %-9s %4s %5s %5s %8s %9s %9s %9s %9s %9s %9s %9s %8s %9s %7s\n", "format",
-                "mode", "cull", "segs", "terms", "fps", "median_ms", "p10_ms", "p90_ms", "gpu_ms", "covered", "Mpx*t/s",
-                "tex_MiB", "layer_ms", "fetch_rat", "psnr_db");
+  std::snprintf(line, sizeof line, "\n%-8s %-9s %4s %5s %3s %5s %6s %8s %9s %9s %9s %9s %9s %9s %9s %8s %9s %7s %9s\n",
+                "format", "mode", "cull", "segs", "lod", "terms", "drawn", "fps", "median_ms", "p10_ms", "p90_ms",
+                "gpu_ms", "covered", "Mpx*t/s", "tex_MiB", "layer_ms", "fetch_rat", "psnr_db", "psnr_full");
   out += line;
   for (const BenchmarkRow& row : report.rows) {
-    std::snprintf(line, sizeof line, "%-8s %-9s %4s %5.0f %5u %8s %9s %9s %9s %9s %9.0f %9s %9s %8s %9s %7s  ape %s\n",
-                  row.format.c_str(), row.mode.c_str(), row.culling ? "on" : "off", row.segments_drawn, row.terms,
-                  fixed(row.fps, 2).c_str(), fixed(row.frame_ms_median, 3).c_str(), fixed(row.frame_ms_p10, 3).c_str(),
+    std::snprintf(line, sizeof line,
+                  "%-8s %-9s %4s %5.0f %3s %5u %6.2f %8s %9s %9s %9s %9s %9.0f %9s %9s %8s %9s %7s %9s  ape %s\n",
+                  row.format.c_str(), row.mode.c_str(), row.culling ? "on" : "off", row.segments_drawn,
+                  row.term_lod ? "on" : "off", row.terms, row.mean_terms_drawn, fixed(row.fps, 2).c_str(),
+                  fixed(row.frame_ms_median, 3).c_str(), fixed(row.frame_ms_p10, 3).c_str(),
                   fixed(row.frame_ms_p90, 3).c_str(), fixed(row.gpu_ms_median, 3).c_str(), row.covered_pixels,
                   fixed(row.mpixel_terms_per_s, 2).c_str(), fixed(double(row.gpu_bytes) / (1 << 20), 2).c_str(),
                   fixed(row.layer_ms, 3).c_str(), fixed(row.per_fetch_ratio, 2).c_str(), fixed(row.psnr_db, 2).c_str(),
-                  fixed(row.ape, 3).c_str());
+                  fixed(row.psnr_vs_full_db, 2).c_str(), fixed(row.ape, 3).c_str());
     out += line;
   }
   out +=
       "\nfetch_rat: a term pass's cost per texture fetch (6 per pixel) over the diffuse pass's (1 per pixel);\n"
-      "layer_ms: t(k) - t(k-1), for 0 terms t(0) - t(baseline). Mpx*t/s: covered pixels x terms per second.\n";
+      "layer_ms: t(k) - t(k-1), for 0 terms t(0) - t(baseline). Mpx*t/s: covered pixels x terms per second.\n"
+      "lod: terms by need; drawn: mean terms drawn per segment (by triangles); psnr_full: the LOD frames\n"
+      "against the same frames without LOD (dB, over the pixels they cover).\n";
   out += perFetchSummary(report);
   out += passTable(report);
   for (const std::string& note : report.notes) out += "note: " + note + "\n";
@@ -237,7 +250,9 @@ std::string formatJson(const BenchmarkReport& report) {
       {"null_values",
        "JSON has no NaN or infinity: null is a value that does not exist (gpu_ms_median without GPU "
        "timestamps, per_fetch_ratio of 0 terms, psnr_db/ape/psnr_pixels without --reference, error of a "
-       "complete run); psnr_db is also null when infinite (identical foregrounds), with psnr_infinite: true"},
+       "complete run); psnr_db is also null when infinite (identical foregrounds), with psnr_infinite: true; "
+       "psnr_vs_full_db "
+       "is null for rows without term LOD, and when infinite with psnr_vs_full_infinite: true"},
       {"rows", std::move(rows)}};
   if (!report.reference.empty()) {
     const bool all = std::string(psnrPixels(report)) == "all";
@@ -259,7 +274,7 @@ std::string formatCsv(const BenchmarkReport& report) {
   std::string out =
       "terms,mode,format,frames,fps,frame_ms_median,frame_ms_p10,frame_ms_p90,gpu_ms_median,covered_pixels,"
       "layer_pixels,mpixel_terms_per_s,gpu_bytes,buffer_bytes,layer_ms,per_fetch_ratio,psnr_db,ape,culling,"
-      "segments_drawn,chunks_culled,gpu_ms_per_pass\n";
+      "segments_drawn,chunks_culled,gpu_ms_per_pass,term_lod,mean_terms_drawn,segments_reduced,psnr_vs_full_db\n";
   for (const BenchmarkRow& row : report.rows) {
     out += std::to_string(row.terms) + "," + row.mode + "," + row.format + "," + std::to_string(row.frames);
     for (double value : {row.fps, row.frame_ms_median, row.frame_ms_p10, row.frame_ms_p90, row.gpu_ms_median,
@@ -269,7 +284,9 @@ std::string formatCsv(const BenchmarkReport& report) {
     out += "," + std::to_string(row.gpu_bytes) + "," + std::to_string(row.buffer_bytes);
     for (double value : {row.layer_ms, row.per_fetch_ratio, row.psnr_db, row.ape}) out += "," + csvNumber(value);
     out += std::string(",") + (row.culling ? "on" : "off") + "," + csvNumber(row.segments_drawn) + "," +
-           csvNumber(row.chunks_culled) + "," + passesCsv(row) + "\n";
+           csvNumber(row.chunks_culled) + "," + passesCsv(row) + "," + (row.term_lod ? "on" : "off") + "," +
+           csvNumber(row.mean_terms_drawn) + "," + csvNumber(row.segments_reduced) + "," +
+           csvNumber(row.psnr_vs_full_db) + "\n";
   }
   // After the rows, so that a reader that skips '#' lines (or stops at the first short line) keeps them.
   if (!report.complete) out += "# incomplete: " + oneLine(report.error) + "\n";

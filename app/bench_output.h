@@ -20,8 +20,17 @@ struct PassMs {
 
 struct BenchmarkRow {
   uint32_t terms = 0;
-  std::string mode;    // "multipass" | "fused"
+  std::string mode;     // "multipass" | "fused"
   bool culling = true;  // frustum culling of segments (--culling)
+  // Terms by need (--term-lod; renderer/term_lod.h): mean_terms_drawn is the terms each drawn
+  // segment draws, weighted by its triangles, mean over the timed frames (with LOD off:
+  // min(terms, the segment's stored count)); segments_reduced the segments LOD drew with fewer,
+  // mean likewise. psnr_vs_full_db: the LOD frames against the same frames with LOD off, pooled
+  // over the pixels the full frames cover (the error LOD costs); NaN for LOD-off rows.
+  bool term_lod = false;
+  double mean_terms_drawn = 0;
+  double segments_reduced = 0;
+  double psnr_vs_full_db = NAN;
   std::string format;  // "bc1" | "rgba8" (BC1 decoded at upload) | a non-BC1 file's atlas format ("rgba16f")
   uint32_t frames = 0;
   double fps = 0;                                                  // 1000 / frame_ms_median
@@ -61,7 +70,7 @@ struct BenchmarkReport {
   std::string up_axis = "+z";  // the orbit's axis ("+z", "-y", ...) and why it is that one
   std::string up_axis_source;
   uint32_t path_stops = 0;
-  std::string orbit = "framed";      // --orbit: "framed" | "half-out"
+  std::string orbit = "framed";      // --orbit: "framed" | "half-out" | "far"
   uint32_t pass_frames = 0;          // frames per row timed with a timestamp after every pass
   double orbit_distance = 0;         // eye to the orbit's centre, world units
   double orbit_coverage = 0;         // estimated mean fraction of the frame the object covers

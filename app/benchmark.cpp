@@ -103,6 +103,8 @@ struct FrameTimes {
   std::vector<double> wall_ms, gpu_ms;  // gpu_ms empty when the device has no timestamps
   double segments_drawn = 0;            // mean over the timed frames
   double chunks_culled = 0;             // likewise
+  double mean_terms_drawn = 0;          // likewise (FrameImages::mean_terms_drawn)
+  double segments_reduced = 0;          // likewise
 };
 
 // `warmup` discarded frames, then `frames` timed ones, along the orbit.
@@ -117,6 +119,8 @@ Result<FrameTimes> timeFrames(renderer::Renderer& renderer, const BenchOrbit& or
     if (i < options.warmup) continue;
     times.segments_drawn += double(frame.segments_drawn) / options.frames;
     times.chunks_culled += double(frame.chunks_culled) / options.frames;
+    times.mean_terms_drawn += frame.mean_terms_drawn / options.frames;
+    times.segments_reduced += double(frame.segments_reduced) / options.frames;
     times.wall_ms.push_back(1000 * frame.seconds);
     gpu = gpu && frame.gpu_seconds >= 0;
     times.gpu_ms.push_back(1000 * frame.gpu_seconds);
@@ -212,9 +216,34 @@ Result<ImageErrorSums> referenceError(renderer::Renderer& renderer, const Refere
   return pooled;
 }
 
+// The error term LOD costs: up to kCoverageFrames stops spread over the timed frames' stops, each
+// rendered with `settings` (LOD on) and again with LOD off, pooled over the pixels the full frames
+// cover (their alpha marks the foreground, as a reference's does).
+Result<double> psnrAgainstFullRender(renderer::Renderer& renderer, const BenchOrbit& orbit,
+                                     const BenchmarkOptions& options, renderer::FrameSettings settings) {
+  settings.readback = true;
+  renderer::FrameSettings full = settings;
+  full.term_lod = false;
+  const uint32_t used = std::min(options.frames, kOrbitStops);
+  const uint32_t stops = std::min(kCoverageFrames, used);
+  ImageErrorSums pooled;
+  for (uint32_t s = 0; s < stops; ++s) {
+    const renderer::ViewCamera camera = orbitCamera(orbit, options.width, options.height, s * used / stops);
+    LFM_ASSIGN_OR_RETURN(renderer::FrameImages lod, renderer.render(camera, settings));
+    LFM_ASSIGN_OR_RETURN(renderer::FrameImages reference, renderer.render(camera, full));
+    const Rgba8Image lod_image{lod.width, lod.height, std::move(lod.output)};
+    const Rgba8Image full_image{reference.width, reference.height, std::move(reference.output)};
+    Result<ImageErrorSums> sums = foregroundError(lod_image, full_image);
+    if (!sums.isOk()) return Status(StatusCode::Internal, sums.status().message());
+    pooled += sums.value();
+  }
+  return psnrDb(pooled);
+}
+
 struct RowPlan {
   uint32_t terms = 0;
   bool culling = true;
+  bool term_lod = false;
   renderer::RenderMode mode = renderer::RenderMode::MultiPass;
   const char* mode_name = "multipass";
   const FormatChoice* format = nullptr;
@@ -226,10 +255,18 @@ Result<BenchmarkRow> measureRow(renderer::Renderer& renderer, const BenchOrbit& 
   settings.mode = plan.mode;
   settings.term_count = plan.terms;
   settings.cull_segments = plan.culling;
+  settings.term_lod = plan.term_lod;
+  settings.term_lod_threshold = options.term_lod_threshold;
   LFM_ASSIGN_OR_RETURN(FrameTimes times, timeFrames(renderer, orbit, options, settings));
   BenchmarkRow row;
   row.terms = plan.terms;
   row.culling = plan.culling;
+  row.term_lod = plan.term_lod;
+  row.mean_terms_drawn = times.mean_terms_drawn;
+  row.segments_reduced = times.segments_reduced;
+  if (plan.term_lod) {
+    LFM_ASSIGN_OR_RETURN(row.psnr_vs_full_db, psnrAgainstFullRender(renderer, orbit, options, settings));
+  }
   row.segments_drawn = times.segments_drawn;
   row.chunks_culled = times.chunks_culled;
   LFM_ASSIGN_OR_RETURN(row.gpu_ms_per_pass, timePasses(renderer, orbit, options, settings));
@@ -279,8 +316,9 @@ struct Progress {
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double left = done < total ? secondsLeft(elapsed, done, total) : -1;
     const std::string eta = left >= 0 ? " (about " + durationText(left) + " left)" : "";
-    std::fprintf(stderr, "lfmview: [%zu/%zu] %s %s%s %u terms: %.3f ms median%s\n", done, total, r.format.c_str(),
-                 r.mode.c_str(), r.culling ? "" : " (no culling)", r.terms, r.frame_ms_median, eta.c_str());
+    std::fprintf(stderr, "lfmview: [%zu/%zu] %s %s%s%s %u terms: %.3f ms median%s\n", done, total, r.format.c_str(),
+                 r.mode.c_str(), r.culling ? "" : " (no culling)", r.term_lod ? " (term LOD)" : "", r.terms,
+                 r.frame_ms_median, eta.c_str());
   }
 };
 
@@ -295,7 +333,7 @@ Status injectedFailure(size_t rows) {
                                          kFailAfterRowsVariable + " is set)");
 }
 
-// Every row of one uploaded format: each mode and culling choice, 0 … K terms.
+// Every row of one uploaded format: each mode, culling and term LOD choice, 0 … K terms.
 Status measureFormat(renderer::Renderer& renderer, const BenchOrbit& orbit, const BenchmarkOptions& options,
                      const References* references, const LayerPixels& layers, const FormatChoice& format,
                      Progress* progress, BenchmarkReport* report) {
@@ -304,26 +342,28 @@ Status measureFormat(renderer::Renderer& renderer, const BenchOrbit& orbit, cons
       report->notes.push_back(format.name + " fused: " +
                               (renderer.sceneFusedDirect() ? "direct bindings (one atlas per term and kind)"
                                                            : "every atlas bound, a switch per fetch"));
-    for (const std::string& culling : options.culling) {
-      RowPlan plan;
-      plan.format = &format;
-      plan.mode = mode_name == "fused" ? renderer::RenderMode::Fused : renderer::RenderMode::MultiPass;
-      plan.mode_name = mode_name == "fused" ? "fused" : "multipass";
-      plan.culling = culling == "on";
-      for (uint32_t terms = 0; terms <= renderer.sceneTermCount(); ++terms) {
-        plan.terms = terms;
-        LFM_RETURN_IF_ERROR(injectedFailure(report->rows.size()));
-        Result<BenchmarkRow> row = measureRow(renderer, orbit, options, references, layers, plan);
-        if (!row.isOk() && terms == 0 && isSkippable(row.status())) {
-          report->notes.push_back(format.name + " " + mode_name + " skipped: " + row.status().toString());
-          progress->total -= renderer.sceneTermCount() + 1;
-          break;
+    for (const std::string& culling : options.culling)
+      for (const std::string& term_lod : options.term_lod) {
+        RowPlan plan;
+        plan.format = &format;
+        plan.mode = mode_name == "fused" ? renderer::RenderMode::Fused : renderer::RenderMode::MultiPass;
+        plan.mode_name = mode_name == "fused" ? "fused" : "multipass";
+        plan.culling = culling == "on";
+        plan.term_lod = term_lod == "on";
+        for (uint32_t terms = 0; terms <= renderer.sceneTermCount(); ++terms) {
+          plan.terms = terms;
+          LFM_RETURN_IF_ERROR(injectedFailure(report->rows.size()));
+          Result<BenchmarkRow> row = measureRow(renderer, orbit, options, references, layers, plan);
+          if (!row.isOk() && terms == 0 && isSkippable(row.status())) {
+            report->notes.push_back(format.name + " " + mode_name + " skipped: " + row.status().toString());
+            progress->total -= renderer.sceneTermCount() + 1;
+            break;
+          }
+          if (!row.isOk()) return row.status();
+          progress->row(row.value());
+          report->rows.push_back(std::move(row).value());
         }
-        if (!row.isOk()) return row.status();
-        progress->row(row.value());
-        report->rows.push_back(std::move(row).value());
       }
-    }
   }
   return Status::ok();
 }
@@ -338,13 +378,15 @@ Result<double> measureBaseline(renderer::Renderer& renderer, const BenchOrbit& o
 Status measureAll(renderer::Renderer& renderer, const LfmFile& file, const BenchmarkOptions& options,
                   const References* references, BenchmarkReport* report) {
   const std::vector<FormatChoice> formats = formatChoices(file, options, &report->notes);
-  const size_t rows_per_format = options.modes.size() * options.culling.size() * (file.terms.size() + 1);
+  const size_t rows_per_format =
+      options.modes.size() * options.culling.size() * options.term_lod.size() * (file.terms.size() + 1);
   Progress progress{options.common.quiet, 0, formats.size() * rows_per_format};
   const UpChoice up = chooseUpAxis(options.up, file);
   report->up_axis = upAxisName(up.axis);
   report->up_axis_source = up.source;
   BenchOrbit orbit = frameOrbit(file, options.width, options.height, up.axis);
   orbit.half_outside = options.orbit == "half-out";
+  if (options.orbit == "far") orbit = farOrbit(orbit, options.height);
   report->orbit_distance = orbit.distance;
   report->orbit_coverage = orbit.coverage;
   report->orbit_sphere_fraction = orbit.sphere_fraction;
@@ -456,9 +498,27 @@ void addBenchmarkOptions(CLI::App& app, BenchmarkOptions* o) {
       ->check(cli::nameList({"on", "off"}));
   app.add_option("--orbit", o->orbit,
                  "framed: the object in the middle of the frame; half-out: its centre\n"
-                 "on the frame's left edge, about half of it outside (to measure culling) [framed]")
+                 "on the frame's left edge, about half of it outside (to measure culling);\n"
+                 "far: the framed orbit at " +
+                     std::to_string(int(kFarOrbitDistanceScale)) + "x the distance (a small, distant object) [framed]")
       ->option_text("NAME")
-      ->check(cli::oneOf({"framed", "half-out"}));
+      ->check(cli::oneOf({"framed", "half-out", "far"}));
+  app.add_option_function<std::string>(
+         "--term-lod",
+         [o](const std::string& v) {
+           o->term_lod = cli::parseNameList("", v, {"off", "on"}).value();
+         },
+         "terms by need: each segment drops the trailing terms its projected size\n"
+         "makes invisible; off, on, or off,on for a row of each; LOD rows also\n"
+         "give psnr_vs_full_db against the same frames without LOD [off]")
+      ->option_text("LIST")
+      ->check(cli::nameList({"off", "on"}));
+  app.add_option("--term-lod-threshold", o->term_lod_threshold,
+                 "pixel-steps a segment's dropped terms may add up to (8-bit sRGB levels\n"
+                 "summed over its projected box) [" +
+                     std::to_string(int(renderer::kDefaultTermLodThreshold)) + "]")
+      ->option_text("X")
+      ->check(CLI::Range(0.0, 1e12));
   addPoseKeysOption(app, &o->pose_keys);
   app.add_option("--up", o->up, kUpOptionHelp)->option_text("AXIS")->check(cli::oneOf(upOptionNames()));
   app.add_option("--gpu-timeout-ms", o->gpu_timeout_ms,
@@ -480,7 +540,7 @@ std::string benchmarkUsage() {
   return "lfmview --benchmark scene.lfm [--reference transforms_test.json|COLMAP_DIR [--images DIR] [--masks DIR]]\n"
          "        [--accept-distortion] [--width 1024 --height 768]\n"
          "        [--frames N] [--warmup W] [--modes multipass,fused] [--formats bc1,rgba8] [--up AXIS]\n"
-         "        [--culling on|off|on,off] [--orbit framed|half-out]\n"
+         "        [--culling on|off|on,off] [--orbit framed|half-out|far] [--term-lod off|on|off,on]\n"
          "        [--json bench.json] [--csv bench.csv] [--plot bench.png] [common options]\n"
          "  Times offscreen frames for every term count 0...K, render mode and texture format on an\n"
          "  orbit of 24 cameras around the up axis (--up; world +Z unless the file records another; 30 deg\n"

@@ -10,6 +10,7 @@
 #include "app/bench_output.h"
 #include "app/cli_args.h"
 #include "lfmformat/model.h"
+#include "renderer/term_lod.h"
 #include "renderer/view_camera.h"
 
 namespace lfm::app {
@@ -25,7 +26,9 @@ struct BenchmarkOptions {
   std::vector<std::string> modes = {"multipass", "fused"};  // --modes
   std::vector<std::string> formats = {"bc1", "rgba8"};      // --formats (BC1 files only)
   std::vector<std::string> culling = {"on"};                // --culling: on, off or both (rows for each)
-  std::string orbit = "framed";                             // --orbit framed | half-out (BenchOrbit::half_outside)
+  std::string orbit = "framed";                             // --orbit framed | half-out | far (bench_orbit.h)
+  std::vector<std::string> term_lod = {"off"};              // --term-lod: off, on or both (rows for each)
+  double term_lod_threshold = renderer::kDefaultTermLodThreshold;  // --term-lod-threshold, pixel-steps
   bool formats_given = false;
   std::string json_path, csv_path, plot_path;  // --json, --csv, --plot; empty: not written
   uint32_t gpu_timeout_ms = 0;                 // --gpu-timeout-ms per submission; 0: gpuTimeoutMs's rule

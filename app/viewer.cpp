@@ -195,6 +195,9 @@ void Viewer::onKey(int key) {
       mode_ = fused ? renderer::RenderMode::MultiPass : renderer::RenderMode::Fused;
       note_.clear();
     }
+  } else if (key == GLFW_KEY_L) {
+    term_lod_ = !term_lod_;
+    note_.clear();
   } else if (key == GLFW_KEY_T) {
     cycleTextureUpload();
   } else if (key == GLFW_KEY_F) {
@@ -256,6 +259,7 @@ renderer::FrameSettings Viewer::frameSettings() const {
   renderer::FrameSettings settings;
   settings.mode = mode_;
   settings.term_count = terms_;
+  settings.term_lod = term_lod_;
   settings.readback = false;
   return settings;
 }
@@ -281,9 +285,17 @@ std::vector<std::string> Viewer::overlayLines() const {
   lines.emplace_back(line);
   lines.push_back("GPU textures " + mib(renderer_->sceneTextureBytes()) + " (" + uploadName(uploads_[upload_index_]) +
                   ")   buffers " + mib(renderer_->sceneBufferBytes()));
+  // Terms by need: the last frame's mean terms per drawn segment (by triangles), which LOD lowers.
+  if (term_lod_) {
+    std::snprintf(line, sizeof(line), "term LOD on: %.2f terms per segment drawn, %u segments reduced",
+                  last_mean_terms_, last_segments_reduced_);
+  } else {
+    std::snprintf(line, sizeof(line), "term LOD off: %.2f terms per segment drawn", last_mean_terms_);
+  }
+  lines.emplace_back(line);
   if (!note_.empty()) lines.push_back(note_);
   lines.emplace_back("drag: rotate   right/middle drag: pan   scroll: zoom   F frame   R reset");
-  lines.emplace_back("0-9 terms   M mode   T textures   S screenshot   Esc quit");
+  lines.emplace_back("0-9 terms   L term LOD   M mode   T textures   S screenshot   Esc quit");
   return lines;
 }
 
@@ -380,6 +392,8 @@ FrameOutcome Viewer::drawFrame(bool capture, bool overlay, std::vector<uint8_t>*
   }
   if (rendered.value().seconds > 0) render_seconds_ = rendered.value().seconds;  // an earlier frame's, two in flight
   last_draws_ = rendered.value().draws;
+  last_mean_terms_ = rendered.value().mean_terms_drawn;
+  last_segments_reduced_ = rendered.value().segments_reduced;
   if (capture) {
     if (image.capture) {
       *captured = std::move(rendered.value().output);

@@ -21,9 +21,9 @@ struct ViewerOptions {
   std::string camera_path;  // transforms.json or COLMAP folder: start from frame camera_frame; empty: framed orbit
   uint32_t camera_frame = 0;
   PoseKeys pose_keys = PoseKeys::Reject;  // --pose-keys, for a --camera transforms.json
-  std::string up = "auto";              // --up: the orbit's axis (app/orbit_axes.h)
-  uint32_t width = 1024, height = 768;  // window size, screen coordinates
-  uint32_t terms = UINT32_MAX;          // initial term count (clamped to the file's K)
+  std::string up = "auto";                // --up: the orbit's axis (app/orbit_axes.h)
+  uint32_t width = 1024, height = 768;    // window size, screen coordinates
+  uint32_t terms = UINT32_MAX;            // initial term count (clamped to the file's K)
   renderer::RenderMode mode = renderer::RenderMode::MultiPass;
   renderer::DeviceOptions device;
   bool validation = false;                      // Khronos validation layer
@@ -75,7 +75,8 @@ class Viewer {
   const ViewerFailure& failure() const { return failure_; }
 
   // The key bindings, as when pressed (GLFW_KEY_*): digits set the term count, M mode, T texture
-  // upload, F frame, R reset, S screenshot (written with the next frame), Escape close.
+  // upload, L term LOD on / off, F frame, R reset, S screenshot (written with the next frame),
+  // Escape close.
   void onKey(int key);
   // The image of the next presented frame as the window received it (read back from the
   // swapchain image; where the swapchain cannot be read, the renderer's output without overlay).
@@ -124,6 +125,9 @@ class Viewer {
   std::optional<renderer::ViewCamera> captured_view_;  // shown until the first interaction
   uint32_t terms_ = UINT32_MAX;
   renderer::RenderMode mode_ = renderer::RenderMode::MultiPass;
+  // Off at start: the viewer shows the full render (what the file holds) unless asked; L turns
+  // terms by need on, which matters for distant objects (renderer/term_lod.h).
+  bool term_lod_ = false;
   bool screenshot_pending_ = false;
   uint32_t screenshot_counter_ = 0;
   std::string note_;  // a line for the overlay: the last action's result
@@ -134,6 +138,8 @@ class Viewer {
   std::vector<double> frame_ends_;
   double render_seconds_ = 0;
   uint32_t last_draws_ = 0;
+  double last_mean_terms_ = 0;          // FrameImages::mean_terms_drawn of the last frame
+  uint32_t last_segments_reduced_ = 0;  // FrameImages::segments_reduced likewise
   ViewerStats stats_;
   ViewerFailure failure_;
 };

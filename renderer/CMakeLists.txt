@@ -18,6 +18,8 @@ add_library(renderer STATIC
   renderer.cpp
   scene_tables.cpp
   shader_library.cpp
+  term_lod.cpp
+  term_stats.cpp
   view_camera.cpp
 )
 target_include_directories(renderer PUBLIC ${PROJECT_SOURCE_DIR})

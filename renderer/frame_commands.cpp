@@ -73,12 +73,21 @@ uint32_t recordFusedPass(VkCommandBuffer commands, const Pipelines& pipelines, c
   const VkPipelineLayout layout = direct ? pipelines.direct_layout : pipelines.fused_layout;
   const VkDescriptorSet sets[2] = {scene.scene_set, direct ? scene.direct_set : scene.all_atlases_set};
   vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 2, sets, 0, nullptr);
-  vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                    direct ? pipelines.fused_direct[std::min(plan.term_count, uint32_t(LFM_DIRECT_MAX_TERMS))]
-                           : pipelines.fused);  // a direct scene has ≤ LFM_DIRECT_MAX_TERMS terms
-  push(commands, layout, values);
-  uint32_t draws = 0;
-  for (uint32_t s : plan.segment_order) draws += drawList(commands, plan, scene.tables.segment_lists[s]);
+  // A direct scene has ≤ LFM_DIRECT_MAX_TERMS terms; its pipelines are one per term count.
+  auto bindFor = [&](uint32_t terms) {
+    vkCmdBindPipeline(
+        commands, VK_PIPELINE_BIND_POINT_GRAPHICS,
+        direct ? pipelines.fused_direct[std::min(terms, uint32_t(LFM_DIRECT_MAX_TERMS))] : pipelines.fused);
+    values.term_count = terms;
+    push(commands, layout, values);
+  };
+  bindFor(plan.term_count);
+  uint32_t draws = 0, bound = plan.term_count;
+  for (uint32_t s : plan.segment_order) {
+    // Term LOD: each segment with its own count, rebinding only where it changes.
+    if (!plan.segment_terms.empty() && plan.segment_terms[s] != bound) bindFor(bound = plan.segment_terms[s]);
+    draws += drawList(commands, plan, scene.tables.segment_lists[s]);
+  }
   return draws;
 }
 
@@ -115,6 +124,7 @@ uint32_t recordTermPasses(VkCommandBuffer commands, const Pipelines& pipelines, 
   for (uint32_t k = 0; k < plan.term_count; ++k) {
     values.term = k;
     for (uint32_t s : plan.segment_order) {
+      if (!plan.segment_terms.empty() && k >= plan.segment_terms[s]) continue;  // term LOD dropped it
       const std::vector<AtlasPair>& pairs = scene.tables.atlas_pairs[k][s];
       for (size_t i = 0; i < pairs.size(); ++i) {
         values.surface_atlas = pairs[i].surface_atlas;

@@ -28,6 +28,10 @@ struct FramePlan {
   // [chunk of SceneTables::draw_triangles]: 1 where it may be seen; empty: all. Each draw list is
   // drawn as its runs of visible chunks, in order (one draw when none is culled).
   std::vector<uint8_t> visible_chunks;
+  // [segment of the scene]: the terms drawn for it (term LOD, term_lod.h), each ≤ term_count;
+  // empty: term_count for every segment (LOD off, the frame as without LOD). Term passes skip a
+  // segment past its count; the fused pass draws each segment with its own count.
+  std::vector<uint32_t> segment_terms;
   gpu::GpuPush push{};                  // clip_from_world, eye, exposure, counts filled in
   bool readback = true;
   bool draw_scene = true;  // false: clear and resolve only

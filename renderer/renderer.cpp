@@ -104,6 +104,26 @@ uint64_t Renderer::sceneBufferBytes() const {
          scene_->view_refs.size + scene_->draw_triangles.size + scene_->atlas_texel_size.size;
 }
 
+namespace {
+
+// FrameImages' figures of what the plan draws: segments, culled chunks, terms per segment.
+void countDrawn(const FramePlan& plan, const SceneTables& tables, FrameImages* out) {
+  out->segments_drawn = uint32_t(plan.segment_order.size());
+  out->chunks_culled = uint32_t(std::count(plan.visible_chunks.begin(), plan.visible_chunks.end(), 0));
+  double terms = 0, triangles = 0;
+  for (uint32_t s : plan.segment_order) {
+    const DrawSegment& seg = tables.segments[s];
+    const uint32_t full = std::min(plan.term_count, seg.term_count);
+    const uint32_t drawn = plan.segment_terms.empty() ? full : std::min(full, plan.segment_terms[s]);
+    terms += double(seg.triangle_count) * drawn;
+    triangles += seg.triangle_count;
+    if (drawn < full) ++out->segments_reduced;
+  }
+  out->mean_terms_drawn = triangles > 0 ? terms / triangles : 0.0;
+}
+
+}  // namespace
+
 Result<FramePlan> Renderer::plan(const ViewCamera& camera, const FrameSettings& settings) const {
   if (!scene_) return Status(StatusCode::InvalidArgument, "render: no scene loaded");
   if (camera.width == 0 || camera.height == 0 || !(camera.fx > 0) || !(camera.fy > 0))
@@ -153,6 +173,13 @@ Result<FramePlan> Renderer::plan(const ViewCamera& camera, const FrameSettings& 
     for (size_t c = 0; c < plan.visible_chunks.size(); ++c)
       plan.visible_chunks[c] =
           !boxOutsideView(camera, tables.chunk_bounds_min[c], tables.chunk_bounds_max[c], near_z, far_z);
+  }
+  if (settings.term_lod) {
+    plan.segment_terms.resize(tables.segments.size());
+    for (size_t s = 0; s < tables.segments.size(); ++s)
+      plan.segment_terms[s] =
+          termLodCount(tables.term_stats[s], std::min(plan.term_count, tables.segments[s].term_count),
+                       projectedBoxPixels(camera, lo[s], hi[s]), settings.exposure, settings.term_lod_threshold);
   }
   plan.push.clip_from_world = clipFromWorld(camera, near_z, far_z);
   plan.push.eye = {float(camera.position[0]), float(camera.position[1]), float(camera.position[2]), 1.0f};
@@ -255,8 +282,7 @@ Result<FrameImages> Renderer::renderToSwapchainImage(const ViewCamera& camera, c
   }
   LFM_RETURN_IF_ERROR(ensureTargets(&slot.targets, camera.width, camera.height));
   LFM_RETURN_IF_ERROR(beginCommands(device_, slot.commands));
-  out.segments_drawn = uint32_t(frame.segment_order.size());
-  out.chunks_culled = uint32_t(std::count(frame.visible_chunks.begin(), frame.visible_chunks.end(), 0));
+  countDrawn(frame, scene_->tables, &out);
   out.draws = recordFrame(slot.commands.commands, pipelines_, *scene_, *slot.targets, frame);
   LFM_RETURN_IF_ERROR(recordPresent(slot.commands.commands, device_, slot.present.get(), *slot.targets, image));
   slot.submitted_at = nowSeconds();
@@ -283,8 +309,7 @@ Result<FrameImages> Renderer::render(const ViewCamera& camera, const FrameSettin
   FrameImages out;
   out.width = camera.width;
   out.height = camera.height;
-  out.segments_drawn = uint32_t(frame.segment_order.size());
-  out.chunks_culled = uint32_t(std::count(frame.visible_chunks.begin(), frame.visible_chunks.end(), 0));
+  countDrawn(frame, scene_->tables, &out);
   if (time_passes) vkCmdResetQueryPool(commands_.commands, pass_timestamps_, 0, pass_timestamp_count_);
   // Timestamps only at the frame's ends unless asked: between passes they force lavapipe to flush.
   if (timestamps_ != VK_NULL_HANDLE) {

@@ -15,6 +15,7 @@
 #include "renderer/frame_commands.h"
 #include "renderer/instance.h"
 #include "renderer/present_target.h"
+#include "renderer/term_lod.h"
 #include "renderer/view_camera.h"
 #include "renderer/vk_status.h"
 
@@ -49,6 +50,11 @@ struct FrameSettings {
   // them. The images are bit-identical either way (they add nothing to any pixel); off only to
   // measure what culling saves.
   bool cull_segments = true;
+  // Terms by need (term_lod.h): each segment draws only the terms whose pixel-steps over its
+  // projected box exceed term_lod_threshold (FramePlan::segment_terms). Off: every segment draws
+  // min(term_count, its stored count), bit-identical to a renderer without LOD.
+  bool term_lod = false;
+  double term_lod_threshold = kDefaultTermLodThreshold;  // pixel-steps (term_lod.h)
   // render() only: a GPU timestamp after every pass (FrameImages::gpu_passes). Each one makes
   // lavapipe finish the work before it, so such a frame is slower than one without.
   bool pass_timestamps = false;
@@ -69,6 +75,10 @@ struct FrameImages {
   double gpu_seconds = -1;          // GPU timestamps at the frame's start and end; −1: unsupported
   uint32_t segments_drawn = 0;      // segments left after culling (FrameSettings::cull_segments)
   uint32_t chunks_culled = 0;       // of SceneTables' culling chunks (kCullChunkTriangles each)
+  // Over the segments drawn, weighted by their triangles: the mean of the terms each draws
+  // (min(term_count, its stored count), fewer with term LOD); and how many term LOD reduced.
+  double mean_terms_drawn = 0;
+  uint32_t segments_reduced = 0;
   // With FrameSettings::pass_timestamps on a device with timestamps: every pass in order (the
   // first includes the clears; readback copies are in none); empty otherwise.
   std::vector<GpuPassTime> gpu_passes;
@@ -98,7 +108,7 @@ class Renderer {
   // layout; the submission waits on image.wait and signals image.signal. Up to kFramesInFlight
   // frames run at once: the call records into frame slot waitForFrameSlot() (waiting for that
   // slot's previous frame) and returns after submitting, except with image.capture, where it
-  // waits for its own frame. FrameImages: size, draws, segments_drawn, chunks_culled; seconds is submission to observed end of
+  // waits for its own frame. FrameImages: size, draws, segments_drawn, chunks_culled, mean_terms_drawn, segments_reduced; seconds is submission to observed end of
   // the frame waited for (this one with capture, else the slot's previous one; 0 when none);
   // output holds the image's pixels as RGBA8 when image.capture, else it is empty. Errors:
   // render()'s; InvalidArgument when image.extent differs from the camera's size or image.image

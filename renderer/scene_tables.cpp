@@ -5,6 +5,7 @@
 #include <string>
 
 #include "lfmformat/validate.h"
+#include "renderer/term_stats.h"
 
 namespace lfm::renderer {
 
@@ -234,6 +235,7 @@ Result<SceneTables> buildSceneTables(const LfmFile& file) {
   fillSegments(file, &out);
   fillDrawLists(file, &out);
   fillChunkBounds(file, &out);
+  out.term_stats = measureSegmentTermStats(file, out);
   for (const Atlas& atlas : file.atlases)
     out.atlas_texel_size.push_back({1.0f / float(atlas.width), 1.0f / float(atlas.height)});
   return out;

@@ -8,6 +8,7 @@
 
 #include "lfmformat/model.h"
 #include "renderer/gpu_layout.h"
+#include "renderer/term_lod.h"
 #include "renderer/vk_status.h"
 
 namespace lfm::renderer {
@@ -61,6 +62,8 @@ struct SceneTables {
   // and its box holds every corner of those triangles, so any part of a draw list in chunk c lies
   // in it. ceil(#draw_triangles / kCullChunkTriangles) entries each.
   std::vector<Vec3> chunk_bounds_min, chunk_bounds_max;
+  // [segment]: its diffuse level and per-term amplitudes for the term LOD rule (term_stats.h).
+  std::vector<SegmentTermStats> term_stats;
 };
 
 // Small enough that a chunk is a compact patch (consecutive triangles of a segment in the

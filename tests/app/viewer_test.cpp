@@ -4,6 +4,7 @@
 
 #include <GLFW/glfw3.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 
@@ -220,6 +221,16 @@ TEST_F(WindowTest, KeysChangeTermsModeTexturesAndSaveScreenshots) {
   presentFrames(1);
   viewer_->onKey(GLFW_KEY_2);
   EXPECT_EQ(viewer_->frameSettings().term_count, 2u);
+  // L: terms by need on and off again, shown in the overlay.
+  EXPECT_FALSE(viewer_->frameSettings().term_lod);
+  viewer_->onKey(GLFW_KEY_L);
+  EXPECT_TRUE(viewer_->frameSettings().term_lod);
+  presentFrames(1);
+  const std::vector<std::string> lines = viewer_->overlayLines();
+  EXPECT_TRUE(std::any_of(lines.begin(), lines.end(),
+                          [](const std::string& l) { return l.rfind("term LOD on: ", 0) == 0; }));
+  viewer_->onKey(GLFW_KEY_L);
+  EXPECT_FALSE(viewer_->frameSettings().term_lod);
   const bool fused_available = viewer_->renderer().device().capabilities.fused_mode;
   viewer_->onKey(GLFW_KEY_M);
   EXPECT_EQ(viewer_->frameSettings().mode,
