@@ -8,6 +8,7 @@ lfm_add_test_suite(renderer_tests
     renderer/render_test_scenes.cpp
     renderer/scene_tables_test.cpp
     renderer/shader_library_test.cpp
+    renderer/term_lod_test.cpp
     renderer/view_camera_test.cpp
   LIBS renderer lfm_convert lfm_synth
   LABELS cpu)
