@@ -256,7 +256,7 @@ Result<BenchmarkRow> measureRow(renderer::Renderer& renderer, const BenchOrbit& 
   settings.term_count = plan.terms;
   settings.cull_segments = plan.culling;
   settings.term_lod = plan.term_lod;
-  settings.term_lod_threshold = options.term_lod_threshold;
+  settings.term_lod_limits = options.term_lod_limits;
   LFM_ASSIGN_OR_RETURN(FrameTimes times, timeFrames(renderer, orbit, options, settings));
   BenchmarkRow row;
   row.terms = plan.terms;
@@ -513,12 +513,15 @@ void addBenchmarkOptions(CLI::App& app, BenchmarkOptions* o) {
          "give psnr_vs_full_db against the same frames without LOD [off]")
       ->option_text("LIST")
       ->check(cli::nameList({"off", "on"}));
-  app.add_option("--term-lod-threshold", o->term_lod_threshold,
-                 "pixel-steps a segment's dropped terms may add up to (8-bit sRGB levels\n"
-                 "summed over its projected box) [" +
-                     std::to_string(int(renderer::kDefaultTermLodThreshold)) + "]")
+  app.add_option("--term-lod-pixel-steps", o->term_lod_limits.pixel_steps,
+                 "term LOD: 8-bit sRGB levels a segment's dropped terms may add up to\n"
+                 "over its projected box [" + std::to_string(int(o->term_lod_limits.pixel_steps)) + "]")
       ->option_text("X")
       ->check(CLI::Range(0.0, 1e12));
+  app.add_option("--term-lod-max-steps", o->term_lod_limits.max_steps,
+                 "term LOD: levels they may add per pixel [1]")
+      ->option_text("X")
+      ->check(CLI::Range(0.0, 255.0));
   addPoseKeysOption(app, &o->pose_keys);
   app.add_option("--up", o->up, kUpOptionHelp)->option_text("AXIS")->check(cli::oneOf(upOptionNames()));
   app.add_option("--gpu-timeout-ms", o->gpu_timeout_ms,

@@ -28,7 +28,7 @@ struct BenchmarkOptions {
   std::vector<std::string> culling = {"on"};                // --culling: on, off or both (rows for each)
   std::string orbit = "framed";                             // --orbit framed | half-out | far (bench_orbit.h)
   std::vector<std::string> term_lod = {"off"};              // --term-lod: off, on or both (rows for each)
-  double term_lod_threshold = renderer::kDefaultTermLodThreshold;  // --term-lod-threshold, pixel-steps
+  renderer::TermLodLimits term_lod_limits;                  // --term-lod-pixel-steps, --term-lod-max-steps
   bool formats_given = false;
   std::string json_path, csv_path, plot_path;  // --json, --csv, --plot; empty: not written
   uint32_t gpu_timeout_ms = 0;                 // --gpu-timeout-ms per submission; 0: gpuTimeoutMs's rule

@@ -179,7 +179,7 @@ Result<FramePlan> Renderer::plan(const ViewCamera& camera, const FrameSettings& 
     for (size_t s = 0; s < tables.segments.size(); ++s)
       plan.segment_terms[s] =
           termLodCount(tables.term_stats[s], std::min(plan.term_count, tables.segments[s].term_count),
-                       projectedBoxPixels(camera, lo[s], hi[s]), settings.exposure, settings.term_lod_threshold);
+                       projectedBoxPixels(camera, lo[s], hi[s]), settings.exposure, settings.term_lod_limits);
   }
   plan.push.clip_from_world = clipFromWorld(camera, near_z, far_z);
   plan.push.eye = {float(camera.position[0]), float(camera.position[1]), float(camera.position[2]), 1.0f};

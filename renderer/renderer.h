@@ -50,11 +50,11 @@ struct FrameSettings {
   // them. The images are bit-identical either way (they add nothing to any pixel); off only to
   // measure what culling saves.
   bool cull_segments = true;
-  // Terms by need (term_lod.h): each segment draws only the terms whose pixel-steps over its
-  // projected box exceed term_lod_threshold (FramePlan::segment_terms). Off: every segment draws
+  // Terms by need (term_lod.h): each segment leaves out the trailing terms its projected size
+  // makes invisible within term_lod_limits (FramePlan::segment_terms). Off: every segment draws
   // min(term_count, its stored count), bit-identical to a renderer without LOD.
   bool term_lod = false;
-  double term_lod_threshold = kDefaultTermLodThreshold;  // pixel-steps (term_lod.h)
+  TermLodLimits term_lod_limits;
   // render() only: a GPU timestamp after every pass (FrameImages::gpu_passes). Each one makes
   // lavapipe finish the work before it, so such a frame is slower than one without.
   bool pass_timestamps = false;

@@ -37,7 +37,7 @@ double srgbSteps(double level, double change) {
 }
 
 uint32_t termLodCount(const SegmentTermStats& stats, uint32_t stored_terms, double pixels, double exposure,
-                      double threshold) {
+                      const TermLodLimits& limits) {
   if (!std::isfinite(pixels)) return stored_terms;
   // tail[k] = Σ_{k ≤ j < stored_terms} amplitude[j], from the last term backwards; the smallest k
   // whose tail is cheap enough wins, and tails only grow as k falls, so stop at the first too dear.
@@ -47,7 +47,8 @@ uint32_t termLodCount(const SegmentTermStats& stats, uint32_t stored_terms, doub
   for (uint32_t k = stored_terms; k > 0; --k) {
     const double a = k - 1 < stats.amplitude.size() ? std::abs(double(stats.amplitude[k - 1])) : 0.0;
     tail += a;
-    if (!(std::max(pixels, 0.0) * srgbSteps(level, exposure * tail) <= threshold)) break;
+    const double steps = srgbSteps(level, exposure * tail);
+    if (!(steps <= limits.max_steps && std::max(pixels, 0.0) * steps <= limits.pixel_steps)) break;
     count = k - 1;
   }
   return count;

@@ -7,11 +7,16 @@
 // value per pixel (SegmentTermStats::amplitude). In what the viewer shows (× exposure, then the
 // sRGB curve, 8 bits) that is steps_k = 255 · |sRGB(L) − sRGB(L ∓ tail_k)| at the segment's
 // diffuse level L (the larger of the two sides), so the same linear change counts more on a dark
-// segment than on a bright one. The segment covers at most P pixels (projectedBoxPixels), so the
-// tail costs at most P · steps_k "pixel-steps" (one pixel off by one 8-bit level is 1). The frame
-// draws the fewest terms k whose tail costs no more than the threshold: a small or distant segment
-// (small P) drops its weak trailing terms, a near or large one keeps them. Nothing here knows a
-// scene: amplitudes and levels are measured from the file's own maps (term_stats.h).
+// segment than on a bright one. The segment covers at most P pixels (projectedBoxPixels). The
+// frame draws the fewest terms k whose tail passes both limits (TermLodLimits):
+//  - per pixel, steps_k ≤ max_steps (default 1 level, the display's own quantum): whatever the
+//    segment's size, no pixel is expected to move by more than that, which bounds the error
+//    against the full render (about 20 log10(255 / max_steps) dB or better, 48 dB for 1 level);
+//  - over the segment, P · steps_k ≤ pixel_steps ("pixel-steps": one pixel off by one level is
+//    1): what depends on size. A small or distant segment (small P) drops its weak trailing
+//    terms, a near or large one keeps even those.
+// Nothing here knows a scene: amplitudes and levels are measured from the file's own maps
+// (term_stats.h).
 
 #include <cstdint>
 #include <vector>
@@ -27,9 +32,14 @@ struct SegmentTermStats {
   std::vector<float> amplitude;  // [term]: mean |term| per pixel, linear; one entry per file term
 };
 
-// The default threshold in pixel-steps: the tail a segment may drop adds no more than this many
-// 8-bit sRGB levels summed over its pixels (measured against the full render: docs/renderer.md).
-inline constexpr double kDefaultTermLodThreshold = 64.0;
+// The limits of the rule above.
+struct TermLodLimits {
+  // Over a segment's projected box: a 128 × 128 patch off by one level. A segment covering
+  // 300,000 pixels (an object framed in 1024 × 768) then keeps any tail above 0.05 levels per
+  // pixel, one of 16,000 pixels (the same object four times as far) drops a tail below 1 level.
+  double pixel_steps = 16384;
+  double max_steps = 1;  // per pixel, 8-bit sRGB levels
+};
 
 // Pixels the box's projection can cover: the area of the bounding rectangle of its 8 projected
 // corners, clipped to the image. Infinity when a corner is not in front of the eye (camera z ≤ 0:
@@ -41,11 +51,10 @@ double projectedBoxPixels(const ViewCamera& camera, const Vec3& bounds_min, cons
 double srgbSteps(double level, double change);
 
 // Terms to draw for a segment with `stored_terms` terms (SEGM) covering up to `pixels` pixels:
-// the fewest k ≤ stored_terms with pixels · srgbSteps(exposure · L, exposure · tail_k) ≤
-// threshold (see above); stored_terms when pixels is not finite. Terms past amplitude's size
-// count as 0. Never more than stored_terms; monotone: more pixels or a lower threshold never
-// draws fewer terms.
+// the fewest k ≤ stored_terms whose tail passes both limits (see above), with L and tail_k
+// scaled by `exposure`; stored_terms when pixels is not finite. Terms past amplitude's size count
+// as 0. Never more than stored_terms; monotone: more pixels or lower limits never draw fewer.
 uint32_t termLodCount(const SegmentTermStats& stats, uint32_t stored_terms, double pixels, double exposure,
-                      double threshold);
+                      const TermLodLimits& limits);
 
 }  // namespace lfm::renderer

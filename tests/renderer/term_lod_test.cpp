@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "renderer/render_test_scenes.h"
@@ -13,6 +14,10 @@ namespace lfm::renderer {
 namespace {
 
 constexpr uint32_t kWidth = 1024, kHeight = 768;
+// The rule's behaviour does not depend on the defaults: these tests fix their own limits, the
+// size-dependent one alone unless a test is about the per-pixel one.
+TermLodLimits areaOnly(double pixel_steps) { return {pixel_steps, INFINITY}; }
+const TermLodLimits kLimits = areaOnly(64);
 
 // At the origin looking down +z (OpenCV axes: identity rotation), 60° horizontal field of view.
 ViewCamera forwardCamera() {
@@ -44,14 +49,14 @@ TEST(TermLod, ProjectedPixelsOfABoxAreItsProjectedRectangle) {
 
 TEST(TermLod, NearOrLargeSegmentsKeepEveryTermDistantOrTinyOnesDropTheirTail) {
   const SegmentTermStats stats = pcaLike();
-  EXPECT_EQ(termLodCount(stats, 3, cubePixels(3), 1.0, kDefaultTermLodThreshold), 3u);
-  EXPECT_EQ(termLodCount(stats, 3, cubePixels(1e4), 1.0, kDefaultTermLodThreshold), 0u);
-  const uint32_t mid = termLodCount(stats, 3, cubePixels(300), 1.0, kDefaultTermLodThreshold);
+  EXPECT_EQ(termLodCount(stats, 3, cubePixels(3), 1.0, kLimits), 3u);
+  EXPECT_EQ(termLodCount(stats, 3, cubePixels(1e4), 1.0, kLimits), 0u);
+  const uint32_t mid = termLodCount(stats, 3, cubePixels(300), 1.0, kLimits);
   EXPECT_LT(mid, 3u);  // some distance in between drops the weakest term but not the strongest
   EXPECT_GT(mid, 0u);
   // A tiny segment near the eye drops terms as a distant one of the same projected size does.
-  EXPECT_EQ(termLodCount(stats, 3, cubePixels(3, 0.01), 1.0, kDefaultTermLodThreshold),
-            termLodCount(stats, 3, cubePixels(300, 1.0), 1.0, kDefaultTermLodThreshold));
+  EXPECT_EQ(termLodCount(stats, 3, cubePixels(3, 0.01), 1.0, kLimits),
+            termLodCount(stats, 3, cubePixels(300, 1.0), 1.0, kLimits));
 }
 
 TEST(TermLod, TermsDrawnNeverGrowWithDistanceNorWithTheThreshold) {
@@ -59,7 +64,7 @@ TEST(TermLod, TermsDrawnNeverGrowWithDistanceNorWithTheThreshold) {
   uint32_t previous = 3;
   bool dropped = false;
   for (double z = 2.5; z < 2e4; z *= 1.1) {
-    const uint32_t n = termLodCount(stats, 3, cubePixels(z), 1.0, kDefaultTermLodThreshold);
+    const uint32_t n = termLodCount(stats, 3, cubePixels(z), 1.0, kLimits);
     EXPECT_LE(n, previous) << "at distance " << z;
     dropped = dropped || n < 3;
     previous = n;
@@ -68,7 +73,7 @@ TEST(TermLod, TermsDrawnNeverGrowWithDistanceNorWithTheThreshold) {
   EXPECT_EQ(previous, 0u);
   previous = 0;
   for (double threshold = 1e6; threshold > 1e-3; threshold /= 2) {
-    const uint32_t n = termLodCount(stats, 3, cubePixels(100), 1.0, threshold);
+    const uint32_t n = termLodCount(stats, 3, cubePixels(100), 1.0, areaOnly(threshold));
     EXPECT_GE(n, previous) << "threshold " << threshold;
     previous = n;
   }
@@ -78,35 +83,51 @@ TEST(TermLod, TermsDrawnNeverGrowWithDistanceNorWithTheThreshold) {
 TEST(TermLod, BoxReachingTheEyePlaneKeepsEveryTerm) {
   // Its corners behind the eye have no projection: the segment may fill the view.
   EXPECT_TRUE(std::isinf(cubePixels(0.5)));
-  EXPECT_EQ(termLodCount(pcaLike(), 3, cubePixels(0.5), 1.0, kDefaultTermLodThreshold), 3u);
+  EXPECT_EQ(termLodCount(pcaLike(), 3, cubePixels(0.5), 1.0, kLimits), 3u);
   // Even with an infinite threshold, which otherwise drops everything.
-  EXPECT_EQ(termLodCount(pcaLike(), 3, cubePixels(0.5), 1.0, INFINITY), 3u);
-  EXPECT_EQ(termLodCount(pcaLike(), 3, cubePixels(3), 1.0, INFINITY), 0u);
+  EXPECT_EQ(termLodCount(pcaLike(), 3, cubePixels(0.5), 1.0, areaOnly(INFINITY)), 3u);
+  EXPECT_EQ(termLodCount(pcaLike(), 3, cubePixels(3), 1.0, areaOnly(INFINITY)), 0u);
 }
 
 TEST(TermLod, ZeroAmplitudeTermsAreDroppedWhateverTheSize) {
   const double full = double(kWidth) * kHeight;
-  EXPECT_EQ(termLodCount({0.2f, {0.1f, 0.0f, 0.0f}}, 3, full, 1.0, kDefaultTermLodThreshold), 1u);
-  EXPECT_EQ(termLodCount({0.2f, {0.0f, 0.0f, 0.0f}}, 3, full, 1.0, 0.0), 0u);  // adds nothing: no error at all
+  EXPECT_EQ(termLodCount({0.2f, {0.1f, 0.0f, 0.0f}}, 3, full, 1.0, kLimits), 1u);
+  EXPECT_EQ(termLodCount({0.2f, {0.0f, 0.0f, 0.0f}}, 3, full, 1.0, areaOnly(0.0)),
+            0u);  // adds nothing: no error at all
   // A zero term before a visible one stays: only a tail is dropped.
-  EXPECT_EQ(termLodCount({0.2f, {0.1f, 0.0f, 0.1f}}, 3, full, 1.0, kDefaultTermLodThreshold), 3u);
+  EXPECT_EQ(termLodCount({0.2f, {0.1f, 0.0f, 0.1f}}, 3, full, 1.0, kLimits), 3u);
 }
 
 TEST(TermLod, NeverMoreThanTheStoredTermCount) {
   const SegmentTermStats stats{0.2f, {0.5f, 0.5f, 0.5f, 0.5f, 0.5f}};
   const double full = double(kWidth) * kHeight;
-  for (uint32_t stored = 0; stored <= 5; ++stored)
-    EXPECT_EQ(termLodCount(stats, stored, full, 1.0, kDefaultTermLodThreshold), stored);
+  for (uint32_t stored = 0; stored <= 5; ++stored) EXPECT_EQ(termLodCount(stats, stored, full, 1.0, kLimits), stored);
   // Terms the stats do not know (a shorter amplitude list) count as 0 and are dropped.
-  EXPECT_EQ(termLodCount({0.2f, {0.5f}}, 4, full, 1.0, kDefaultTermLodThreshold), 1u);
-  EXPECT_EQ(termLodCount({0.2f, {}}, 4, full, 1.0, kDefaultTermLodThreshold), 0u);
+  EXPECT_EQ(termLodCount({0.2f, {0.5f}}, 4, full, 1.0, kLimits), 1u);
+  EXPECT_EQ(termLodCount({0.2f, {}}, 4, full, 1.0, kLimits), 0u);
+}
+
+// The per-pixel limit holds whatever the size: a tail above it stays on a segment of one pixel.
+TEST(TermLod, TailsAboveThePerPixelLimitAreKeptOnTheSmallestSegment) {
+  const TermLodLimits limits{INFINITY, 1.0};  // no size limit: the per-pixel one alone
+  // 0.1 linear on a 0.2 level is ~30 levels, 0.02 ~6, 0.001 ~0.3.
+  EXPECT_EQ(termLodCount({0.2f, {0.1f, 0.02f, 0.001f}}, 3, 1.0, 1.0, limits), 2u);
+  EXPECT_EQ(termLodCount({0.2f, {0.1f, 0.02f, 0.001f}}, 3, 0.0, 1.0, limits), 2u);
+  EXPECT_EQ(termLodCount({0.2f, {0.1f, 0.02f, 0.001f}}, 3, 1.0, 1.0, TermLodLimits{INFINITY, 10.0}), 1u);
+  // Both limits: the stricter decides.
+  const double pixels = cubePixels(300);
+  for (double max_steps : {0.1, 1.0, 10.0, 100.0})
+    EXPECT_EQ(termLodCount(pcaLike(), 3, pixels, 1.0, TermLodLimits{64, max_steps}),
+              std::max(termLodCount(pcaLike(), 3, pixels, 1.0, areaOnly(64)),
+                       termLodCount(pcaLike(), 3, pixels, 1.0, TermLodLimits{INFINITY, max_steps})))
+        << max_steps;
 }
 
 TEST(TermLod, DegenerateBoxes) {
   const ViewCamera c = forwardCamera();
   // A point covers no pixels: its (degenerate) triangles draw nothing, so no term is needed.
   EXPECT_EQ(projectedBoxPixels(c, {0, 0, 5}, {0, 0, 5}), 0.0);
-  EXPECT_EQ(termLodCount(pcaLike(), 3, projectedBoxPixels(c, {0, 0, 5}, {0, 0, 5}), 1.0, 1e-9), 0u);
+  EXPECT_EQ(termLodCount(pcaLike(), 3, projectedBoxPixels(c, {0, 0, 5}, {0, 0, 5}), 1.0, areaOnly(1e-9)), 0u);
   // A flat box facing the camera still has its area.
   EXPECT_GT(projectedBoxPixels(c, {-1, -1, 5}, {1, 1, 5}), 1000.0);
   // Corners swapped give the same set of corners.
@@ -114,7 +135,7 @@ TEST(TermLod, DegenerateBoxes) {
   // Not a number anywhere: unknown size, every term kept.
   const double nan_pixels = projectedBoxPixels(c, {NAN, 0, 5}, {1, 1, 6});
   EXPECT_TRUE(std::isinf(nan_pixels));
-  EXPECT_EQ(termLodCount(pcaLike(), 3, nan_pixels, 1.0, kDefaultTermLodThreshold), 3u);
+  EXPECT_EQ(termLodCount(pcaLike(), 3, nan_pixels, 1.0, kLimits), 3u);
 }
 
 TEST(TermLod, SrgbStepsCountTheLargerSideOfTheChangeInEightBitLevels) {
@@ -127,8 +148,8 @@ TEST(TermLod, SrgbStepsCountTheLargerSideOfTheChangeInEightBitLevels) {
   EXPECT_GT(srgbSteps(0.05, 0.01), srgbSteps(0.5, 0.01));  // dark levels: a change counts more
   EXPECT_EQ(srgbSteps(0.3, 0.02), srgbSteps(0.3, -0.02));
   // Exposure scales both the level and the change before the curve.
-  EXPECT_NE(termLodCount(pcaLike(), 3, cubePixels(300), 4.0, kDefaultTermLodThreshold),
-            termLodCount(pcaLike(), 3, cubePixels(300), 0.05, kDefaultTermLodThreshold));
+  EXPECT_NE(termLodCount(pcaLike(), 3, cubePixels(300), 4.0, kLimits),
+            termLodCount(pcaLike(), 3, cubePixels(300), 0.05, kLimits));
 }
 
 // The stats are measured from the file's maps: a term's amplitude is proportional to its maps'

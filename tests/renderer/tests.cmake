@@ -21,6 +21,7 @@ lfm_add_test_suite(renderer_vulkan_tests
     renderer/render_compare.cpp
     renderer/render_test_scenes.cpp
     renderer/renderer_test.cpp
+    renderer/term_lod_render_test.cpp
     renderer/vulkan_test_env.cpp
   LIBS renderer lfm_cli lfm_convert lfm_synth
   LABELS vulkan)
