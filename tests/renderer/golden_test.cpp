@@ -49,6 +49,10 @@ struct GoldenCase {
   std::array<double, 3> eye;
   renderer::Bc1Upload bc1 = renderer::Bc1Upload::DecodeToRgba8;  // the CPU's decode: device-independent
   bool fused_direct = false;  // Fused mode: whether the file must take the direct-binding path
+  // Term LOD on, with the eye moved this many times as far (focal length kept, so the grid is
+  // small): the default limits, the size one scaled from 1024 × 768 to this frame, and the test
+  // checks that some segment is drawn with fewer terms. 0: LOD off.
+  double term_lod_distance = 0;
 };
 
 void PrintTo(const GoldenCase& c, std::ostream* os) { *os << c.name; }
@@ -71,13 +75,35 @@ Result<LfmFile> wavyGridOneAtlasPerTermAndKind() {
   return makeWavyGrid(options);
 }
 
+// Term LOD (renderer/term_lod.h): the grid's last term at 1/100 of its strength, a fraction of a
+// level per pixel, which a distant view drops.
+Result<LfmFile> wavyGridWithAWeakLastTerm() { return withWeakLastTerm(makeWavyGrid(), 0.01f); }
+
+// The grid three times as far as multipass_diffuse_only's eye, all three terms, LOD on: the
+// segments with the weak term drop it (segments_reduced, checked below), which moves pixels by
+// less than a level, so the image is near the full render; the golden (same tolerance as the
+// others) catches any change of the LOD frame itself, such as the fused pass's per-segment term
+// counts dropping a strong term or the term passes skipping a segment they should draw.
+GoldenCase termLodCase(const char* name, RenderMode mode) {
+  GoldenCase c{name, wavyGridWithAWeakLastTerm, mode, 3, {2.5, 1.0, 3.0}};
+  c.term_lod_distance = 3.0;
+  return c;
+}
+
 const GoldenCase kCases[] = {
     {"multipass_diffuse_only", wavyGrid, RenderMode::MultiPass, 0, {2.5, 1.0, 3.0}},
     {"multipass_three_terms", wavyGrid, RenderMode::MultiPass, 3, {-2.8, -1.5, 2.2}},
     {"fused_three_terms", wavyGrid, RenderMode::Fused, 3, {0.5, 3.2, 1.4}},
     {"bc1_multipass_three_terms", bc1WavyGrid, RenderMode::MultiPass, 3, {2.5, 1.0, 3.0}},
-    {"fused_direct_three_terms", wavyGridOneAtlasPerTermAndKind, RenderMode::Fused, 3, {0.5, 3.2, 1.4},
-     renderer::Bc1Upload::DecodeToRgba8, true},
+    {"fused_direct_three_terms",
+     wavyGridOneAtlasPerTermAndKind,
+     RenderMode::Fused,
+     3,
+     {0.5, 3.2, 1.4},
+     renderer::Bc1Upload::DecodeToRgba8,
+     true},
+    termLodCase("multipass_term_lod_distant", RenderMode::MultiPass),
+    termLodCase("fused_term_lod_distant", RenderMode::Fused),
 };
 
 std::string goldenPath(const GoldenCase& c) {
@@ -175,8 +201,17 @@ TEST_P(GoldenTest, MatchesGoldenImage) {
   renderer::FrameSettings settings;
   settings.mode = c.mode;
   settings.term_count = c.terms;
-  auto frame = renderer_->render(toViewCamera(camera), settings);
+  renderer::ViewCamera view = toViewCamera(camera);
+  if (c.term_lod_distance > 0) {
+    for (size_t i = 0; i < 3; ++i) view.position[i] = c.eye[i] * c.term_lod_distance;
+    settings.term_lod = true;
+    settings.term_lod_limits.pixel_steps *= double(kWidth) * kHeight / (1024.0 * 768.0);
+  }
+  auto frame = renderer_->render(view, settings);
   ASSERT_TRUE(frame.isOk()) << frame.status().toString();
+  if (c.term_lod_distance > 0) {
+    EXPECT_GT(frame.value().segments_reduced, 0u) << "the golden should show term LOD at work";
+  }
   const std::vector<uint8_t>& actual = frame.value().output;
   const std::string path = goldenPath(c);
 

@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <set>
 
 #include "offline/compress/bc1_encode.h"
 #include "offline/compress/map_atlas.h"
@@ -188,6 +189,22 @@ Result<LfmFile> toBc1Atlases(const LfmFile& file) {
     LFM_ASSIGN_OR_RETURN(atlas, compressAtlasBc1(atlas, ScaleBias{}, Bc1Quality::RangeFit, 0, nullptr));
   }
   return out;
+}
+
+LfmFile withWeakLastTerm(LfmFile file, float factor) {
+  if (file.terms.empty()) return file;
+  const uint32_t last = uint32_t(file.terms.size()) - 1;
+  auto scaleBy = [&](ScaleBias* sb) {
+    for (int c = 0; c < 3; ++c) sb->scale[c] *= factor, sb->bias[c] *= factor;
+  };
+  scaleBy(&file.terms[last].view);
+  std::set<std::pair<uint32_t, uint32_t>> tiles;  // (atlas, tile): a tile shared by vertices is scaled once
+  for (uint32_t v = 0; v < file.geometry.vertexCount(); ++v) {
+    const TileRef& ref = file.viewRef(last, v);
+    if (!ref.isNone() && !file.atlases[ref.atlas].tile_scale_bias.empty()) tiles.insert({ref.atlas, ref.tile});
+  }
+  for (const auto& [atlas, tile] : tiles) scaleBy(&file.atlases[atlas].tile_scale_bias[tile]);
+  return file;
 }
 
 Camera cameraLookingAtOrigin(const std::array<double, 3>& eye, uint32_t size) {

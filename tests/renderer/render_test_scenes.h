@@ -34,6 +34,10 @@ LfmFile toRgba8Atlases(const LfmFile& file);
 // (surface_resolution 6 and view_resolution 10 or 14 give that); errors are the encoder's.
 Result<LfmFile> toBc1Atlases(const LfmFile& file);
 
+// `file` with its last term's view maps scaled by `factor` (scale and bias, per term or per
+// tile): a weak trailing term, as a PCA file has, for the term LOD tests.
+LfmFile withWeakLastTerm(LfmFile file, float factor);
+
 // A camera at `eye` looking at the origin, size × size pixels, 40° field of view.
 Camera cameraLookingAtOrigin(const std::array<double, 3>& eye, uint32_t size);
 renderer::ViewCamera toViewCamera(const Camera& camera);

@@ -75,30 +75,16 @@ TEST_F(VulkanTest, TermLodOffIsTheDefaultAndKeepingEveryTermChangesNoPixel) {
   }
 }
 
-// The wavy grid with its last term made weak, as a PCA file's trailing terms are: its view maps
-// scaled by 1/100, a fraction of an 8-bit level per pixel.
-LfmFile gridWithAWeakLastTerm() {
-  LfmFile file = makeWavyGrid();
-  const uint32_t last = uint32_t(file.terms.size()) - 1;
-  for (int c = 0; c < 3; ++c) file.terms[last].view.scale[c] *= 0.01f, file.terms[last].view.bias[c] *= 0.01f;
-  for (uint32_t v = 0; v < file.geometry.vertexCount(); ++v) {
-    const TileRef& ref = file.viewRef(last, v);
-    if (ref.isNone() || file.atlases[ref.atlas].tile_scale_bias.empty()) continue;
-    ScaleBias& sb = file.atlases[ref.atlas].tile_scale_bias[ref.tile];
-    for (int c = 0; c < 3; ++c) sb.scale[c] *= 0.01f, sb.bias[c] *= 0.01f;
-  }
-  return file;
-}
-
-// Moving the eye out until the rule (default limits, scaled to the frame) reduces some segment, ×1.5 steps: fewer
-// terms and draws than the full render, and within 40 dB PSNR of it over the covered pixels. Why
-// 40 dB: the per-pixel limit (1 level) lets no pixel move by more than about a level, which
-// is 48 dB; the amplitudes are estimates (term_stats.h), so the bound leaves them a factor 2.5.
-// Dropping a term of the grid's full strength, as a wrong rule would, costs ≈ 25 dB.
+// The wavy grid with its last term's view maps scaled by 1/100 (a fraction of an 8-bit level per
+// pixel, as a PCA file's trailing terms are). Moving the eye out until the rule (default limits, scaled to the frame)
+// reduces some segment, ×1.5 steps: fewer terms and draws than the full render, and within 40 dB PSNR of it over the
+// covered pixels. Why 40 dB: the per-pixel limit (1 level) lets no pixel move by more than about a level, which is 48
+// dB; the amplitudes are estimates (term_stats.h), so the bound leaves them a factor 2.5. Dropping a term of the grid's
+// full strength, as a wrong rule would, costs ≈ 25 dB.
 TEST_F(VulkanTest, TermLodAtADistanceDrawsFewerTermsAndStaysCloseToTheFullRender) {
   createRenderer();
   ASSERT_TRUE(renderer_);
-  ASSERT_TRUE(renderer_->loadScene(gridWithAWeakLastTerm()).isOk());
+  ASSERT_TRUE(renderer_->loadScene(withWeakLastTerm(makeWavyGrid(), 0.01f)).isOk());
   for (RenderMode mode : modesOf(*renderer_)) {
     SCOPED_TRACE(mode == RenderMode::Fused ? "fused" : "multipass");
     FrameSettings full, lod;
