@@ -156,6 +156,53 @@ TEST(BenchOutput, CullingRowsAndPassTimesInEveryOutput) {
   EXPECT_NE(table.find("per-fetch cost ratio multipass/bc1/nocull"), std::string::npos) << table;
 }
 
+// Term LOD rows: their own series for layer costs (not compared with LOD-off rows), and the
+// term_lod, mean_terms_drawn, segments_reduced and psnr_vs_full_db columns in every output;
+// psnr_vs_full_db null (empty in CSV) for LOD-off rows, flagged when infinite.
+TEST(BenchOutput, TermLodRowsInEveryOutput) {
+  BenchmarkReport report = sampleReport();
+  report.rows.resize(2);  // multipass 0 and 1 terms, LOD off
+  report.rows[1].mean_terms_drawn = 1;
+  for (int i = 0; i < 2; ++i) {
+    BenchmarkRow on = report.rows[size_t(i)];
+    on.term_lod = true;
+    on.frame_ms_median *= 0.5;
+    on.mean_terms_drawn = 0.25 * i;
+    on.segments_reduced = 3;
+    on.psnr_vs_full_db = i == 0 ? INFINITY : 47.5;
+    report.rows.push_back(on);
+  }
+  computeLayerCosts(&report);
+  EXPECT_NEAR(report.rows[3].layer_ms, 2.1 - 1.5, 1e-12) << "against the LOD row with one term fewer";
+
+  const nlohmann::json json = nlohmann::json::parse(formatJson(report));
+  EXPECT_EQ(json["rows"][1]["term_lod"], false);
+  EXPECT_TRUE(json["rows"][1]["psnr_vs_full_db"].is_null());
+  EXPECT_FALSE(json["rows"][1].contains("psnr_vs_full_infinite"));
+  EXPECT_EQ(json["rows"][3]["term_lod"], true);
+  EXPECT_DOUBLE_EQ(json["rows"][3]["mean_terms_drawn"].get<double>(), 0.25);
+  EXPECT_DOUBLE_EQ(json["rows"][3]["segments_reduced"].get<double>(), 3.0);
+  EXPECT_DOUBLE_EQ(json["rows"][3]["psnr_vs_full_db"].get<double>(), 47.5);
+  EXPECT_TRUE(json["rows"][2]["psnr_vs_full_db"].is_null());
+  EXPECT_EQ(json["rows"][2]["psnr_vs_full_infinite"], true);
+
+  std::istringstream csv(formatCsv(report));
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_NE(header.find(",term_lod,mean_terms_drawn,segments_reduced,psnr_vs_full_db"), std::string::npos) << header;
+  std::vector<std::string> lines;
+  while (std::getline(csv, line)) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 4u);
+  EXPECT_TRUE(lines[1].ends_with(",off,1,0,")) << lines[1];
+  EXPECT_TRUE(lines[2].ends_with(",on,0,3,inf")) << lines[2];
+  EXPECT_TRUE(lines[3].ends_with(",on,0.25,3,47.5")) << lines[3];
+
+  const std::string table = formatTable(report);
+  EXPECT_NE(table.find("per-fetch cost ratio multipass/bc1/lod"), std::string::npos) << table;
+  EXPECT_NE(table.find("psnr_full"), std::string::npos) << table;
+  EXPECT_NE(table.find("47.50"), std::string::npos) << table;
+}
+
 TEST(BenchOutput, TableHasALinePerRow) {
   BenchmarkReport report = sampleReport();
   report.notes.push_back("fused skipped: because");

@@ -510,13 +510,57 @@ TEST(Benchmark, CullingRowPairsOnTheHalfOutOrbit) {
   }
 }
 
+// --term-lod off,on on the far orbit: a row pair per term count, the LOD rows with the error
+// against the full render. The per-pixel limit is lifted (--term-lod-max-steps 255) so that the
+// small, distant object (a 128 × 96 frame) drops every term with K terms asked, whatever the
+// capture's terms hold: then it draws fewer than the LOD-off row, and psnr_vs_full_db is
+// measured (finite, or null with psnr_vs_full_infinite where no pixel moved). Validation on.
+TEST(Benchmark, TermLodRowPairsOnTheFarOrbit) {
+  const auto& capture = smallTestCapture();
+  const fs::path out = scratch() / "term_lod";
+  fs::create_directories(out);
+  std::string log;
+  const std::string command = std::string(LFMVIEW_PATH) + " --benchmark " + capture.lfm +
+                              " --width 128 --height 96 --frames 2 --warmup 1 --modes multipass --formats rgba8"
+                              " --term-lod off,on --term-lod-max-steps 255 --orbit far --validation --json " +
+                              (out / "t.json").string() + " --csv " + (out / "t.csv").string();
+  ASSERT_EQ(runCommand(command, &log), 0) << log;
+  std::ifstream json_file(out / "t.json");
+  const nlohmann::json j = nlohmann::json::parse(json_file, nullptr, false);
+  ASSERT_TRUE(j.is_object()) << log;
+  EXPECT_EQ(j["camera_path"]["orbit"], "far");
+  Result<LfmFile> file = readLfmFile(capture.lfm);
+  ASSERT_TRUE(file.isOk());
+  const uint32_t k = uint32_t(file.value().terms.size());
+  ASSERT_GT(k, 0u);
+  ASSERT_EQ(j["rows"].size(), 2 * (k + 1));
+  for (uint32_t t = 0; t <= k; ++t) {
+    const nlohmann::json& off = j["rows"][t];
+    const nlohmann::json& on = j["rows"][k + 1 + t];
+    ASSERT_EQ(off["term_lod"], false);
+    ASSERT_EQ(on["term_lod"], true);
+    EXPECT_EQ(on["terms"], t);
+    EXPECT_TRUE(off["psnr_vs_full_db"].is_null());
+    EXPECT_TRUE(on["psnr_vs_full_db"].is_number() || on.contains("psnr_vs_full_infinite")) << on.dump();
+    EXPECT_LE(on["mean_terms_drawn"].get<double>(), off["mean_terms_drawn"].get<double>());
+    EXPECT_LE(off["mean_terms_drawn"].get<double>(), double(t));
+  }
+  EXPECT_GT(j["rows"][k]["mean_terms_drawn"].get<double>(), 0.0);
+  EXPECT_LT(j["rows"][2 * k + 1]["mean_terms_drawn"].get<double>(), j["rows"][k]["mean_terms_drawn"].get<double>());
+  EXPECT_GT(j["rows"][2 * k + 1]["segments_reduced"].get<double>(), 0.0);
+  std::ifstream csv_file(out / "t.csv");
+  std::string header;
+  std::getline(csv_file, header);
+  EXPECT_NE(header.find(",term_lod,mean_terms_drawn,segments_reduced,psnr_vs_full_db"), std::string::npos) << header;
+}
+
 TEST(Benchmark, HelpDescribesEveryCommand) {
   std::string log;
   ASSERT_EQ(runCommand(std::string(LFMVIEW_PATH) + " --help", &log), 0) << log;
   for (const char* option : {"--benchmark", "--screenshot", "--reference", "--frames", "--warmup", "--modes",
                              "--formats", "--json", "--csv", "--plot", "--camera", "--terms", "--device",
                              "--validation", "--list-devices", "--quiet", "--gpu-timeout-ms", "--up", "--culling",
-                             "--orbit"}) {
+                             "--orbit", "--term-lod", "--term-lod-pixel-steps", "--term-lod-max-steps"}) {
     EXPECT_NE(log.find(option), std::string::npos) << option;
   }
 }
