@@ -541,7 +541,8 @@ std::string viewerUsage() {
   ViewerOptions unused;
   return "Viewer: lfmview SCENE.lfm [options]\n"
          "  Mouse: left drag rotate, right/middle drag pan, scroll zoom.\n"
-         "  Keys: 0-9 term count, M multi-pass/fused, T texture upload (BC1 native / decoded),\n"
+         "  Keys: 0-9 term count, L term LOD on/off (terms by need; off at start),\n"
+         "        M multi-pass/fused, T texture upload (BC1 native / decoded),\n"
          "        F frame the object, R reset the view, S screenshot, Esc quit.\n"
          "  (and the common options). Exit code 0 when the window is closed or --frames are reached;\n"
          "  20: no display (set DISPLAY, or use --benchmark / --screenshot offscreen).\n" +
