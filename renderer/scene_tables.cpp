@@ -7,6 +7,7 @@
 
 #include "lfmformat/validate.h"
 #include "renderer/cull_clusters.h"
+#include "renderer/term_stats.h"
 
 namespace lfm::renderer {
 
@@ -277,6 +278,7 @@ Result<SceneTables> buildSceneTables(const LfmFile& file, TriangleOrder order) {
   fillDrawLists(file, &out);
   fillChunks(file, order, &out);
   fillChunkBounds(file, &out);
+  out.term_stats = measureSegmentTermStats(file, out);
   for (const Atlas& atlas : file.atlases)
     out.atlas_texel_size.push_back({1.0f / float(atlas.width), 1.0f / float(atlas.height)});
   return out;

@@ -8,6 +8,7 @@
 
 #include "lfmformat/model.h"
 #include "renderer/gpu_layout.h"
+#include "renderer/term_lod.h"
 #include "renderer/vk_status.h"
 
 namespace lfm::renderer {
@@ -63,6 +64,8 @@ struct SceneTables {
   // box holds every corner of its triangles, so culling it drops only triangles outside the view.
   std::vector<uint32_t> chunk_first;
   std::vector<Vec3> chunk_bounds_min, chunk_bounds_max;  // #chunks each
+  // [segment]: its diffuse level and per-term amplitudes for the term LOD rule (term_stats.h).
+  std::vector<SegmentTermStats> term_stats;
 };
 
 // Chosen on chess's half-out orbit (docs/renderer.md, "Culling chunks"): of the triangles drawn,

@@ -9,6 +9,7 @@ lfm_add_test_suite(renderer_tests
     renderer/render_test_scenes.cpp
     renderer/scene_tables_test.cpp
     renderer/shader_library_test.cpp
+    renderer/term_lod_test.cpp
     renderer/view_camera_test.cpp
   LIBS renderer lfm_convert lfm_synth
   LABELS cpu)
@@ -21,6 +22,7 @@ lfm_add_test_suite(renderer_vulkan_tests
     renderer/render_compare.cpp
     renderer/render_test_scenes.cpp
     renderer/renderer_test.cpp
+    renderer/term_lod_render_test.cpp
     renderer/vulkan_test_env.cpp
   LIBS renderer lfm_cli lfm_convert lfm_synth
   LABELS vulkan)
