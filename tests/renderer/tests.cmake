@@ -31,3 +31,7 @@ lfm_add_test_suite(renderer_vulkan_tests
 add_executable(renderer_bench renderer/renderer_bench.cpp renderer/render_test_scenes.cpp)
 target_link_libraries(renderer_bench PRIVATE renderer lfm_cli lfm_convert lfm_synth lfm_warnings)
 target_include_directories(renderer_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# Hand-run culling timing in interleaved pairs (not a test): culling_bench FILE.lfm [options].
+add_executable(culling_bench renderer/culling_bench.cpp)
+target_link_libraries(culling_bench PRIVATE lfmview_lib renderer lfmformat lfm_warnings)
