@@ -17,7 +17,8 @@ json numberOrNull(double value) { return std::isfinite(value) ? json(value) : js
 
 const BenchmarkRow* findRow(const BenchmarkReport& report, const BenchmarkRow& like, uint32_t terms) {
   for (const BenchmarkRow& row : report.rows) {
-    if (row.mode == like.mode && row.format == like.format && row.culling == like.culling && row.terms == terms)
+    if (row.mode == like.mode && row.format == like.format && row.culling == like.culling &&
+        row.backface == like.backface && row.terms == terms)
       return &row;
   }
   return nullptr;
@@ -47,8 +48,11 @@ std::string csvNumber(double value) {
   return text;
 }
 
-// "multipass/bc1", with "/nocull" for rows measured without frustum culling.
-std::string seriesName(const BenchmarkRow& row) { return row.mode + "/" + row.format + (row.culling ? "" : "/nocull"); }
+// "multipass/bc1", with "/nocull" for rows measured without frustum culling and "/nobf" for
+// rows without back-face culling.
+std::string seriesName(const BenchmarkRow& row) {
+  return row.mode + "/" + row.format + (row.culling ? "" : "/nocull") + (row.backface ? "" : "/nobf");
+}
 
 json passesJson(const BenchmarkRow& row) {
   json out = json::array();
@@ -70,6 +74,8 @@ json rowJson(const BenchmarkRow& row) {
               {"culling", row.culling},
               {"segments_drawn", row.segments_drawn},
               {"chunks_culled", row.chunks_culled},
+              {"backface", row.backface},
+              {"back_faces_culled", row.back_faces_culled},
               {"gpu_ms_per_pass", passesJson(row)},
               {"frames", row.frames},
               {"fps", numberOrNull(row.fps)},
@@ -181,13 +187,14 @@ std::string formatTable(const BenchmarkReport& report) {
                   all ? "pixels, background included: the references mark no background" : "foreground pixels");
     out += line;
   }
-  std::snprintf(line, sizeof line, "\n%-8s %-9s %4s %5s %5s %8s %9s %9s %9s %9s %9s %9s %9s %8s %9s %7s\n", "format",
-                "mode", "cull", "segs", "terms", "fps", "median_ms", "p10_ms", "p90_ms", "gpu_ms", "covered", "Mpx*t/s",
+  std::snprintf(line, sizeof line, "\n%-8s %-9s %4s %4s %5s %5s %8s %9s %9s %9s %9s %9s %9s %9s %8s %9s %7s\n", "format",
+                "mode", "cull", "bf", "segs", "terms", "fps", "median_ms", "p10_ms", "p90_ms", "gpu_ms", "covered", "Mpx*t/s",
                 "tex_MiB", "layer_ms", "fetch_rat", "psnr_db");
   out += line;
   for (const BenchmarkRow& row : report.rows) {
-    std::snprintf(line, sizeof line, "%-8s %-9s %4s %5.0f %5u %8s %9s %9s %9s %9s %9.0f %9s %9s %8s %9s %7s  ape %s\n",
-                  row.format.c_str(), row.mode.c_str(), row.culling ? "on" : "off", row.segments_drawn, row.terms,
+    std::snprintf(line, sizeof line, "%-8s %-9s %4s %4s %5.0f %5u %8s %9s %9s %9s %9s %9.0f %9s %9s %8s %9s %7s  ape %s\n",
+                  row.format.c_str(), row.mode.c_str(), row.culling ? "on" : "off",
+                  !row.backface ? "off" : row.back_faces_culled > 0 ? "on" : "n/a", row.segments_drawn, row.terms,
                   fixed(row.fps, 2).c_str(), fixed(row.frame_ms_median, 3).c_str(), fixed(row.frame_ms_p10, 3).c_str(),
                   fixed(row.frame_ms_p90, 3).c_str(), fixed(row.gpu_ms_median, 3).c_str(), row.covered_pixels,
                   fixed(row.mpixel_terms_per_s, 2).c_str(), fixed(double(row.gpu_bytes) / (1 << 20), 2).c_str(),
@@ -259,7 +266,7 @@ std::string formatCsv(const BenchmarkReport& report) {
   std::string out =
       "terms,mode,format,frames,fps,frame_ms_median,frame_ms_p10,frame_ms_p90,gpu_ms_median,covered_pixels,"
       "layer_pixels,mpixel_terms_per_s,gpu_bytes,buffer_bytes,layer_ms,per_fetch_ratio,psnr_db,ape,culling,"
-      "segments_drawn,chunks_culled,gpu_ms_per_pass\n";
+      "segments_drawn,chunks_culled,gpu_ms_per_pass,backface,back_faces_culled\n";
   for (const BenchmarkRow& row : report.rows) {
     out += std::to_string(row.terms) + "," + row.mode + "," + row.format + "," + std::to_string(row.frames);
     for (double value : {row.fps, row.frame_ms_median, row.frame_ms_p10, row.frame_ms_p90, row.gpu_ms_median,
@@ -269,7 +276,8 @@ std::string formatCsv(const BenchmarkReport& report) {
     out += "," + std::to_string(row.gpu_bytes) + "," + std::to_string(row.buffer_bytes);
     for (double value : {row.layer_ms, row.per_fetch_ratio, row.psnr_db, row.ape}) out += "," + csvNumber(value);
     out += std::string(",") + (row.culling ? "on" : "off") + "," + csvNumber(row.segments_drawn) + "," +
-           csvNumber(row.chunks_culled) + "," + passesCsv(row) + "\n";
+           csvNumber(row.chunks_culled) + "," + passesCsv(row) + "," + (row.backface ? "on" : "off") + "," +
+           csvNumber(row.back_faces_culled) + "\n";
   }
   // After the rows, so that a reader that skips '#' lines (or stops at the first short line) keeps them.
   if (!report.complete) out += "# incomplete: " + oneLine(report.error) + "\n";

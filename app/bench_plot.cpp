@@ -281,7 +281,8 @@ PlotSpec benchmarkPlotSpec(const BenchmarkReport& report) {
   spec.log_y = slowest > 8 * fastest;
   if (spec.log_y) spec.y_label = "frame time (ms, median, log scale)";
   for (const BenchmarkRow& row : report.rows) {
-    const std::string name = row.mode + " / " + row.format + (row.culling ? "" : " / no culling");
+    const std::string name = row.mode + " / " + row.format + (row.culling ? "" : " / no culling") +
+                             (row.backface ? "" : " / back faces drawn");
     auto it = std::find_if(spec.series.begin(), spec.series.end(), [&](const PlotSeries& s) { return s.name == name; });
     if (it == spec.series.end()) {
       spec.series.push_back({name, seriesColour(spec.series.size()), {}, {}, {}});

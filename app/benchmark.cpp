@@ -103,6 +103,7 @@ struct FrameTimes {
   std::vector<double> wall_ms, gpu_ms;  // gpu_ms empty when the device has no timestamps
   double segments_drawn = 0;            // mean over the timed frames
   double chunks_culled = 0;             // likewise
+  double back_faces_culled = 0;         // fraction of the timed frames
 };
 
 // `warmup` discarded frames, then `frames` timed ones, along the orbit.
@@ -117,6 +118,7 @@ Result<FrameTimes> timeFrames(renderer::Renderer& renderer, const BenchOrbit& or
     if (i < options.warmup) continue;
     times.segments_drawn += double(frame.segments_drawn) / options.frames;
     times.chunks_culled += double(frame.chunks_culled) / options.frames;
+    times.back_faces_culled += double(frame.back_faces_culled) / options.frames;
     times.wall_ms.push_back(1000 * frame.seconds);
     gpu = gpu && frame.gpu_seconds >= 0;
     times.gpu_ms.push_back(1000 * frame.gpu_seconds);
@@ -215,6 +217,7 @@ Result<ImageErrorSums> referenceError(renderer::Renderer& renderer, const Refere
 struct RowPlan {
   uint32_t terms = 0;
   bool culling = true;
+  bool backface = true;
   renderer::RenderMode mode = renderer::RenderMode::MultiPass;
   const char* mode_name = "multipass";
   const FormatChoice* format = nullptr;
@@ -226,12 +229,15 @@ Result<BenchmarkRow> measureRow(renderer::Renderer& renderer, const BenchOrbit& 
   settings.mode = plan.mode;
   settings.term_count = plan.terms;
   settings.cull_segments = plan.culling;
+  settings.back_face_culling = plan.backface ? renderer::BackFaceCulling::WhereSafe : renderer::BackFaceCulling::Off;
   LFM_ASSIGN_OR_RETURN(FrameTimes times, timeFrames(renderer, orbit, options, settings));
   BenchmarkRow row;
   row.terms = plan.terms;
   row.culling = plan.culling;
   row.segments_drawn = times.segments_drawn;
   row.chunks_culled = times.chunks_culled;
+  row.backface = plan.backface;
+  row.back_faces_culled = times.back_faces_culled;
   LFM_ASSIGN_OR_RETURN(row.gpu_ms_per_pass, timePasses(renderer, orbit, options, settings));
   row.mode = plan.mode_name;
   row.format = plan.format->name;
@@ -279,8 +285,9 @@ struct Progress {
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double left = done < total ? secondsLeft(elapsed, done, total) : -1;
     const std::string eta = left >= 0 ? " (about " + durationText(left) + " left)" : "";
-    std::fprintf(stderr, "lfmview: [%zu/%zu] %s %s%s %u terms: %.3f ms median%s\n", done, total, r.format.c_str(),
-                 r.mode.c_str(), r.culling ? "" : " (no culling)", r.terms, r.frame_ms_median, eta.c_str());
+    std::fprintf(stderr, "lfmview: [%zu/%zu] %s %s%s%s %u terms: %.3f ms median%s\n", done, total, r.format.c_str(),
+                 r.mode.c_str(), r.culling ? "" : " (no culling)", r.backface ? "" : " (no back-face culling)", r.terms,
+                 r.frame_ms_median, eta.c_str());
   }
 };
 
@@ -295,7 +302,7 @@ Status injectedFailure(size_t rows) {
                                          kFailAfterRowsVariable + " is set)");
 }
 
-// Every row of one uploaded format: each mode and culling choice, 0 … K terms.
+// Every row of one uploaded format: each mode, culling and back-face choice, 0 … K terms.
 Status measureFormat(renderer::Renderer& renderer, const BenchOrbit& orbit, const BenchmarkOptions& options,
                      const References* references, const LayerPixels& layers, const FormatChoice& format,
                      Progress* progress, BenchmarkReport* report) {
@@ -304,12 +311,13 @@ Status measureFormat(renderer::Renderer& renderer, const BenchOrbit& orbit, cons
       report->notes.push_back(format.name + " fused: " +
                               (renderer.sceneFusedDirect() ? "direct bindings (one atlas per term and kind)"
                                                            : "every atlas bound, a switch per fetch"));
-    for (const std::string& culling : options.culling) {
+    for (size_t choice = 0; choice < options.culling.size() * options.backface.size(); ++choice) {
       RowPlan plan;
       plan.format = &format;
       plan.mode = mode_name == "fused" ? renderer::RenderMode::Fused : renderer::RenderMode::MultiPass;
       plan.mode_name = mode_name == "fused" ? "fused" : "multipass";
-      plan.culling = culling == "on";
+      plan.culling = options.culling[choice / options.backface.size()] == "on";
+      plan.backface = options.backface[choice % options.backface.size()] == "on";
       for (uint32_t terms = 0; terms <= renderer.sceneTermCount(); ++terms) {
         plan.terms = terms;
         LFM_RETURN_IF_ERROR(injectedFailure(report->rows.size()));
@@ -338,7 +346,8 @@ Result<double> measureBaseline(renderer::Renderer& renderer, const BenchOrbit& o
 Status measureAll(renderer::Renderer& renderer, const LfmFile& file, const BenchmarkOptions& options,
                   const References* references, BenchmarkReport* report) {
   const std::vector<FormatChoice> formats = formatChoices(file, options, &report->notes);
-  const size_t rows_per_format = options.modes.size() * options.culling.size() * (file.terms.size() + 1);
+  const size_t rows_per_format = options.modes.size() * options.culling.size() * options.backface.size() *
+                                 (file.terms.size() + 1);
   Progress progress{options.common.quiet, 0, formats.size() * rows_per_format};
   const UpChoice up = chooseUpAxis(options.up, file);
   report->up_axis = upAxisName(up.axis);
@@ -454,6 +463,13 @@ void addBenchmarkOptions(CLI::App& app, BenchmarkOptions* o) {
          "frustum culling of segments: on, off, or on,off for a row of each\n(the images are identical) [on]")
       ->option_text("LIST")
       ->check(cli::nameList({"on", "off"}));
+  app.add_option_function<std::string>(
+         "--backface",
+         [o](const std::string& v) { o->backface = cli::parseNameList("", v, {"on", "off"}).value(); },
+         "back-face culling where the file marks its mesh closed and outward-oriented\n"
+         "(and the eye is outside its box): on, off, or on,off for a row of each\n(the images are identical) [on]")
+      ->option_text("LIST")
+      ->check(cli::nameList({"on", "off"}));
   app.add_option("--orbit", o->orbit,
                  "framed: the object in the middle of the frame; half-out: its centre\n"
                  "on the frame's left edge, about half of it outside (to measure culling) [framed]")
@@ -480,7 +496,7 @@ std::string benchmarkUsage() {
   return "lfmview --benchmark scene.lfm [--reference transforms_test.json|COLMAP_DIR [--images DIR] [--masks DIR]]\n"
          "        [--accept-distortion] [--width 1024 --height 768]\n"
          "        [--frames N] [--warmup W] [--modes multipass,fused] [--formats bc1,rgba8] [--up AXIS]\n"
-         "        [--culling on|off|on,off] [--orbit framed|half-out]\n"
+         "        [--culling on|off|on,off] [--backface on|off|on,off] [--orbit framed|half-out]\n"
          "        [--json bench.json] [--csv bench.csv] [--plot bench.png] [common options]\n"
          "  Times offscreen frames for every term count 0...K, render mode and texture format on an\n"
          "  orbit of 24 cameras around the up axis (--up; world +Z unless the file records another; 30 deg\n"

@@ -25,6 +25,7 @@ struct BenchmarkOptions {
   std::vector<std::string> modes = {"multipass", "fused"};  // --modes
   std::vector<std::string> formats = {"bc1", "rgba8"};      // --formats (BC1 files only)
   std::vector<std::string> culling = {"on"};                // --culling: on, off or both (rows for each)
+  std::vector<std::string> backface = {"on"};               // --backface: on, off or both (rows for each)
   std::string orbit = "framed";                             // --orbit framed | half-out (BenchOrbit::half_outside)
   bool formats_given = false;
   std::string json_path, csv_path, plot_path;  // --json, --csv, --plot; empty: not written

@@ -11,6 +11,7 @@ add_library(lfmformat STATIC
   frame_codec.cpp
   geometry_codec.cpp
   half_float.cpp
+  mesh_closure.cpp
   model.cpp
   sample_file.cpp
   reader.cpp

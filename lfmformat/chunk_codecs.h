@@ -18,6 +18,7 @@ namespace lfm {
 struct ChunkDecodeContext {
   bool newer_minor = false;
   bool compact_tables = false;  // the file is 1.1 or later: FRMC, DIFC, SRFC, VRFC may appear
+  bool geometry_flags = false;  // the file is 1.2 or later: GEOM's u32 at offset 24 is its flags
   uint32_t expected_vertices = 0, expected_triangles = 0, expected_terms = 0;
 };
 

@@ -21,7 +21,9 @@ std::string describeChunkEncoding(uint32_t type, std::span<const uint8_t> p) {
     case layout::kTagGeometry: {
       if (p.size() < layout::kGeometryHeaderSize) return "?";
       const uint32_t bits = u32At(p, 12);
-      return std::string("Draco sequential, ") + (bits ? std::to_string(bits) + "-bit positions" : "lossless f32");
+      const bool closed = u32At(p, layout::kGeometryOffFlags) & layout::kGeometryFlagClosedOriented;
+      return std::string("Draco sequential, ") + (bits ? std::to_string(bits) + "-bit positions" : "lossless f32") +
+             (closed ? ", closed_oriented" : "");
     }
     case layout::kTagFrames: return "f32 x 9 (1.0)";
     case layout::kTagSegments:

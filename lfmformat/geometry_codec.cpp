@@ -120,9 +120,33 @@ Status fromDracoMesh(const draco::Mesh& mesh, ByteReader& in, uint32_t vertex_co
   return Status::ok();
 }
 
+// How this library reads what it writes itself.
+ChunkDecodeContext currentContext() {
+  ChunkDecodeContext ctx;
+  ctx.compact_tables = ctx.geometry_flags = true;
+  return ctx;
+}
+
+// GEOM's u32 at offset 24: reserved (0) before 1.2, then flags of which bit 0 is known.
+Status readGeometryFlags(ByteReader& in, const ChunkDecodeContext& ctx, bool* closed_oriented) {
+  uint32_t flags = 0;
+  LFM_RETURN_IF_ERROR(in.readU32("flags", &flags));
+  if (!ctx.geometry_flags) {
+    if (flags != 0 && !ctx.newer_minor)
+      return in.error("flags", "is " + std::to_string(flags) + ", expected 0 (reserved before version 1.2)");
+    *closed_oriented = false;
+    return Status::ok();
+  }
+  if ((flags & ~layout::kGeometryKnownFlags) != 0 && !ctx.newer_minor)
+    return in.error("flags", "is " + std::to_string(flags) +
+                                 ", expected only bit 0 (closed_oriented); the other bits are reserved (0)");
+  *closed_oriented = (flags & layout::kGeometryFlagClosedOriented) != 0;
+  return Status::ok();
+}
+
 }  // namespace
 
-Status encodeGeometry(const Geometry& g, ByteWriter& out) {
+Status encodeGeometry(const Geometry& g, ByteWriter& out, bool with_flags) {
   std::unique_ptr<draco::Mesh> mesh = toDracoMesh(g);
   draco::Encoder encoder;
   encoder.SetEncodingMethod(draco::MESH_SEQUENTIAL_ENCODING);
@@ -137,7 +161,8 @@ Status encodeGeometry(const Geometry& g, ByteWriter& out) {
   body.u32(layout::kGeometryEncodingDracoSequential);
   body.u32(g.position_quantization_bits);
   body.u64(buffer.size());
-  body.zeros(8);
+  body.u32(with_flags && g.closed_oriented ? layout::kGeometryFlagClosedOriented : 0);
+  body.zeros(4);
   body.bytes({reinterpret_cast<const uint8_t*>(buffer.data()), buffer.size()});
 
   // Draco's quantiser breaks down on extreme coordinates (ranges near the float minimum), so the
@@ -145,7 +170,7 @@ Status encodeGeometry(const Geometry& g, ByteWriter& out) {
   // the ones it was given, within the stated precision.
   Geometry decoded;
   ByteReader check(body.buffer(), 0, "GEOM");
-  LFM_RETURN_IF_ERROR(decodeGeometry(check, {}, &decoded));
+  LFM_RETURN_IF_ERROR(decodeGeometry(check, currentContext(), &decoded));
   const float allowed = positionTolerance(g);
   for (size_t i = 0; i < g.positions.size(); ++i)
     if (!(std::fabs(decoded.positions[i] - g.positions[i]) <= allowed))
@@ -176,7 +201,8 @@ Status decodeGeometry(ByteReader& in, const ChunkDecodeContext& ctx, Geometry* o
     return in.error("position_quantization_bits",
                     std::to_string(bits) + ", expected 0 … " + std::to_string(layout::kMaxQuantizationBits));
   LFM_RETURN_IF_ERROR(in.readU64("draco_size", &draco_size));
-  LFM_RETURN_IF_ERROR(in.readReservedU32("reserved", ctx.newer_minor));
+  bool closed_oriented = false;
+  LFM_RETURN_IF_ERROR(readGeometryFlags(in, ctx, &closed_oriented));
   LFM_RETURN_IF_ERROR(in.readReservedU32("reserved", ctx.newer_minor));
   if (draco_size != in.remaining() && !(ctx.newer_minor && draco_size < in.remaining()))
     return in.error("draco_size", std::to_string(draco_size) + ", expected the " + std::to_string(in.remaining()) +
@@ -195,7 +221,9 @@ Status decodeGeometry(ByteReader& in, const ChunkDecodeContext& ctx, Geometry* o
                        ": draco: " + decoded.status().error_msg_string());
   std::unique_ptr<draco::Mesh> mesh = std::move(decoded).value();
   if (!mesh) return invalidData("GEOM at offset " + std::to_string(stream_offset) + ": draco: no mesh");
-  return fromDracoMesh(*mesh, in, vertex_count, triangle_count, bits, out);
+  LFM_RETURN_IF_ERROR(fromDracoMesh(*mesh, in, vertex_count, triangle_count, bits, out));
+  out->closed_oriented = closed_oriented;
+  return Status::ok();
 }
 
 Result<Geometry> storedGeometry(const Geometry& geometry) {
@@ -208,7 +236,7 @@ Result<Geometry> storedGeometry(const Geometry& geometry) {
     LFM_RETURN_IF_ERROR(encodeGeometry(current, body));
     Geometry decoded;
     ByteReader in(body.buffer(), 0, "GEOM");
-    LFM_RETURN_IF_ERROR(decodeGeometry(in, {}, &decoded));
+    LFM_RETURN_IF_ERROR(decodeGeometry(in, currentContext(), &decoded));
     if (decoded == current) return current;
     current = std::move(decoded);
   }

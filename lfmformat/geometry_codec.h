@@ -10,7 +10,8 @@
 namespace lfm {
 
 // Appends the GEOM body. geometry must hold ≥ 1 vertex and triangle with in-range indices.
-Status encodeGeometry(const Geometry& geometry, ByteWriter& out);
+// with_flags: write 1.2's flags (closed_oriented); false writes the field as 1.0/1.1's reserved 0.
+Status encodeGeometry(const Geometry& geometry, ByteWriter& out, bool with_flags = true);
 
 // Decodes a GEOM body, checking Draco's counts and indices against the chunk header.
 Status decodeGeometry(ByteReader& in, const ChunkDecodeContext& ctx, Geometry* out);

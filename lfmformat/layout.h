@@ -1,5 +1,5 @@
 #pragma once
-// On-disk layout constants of .lfm 1.1 (docs/lfm-format.md; 1.0's encodings are still read): the
+// On-disk layout constants of .lfm 1.2 (docs/lfm-format.md; 1.0's and 1.1's files are still read): the
 // one place where byte offsets, sizes, tags and limits live. Reader, writer and tests use them.
 
 #include <array>
@@ -10,7 +10,7 @@ namespace lfm::layout {
 
 inline constexpr std::array<uint8_t, 8> kMagic = {0x89, 'L', 'F', 'M', 0x0D, 0x0A, 0x1A, 0x0A};
 inline constexpr uint16_t kMajorVersion = 1;
-inline constexpr uint16_t kMinorVersion = 1;
+inline constexpr uint16_t kMinorVersion = 2;
 
 
 inline constexpr uint32_t kChunkAlignment = 64;
@@ -65,6 +65,12 @@ inline constexpr uint32_t kTagViewRefsCompact = tag("VRFC");
 // Chunk bodies.
 inline constexpr uint32_t kGeometryHeaderSize = 32;
 inline constexpr uint32_t kGeometryEncodingDracoSequential = 1;
+// 1.2: GEOM's u32 flags at offset 24 (reserved before). Bit 0: the mesh is closed and outwardly
+// oriented (mesh_closure.h), so a renderer may cull back faces.
+inline constexpr uint32_t kGeometryOffFlags = 24;
+inline constexpr uint32_t kGeometryFlagClosedOriented = 1u << 0;
+inline constexpr uint32_t kGeometryKnownFlags = kGeometryFlagClosedOriented;
+inline constexpr uint16_t kGeometryFlagsMinorVersion = 2;
 inline constexpr uint32_t kMaxVertices = 1u << 26;
 inline constexpr uint32_t kMaxTriangles = 1u << 26;
 // Finer grids than this are below float32 resolution for typical coordinates, and re-quantising

@@ -19,6 +19,10 @@ struct Geometry {
   std::vector<float> positions;             // #V × 3, world space
   std::vector<uint32_t> indices;            // #T × 3, counter-clockwise from the front, each < #V
   uint32_t position_quantization_bits = 0;  // 0 = lossless; else Draco quantisation (lossy)
+  // GEOM flags bit 0 (1.2): every edge is shared by exactly two triangles of opposite direction
+  // and every piece winds outward (mesh_closure.h), so from outside no back face is ever visible
+  // and a renderer may cull them. The validator checks it holds; false is always safe.
+  bool closed_oriented = false;
 
   uint32_t vertexCount() const { return static_cast<uint32_t>(positions.size() / 3); }
   uint32_t triangleCount() const { return static_cast<uint32_t>(indices.size() / 3); }

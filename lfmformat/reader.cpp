@@ -200,7 +200,8 @@ Status decodeChunk(const ChunkEntry& e, std::span<const uint8_t> payload, const 
     default:
       if (e.required())
         return {StatusCode::Unsupported, "chunk " + e.typeName() + " at offset " + std::to_string(e.offset) +
-                                             " is marked required, but this reader (.lfm 1.1) does not know it"};
+                                             " is marked required, but this reader (.lfm 1." +
+                                             std::to_string(layout::kMinorVersion) + ") does not know it"};
       return Status::ok();  // unknown optional chunk: skipped
   }
 }
@@ -275,6 +276,7 @@ Result<LfmFile> readLfm(std::span<const uint8_t> file, const ReadOptions& option
   ChunkDecodeContext ctx;
   ctx.newer_minor = dir.minor_version > layout::kMinorVersion;
   ctx.compact_tables = dir.minor_version >= 1;
+  ctx.geometry_flags = dir.minor_version >= layout::kGeometryFlagsMinorVersion;
   Decoded d;
   d.offsets.from_file = true;
   for (const ChunkEntry& e : dir.chunks) {

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "lfmformat/layout.h"
+#include "lfmformat/mesh_closure.h"
 
 namespace lfm {
 namespace {
@@ -43,6 +44,13 @@ Status validateGeometry(const Geometry& g, const Place& place) {
       return invalidData(place.at("GEOM", base, 0) + ": triangle " + std::to_string(i / 3) + " index " +
                          std::to_string(g.indices[i]) + " is not below vertex_count " +
                          std::to_string(g.vertexCount()));
+  // A flag that does not hold would make a renderer cull faces that are visible.
+  if (g.closed_oriented) {
+    const MeshClosure closure = analyseClosure(g);
+    if (!closure.closed_oriented)
+      return invalidData(place.at("GEOM", base, layout::kGeometryOffFlags) +
+                         ": flags say closed_oriented, but the decoded mesh is not: " + closure.reason);
+  }
   return Status::ok();
 }
 

@@ -29,13 +29,14 @@ void addChunk(std::vector<PendingChunk>& chunks, uint32_t type, bool required, E
 
 // Chunk order puts what a viewer needs first (geometry, diffuse) ahead of term data, so a
 // progressive loader can show the object early.
-Status encodeChunks(const LfmFile& f, bool legacy, std::vector<PendingChunk>* chunks) {
+Status encodeChunks(const LfmFile& f, bool legacy, uint16_t minor, std::vector<PendingChunk>* chunks) {
   const uint32_t terms = uint32_t(f.terms.size()), vertices = f.geometry.vertexCount();
   const uint32_t triangles = f.geometry.triangleCount();
   if (!f.metadata_json.empty())
     addChunk(*chunks, layout::kTagMeta, false, [&](ByteWriter& w) { encodeMeta(f.metadata_json, w); });
   ByteWriter geometry;
-  LFM_RETURN_IF_ERROR(encodeGeometry(f.geometry, geometry));
+  // GEOM's flags exist from 1.2 on; an older file keeps the field reserved (0).
+  LFM_RETURN_IF_ERROR(encodeGeometry(f.geometry, geometry, minor >= layout::kGeometryFlagsMinorVersion));
   chunks->push_back({layout::kTagGeometry, true, std::move(geometry.buffer())});
   // The tables in 1.1's compact encodings, or (legacy) 1.0's.
   auto table = [&](uint32_t tag_1_0, uint32_t tag_1_1, uint32_t first, uint32_t second,
@@ -76,8 +77,11 @@ uint64_t alignUp(uint64_t v) {
 
 Result<std::vector<uint8_t>> serializeLfm(const LfmFile& file, const WriteOptions& options) {
   LFM_RETURN_IF_ERROR(validateModel(file));
+  const uint16_t minor = options.minor_version_override ? options.minor_version_override
+                         : options.legacy_1_0           ? uint16_t(0)
+                                                        : layout::kMinorVersion;
   std::vector<PendingChunk> chunks;
-  LFM_RETURN_IF_ERROR(encodeChunks(file, options.legacy_1_0, &chunks));
+  LFM_RETURN_IF_ERROR(encodeChunks(file, options.legacy_1_0, minor, &chunks));
   for (const ExtraChunk& extra : options.extra_chunks) chunks.push_back({extra.type, extra.required, extra.payload});
   if (chunks.size() > layout::kMaxChunkCount) return invalidArgument("more than 65536 chunks");
 
@@ -100,9 +104,6 @@ Result<std::vector<uint8_t>> serializeLfm(const LfmFile& file, const WriteOption
     std::copy(chunks[i].payload.begin(), chunks[i].payload.end(), out.begin() + offsets[i]);
   }
   std::copy(layout::kMagic.begin(), layout::kMagic.end(), out.begin());
-  const uint16_t minor = options.minor_version_override ? options.minor_version_override
-                         : options.legacy_1_0           ? uint16_t(0)
-                                                        : layout::kMinorVersion;
   const uint32_t versions = uint32_t(layout::kMajorVersion) | uint32_t(minor) << 16;
   storeU32(&out[layout::kOffMajor], versions);
   storeU32(&out[layout::kOffHeaderSize], layout::kHeaderSize);

@@ -30,7 +30,9 @@ struct WriteOptions {
   std::vector<ExtraChunk> extra_chunks;
   uint16_t minor_version_override = 0;  // 0: this library's minor version; tests write "future" files
   // Writes a 1.0 file: FRAM, DIFF, SREF and VREF in their 1.0 encodings (f32 frames, 8-byte
-  // references), minor version 0. For tests and for readers that predate 1.1.
+  // references), minor version 0, GEOM's flags (1.2) as the reserved 0 they were: closed_oriented
+  // is not kept. For tests and for readers that predate 1.1. A file whose minor version is below
+  // 2 (override 1) likewise has no GEOM flags.
   bool legacy_1_0 = false;
 };
 

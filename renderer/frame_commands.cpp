@@ -131,6 +131,9 @@ uint32_t recordTermPasses(VkCommandBuffer commands, const Pipelines& pipelines, 
 
 uint32_t recordScenePasses(VkCommandBuffer commands, const Pipelines& pipelines, const GpuScene& scene,
                            const FramePlan& plan) {
+  // Every scene pipeline has a dynamic cull mode (GraphicsPipelineDesc::dynamic_cull_mode), so
+  // one setting holds for the diffuse, term and fused draws that follow.
+  vkCmdSetCullMode(commands, plan.cull_back_faces ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_NONE);
   if (plan.mode == RenderMode::Fused) {
     const uint32_t fused_draws = recordFusedPass(commands, pipelines, scene, plan);
     markPass(commands, plan, 1);

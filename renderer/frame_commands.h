@@ -31,6 +31,9 @@ struct FramePlan {
   gpu::GpuPush push{};                  // clip_from_world, eye, exposure, counts filled in
   bool readback = true;
   bool draw_scene = true;  // false: clear and resolve only
+  // Every scene pass culls back faces (dynamic cull mode; front = counter-clockwise on screen,
+  // which is counter-clockwise from outside because clipFromWorld keeps the image upright).
+  bool cull_back_faces = false;
   // When set (reset by the caller, 2 × (framePassNames(plan).size() + 1) queries): query 0 at the
   // frame's start, query 2 (i + 1) once pass i has finished; the odd ones are spares (recordFrame).
   VkQueryPool pass_timestamps = VK_NULL_HANDLE;

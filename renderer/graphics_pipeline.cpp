@@ -59,6 +59,9 @@ Result<VkPipeline> createWithModules(const Device& device, const GraphicsPipelin
   raster.sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO;
   raster.polygonMode = VK_POLYGON_MODE_FILL;
   raster.cullMode = VK_CULL_MODE_NONE;  // the reference renders whichever face is nearest
+  // GEOM winds counter-clockwise from outside and clipFromWorld keeps the image upright (clip y
+  // down = pixel y down), so a front face is counter-clockwise on screen too. Checked by
+  // BackFaceCulling tests: culling a closed mesh's back faces changes no pixel.
   raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
   raster.lineWidth = 1.0f;
   VkPipelineMultisampleStateCreateInfo multisample{};
@@ -74,10 +77,11 @@ Result<VkPipeline> createWithModules(const Device& device, const GraphicsPipelin
   colour.sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO;
   colour.attachmentCount = 1;
   colour.pAttachments = &blend;
-  const VkDynamicState dynamic_states[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+  const VkDynamicState dynamic_states[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR,
+                                           VK_DYNAMIC_STATE_CULL_MODE};
   VkPipelineDynamicStateCreateInfo dynamic{};
   dynamic.sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO;
-  dynamic.dynamicStateCount = 2;
+  dynamic.dynamicStateCount = desc.dynamic_cull_mode ? 3 : 2;
   dynamic.pDynamicStates = dynamic_states;
   VkPipelineRenderingCreateInfo rendering{};
   rendering.sType = VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO;

@@ -33,6 +33,10 @@ struct GraphicsPipelineDesc {
   VkCompareOp depth_compare = VK_COMPARE_OP_LESS_OR_EQUAL;
   bool depth_write = false;
   Blend blend = Blend::None;
+  // Cull mode set per frame with vkCmdSetCullMode (core in Vulkan 1.3, the device's minimum)
+  // instead of the fixed VK_CULL_MODE_NONE, so that back-face culling needs no second pipeline.
+  // The caller must set it before drawing.
+  bool dynamic_cull_mode = false;
   // The fragment stage's specialisation constants; null: none (the shader's defaults).
   const VkSpecializationInfo* fragment_specialization = nullptr;
 };

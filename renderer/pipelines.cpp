@@ -87,6 +87,7 @@ Status createAll(const Device& device, Pipelines* out) {
   diffuse.depth_format = kDepthFormat;
   diffuse.depth_compare = VK_COMPARE_OP_LESS_OR_EQUAL;
   diffuse.depth_write = true;
+  diffuse.dynamic_cull_mode = true;  // inherited by term and fused: every scene pass culls alike
   diffuse.layout = out->pair_layout;
   LFM_ASSIGN_OR_RETURN(out->diffuse, createGraphicsPipeline(device, diffuse));
 

@@ -154,6 +154,9 @@ Result<FramePlan> Renderer::plan(const ViewCamera& camera, const FrameSettings& 
       plan.visible_chunks[c] =
           !boxOutsideView(camera, tables.chunk_bounds_min[c], tables.chunk_bounds_max[c], near_z, far_z);
   }
+  plan.cull_back_faces = settings.back_face_culling == BackFaceCulling::Always ||
+                         (settings.back_face_culling == BackFaceCulling::WhereSafe && tables.closed_oriented &&
+                          !nearPlaneMayCutBox(camera, tables.bounds_min, tables.bounds_max, near_z));
   plan.push.clip_from_world = clipFromWorld(camera, near_z, far_z);
   plan.push.eye = {float(camera.position[0]), float(camera.position[1]), float(camera.position[2]), 1.0f};
   plan.push.triangle_count = uint32_t(tables.triangles.size());
@@ -257,6 +260,7 @@ Result<FrameImages> Renderer::renderToSwapchainImage(const ViewCamera& camera, c
   LFM_RETURN_IF_ERROR(beginCommands(device_, slot.commands));
   out.segments_drawn = uint32_t(frame.segment_order.size());
   out.chunks_culled = uint32_t(std::count(frame.visible_chunks.begin(), frame.visible_chunks.end(), 0));
+  out.back_faces_culled = frame.cull_back_faces;
   out.draws = recordFrame(slot.commands.commands, pipelines_, *scene_, *slot.targets, frame);
   LFM_RETURN_IF_ERROR(recordPresent(slot.commands.commands, device_, slot.present.get(), *slot.targets, image));
   slot.submitted_at = nowSeconds();
@@ -285,6 +289,7 @@ Result<FrameImages> Renderer::render(const ViewCamera& camera, const FrameSettin
   out.height = camera.height;
   out.segments_drawn = uint32_t(frame.segment_order.size());
   out.chunks_culled = uint32_t(std::count(frame.visible_chunks.begin(), frame.visible_chunks.end(), 0));
+  out.back_faces_culled = frame.cull_back_faces;
   if (time_passes) vkCmdResetQueryPool(commands_.commands, pass_timestamps_, 0, pass_timestamp_count_);
   // Timestamps only at the frame's ends unless asked: between passes they force lavapipe to flush.
   if (timestamps_ != VK_NULL_HANDLE) {

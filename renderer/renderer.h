@@ -37,6 +37,8 @@ struct SceneBounds {
   Vec3 min, max;
 };
 
+enum class BackFaceCulling { Off, WhereSafe, Always };
+
 struct FrameSettings {
   RenderMode mode = RenderMode::MultiPass;
   uint32_t term_count = UINT32_MAX;     // terms drawn: min(this, K), progressive 0 … K
@@ -49,6 +51,13 @@ struct FrameSettings {
   // them. The images are bit-identical either way (they add nothing to any pixel); off only to
   // measure what culling saves.
   bool cull_segments = true;
+  // Back faces culled in every pass (FramePlan::cull_back_faces). WhereSafe (the default): when
+  // the file says its mesh is closed and outward-oriented (Geometry::closed_oriented) and the
+  // near plane cannot cut into its box (nearPlaneMayCutBox); back faces are hidden behind front
+  // faces then, so the image is bit-identical to Off, which exists to measure what culling saves.
+  // Always: whatever the file and eye, which shows an open or inward-wound mesh's back faces as
+  // holes (for inspecting winding, and for tests that need culling to show).
+  BackFaceCulling back_face_culling = BackFaceCulling::WhereSafe;
   // render() only: a GPU timestamp after every pass (FrameImages::gpu_passes). Each one makes
   // lavapipe finish the work before it, so such a frame is slower than one without.
   bool pass_timestamps = false;
@@ -69,6 +78,7 @@ struct FrameImages {
   double gpu_seconds = -1;          // GPU timestamps at the frame's start and end; −1: unsupported
   uint32_t segments_drawn = 0;      // segments left after culling (FrameSettings::cull_segments)
   uint32_t chunks_culled = 0;       // of SceneTables' culling chunks (kCullChunkTriangles each)
+  bool back_faces_culled = false;   // this frame culled back faces (FrameSettings::back_face_culling)
   // With FrameSettings::pass_timestamps on a device with timestamps: every pass in order (the
   // first includes the clears; readback copies are in none); empty otherwise.
   std::vector<GpuPassTime> gpu_passes;

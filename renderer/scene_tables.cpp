@@ -42,6 +42,7 @@ Status checkTile(const LfmFile& file, const TileRef& ref, uint32_t resolution, c
 
 void fillGeometry(const LfmFile& file, SceneTables* out) {
   const Geometry& g = file.geometry;
+  out->closed_oriented = g.closed_oriented;
   out->vertices.resize(g.vertexCount());
   for (uint32_t v = 0; v < g.vertexCount(); ++v) {
     const float* p = &g.positions[size_t(v) * 3];

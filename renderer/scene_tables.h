@@ -38,6 +38,7 @@ struct SceneTables {
   std::vector<gpu::vec2> atlas_texel_size;   // #atlases: 1 / (width, height)
   uint32_t term_count = 0;                   // K
   Vec3 bounds_min, bounds_max;               // of every vertex position (0 when there are none)
+  bool closed_oriented = false;              // GEOM's flag: back faces may be culled from outside
   std::vector<DrawSegment> segments;         // SEGM, or one covering every triangle when absent
   // [term][segment]: the atlas pairs whose corners the segment's triangles use in that term, in
   // order of first use (texture-centric traversal, Algorithm 5.3: one draw per pair).

@@ -48,6 +48,21 @@ void depthRange(const ViewCamera& c, const Vec3& lo, const Vec3& hi, double* nea
   *near_z = std::max(z_min * 0.99, far_plane * 1e-4);
 }
 
+bool nearPlaneMayCutBox(const ViewCamera& c, const Vec3& lo, const Vec3& hi, double near_z) {
+  const double l[3] = {lo.x, lo.y, lo.z}, h[3] = {hi.x, hi.y, hi.z};
+  double d2 = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double d = std::max({l[k] - c.position[size_t(k)], 0.0, c.position[size_t(k)] - h[k]});
+    d2 += d * d;
+  }
+  // The farthest point of the near rectangle from the eye is one of its corners (pixel edges of
+  // the image); twice that distance is margin for the rounding of vertex positions.
+  const double tx = std::max(c.cx, double(c.width) - c.cx) / c.fx;
+  const double ty = std::max(c.cy, double(c.height) - c.cy) / c.fy;
+  const double reach = 2 * near_z * std::sqrt(1 + tx * tx + ty * ty);
+  return d2 <= reach * reach;
+}
+
 std::vector<uint32_t> frontToBack(const ViewCamera& c, const std::vector<Vec3>& lo, const std::vector<Vec3>& hi) {
   std::vector<double> distance(lo.size());
   for (size_t s = 0; s < lo.size(); ++s) {

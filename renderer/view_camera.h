@@ -28,6 +28,11 @@ gpu::mat4 clipFromWorld(const ViewCamera& camera, double near_z, double far_z);
 void depthRange(const ViewCamera& camera, const Vec3& bounds_min, const Vec3& bounds_max, double* near_z,
                 double* far_z);
 
+// Whether clipping at near_z could open the mesh inside the box to the eye: the eye is inside the
+// box or the near-plane rectangle of clipFromWorld(camera, near_z, …) reaches it. Back-face
+// culling is only safe when it does not (from inside a closed mesh, back faces are what is seen).
+bool nearPlaneMayCutBox(const ViewCamera& camera, const Vec3& bounds_min, const Vec3& bounds_max, double near_z);
+
 // Segment indices ordered front to back: by the distance from the eye to the nearest point of
 // each bounding box (0 inside), ties by index, so the order is deterministic.
 std::vector<uint32_t> frontToBack(const ViewCamera& camera, const std::vector<Vec3>& bounds_min,

@@ -26,6 +26,8 @@ lfm_add_test_suite(lfmformat_tests
     lfmformat/exit_codes_test.cpp
     lfmformat/frame_codec_test.cpp
     lfmformat/geometry_codec_test.cpp
+    lfmformat/geometry_flags_test.cpp
+    lfmformat/mesh_closure_test.cpp
     lfmformat/tile_ref_codec_test.cpp
     lfmformat/half_float_test.cpp
     lfmformat/hostile_input_test.cpp

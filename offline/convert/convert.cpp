@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "lfmformat/layout.h"
+#include "lfmformat/mesh_closure.h"
 #include "offline/compress/compress_steps.h"
 #include "offline/convert/capture_sanity.h"
 #include "offline/convert/quality_auto.h"
@@ -63,6 +64,14 @@ void recordInputs(const ConversionMesh& mesh, const std::vector<CaptureView>& vi
       rep->input_foreground_bytes += 3 * (view.image.rgba[p] > 0.5f);
   }
   rep->view_resolution = options.view_resolution;
+}
+
+// Checks the mesh exactly as the file stores it (triangle order after segmentation, positions on
+// the stored grid) and sets GEOM's closed_oriented flag from it, so that the validator's check of
+// the decoded file reaches the same answer.
+void recordClosure(LfmFile* file, ConvertReport* rep) {
+  rep->closure = analyseClosure(file->geometry);
+  file->geometry.closed_oriented = rep->closure.closed_oriented;
 }
 
 // S: the option, or automatic and rounded up to even when BC1 is used; BC1's evenness checked.
@@ -418,6 +427,7 @@ Result<LfmFile> convertCapture(const TriangleMesh& input_mesh, const std::vector
     summariseVertices(mesh, fits, options, s, &rep);
     rep.stages.push_back({"maps", rep.auto_maps_seconds, peakRssBytes()});
     rep.stages.push_back({"compression", seconds - rep.auto_maps_seconds, peakRssBytes()});
+    recordClosure(&file, &rep);
     return file;
   }
   std::vector<double> vertex_weight;
@@ -436,6 +446,7 @@ Result<LfmFile> convertCapture(const TriangleMesh& input_mesh, const std::vector
   LFM_ASSIGN_OR_RETURN(LfmFile file,
                        compressLightFieldMaps(mesh.geometry, mesh.frames, maps, compression, &rep.compression));
   rep.stages.push_back(clock.lap("compression"));
+  recordClosure(&file, &rep);
   return file;
 }
 

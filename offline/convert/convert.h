@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "lfmformat/mesh_closure.h"
 #include "lfmformat/model.h"
 #include "lfmformat/status.h"
 #include "offline/capture/capture_views.h"
@@ -92,6 +93,7 @@ struct ConvertReport {
   std::vector<StageReport> stages;
   // Mesh preparation.
   uint32_t vertices = 0, triangles = 0, vertices_welded = 0, triangles_dropped = 0;
+  MeshClosure closure;  // of the mesh as stored; its verdict is GEOM's closed_oriented flag
   int surface_resolution = 0;
   bool surface_resolution_auto = false;
   double median_projected_edge_px = 0;

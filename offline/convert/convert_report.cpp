@@ -232,7 +232,17 @@ nlohmann::json convertReportJson(const ConvertReport& r, const ConvertTotals& to
                {"surface_resolution", r.surface_resolution},
                {"surface_resolution_auto", r.surface_resolution_auto},
                {"median_projected_edge_px", r.median_projected_edge_px},
-               {"view_resolution", r.view_resolution}};
+               {"view_resolution", r.view_resolution},
+               {"closed_oriented", r.closure.closed_oriented},
+               {"closure",
+                {{"boundary_edges", r.closure.boundary_edges},
+                 {"non_manifold_edges", r.closure.non_manifold_edges},
+                 {"misoriented_edges", r.closure.misoriented_edges},
+                 {"degenerate_triangles", r.closure.degenerate_triangles},
+                 {"pieces", r.closure.components},
+                 {"non_positive_pieces", r.closure.non_positive_components},
+                 {"signed_volume", r.closure.signed_volume},
+                 {"why_not", r.closure.reason}}}};
   j["visibility"] = {{"views", r.views},
                      {"vertices_without_views", r.vertices_without_views},
                      {"vertices_filled_from_neighbours", r.vertices_filled},
@@ -293,6 +303,9 @@ std::string convertReportTable(const ConvertReport& r, const ConvertTotals& tota
       "%dx%d\n",
       r.vertices, r.triangles, r.surface_resolution, r.surface_resolution_auto ? " (auto)" : "",
       r.median_projected_edge_px, r.view_resolution, r.view_resolution);
+  out += r.closure.closed_oriented ? "mesh is closed and outward-oriented: back faces may be culled\n"
+                                   : "mesh is not closed and outward-oriented (" + r.closure.reason +
+                                         "): back faces are drawn\n";
   add("views: %u; %.1f usable per vertex; %u vertices with none (%u given their neighbours' colour, the rest "
       "black), %u with fewer than 3\n",
       r.views, r.mean_views_per_vertex, r.vertices_without_views, r.vertices_filled, r.vertices_under_three_views);

@@ -46,7 +46,8 @@ json modelSummary(const LfmFile& f) {
           {"segments", f.segments.size()},
           {"atlases", f.atlases.size()},
           {"atlas_texel_bytes", texel_bytes},
-          {"has_diffuse", !f.diffuse.empty()}};
+          {"has_diffuse", !f.diffuse.empty()},
+          {"closed_oriented", f.geometry.closed_oriented}};
 }
 
 void printText(const std::string& path, std::span<const uint8_t> file, const FileDirectory& dir, const json& meta,

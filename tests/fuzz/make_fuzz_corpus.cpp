@@ -1,6 +1,7 @@
 // make_fuzz_corpus DIR: writes the fuzzer's seed files, each reference .lfm in both modes: the
-// reference models as 1.1 files (compact FRMC, DIFC, SRFC, VRFC), the sample as a 1.0 file, and
-// the sample with a frame FRMC cannot hold (a 1.1 file with an f32 FRAM).
+// reference models as current files (compact FRMC, DIFC, SRFC, VRFC), the sample as a 1.0 file,
+// the sample with a frame FRMC cannot hold (a current file with an f32 FRAM), and the sample with
+// GEOM's closed_oriented flag.
 
 #include <cmath>
 #include <fstream>
@@ -19,11 +20,14 @@ int main(int argc, char** argv) {
   for (lfm::Segment& s : no_terms.segments) s.term_count = 0;
   lfm::LfmFile f32_frames = lfm::makeSampleLfm();
   f32_frames.frames[0].tangent.x = std::nextafter(f32_frames.frames[0].tangent.x, 2.0f);
+  lfm::LfmFile closed = lfm::makeSampleLfm();
+  closed.geometry.closed_oriented = true;  // 1.2's GEOM flag: the fuzzer reaches the closure check
   lfm::WriteOptions legacy;
   legacy.legacy_1_0 = true;
   const std::vector<uint8_t> files[] = {
       lfm::test::bytesOf(lfm::makeSampleLfm()), lfm::test::bytesOf(lfm::test::minimalLfm()),
-      lfm::test::bytesOf(no_terms), lfm::test::bytesOf(lfm::makeSampleLfm(), legacy), lfm::test::bytesOf(f32_frames)};
+      lfm::test::bytesOf(no_terms), lfm::test::bytesOf(lfm::makeSampleLfm(), legacy), lfm::test::bytesOf(f32_frames),
+      lfm::test::bytesOf(closed)};
   int n = 0;
   for (const std::vector<uint8_t>& bytes : files) {
     for (uint8_t mode : {0, 1}) {

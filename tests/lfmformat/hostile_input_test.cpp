@@ -77,15 +77,18 @@ AllocationReport readTracked(const std::vector<uint8_t>& bytes) {
   return {ok, g_largest.load(), g_total.load()};
 }
 
-// 1.1 files (compact FRMC, DIFC, SRFC, VRFC) and the sample as a 1.0 file (FRAM, DIFF, SREF, VREF).
+// Current files (compact FRMC, DIFC, SRFC, VRFC), one with GEOM's closed_oriented flag (1.2),
+// and the sample as a 1.0 file (FRAM, DIFF, SREF, VREF).
 std::vector<std::vector<uint8_t>> referenceFiles() {
   lfm::LfmFile no_terms = lfm::makeSampleLfm();
   no_terms.terms.clear(), no_terms.surface_refs.clear(), no_terms.view_refs.clear();
   for (lfm::Segment& s : no_terms.segments) s.term_count = 0;
+  lfm::LfmFile closed = lfm::makeSampleLfm();
+  closed.geometry.closed_oriented = true;  // the octahedron is closed and outward-wound
   lfm::WriteOptions legacy;
   legacy.legacy_1_0 = true;
   return {lfm::test::bytesOf(lfm::makeSampleLfm()), lfm::test::bytesOf(lfm::test::minimalLfm()),
-          lfm::test::bytesOf(no_terms), lfm::test::bytesOf(lfm::makeSampleLfm(), legacy)};
+          lfm::test::bytesOf(no_terms), lfm::test::bytesOf(closed), lfm::test::bytesOf(lfm::makeSampleLfm(), legacy)};
 }
 
 std::vector<uint8_t> legacySample() {
@@ -252,6 +255,9 @@ void expectHostileSizesRejected(const std::vector<uint8_t>& file) {
 TEST(HostileInput, HostileSizesAreRejectedBeforeAllocating) {
   expectHostileSizesRejected(lfm::test::bytesOf(lfm::makeSampleLfm()));
   expectHostileSizesRejected(legacySample());
+  lfm::LfmFile closed = lfm::makeSampleLfm();
+  closed.geometry.closed_oriented = true;
+  expectHostileSizesRejected(lfm::test::bytesOf(closed));
 }
 
 // Random byte changes behind valid checksums reach every decoder. Whatever the reader accepts

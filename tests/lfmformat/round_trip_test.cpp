@@ -60,7 +60,7 @@ TEST(RoundTrip, ChunksAreAlignedAndDirectoryMatchesWriter) {
   lfm::Result<lfm::FileDirectory> dir = lfm::readDirectory(bytes);
   ASSERT_TRUE(dir.isOk()) << dir.status().toString();
   EXPECT_EQ(dir.value().major_version, 1);
-  EXPECT_EQ(dir.value().minor_version, 1);
+  EXPECT_EQ(dir.value().minor_version, lfm::layout::kMinorVersion);
   size_t atlases = 0;
   for (const lfm::ChunkEntry& e : dir.value().chunks) {
     EXPECT_EQ(e.offset % 64, 0u) << e.typeName();

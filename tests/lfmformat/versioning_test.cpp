@@ -113,7 +113,7 @@ TEST(Versioning, OneModelAs10And11ReadsIdentically) {
     EXPECT_TRUE(new_types.count(t));
   }
   EXPECT_EQ(lfm::readDirectory(old_bytes).value().minor_version, 0);
-  EXPECT_EQ(lfm::readDirectory(new_bytes).value().minor_version, 1);
+  EXPECT_EQ(lfm::readDirectory(new_bytes).value().minor_version, lfm::layout::kMinorVersion);
   lfm::Result<lfm::LfmFile> from_old = lfm::readLfm(old_bytes), from_new = lfm::readLfm(new_bytes);
   ASSERT_TRUE(from_old.isOk()) << from_old.status().toString();
   ASSERT_TRUE(from_new.isOk()) << from_new.status().toString();
@@ -149,12 +149,12 @@ TEST(Versioning, TableIn10And11FormsAtOnceIsRejected) {
   EXPECT_NE(back.status().message().find("appears twice"), std::string::npos) << back.status().message();
 }
 
-// A 1.2 file may give the compact chunks' reserved fields a meaning and append bytes after their
-// zstd frames; this 1.1 reader reads what it knows. Claiming 1.1, the same bytes are refused.
+// A newer minor's file may give the compact chunks' reserved fields a meaning and append bytes
+// after their zstd frames; this reader reads what it knows. Claiming 1.1, the same bytes are refused.
 TEST(Versioning, NewerMinorExtrasInCompactChunksAreTolerated) {
   const lfm::LfmFile model = lfm::makeSampleLfm();
   lfm::WriteOptions options = withExtraChunk(false);
-  options.minor_version_override = 2;
+  options.minor_version_override = lfm::layout::kMinorVersion + 1;
   const std::vector<uint8_t> plain = lfm::test::bytesOf(model, options);
   // Rebuild the file with each compact chunk grown by 8 bytes after its frame and a reserved
   // byte set, through the extra-chunk path: drop the model's tables and append edited copies.

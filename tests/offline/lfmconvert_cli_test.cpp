@@ -116,7 +116,7 @@ TEST(LfmconvertCli, OptionValuesMayFollowAnEqualsSign) {
 TEST(LfmconvertCli, VersionNamesToolProjectAndFormat) {
   const CliRun r = run("--version");
   EXPECT_EQ(r.exit_code, 0);
-  EXPECT_EQ(r.out, "lfmconvert " LFM_PROJECT_VERSION " (writes .lfm 1.1)\n");
+  EXPECT_EQ(r.out, "lfmconvert " LFM_PROJECT_VERSION " (writes .lfm 1.2)\n");
 }
 
 TEST(LfmconvertCli, MissingInputIsAnIoErrorNamingTheFile) {

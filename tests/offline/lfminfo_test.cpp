@@ -10,8 +10,11 @@
 #include <nlohmann/json.hpp>
 
 #include "lfmformat/byte_cursor.h"
+#include "lfmformat/crc32.h"
 #include "lfmformat/layout.h"
 #include "lfmformat/reader.h"
+#include "lfmformat/sample_file.h"
+#include "lfmformat/writer.h"
 
 namespace {
 
@@ -50,7 +53,7 @@ class LfmInfoTest : public testing::Test {
 TEST_F(LfmInfoTest, PrintsVersionChunksAndMetadata) {
   ProcessResult r = run(std::string(LFMINFO_PATH) + " " + path_);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find(".lfm 1.1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(".lfm 1.2"), std::string::npos) << r.out;
   for (const char* type : {"META", "GEOM", "FRMC", "SEGM", "DIFC", "TERM", "SRFC", "VRFC", "ATLS"})
     EXPECT_NE(r.out.find(type), std::string::npos) << type;
   // The encoding column names how each table is stored.
@@ -94,6 +97,46 @@ TEST_F(LfmInfoTest, ValidateRejectsCorruptChunkNamingChunkAndOffset) {
   EXPECT_NE(r.err.find("crc32"), std::string::npos) << r.err;
 }
 
+// GEOM's closed_oriented flag (1.2): shown in the chunk table and the summary, and a file whose
+// mesh does not bear it out fails --validate (the renderer would drop visible faces).
+TEST_F(LfmInfoTest, ClosedFlagIsShownAndALyingOneFailsValidation) {
+  lfm::LfmFile closed;
+  closed.geometry = lfm::makeSampleLfm().geometry;  // the octahedron: closed, outward
+  closed.geometry.closed_oriented = true;
+  ASSERT_TRUE(lfm::writeLfmFile(path_, closed).isOk());
+  ProcessResult text = run(std::string(LFMINFO_PATH) + " " + path_);
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find(", closed_oriented"), std::string::npos) << text.out;
+  ProcessResult r = run(std::string(LFMINFO_PATH) + " --json --validate " + path_);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["summary"]["closed_oriented"], true);
+
+  // The same flag over an octahedron with one face missing: patched in, checksums redone.
+  lfm::LfmFile open = closed;
+  open.geometry.closed_oriented = false;
+  open.geometry.indices.resize(open.geometry.indices.size() - 3);
+  lfm::Result<std::vector<uint8_t>> bytes = lfm::serializeLfm(open);
+  ASSERT_TRUE(bytes.isOk());
+  std::vector<uint8_t> lying = bytes.value();
+  lfm::Result<lfm::FileDirectory> dir = lfm::readDirectory(lying);
+  ASSERT_TRUE(dir.isOk());
+  const lfm::ChunkEntry& geom = dir.value().chunks.front();
+  ASSERT_EQ(geom.type, lfm::layout::kTagGeometry);
+  lfm::storeU32(&lying[geom.offset + lfm::layout::kGeometryOffFlags], lfm::layout::kGeometryFlagClosedOriented);
+  const uint32_t crc = lfm::crc32({lying.data() + geom.offset, geom.size});
+  lfm::storeU32(&lying[lfm::layout::kHeaderSize + lfm::layout::kEntOffCrc], crc);
+  lfm::storeU32(&lying[lfm::layout::kOffDirectoryCrc],
+                lfm::crc32({lying.data() + lfm::layout::kHeaderSize, dir.value().chunks.size() * lfm::layout::kEntrySize}));
+  lfm::storeU32(&lying[lfm::layout::kOffHeaderCrc], lfm::crc32({lying.data(), lfm::layout::kOffHeaderCrc}));
+  ASSERT_TRUE(lfm::writeFileAtomically(path_, lying).isOk());
+  ProcessResult bad = run(std::string(LFMINFO_PATH) + " --validate " + path_);
+  EXPECT_EQ(bad.exit_code, 3);
+  EXPECT_NE(bad.err.find("GEOM at offset " + std::to_string(geom.offset + lfm::layout::kGeometryOffFlags)),
+            std::string::npos)
+      << bad.err;
+  EXPECT_NE(bad.err.find("flags say closed_oriented, but the decoded mesh is not"), std::string::npos) << bad.err;
+}
+
 TEST_F(LfmInfoTest, BadArgumentsAndMissingFiles) {
   EXPECT_EQ(run(std::string(LFMINFO_PATH)).exit_code, 2);
   EXPECT_EQ(run(std::string(LFMINFO_PATH) + " --bogus " + path_).exit_code, 2);
@@ -105,7 +148,7 @@ TEST_F(LfmInfoTest, BadArgumentsAndMissingFiles) {
   EXPECT_NE(help.out.find("--validate"), std::string::npos);
   ProcessResult version = run(std::string(LFMINFO_PATH) + " --version");
   EXPECT_EQ(version.exit_code, 0);
-  EXPECT_EQ(version.out, "lfminfo " LFM_PROJECT_VERSION " (reads .lfm 1.1)\n");
+  EXPECT_EQ(version.out, "lfminfo " LFM_PROJECT_VERSION " (reads .lfm 1.2)\n");
   ProcessResult two_files = run(std::string(LFMINFO_PATH) + " " + path_ + " " + path_);
   EXPECT_EQ(two_files.exit_code, 2);
   EXPECT_EQ(two_files.err, "lfminfo: unexpected argument '" + path_ + "'\nsee lfminfo --help\n");

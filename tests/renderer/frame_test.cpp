@@ -12,6 +12,7 @@
 #include "offline/capture/image.h"
 #include "offline/decode/reference_decoder.h"
 #include "offline/decode/reference_render.h"
+#include "renderer/culling_compare.h"
 #include "renderer/render_compare.h"
 #include "renderer/render_test_scenes.h"
 #include "renderer/renderer.h"
@@ -26,6 +27,8 @@ using renderer::FrameSettings;
 using renderer::RenderMode;
 
 constexpr uint32_t kSize = 96;
+
+void segmentCulling(FrameSettings& settings, bool on) { settings.cull_segments = on; }
 
 FrameImages renderOrFail(renderer::Renderer& r, const std::array<double, 3>& eye, const FrameSettings& settings,
                          uint32_t size = kSize) {
@@ -62,27 +65,6 @@ TEST_F(VulkanTest, SegmentOrderDoesNotChangeTheImage) {
   }
 }
 
-// The same view with culling on and off, in every mode the device has: bit-identical
-// accumulation and output (culling changes which draws run, never a pixel's additions or their
-// order); `check` adds each test's own expectations on the pair.
-void expectCullingChangesNoPixel(renderer::Renderer& renderer, const renderer::ViewCamera& camera,
-                                 const std::function<void(const FrameImages&, const FrameImages&)>& check) {
-  std::vector<RenderMode> modes{RenderMode::MultiPass};
-  if (renderer.device().capabilities.fused_mode) modes.push_back(RenderMode::Fused);
-  for (RenderMode mode : modes) {
-    SCOPED_TRACE(mode == RenderMode::Fused ? "fused" : "multipass");
-    FrameSettings culled, unculled;
-    culled.mode = unculled.mode = mode;
-    unculled.cull_segments = false;
-    auto a = renderer.render(camera, culled);
-    auto b = renderer.render(camera, unculled);
-    ASSERT_TRUE(a.isOk() && b.isOk()) << a.status().toString() << b.status().toString();
-    EXPECT_EQ(maxDifference(a.value().accumulation, b.value().accumulation), 0.0);
-    EXPECT_EQ(a.value().output, b.value().output);
-    check(a.value(), b.value());
-  }
-}
-
 // Frustum culling leaves out only segments that add nothing to any pixel, and the others keep
 // their order, so every pixel gets the same additions in the same order: bit-identical images
 // (no tolerance), in both modes. The camera's principal point is moved off the image so that the
@@ -108,7 +90,7 @@ TEST_F(VulkanTest, CullingLeavesTheImageBitIdentical) {
     if (found) break;
   }
   ASSERT_TRUE(found) << "no view of the grid culls some of its 4 segments but not all";
-  expectCullingChangesNoPixel(*renderer_, camera, [](const FrameImages& culled, const FrameImages& unculled) {
+  expectCullingChangesNoPixel(*renderer_, camera, segmentCulling, [](const FrameImages& culled, const FrameImages& unculled) {
     EXPECT_EQ(unculled.segments_drawn, 4u);
     EXPECT_GT(culled.segments_drawn, 0u) << "the camera should see part of the grid";
     EXPECT_LT(culled.segments_drawn, 4u) << "the camera should leave some segment outside";
@@ -144,7 +126,7 @@ TEST_F(VulkanTest, ChunkCullingLeavesTheImageBitIdentical) {
     if (found) break;
   }
   ASSERT_TRUE(found) << "no view culls chunks of the segments it draws";
-  expectCullingChangesNoPixel(*renderer_, camera, [](const FrameImages& culled, const FrameImages& unculled) {
+  expectCullingChangesNoPixel(*renderer_, camera, segmentCulling, [](const FrameImages& culled, const FrameImages& unculled) {
     EXPECT_GT(culled.chunks_culled, 0u);
     EXPECT_EQ(unculled.chunks_culled, 0u);
   });

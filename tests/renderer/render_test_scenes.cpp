@@ -36,24 +36,10 @@ Vec3 heightNormal(float x, float y) {
 
 float roundHalf(float v) { return float(Eigen::half(v)); }
 
-}  // namespace
-
-LfmFile makeWavyGrid(const WavyGridOptions& o) {
-  const int n = o.quads, s = o.surface_resolution, nv = o.view_resolution, k_count = o.terms;
-  Geometry g;
-  std::vector<VertexFrame> frames;
-  for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i) {
-      const float x = -1.0f + 2.0f * i / n, y = -1.0f + 2.0f * j / n;
-      g.positions.insert(g.positions.end(), {x, y, height(x, y)});
-      frames.push_back(duffFrame(heightNormal(x, y)));
-    }
-  auto id = [&](int i, int j) { return uint32_t(j * (n + 1) + i); };
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      g.indices.insert(g.indices.end(), {id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-      g.indices.insert(g.indices.end(), {id(i + 1, j + 1), id(i, j + 1), id(i, j)});  // assorted corner order
-    }
+// The analytic maps of makeWavyGrid on any mesh (smooth in the world position, signed view
+// factors), packed, and the triangles cut into o.segments bands in their order.
+LfmFile packAnalyticScene(const Geometry& g, const std::vector<VertexFrame>& frames, const WavyGridOptions& o) {
+  const int s = o.surface_resolution, nv = o.view_resolution, k_count = o.terms;
   const uint32_t triangles = g.triangleCount(), vertices = g.vertexCount();
 
   LightFieldMaps m;
@@ -139,6 +125,69 @@ LfmFile makeWavyGrid(const WavyGridOptions& o) {
     file.segments.push_back(seg);
   }
   return file;
+}
+
+}  // namespace
+
+LfmFile makeWavyGrid(const WavyGridOptions& o) {
+  const int n = o.quads;
+  Geometry g;
+  std::vector<VertexFrame> frames;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      const float x = -1.0f + 2.0f * i / n, y = -1.0f + 2.0f * j / n;
+      g.positions.insert(g.positions.end(), {x, y, height(x, y)});
+      frames.push_back(duffFrame(heightNormal(x, y)));
+    }
+  auto id = [&](int i, int j) { return uint32_t(j * (n + 1) + i); };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      g.indices.insert(g.indices.end(), {id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      g.indices.insert(g.indices.end(), {id(i + 1, j + 1), id(i, j + 1), id(i, j)});  // assorted corner order
+    }
+  return packAnalyticScene(g, frames, o);
+}
+
+LfmFile makeLumpySphere(const WavyGridOptions& o) {
+  const int n = std::max(o.quads, 3);  // rings between the poles; 2n points around each
+  Geometry g;
+  std::vector<Vec3> normals;
+  auto radius = [](double theta, double phi) { return 1.0 + 0.2 * std::sin(3 * phi) * std::sin(2 * theta); };
+  auto add = [&](double theta, double phi) {
+    const double r = radius(theta, phi);
+    g.positions.insert(g.positions.end(), {float(r * std::sin(theta) * std::cos(phi)),
+                                           float(r * std::sin(theta) * std::sin(phi)), float(r * std::cos(theta))});
+  };
+  add(0, 0);  // north pole: vertex 0
+  for (int j = 1; j < n; ++j)
+    for (int i = 0; i < 2 * n; ++i) add(M_PI * j / n, M_PI * i / n);
+  add(M_PI, 0);  // south pole: the last vertex
+  const uint32_t south = g.vertexCount() - 1;
+  auto ring = [&](int j, int i) { return uint32_t(1 + (j - 1) * 2 * n + (i % (2 * n))); };
+  // Counter-clockwise seen from outside: with +z up, going round in +phi seen from above.
+  for (int i = 0; i < 2 * n; ++i) g.indices.insert(g.indices.end(), {0, ring(1, i), ring(1, i + 1)});
+  for (int j = 1; j + 1 < n; ++j)
+    for (int i = 0; i < 2 * n; ++i) {
+      g.indices.insert(g.indices.end(), {ring(j, i), ring(j + 1, i), ring(j + 1, i + 1)});
+      g.indices.insert(g.indices.end(), {ring(j, i), ring(j + 1, i + 1), ring(j, i + 1)});
+    }
+  for (int i = 0; i < 2 * n; ++i) g.indices.insert(g.indices.end(), {south, ring(n - 1, i + 1), ring(n - 1, i)});
+  // Frames about the area-weighted vertex normals.
+  normals.assign(g.vertexCount(), Vec3{});
+  for (uint32_t t = 0; t < g.triangleCount(); ++t) {
+    const float* p[3];
+    for (int c = 0; c < 3; ++c) p[c] = &g.positions[size_t(g.indices[t * 3 + uint32_t(c)]) * 3];
+    const float e1[3] = {p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2]};
+    const float e2[3] = {p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2]};
+    const Vec3 face{e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
+    for (int c = 0; c < 3; ++c) {
+      Vec3& v = normals[g.indices[t * 3 + uint32_t(c)]];
+      v = {v.x + face.x, v.y + face.y, v.z + face.z};
+    }
+  }
+  std::vector<VertexFrame> frames;
+  for (const Vec3& v : normals) frames.push_back(duffFrame(normalize(v)));
+  return packAnalyticScene(g, frames, o);
 }
 
 LfmFile toRgba8Atlases(const LfmFile& file) {

@@ -25,6 +25,11 @@ struct WavyGridOptions {
 
 LfmFile makeWavyGrid(const WavyGridOptions& options = {});
 
+// A closed, outward-wound, non-convex mesh (a sphere of radius 1 ± 0.2 with lumps, its poles on
+// ±z, options.quads rings) with the grid's maps; closed_oriented is left false for the caller to
+// set (an open grid is the contrast). options.segments bands from pole to pole.
+LfmFile makeLumpySphere(const WavyGridOptions& options = {});
+
 // The file with every atlas re-encoded as RGBA8 with per-tile scale/bias (each tile's range
 // mapped onto 0 … 255), which the reference decoder and the renderer must read alike.
 LfmFile toRgba8Atlases(const LfmFile& file);

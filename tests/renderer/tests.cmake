@@ -14,7 +14,9 @@ lfm_add_test_suite(renderer_tests
 
 lfm_add_test_suite(renderer_vulkan_tests
   SOURCES
+    renderer/backface_culling_test.cpp
     renderer/converted_scene_test.cpp
+    renderer/culling_compare.cpp
     renderer/frame_test.cpp
     renderer/golden_test.cpp
     renderer/render_compare.cpp
