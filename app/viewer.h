@@ -134,6 +134,7 @@ class Viewer {
   std::vector<double> frame_ends_;
   double render_seconds_ = 0;
   uint32_t last_draws_ = 0;
+  bool last_back_faces_culled_ = false;  // the overlay says so (closed mesh, eye outside its box)
   ViewerStats stats_;
   ViewerFailure failure_;
 };

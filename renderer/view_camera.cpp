@@ -49,18 +49,16 @@ void depthRange(const ViewCamera& c, const Vec3& lo, const Vec3& hi, double* nea
 }
 
 bool nearPlaneMayCutBox(const ViewCamera& c, const Vec3& lo, const Vec3& hi, double near_z) {
-  const double l[3] = {lo.x, lo.y, lo.z}, h[3] = {hi.x, hi.y, hi.z};
-  double d2 = 0;
-  for (int k = 0; k < 3; ++k) {
-    const double d = std::max({l[k] - c.position[size_t(k)], 0.0, c.position[size_t(k)] - h[k]});
-    d2 += d * d;
+  // The box (and so the mesh) is wholly beyond the near plane when every corner is: nothing of it
+  // is clipped there, and the eye is outside it. depthRange puts the plane 1 % in front of the
+  // nearest corner when it can; 0.1 % of margin stays far above the vertex stage's rounding.
+  for (int i = 0; i < 8; ++i) {
+    const double w[3] = {(i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z};
+    double z = 0;
+    for (int k = 0; k < 3; ++k) z += c.rotation[size_t(k * 3 + 2)] * (w[k] - c.position[size_t(k)]);
+    if (!(z > near_z * (1 + 1e-3))) return true;
   }
-  // The farthest point of the near rectangle from the eye is one of its corners (pixel edges of
-  // the image); twice that distance is margin for the rounding of vertex positions.
-  const double tx = std::max(c.cx, double(c.width) - c.cx) / c.fx;
-  const double ty = std::max(c.cy, double(c.height) - c.cy) / c.fy;
-  const double reach = 2 * near_z * std::sqrt(1 + tx * tx + ty * ty);
-  return d2 <= reach * reach;
+  return false;
 }
 
 std::vector<uint32_t> frontToBack(const ViewCamera& c, const std::vector<Vec3>& lo, const std::vector<Vec3>& hi) {

@@ -28,9 +28,10 @@ gpu::mat4 clipFromWorld(const ViewCamera& camera, double near_z, double far_z);
 void depthRange(const ViewCamera& camera, const Vec3& bounds_min, const Vec3& bounds_max, double* near_z,
                 double* far_z);
 
-// Whether clipping at near_z could open the mesh inside the box to the eye: the eye is inside the
-// box or the near-plane rectangle of clipFromWorld(camera, near_z, …) reaches it. Back-face
-// culling is only safe when it does not (from inside a closed mesh, back faces are what is seen).
+// Whether clipping at near_z could open the mesh inside the box to the eye: some corner of the
+// box is not beyond the near plane (true whenever the eye is inside the box, and conservatively
+// when the box merely straddles the eye's plane). Back-face culling is only safe when it is
+// false: from inside a closed mesh, or through a hole the near plane cuts, back faces are seen.
 bool nearPlaneMayCutBox(const ViewCamera& camera, const Vec3& bounds_min, const Vec3& bounds_max, double near_z);
 
 // Segment indices ordered front to back: by the distance from the eye to the nearest point of

@@ -156,6 +156,42 @@ TEST(BenchOutput, CullingRowsAndPassTimesInEveryOutput) {
   EXPECT_NE(table.find("per-fetch cost ratio multipass/bc1/nocull"), std::string::npos) << table;
 }
 
+// --backface on,off rows: their own series (layer costs against their own 0-term row), and the
+// fields in every output.
+TEST(BenchOutput, BackfaceRowsInEveryOutput) {
+  BenchmarkReport report = sampleReport();
+  report.rows.resize(2);  // multipass 0 and 1 terms, back faces culled
+  for (BenchmarkRow& row : report.rows) row.back_faces_culled = 1;
+  for (int i = 0; i < 2; ++i) {
+    BenchmarkRow off = report.rows[size_t(i)];
+    off.backface = false;
+    off.back_faces_culled = 0;
+    off.frame_ms_median *= 2;
+    report.rows.push_back(off);
+  }
+  computeLayerCosts(&report);
+  EXPECT_NEAR(report.rows[3].layer_ms, 8.4 - 6.0, 1e-12) << "against the row without back-face culling";
+
+  const nlohmann::json json = nlohmann::json::parse(formatJson(report));
+  EXPECT_EQ(json["rows"][1]["backface"], true);
+  EXPECT_EQ(json["rows"][1]["back_faces_culled"], 1.0);
+  EXPECT_EQ(json["rows"][3]["backface"], false);
+  EXPECT_EQ(json["rows"][3]["back_faces_culled"], 0.0);
+
+  std::istringstream csv(formatCsv(report));
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_NE(header.find(",gpu_ms_per_pass,backface,back_faces_culled"), std::string::npos) << header;
+  std::vector<std::string> lines;
+  while (std::getline(csv, line)) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 4u);
+  EXPECT_EQ(lines[1].substr(lines[1].size() - 5), ",on,1") << lines[1];
+  EXPECT_EQ(lines[3].substr(lines[3].size() - 6), ",off,0") << lines[3];
+
+  const std::string table = formatTable(report);
+  EXPECT_NE(table.find("multipass/bc1/nobf"), std::string::npos) << table;
+}
+
 TEST(BenchOutput, TableHasALinePerRow) {
   BenchmarkReport report = sampleReport();
   report.notes.push_back("fused skipped: because");

@@ -19,6 +19,8 @@
 #include "app/capture_cameras.h"
 #include "app/png_io.h"
 #include "lfmformat/reader.h"
+#include "lfmformat/sample_file.h"
+#include "lfmformat/writer.h"
 #include "offline/capture/image_error.h"
 
 // Declared only: png_io.cpp holds stb_image_write's implementation.
@@ -507,6 +509,44 @@ TEST(Benchmark, CullingRowPairsOnTheHalfOutOrbit) {
     EXPECT_EQ(on["gpu_ms_per_pass"][0]["pass"], "diffuse");
     EXPECT_EQ(on["gpu_ms_per_pass"][t + 1]["pass"], "resolve");
     for (const auto& pass : on["gpu_ms_per_pass"]) EXPECT_GE(pass["ms"].get<double>(), 0.0) << pass.dump();
+  }
+}
+
+// --backface on,off: a row pair per term count in one run; the sample's octahedron flagged
+// closed culls back faces in every timed frame of the "on" rows (the orbit stays outside it),
+// unflagged in none. Validation on.
+TEST(Benchmark, BackfaceRowPairs) {
+  const fs::path out = scratch() / "backface";
+  fs::create_directories(out);
+  for (bool flagged : {true, false}) {
+    SCOPED_TRACE(flagged ? "flagged" : "unflagged");
+    LfmFile sample = makeSampleLfm();
+    sample.geometry.closed_oriented = flagged;
+    const std::string lfm = (out / (flagged ? "closed.lfm" : "open.lfm")).string();
+    ASSERT_TRUE(writeLfmFile(lfm, sample).isOk());
+    const std::string json_path = (out / (flagged ? "closed.json" : "open.json")).string();
+    std::string log;
+    ASSERT_EQ(runCommand(std::string(LFMVIEW_PATH) + " --benchmark " + lfm +
+                             " --width 96 --height 64 --frames 2 --warmup 1 --modes multipass --formats rgba8"
+                             " --backface on,off --validation --json " + json_path,
+                         &log),
+              0)
+        << log;
+    std::ifstream json_file(json_path);
+    const nlohmann::json j = nlohmann::json::parse(json_file, nullptr, false);
+    ASSERT_TRUE(j.is_object()) << log;
+    const uint32_t k = uint32_t(sample.terms.size());
+    ASSERT_EQ(j["rows"].size(), 2 * (k + 1));
+    for (uint32_t t = 0; t <= k; ++t) {
+      const nlohmann::json& on = j["rows"][t];
+      const nlohmann::json& off = j["rows"][k + 1 + t];
+      EXPECT_EQ(on["terms"], t);
+      EXPECT_EQ(off["terms"], t);
+      EXPECT_EQ(on["backface"], true);
+      EXPECT_EQ(off["backface"], false);
+      EXPECT_EQ(on["back_faces_culled"].get<double>(), flagged ? 1.0 : 0.0);
+      EXPECT_EQ(off["back_faces_culled"].get<double>(), 0.0);
+    }
   }
 }
 

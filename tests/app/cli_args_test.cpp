@@ -103,6 +103,20 @@ TEST(CliArgs, BenchmarkCullingAndOrbit) {
   }
 }
 
+TEST(CliArgs, BenchmarkBackface) {
+  Result<BenchmarkOptions> defaults = parseBenchmark({"s.lfm"});
+  ASSERT_TRUE(defaults.isOk()) << defaults.status().toString();
+  EXPECT_EQ(defaults.value().backface, (std::vector<std::string>{"on"}));
+  Result<BenchmarkOptions> parsed = parseBenchmark({"s.lfm", "--backface", "on,off"});
+  ASSERT_TRUE(parsed.isOk()) << parsed.status().toString();
+  EXPECT_EQ(parsed.value().backface, (std::vector<std::string>{"on", "off"}));
+  for (const char* bad : {"maybe", "on,on", ""}) {
+    Result<BenchmarkOptions> refused = parseBenchmark({"s.lfm", "--backface", bad});
+    ASSERT_FALSE(refused.isOk()) << bad;
+    expectError(refused.status(), "--backface");
+  }
+}
+
 TEST(CliArgs, BenchmarkParsesEveryOption) {
   Result<BenchmarkOptions> parsed = parseBenchmark(
       {"--reference", "t.json", "s.lfm",   "--width",      "128",       "--height", "96",     "--frames", "3",

@@ -35,6 +35,28 @@ TEST(ViewCamera, ClipTransformAgreesWithProjectToPixel) {
       }
 }
 
+// Back-face culling's guard: a box ahead of the eye (depthRange's near plane in front of it) is
+// not cut; an eye inside it, or a box straddling the eye's plane, may be.
+TEST(ViewCamera, NearPlaneMayCutBoxOnlyWhenTheBoxReachesThePlane) {
+  const Vec3 lo{-1, -1, -1}, hi{1, 1, 1};
+  auto cuts = [&](const std::array<double, 3>& eye) {
+    const ViewCamera view = render_testing::toViewCamera(render_testing::cameraLookingAtOrigin(eye, 64));
+    double near_z = 0, far_z = 0;
+    depthRange(view, lo, hi, &near_z, &far_z);
+    return nearPlaneMayCutBox(view, lo, hi, near_z);
+  };
+  EXPECT_FALSE(cuts({2.5, 1.0, 3.0}));
+  EXPECT_FALSE(cuts({0.0, 0.0, -1.5}));  // just outside a face, looking at the centre
+  EXPECT_TRUE(cuts({0.2, -0.1, 0.3}));   // inside
+  EXPECT_TRUE(cuts({0.0, 0.0, 1.0}));    // on a face
+  // Beside the box, looking along it: its far end is ahead, its near end behind the eye.
+  ViewCamera beside = render_testing::toViewCamera(render_testing::cameraLookingAtOrigin({0.0, 0.0, 3.0}, 64));
+  beside.position = {1.5, 0.0, 0.0};
+  double near_z = 0, far_z = 0;
+  depthRange(beside, lo, hi, &near_z, &far_z);
+  EXPECT_TRUE(nearPlaneMayCutBox(beside, lo, hi, near_z));
+}
+
 TEST(ViewCamera, DepthRangeKeepsPrecisionWithTheEyeInsideTheBox) {
   ViewCamera view;
   view.position = {0, 0, 0};
