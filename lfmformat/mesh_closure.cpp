@@ -106,7 +106,8 @@ std::vector<double> pieceVolumes(const Geometry& g, const std::vector<uint32_t>&
 }
 
 std::string firstReason(const MeshClosure& m) {
-  if (m.degenerate_triangles) return std::to_string(m.degenerate_triangles) + " triangles with two corners at one position";
+  if (m.degenerate_triangles)
+    return std::to_string(m.degenerate_triangles) + " triangles with two corners at one position";
   if (m.boundary_edges) return std::to_string(m.boundary_edges) + " boundary edges (holes)";
   if (m.non_manifold_edges) return std::to_string(m.non_manifold_edges) + " edges shared by more than two triangles";
   if (m.misoriented_edges)

@@ -20,11 +20,11 @@ struct MeshClosure {
   // Edges (position pairs) used by one triangle only, by more than two, or by two in the same
   // direction (a flipped neighbour).
   uint64_t boundary_edges = 0, non_manifold_edges = 0, misoriented_edges = 0;
-  uint64_t degenerate_triangles = 0;  // two corners at one position: no edge structure to trust
-  uint32_t components = 0;            // edge-connected pieces
+  uint64_t degenerate_triangles = 0;     // two corners at one position: no edge structure to trust
+  uint32_t components = 0;               // edge-connected pieces
   uint32_t non_positive_components = 0;  // pieces whose signed volume is ≤ 0 (inside out or flat)
-  double signed_volume = 0;           // of the whole mesh, CCW-from-outside positive
-  std::string reason;                 // empty when closed_oriented, else the first failure, for reports
+  double signed_volume = 0;              // of the whole mesh, CCW-from-outside positive
+  std::string reason;                    // empty when closed_oriented, else the first failure, for reports
 };
 
 // Analyses g (positions #V×3, indices #T×3, each < #V). Every piece must be closed, consistently

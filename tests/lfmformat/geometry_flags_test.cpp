@@ -142,8 +142,7 @@ TEST(GeometryFlags, FlagTheMeshDoesNotBearOutIsRejected) {
   setGeometryFlags(inverted_bytes, L::kGeometryFlagClosedOriented);
   lfm::Result<lfm::LfmFile> inverted_back = lfm::readLfm(inverted_bytes);
   ASSERT_FALSE(inverted_back.isOk());
-  EXPECT_NE(inverted_back.status().message().find("inside out"), std::string::npos)
-      << inverted_back.status().message();
+  EXPECT_NE(inverted_back.status().message().find("inside out"), std::string::npos) << inverted_back.status().message();
 }
 
 }  // namespace

@@ -48,7 +48,9 @@ lfm::Geometry cube(bool split = false) {
   return g;
 }
 
-void flipTriangle(lfm::Geometry* g, uint32_t t) { std::swap(g->indices[size_t(t) * 3 + 1], g->indices[size_t(t) * 3 + 2]); }
+void flipTriangle(lfm::Geometry* g, uint32_t t) {
+  std::swap(g->indices[size_t(t) * 3 + 1], g->indices[size_t(t) * 3 + 2]);
+}
 
 TEST(MeshClosure, ClosedCubeIsClosedWithItsVolume) {
   for (bool split : {false, true}) {

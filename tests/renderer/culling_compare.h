@@ -11,9 +11,9 @@ namespace lfm::render_testing {
 // mode the device has: bit-identical accumulation and
 // output (no tolerance: culled triangles add nothing to any pixel, and the others keep their
 // order); `check(culled, unculled)` adds each test's own expectations on the pair.
-void expectCullingChangesNoPixel(renderer::Renderer& renderer, const renderer::ViewCamera& camera,
-                                 const std::function<void(renderer::FrameSettings&, bool)>& set_culling,
-                                 const std::function<void(const renderer::FrameImages&, const renderer::FrameImages&)>&
-                                     check);
+void expectCullingChangesNoPixel(
+    renderer::Renderer& renderer, const renderer::ViewCamera& camera,
+    const std::function<void(renderer::FrameSettings&, bool)>& set_culling,
+    const std::function<void(const renderer::FrameImages&, const renderer::FrameImages&)>& check);
 
 }  // namespace lfm::render_testing
