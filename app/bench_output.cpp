@@ -187,19 +187,22 @@ std::string formatTable(const BenchmarkReport& report) {
                   all ? "pixels, background included: the references mark no background" : "foreground pixels");
     out += line;
   }
-  std::snprintf(line, sizeof line, "\n%-8s %-9s %4s %4s %5s %5s %8s %9s %9s %9s %9s %9s %9s %9s %8s %9s %7s\n", "format",
-                "mode", "cull", "bf", "segs", "terms", "fps", "median_ms", "p10_ms", "p90_ms", "gpu_ms", "covered", "Mpx*t/s",
-                "tex_MiB", "layer_ms", "fetch_rat", "psnr_db");
+  std::snprintf(line, sizeof line, "\n%-8s %-9s %4s %4s %5s %5s %8s %9s %9s %9s %9s %9s %9s %9s %8s %9s %7s\n",
+                "format", "mode", "cull", "bf", "segs", "terms", "fps", "median_ms", "p10_ms", "p90_ms", "gpu_ms",
+                "covered", "Mpx*t/s", "tex_MiB", "layer_ms", "fetch_rat", "psnr_db");
   out += line;
   for (const BenchmarkRow& row : report.rows) {
-    std::snprintf(line, sizeof line, "%-8s %-9s %4s %4s %5.0f %5u %8s %9s %9s %9s %9s %9.0f %9s %9s %8s %9s %7s  ape %s\n",
+    std::snprintf(line, sizeof line,
+                  "%-8s %-9s %4s %4s %5.0f %5u %8s %9s %9s %9s %9s %9.0f %9s %9s %8s %9s %7s  ape %s\n",
                   row.format.c_str(), row.mode.c_str(), row.culling ? "on" : "off",
-                  !row.backface ? "off" : row.back_faces_culled > 0 ? "on" : "n/a", row.segments_drawn, row.terms,
-                  fixed(row.fps, 2).c_str(), fixed(row.frame_ms_median, 3).c_str(), fixed(row.frame_ms_p10, 3).c_str(),
-                  fixed(row.frame_ms_p90, 3).c_str(), fixed(row.gpu_ms_median, 3).c_str(), row.covered_pixels,
-                  fixed(row.mpixel_terms_per_s, 2).c_str(), fixed(double(row.gpu_bytes) / (1 << 20), 2).c_str(),
-                  fixed(row.layer_ms, 3).c_str(), fixed(row.per_fetch_ratio, 2).c_str(), fixed(row.psnr_db, 2).c_str(),
-                  fixed(row.ape, 3).c_str());
+                  !row.backface               ? "off"
+                  : row.back_faces_culled > 0 ? "on"
+                                              : "n/a",
+                  row.segments_drawn, row.terms, fixed(row.fps, 2).c_str(), fixed(row.frame_ms_median, 3).c_str(),
+                  fixed(row.frame_ms_p10, 3).c_str(), fixed(row.frame_ms_p90, 3).c_str(),
+                  fixed(row.gpu_ms_median, 3).c_str(), row.covered_pixels, fixed(row.mpixel_terms_per_s, 2).c_str(),
+                  fixed(double(row.gpu_bytes) / (1 << 20), 2).c_str(), fixed(row.layer_ms, 3).c_str(),
+                  fixed(row.per_fetch_ratio, 2).c_str(), fixed(row.psnr_db, 2).c_str(), fixed(row.ape, 3).c_str());
     out += line;
   }
   out +=

@@ -22,7 +22,7 @@ struct BenchmarkRow {
   uint32_t terms = 0;
   std::string mode;    // "multipass" | "fused"
   bool culling = true;  // frustum culling of segments (--culling)
-  bool backface = true;  // back-face culling asked for (--backface); applies only to closed meshes
+  bool backface = true;          // back-face culling asked for (--backface); applies only to closed meshes
   double back_faces_culled = 0;  // fraction of the timed frames that culled back faces (0 for open meshes)
   std::string format;  // "bc1" | "rgba8" (BC1 decoded at upload) | a non-BC1 file's atlas format ("rgba16f")
   uint32_t frames = 0;

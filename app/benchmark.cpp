@@ -346,8 +346,8 @@ Result<double> measureBaseline(renderer::Renderer& renderer, const BenchOrbit& o
 Status measureAll(renderer::Renderer& renderer, const LfmFile& file, const BenchmarkOptions& options,
                   const References* references, BenchmarkReport* report) {
   const std::vector<FormatChoice> formats = formatChoices(file, options, &report->notes);
-  const size_t rows_per_format = options.modes.size() * options.culling.size() * options.backface.size() *
-                                 (file.terms.size() + 1);
+  const size_t rows_per_format =
+      options.modes.size() * options.culling.size() * options.backface.size() * (file.terms.size() + 1);
   Progress progress{options.common.quiet, 0, formats.size() * rows_per_format};
   const UpChoice up = chooseUpAxis(options.up, file);
   report->up_axis = upAxisName(up.axis);
@@ -465,7 +465,9 @@ void addBenchmarkOptions(CLI::App& app, BenchmarkOptions* o) {
       ->check(cli::nameList({"on", "off"}));
   app.add_option_function<std::string>(
          "--backface",
-         [o](const std::string& v) { o->backface = cli::parseNameList("", v, {"on", "off"}).value(); },
+         [o](const std::string& v) {
+           o->backface = cli::parseNameList("", v, {"on", "off"}).value();
+         },
          "back-face culling where the file marks its mesh closed and outward-oriented\n"
          "(and the eye is outside its box): on, off, or on,off for a row of each\n(the images are identical) [on]")
       ->option_text("LIST")

@@ -12,7 +12,6 @@ inline constexpr std::array<uint8_t, 8> kMagic = {0x89, 'L', 'F', 'M', 0x0D, 0x0
 inline constexpr uint16_t kMajorVersion = 1;
 inline constexpr uint16_t kMinorVersion = 2;
 
-
 inline constexpr uint32_t kChunkAlignment = 64;
 
 // Header.

@@ -303,9 +303,9 @@ std::string convertReportTable(const ConvertReport& r, const ConvertTotals& tota
       "%dx%d\n",
       r.vertices, r.triangles, r.surface_resolution, r.surface_resolution_auto ? " (auto)" : "",
       r.median_projected_edge_px, r.view_resolution, r.view_resolution);
-  out += r.closure.closed_oriented ? "mesh is closed and outward-oriented: back faces may be culled\n"
-                                   : "mesh is not closed and outward-oriented (" + r.closure.reason +
-                                         "): back faces are drawn\n";
+  out += r.closure.closed_oriented
+             ? "mesh is closed and outward-oriented: back faces may be culled\n"
+             : "mesh is not closed and outward-oriented (" + r.closure.reason + "): back faces are drawn\n";
   add("views: %u; %.1f usable per vertex; %u vertices with none (%u given their neighbours' colour, the rest "
       "black), %u with fewer than 3\n",
       r.views, r.mean_views_per_vertex, r.vertices_without_views, r.vertices_filled, r.vertices_under_three_views);

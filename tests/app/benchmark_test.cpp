@@ -528,7 +528,8 @@ TEST(Benchmark, BackfaceRowPairs) {
     std::string log;
     ASSERT_EQ(runCommand(std::string(LFMVIEW_PATH) + " --benchmark " + lfm +
                              " --width 96 --height 64 --frames 2 --warmup 1 --modes multipass --formats rgba8"
-                             " --backface on,off --validation --json " + json_path,
+                             " --backface on,off --validation --json " +
+                             json_path,
                          &log),
               0)
         << log;

@@ -24,10 +24,12 @@ int main(int argc, char** argv) {
   closed.geometry.closed_oriented = true;  // 1.2's GEOM flag: the fuzzer reaches the closure check
   lfm::WriteOptions legacy;
   legacy.legacy_1_0 = true;
-  const std::vector<uint8_t> files[] = {
-      lfm::test::bytesOf(lfm::makeSampleLfm()), lfm::test::bytesOf(lfm::test::minimalLfm()),
-      lfm::test::bytesOf(no_terms), lfm::test::bytesOf(lfm::makeSampleLfm(), legacy), lfm::test::bytesOf(f32_frames),
-      lfm::test::bytesOf(closed)};
+  const std::vector<uint8_t> files[] = {lfm::test::bytesOf(lfm::makeSampleLfm()),
+                                        lfm::test::bytesOf(lfm::test::minimalLfm()),
+                                        lfm::test::bytesOf(no_terms),
+                                        lfm::test::bytesOf(lfm::makeSampleLfm(), legacy),
+                                        lfm::test::bytesOf(f32_frames),
+                                        lfm::test::bytesOf(closed)};
   int n = 0;
   for (const std::vector<uint8_t>& bytes : files) {
     for (uint8_t mode : {0, 1}) {

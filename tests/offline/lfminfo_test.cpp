@@ -125,8 +125,9 @@ TEST_F(LfmInfoTest, ClosedFlagIsShownAndALyingOneFailsValidation) {
   lfm::storeU32(&lying[geom.offset + lfm::layout::kGeometryOffFlags], lfm::layout::kGeometryFlagClosedOriented);
   const uint32_t crc = lfm::crc32({lying.data() + geom.offset, geom.size});
   lfm::storeU32(&lying[lfm::layout::kHeaderSize + lfm::layout::kEntOffCrc], crc);
-  lfm::storeU32(&lying[lfm::layout::kOffDirectoryCrc],
-                lfm::crc32({lying.data() + lfm::layout::kHeaderSize, dir.value().chunks.size() * lfm::layout::kEntrySize}));
+  lfm::storeU32(
+      &lying[lfm::layout::kOffDirectoryCrc],
+      lfm::crc32({lying.data() + lfm::layout::kHeaderSize, dir.value().chunks.size() * lfm::layout::kEntrySize}));
   lfm::storeU32(&lying[lfm::layout::kOffHeaderCrc], lfm::crc32({lying.data(), lfm::layout::kOffHeaderCrc}));
   ASSERT_TRUE(lfm::writeFileAtomically(path_, lying).isOk());
   ProcessResult bad = run(std::string(LFMINFO_PATH) + " --validate " + path_);

@@ -35,4 +35,10 @@ void expectCullingChangesNoPixel(renderer::Renderer& renderer, const renderer::V
   }
 }
 
+void expectCullingChangesNoPixel(renderer::Renderer& renderer, const renderer::ViewCamera& camera,
+                                 const std::function<void(const FrameImages&, const FrameImages&)>& check) {
+  expectCullingChangesNoPixel(
+      renderer, camera, [](FrameSettings& settings, bool on) { settings.cull_segments = on; }, check);
+}
+
 }  // namespace lfm::render_testing

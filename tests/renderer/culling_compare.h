@@ -16,4 +16,9 @@ void expectCullingChangesNoPixel(
     const std::function<void(renderer::FrameSettings&, bool)>& set_culling,
     const std::function<void(const renderer::FrameImages&, const renderer::FrameImages&)>& check);
 
+// The same for frustum culling (FrameSettings::cull_segments).
+void expectCullingChangesNoPixel(
+    renderer::Renderer& renderer, const renderer::ViewCamera& camera,
+    const std::function<void(const renderer::FrameImages&, const renderer::FrameImages&)>& check);
+
 }  // namespace lfm::render_testing

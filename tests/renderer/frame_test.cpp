@@ -28,8 +28,6 @@ using renderer::RenderMode;
 
 constexpr uint32_t kSize = 96;
 
-void segmentCulling(FrameSettings& settings, bool on) { settings.cull_segments = on; }
-
 FrameImages renderOrFail(renderer::Renderer& r, const std::array<double, 3>& eye, const FrameSettings& settings,
                          uint32_t size = kSize) {
   auto frame = r.render(toViewCamera(cameraLookingAtOrigin(eye, size)), settings);
@@ -90,7 +88,7 @@ TEST_F(VulkanTest, CullingLeavesTheImageBitIdentical) {
     if (found) break;
   }
   ASSERT_TRUE(found) << "no view of the grid culls some of its 4 segments but not all";
-  expectCullingChangesNoPixel(*renderer_, camera, segmentCulling, [](const FrameImages& culled, const FrameImages& unculled) {
+  expectCullingChangesNoPixel(*renderer_, camera, [](const FrameImages& culled, const FrameImages& unculled) {
     EXPECT_EQ(unculled.segments_drawn, 4u);
     EXPECT_GT(culled.segments_drawn, 0u) << "the camera should see part of the grid";
     EXPECT_LT(culled.segments_drawn, 4u) << "the camera should leave some segment outside";
@@ -126,7 +124,7 @@ TEST_F(VulkanTest, ChunkCullingLeavesTheImageBitIdentical) {
     if (found) break;
   }
   ASSERT_TRUE(found) << "no view culls chunks of the segments it draws";
-  expectCullingChangesNoPixel(*renderer_, camera, segmentCulling, [](const FrameImages& culled, const FrameImages& unculled) {
+  expectCullingChangesNoPixel(*renderer_, camera, [](const FrameImages& culled, const FrameImages& unculled) {
     EXPECT_GT(culled.chunks_culled, 0u);
     EXPECT_EQ(unculled.chunks_culled, 0u);
   });
