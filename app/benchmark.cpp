@@ -469,7 +469,7 @@ void addBenchmarkOptions(CLI::App& app, BenchmarkOptions* o) {
            o->backface = cli::parseNameList("", v, {"on", "off"}).value();
          },
          "back-face culling where the file marks its mesh closed and outward-oriented\n"
-         "(and the eye is outside its box): on, off, or on,off for a row of each\n(the images are identical) [on]")
+         "(and the eye is outside its box): on, off, or on,off for a row of each\n(the images are identical but for rare silhouette pixels) [on]")
       ->option_text("LIST")
       ->check(cli::nameList({"on", "off"}));
   app.add_option("--orbit", o->orbit,

@@ -54,7 +54,9 @@ struct FrameSettings {
   // Back faces culled in every pass (FramePlan::cull_back_faces). WhereSafe (the default): when
   // the file says its mesh is closed and outward-oriented (Geometry::closed_oriented) and the
   // near plane cannot cut into its box (nearPlaneMayCutBox); back faces are hidden behind front
-  // faces then, so the image is bit-identical to Off, which exists to measure what culling saves.
+  // faces then, so the image is Off's, bit for bit but at the rare silhouette pixel where a back
+  // face's depth rounded to the front face's and won (culled, it shows the front face). Off
+  // exists to measure what culling saves.
   // Always: whatever the file and eye, which shows an open or inward-wound mesh's back faces as
   // holes (for inspecting winding, and for tests that need culling to show).
   BackFaceCulling back_face_culling = BackFaceCulling::WhereSafe;

@@ -1,5 +1,5 @@
-// Back-face culling (FrameSettings::back_face_culling): a closed, outward-wound mesh renders
-// bit-identically with and without it, in every mode; an open mesh, or an eye inside the box,
+// Back-face culling (FrameSettings::back_face_culling): a closed, outward-wound mesh renders the
+// same with and without it, in every mode (but for silhouette depth ties); an open mesh, or an eye inside the box,
 // is never culled; and the front face is the one counter-clockwise seen from outside (Always
 // culling keeps what faces the eye and removes what faces away). Validation layers on throughout.
 
@@ -21,6 +21,8 @@ using renderer::FrameImages;
 using renderer::FrameSettings;
 
 constexpr uint32_t kSize = 96;
+// Of the covered pixels, those culling may change (silhouette depth ties; see the first test).
+constexpr double kSilhouetteTieFraction = 0.002;
 
 void backFaceCulling(FrameSettings& settings, bool on) {
   settings.back_face_culling = on ? BackFaceCulling::WhereSafe : BackFaceCulling::Off;
@@ -45,9 +47,16 @@ Result<FrameImages> renderFrom(renderer::Renderer& r, const std::array<double, 3
 }
 
 // Back faces of a closed mesh lie behind its front faces from any eye outside it, so culling
-// them removes only fragments the depth test would have discarded: no tolerance. The sphere is
-// lumpy (non-convex), so some front faces are hidden too and depth testing still has work.
-TEST_F(VulkanTest, ClosedMeshRendersBitIdenticalWithBackFacesCulled) {
+// them removes only fragments the depth test discards, but for one case: at a silhouette pixel
+// (where a front and a back triangle share an edge) the back face's interpolated depth can round
+// to no more than the front face's, and unculled it wins there (LESS_OR_EQUAL, then EQUAL in the
+// term passes); culled, the pixel shows the front face, as the ray-traced reference does.
+// Measured: chess's 8 test views (lfmsynth, 128²) 3 of 31,096 covered pixels, ≤ 5 sRGB steps;
+// this sphere, none. The bound, 0.2 % of the covered pixels, is 20 times chess's rate; a wrong
+// front face would change nearly every pixel (and FrontFacesAreCounterClockwiseSeenFromOutside
+// shows that the cull mode takes effect). The sphere is lumpy (non-convex), so some
+// front faces are hidden too and the depth test still has work.
+TEST_F(VulkanTest, ClosedMeshRendersTheSameWithBackFacesCulled) {
   createRenderer();
   ASSERT_TRUE(renderer_);
   const LfmFile file = closedSphere();
@@ -56,12 +65,14 @@ TEST_F(VulkanTest, ClosedMeshRendersBitIdenticalWithBackFacesCulled) {
   for (const auto& eye : {std::array<double, 3>{2.5, 1.0, 3.0}, std::array<double, 3>{-3.0, -1.0, -1.5},
                           std::array<double, 3>{0.5, -0.3, -3.5}}) {
     SCOPED_TRACE("eye " + std::to_string(eye[0]) + ", " + std::to_string(eye[1]) + ", " + std::to_string(eye[2]));
-    expectCullingChangesNoPixel(*renderer_, toViewCamera(cameraLookingAtOrigin(eye, kSize)), backFaceCulling,
-                                [](const FrameImages& culled, const FrameImages& unculled) {
-                                  EXPECT_TRUE(culled.back_faces_culled);
-                                  EXPECT_FALSE(unculled.back_faces_culled);
-                                  EXPECT_GT(coveredPixels(culled), kSize * kSize / 10) << "the sphere fills the view";
-                                });
+    expectCullingChangesNoPixel(
+        *renderer_, toViewCamera(cameraLookingAtOrigin(eye, kSize)), backFaceCulling,
+        [](const FrameImages& culled, const FrameImages& unculled) {
+          EXPECT_TRUE(culled.back_faces_culled);
+          EXPECT_FALSE(unculled.back_faces_culled);
+          EXPECT_GT(coveredPixels(culled), kSize * kSize / 10) << "the sphere fills the view";
+        },
+        kSilhouetteTieFraction);
   }
 }
 

@@ -11,9 +11,31 @@ using renderer::FrameImages;
 using renderer::FrameSettings;
 using renderer::RenderMode;
 
+namespace {
+
+// Pixels where accumulation or output differ, and pixels the culled frame covers.
+struct PixelDifference {
+  size_t differing = 0, covered = 0;
+};
+
+PixelDifference pixelDifference(const FrameImages& a, const FrameImages& b) {
+  PixelDifference d;
+  for (size_t p = 0; p + 3 < a.output.size(); p += 4) {
+    bool differs = false;
+    for (size_t c = 0; c < 4; ++c)
+      differs = differs || a.output[p + c] != b.output[p + c] || a.accumulation[p + c] != b.accumulation[p + c];
+    d.differing += differs;
+    d.covered += a.output[p + 3] > 0;
+  }
+  return d;
+}
+
+}  // namespace
+
 void expectCullingChangesNoPixel(renderer::Renderer& renderer, const renderer::ViewCamera& camera,
                                  const std::function<void(FrameSettings&, bool)>& set_culling,
-                                 const std::function<void(const FrameImages&, const FrameImages&)>& check) {
+                                 const std::function<void(const FrameImages&, const FrameImages&)>& check,
+                                 double max_differing_fraction) {
   std::vector<RenderMode> modes{RenderMode::MultiPass};
   if (renderer.device().capabilities.fused_mode) modes.push_back(RenderMode::Fused);
   for (RenderMode mode : modes) {
@@ -26,11 +48,11 @@ void expectCullingChangesNoPixel(renderer::Renderer& renderer, const renderer::V
     auto b = renderer.render(camera, unculled);
     ASSERT_TRUE(a.isOk() && b.isOk()) << a.status().toString() << b.status().toString();
     ASSERT_EQ(a.value().accumulation.size(), b.value().accumulation.size());
-    size_t differing = 0;
-    for (size_t i = 0; i < a.value().accumulation.size(); ++i)
-      differing += a.value().accumulation[i] != b.value().accumulation[i];
-    EXPECT_EQ(differing, 0u) << "accumulation values that differ";
-    EXPECT_EQ(a.value().output, b.value().output);
+    ASSERT_EQ(a.value().output.size(), b.value().output.size());
+    ASSERT_EQ(a.value().accumulation.size(), a.value().output.size());
+    const PixelDifference d = pixelDifference(a.value(), b.value());
+    EXPECT_LE(double(d.differing), max_differing_fraction * double(d.covered))
+        << d.differing << " of " << d.covered << " covered pixels differ";
     check(a.value(), b.value());
   }
 }
