@@ -11,6 +11,7 @@
 #include "capture_test_files.h"
 #include "convert_test_scenes.h"
 #include "lfmformat/validate.h"
+#include "offline/convert/convert_report.h"
 #include "lfmformat/writer.h"
 #include "offline/capture/cameras_nerf.h"
 #include "offline/capture/image_error.h"
@@ -192,6 +193,35 @@ TEST(Convert, PcaErrorFallsWithTermsAndTestViewsDoNotGetWorse) {
   EXPECT_GE(test3, test0 - 0.1);
 }
 
+// The torus is closed and outward-wound: the file says so, the report counts nothing wrong, and
+// the flag agrees with the check of the geometry as stored. With a hole cut into it (a few
+// triangles dropped), the same capture converts unflagged and the report says why.
+TEST(Convert, ClosedMeshIsFlaggedAndAnOpenOneIsNot) {
+  const SmallCapture& capture = smallCapture();
+  ConvertOptions options = allTerms(1);
+  ConvertReport report;
+  Result<LfmFile> file = convertCapture(capture.mesh, capture.train, options, &report);
+  ASSERT_TRUE(file.isOk()) << file.status().toString();
+  EXPECT_TRUE(file.value().geometry.closed_oriented) << report.closure.reason;
+  EXPECT_TRUE(report.closure.closed_oriented);
+  EXPECT_EQ(report.closure.boundary_edges + report.closure.misoriented_edges + report.closure.non_manifold_edges, 0u);
+  EXPECT_GT(report.closure.signed_volume, 0.0);
+  EXPECT_NE(convertReportTable(report, {}).find("mesh is closed and outward-oriented"), std::string::npos);
+
+  TriangleMesh holed = capture.mesh;
+  holed.indices.resize(holed.indices.size() - 3 * 4);
+  if (!holed.material_of_triangle.empty()) holed.material_of_triangle.resize(holed.triangleCount());
+  ConvertReport open_report;
+  Result<LfmFile> open = convertCapture(holed, capture.train, options, &open_report);
+  ASSERT_TRUE(open.isOk()) << open.status().toString();
+  EXPECT_FALSE(open.value().geometry.closed_oriented);
+  EXPECT_GT(open_report.closure.boundary_edges, 0u);
+  EXPECT_NE(open_report.closure.reason.find("boundary edges"), std::string::npos) << open_report.closure.reason;
+  const nlohmann::json j = convertReportJson(open_report, {}, false);
+  EXPECT_EQ(j["mesh"]["closed_oriented"], false);
+  EXPECT_GT(j["mesh"]["closure"]["boundary_edges"].get<uint64_t>(), 0u);
+}
+
 TEST(Convert, DecoderReproducesTheResampledLightFieldWithinTheReportedError) {
   // At a ring triangle's corner node, every other corner's hat is 0, so the decoded radiance in a
   // direction whose XY point is a view-grid node of that vertex is exactly one entry of the
@@ -204,7 +234,9 @@ TEST(Convert, DecoderReproducesTheResampledLightFieldWithinTheReportedError) {
   Result<ReferenceDecoder> decoder = ReferenceDecoder::create(file.value());
   ASSERT_TRUE(decoder.isOk());
   const ConversionMesh mesh = prepareConversionMesh(capture.mesh);
-  ASSERT_EQ(mesh.geometry, file.value().geometry);
+  Geometry as_stored = mesh.geometry;
+  as_stored.closed_oriented = file.value().geometry.closed_oriented;  // set after compression
+  ASSERT_EQ(as_stored, file.value().geometry);
   VisibilityOptions visibility_options;
   visibility_options.surface_resolution = report.surface_resolution;
   Result<TriangleVisibility> visibility = computeTriangleVisibility(mesh, capture.train, visibility_options);
