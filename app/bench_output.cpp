@@ -18,7 +18,7 @@ json numberOrNull(double value) { return std::isfinite(value) ? json(value) : js
 const BenchmarkRow* findRow(const BenchmarkReport& report, const BenchmarkRow& like, uint32_t terms) {
   for (const BenchmarkRow& row : report.rows) {
     if (row.mode == like.mode && row.format == like.format && row.culling == like.culling &&
-        row.term_lod == like.term_lod && row.terms == terms)
+        row.term_lod == like.term_lod && row.backface == like.backface && row.terms == terms)
       return &row;
   }
   return nullptr;
@@ -48,10 +48,11 @@ std::string csvNumber(double value) {
   return text;
 }
 
-// "multipass/bc1", with "/nocull" for rows measured without frustum culling and "/lod" for rows
-// with term LOD.
+// "multipass/bc1", with "/nocull" for rows measured without frustum culling, "/lod" for rows
+// with term LOD and "/nobf" for rows without back-face culling.
 std::string seriesName(const BenchmarkRow& row) {
-  return row.mode + "/" + row.format + (row.culling ? "" : "/nocull") + (row.term_lod ? "/lod" : "");
+  return row.mode + "/" + row.format + (row.culling ? "" : "/nocull") + (row.term_lod ? "/lod" : "") +
+         (row.backface ? "" : "/nobf");
 }
 
 json passesJson(const BenchmarkRow& row) {
@@ -79,6 +80,8 @@ json rowJson(const BenchmarkRow& row) {
               {"segments_reduced", row.segments_reduced},
               {"psnr_vs_full_db", numberOrNull(row.psnr_vs_full_db)},
               {"draws", row.draws},
+              {"backface", row.backface},
+              {"back_faces_culled", row.back_faces_culled},
               {"gpu_ms_per_pass", passesJson(row)},
               {"frames", row.frames},
               {"fps", numberOrNull(row.fps)},
@@ -192,16 +195,20 @@ std::string formatTable(const BenchmarkReport& report) {
                   all ? "pixels, background included: the references mark no background" : "foreground pixels");
     out += line;
   }
-  std::snprintf(line, sizeof line, "\n%-8s %-9s %4s %5s %3s %5s %6s %8s %9s %9s %9s %9s %9s %9s %9s %8s %9s %7s %9s\n",
-                "format", "mode", "cull", "segs", "lod", "terms", "drawn", "fps", "median_ms", "p10_ms", "p90_ms",
-                "gpu_ms", "covered", "Mpx*t/s", "tex_MiB", "layer_ms", "fetch_rat", "psnr_db", "psnr_full");
+  std::snprintf(line, sizeof line,
+                "\n%-8s %-9s %4s %4s %5s %3s %5s %6s %8s %9s %9s %9s %9s %9s %9s %9s %8s %9s %7s %9s\n", "format",
+                "mode", "cull", "bf", "segs", "lod", "terms", "drawn", "fps", "median_ms", "p10_ms", "p90_ms", "gpu_ms",
+                "covered", "Mpx*t/s", "tex_MiB", "layer_ms", "fetch_rat", "psnr_db", "psnr_full");
   out += line;
   for (const BenchmarkRow& row : report.rows) {
     std::snprintf(line, sizeof line,
-                  "%-8s %-9s %4s %5.0f %3s %5u %6.2f %8s %9s %9s %9s %9s %9.0f %9s %9s %8s %9s %7s %9s  ape %s\n",
-                  row.format.c_str(), row.mode.c_str(), row.culling ? "on" : "off", row.segments_drawn,
-                  row.term_lod ? "on" : "off", row.terms, row.mean_terms_drawn, fixed(row.fps, 2).c_str(),
-                  fixed(row.frame_ms_median, 3).c_str(), fixed(row.frame_ms_p10, 3).c_str(),
+                  "%-8s %-9s %4s %4s %5.0f %3s %5u %6.2f %8s %9s %9s %9s %9s %9.0f %9s %9s %8s %9s %7s %9s  ape %s\n",
+                  row.format.c_str(), row.mode.c_str(), row.culling ? "on" : "off",
+                  !row.backface               ? "off"
+                  : row.back_faces_culled > 0 ? "on"
+                                              : "n/a",
+                  row.segments_drawn, row.term_lod ? "on" : "off", row.terms, row.mean_terms_drawn,
+                  fixed(row.fps, 2).c_str(), fixed(row.frame_ms_median, 3).c_str(), fixed(row.frame_ms_p10, 3).c_str(),
                   fixed(row.frame_ms_p90, 3).c_str(), fixed(row.gpu_ms_median, 3).c_str(), row.covered_pixels,
                   fixed(row.mpixel_terms_per_s, 2).c_str(), fixed(double(row.gpu_bytes) / (1 << 20), 2).c_str(),
                   fixed(row.layer_ms, 3).c_str(), fixed(row.per_fetch_ratio, 2).c_str(), fixed(row.psnr_db, 2).c_str(),
@@ -277,7 +284,7 @@ std::string formatCsv(const BenchmarkReport& report) {
       "terms,mode,format,frames,fps,frame_ms_median,frame_ms_p10,frame_ms_p90,gpu_ms_median,covered_pixels,"
       "layer_pixels,mpixel_terms_per_s,gpu_bytes,buffer_bytes,layer_ms,per_fetch_ratio,psnr_db,ape,culling,"
       "segments_drawn,chunks_culled,gpu_ms_per_pass,draws,cpu_ms_median,term_lod,mean_terms_drawn,segments_reduced,"
-      "psnr_vs_full_db\n";
+      "psnr_vs_full_db,backface,back_faces_culled\n";
   for (const BenchmarkRow& row : report.rows) {
     out += std::to_string(row.terms) + "," + row.mode + "," + row.format + "," + std::to_string(row.frames);
     for (double value : {row.fps, row.frame_ms_median, row.frame_ms_p10, row.frame_ms_p90, row.gpu_ms_median,
@@ -289,7 +296,8 @@ std::string formatCsv(const BenchmarkReport& report) {
     out += std::string(",") + (row.culling ? "on" : "off") + "," + csvNumber(row.segments_drawn) + "," +
            csvNumber(row.chunks_culled) + "," + passesCsv(row) + "," + csvNumber(row.draws) + "," +
            csvNumber(row.cpu_ms_median) + "," + (row.term_lod ? "on" : "off") + "," + csvNumber(row.mean_terms_drawn) +
-           "," + csvNumber(row.segments_reduced) + "," + csvNumber(row.psnr_vs_full_db) + "\n";
+           "," + csvNumber(row.segments_reduced) + "," + csvNumber(row.psnr_vs_full_db) + "," +
+           (row.backface ? "on" : "off") + "," + csvNumber(row.back_faces_culled) + "\n";
   }
   // After the rows, so that a reader that skips '#' lines (or stops at the first short line) keeps them.
   if (!report.complete) out += "# incomplete: " + oneLine(report.error) + "\n";

@@ -22,6 +22,8 @@ struct BenchmarkRow {
   uint32_t terms = 0;
   std::string mode;     // "multipass" | "fused"
   bool culling = true;  // frustum culling of segments (--culling)
+  bool backface = true;          // back-face culling asked for (--backface); applies only to closed meshes
+  double back_faces_culled = 0;  // fraction of the timed frames that culled back faces (0 for open meshes)
   // Terms by need (--term-lod; renderer/term_lod.h): mean_terms_drawn is the terms each drawn
   // segment draws, weighted by its triangles, mean over the timed frames (with LOD off:
   // min(terms, the segment's stored count)); segments_reduced the segments LOD drew with fewer,

@@ -112,6 +112,7 @@ struct FrameTimes {
   std::vector<double> cpu_ms;           // the process's CPU time around each render
   double segments_drawn = 0;            // mean over the timed frames
   double chunks_culled = 0;             // likewise
+  double back_faces_culled = 0;         // fraction of the timed frames
   double mean_terms_drawn = 0;          // likewise (FrameImages::mean_terms_drawn)
   double segments_reduced = 0;          // likewise
   double draws = 0;                     // likewise
@@ -132,6 +133,7 @@ Result<FrameTimes> timeFrames(renderer::Renderer& renderer, const BenchOrbit& or
     times.cpu_ms.push_back(1000 * cpu_seconds);
     times.segments_drawn += double(frame.segments_drawn) / options.frames;
     times.chunks_culled += double(frame.chunks_culled) / options.frames;
+    times.back_faces_culled += double(frame.back_faces_culled) / options.frames;
     times.mean_terms_drawn += frame.mean_terms_drawn / options.frames;
     times.segments_reduced += double(frame.segments_reduced) / options.frames;
     times.draws += double(frame.draws) / options.frames;
@@ -257,6 +259,7 @@ Result<double> psnrAgainstFullRender(renderer::Renderer& renderer, const BenchOr
 struct RowPlan {
   uint32_t terms = 0;
   bool culling = true;
+  bool backface = true;
   bool term_lod = false;
   renderer::RenderMode mode = renderer::RenderMode::MultiPass;
   const char* mode_name = "multipass";
@@ -269,6 +272,7 @@ Result<BenchmarkRow> measureRow(renderer::Renderer& renderer, const BenchOrbit& 
   settings.mode = plan.mode;
   settings.term_count = plan.terms;
   settings.cull_segments = plan.culling;
+  settings.back_face_culling = plan.backface ? renderer::BackFaceCulling::WhereSafe : renderer::BackFaceCulling::Off;
   settings.term_lod = plan.term_lod;
   settings.term_lod_limits = options.term_lod_limits;
   LFM_ASSIGN_OR_RETURN(FrameTimes times, timeFrames(renderer, orbit, options, settings));
@@ -284,6 +288,8 @@ Result<BenchmarkRow> measureRow(renderer::Renderer& renderer, const BenchOrbit& 
   row.segments_drawn = times.segments_drawn;
   row.chunks_culled = times.chunks_culled;
   row.draws = times.draws;
+  row.backface = plan.backface;
+  row.back_faces_culled = times.back_faces_culled;
   LFM_ASSIGN_OR_RETURN(row.gpu_ms_per_pass, timePasses(renderer, orbit, options, settings));
   row.mode = plan.mode_name;
   row.format = plan.format->name;
@@ -332,9 +338,9 @@ struct Progress {
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double left = done < total ? secondsLeft(elapsed, done, total) : -1;
     const std::string eta = left >= 0 ? " (about " + durationText(left) + " left)" : "";
-    std::fprintf(stderr, "lfmview: [%zu/%zu] %s %s%s%s %u terms: %.3f ms median%s\n", done, total, r.format.c_str(),
-                 r.mode.c_str(), r.culling ? "" : " (no culling)", r.term_lod ? " (term LOD)" : "", r.terms,
-                 r.frame_ms_median, eta.c_str());
+    std::fprintf(stderr, "lfmview: [%zu/%zu] %s %s%s%s%s %u terms: %.3f ms median%s\n", done, total, r.format.c_str(),
+                 r.mode.c_str(), r.culling ? "" : " (no culling)", r.term_lod ? " (term LOD)" : "",
+                 r.backface ? "" : " (no back-face culling)", r.terms, r.frame_ms_median, eta.c_str());
   }
 };
 
@@ -349,7 +355,7 @@ Status injectedFailure(size_t rows) {
                                          kFailAfterRowsVariable + " is set)");
 }
 
-// Every row of one uploaded format: each mode, culling and term LOD choice, 0 … K terms.
+// Every row of one uploaded format: each mode, culling, term LOD and back-face choice, 0 … K terms.
 Status measureFormat(renderer::Renderer& renderer, const BenchOrbit& orbit, const BenchmarkOptions& options,
                      const References* references, const LayerPixels& layers, const FormatChoice& format,
                      Progress* progress, BenchmarkReport* report) {
@@ -359,27 +365,29 @@ Status measureFormat(renderer::Renderer& renderer, const BenchOrbit& orbit, cons
                               (renderer.sceneFusedDirect() ? "direct bindings (one atlas per term and kind)"
                                                            : "every atlas bound, a switch per fetch"));
     for (const std::string& culling : options.culling)
-      for (const std::string& term_lod : options.term_lod) {
-        RowPlan plan;
-        plan.format = &format;
-        plan.mode = mode_name == "fused" ? renderer::RenderMode::Fused : renderer::RenderMode::MultiPass;
-        plan.mode_name = mode_name == "fused" ? "fused" : "multipass";
-        plan.culling = culling == "on";
-        plan.term_lod = term_lod == "on";
-        for (uint32_t terms = 0; terms <= renderer.sceneTermCount(); ++terms) {
-          plan.terms = terms;
-          LFM_RETURN_IF_ERROR(injectedFailure(report->rows.size()));
-          Result<BenchmarkRow> row = measureRow(renderer, orbit, options, references, layers, plan);
-          if (!row.isOk() && terms == 0 && isSkippable(row.status())) {
-            report->notes.push_back(format.name + " " + mode_name + " skipped: " + row.status().toString());
-            progress->total -= renderer.sceneTermCount() + 1;
-            break;
+      for (const std::string& term_lod : options.term_lod)
+        for (const std::string& backface : options.backface) {
+          RowPlan plan;
+          plan.format = &format;
+          plan.mode = mode_name == "fused" ? renderer::RenderMode::Fused : renderer::RenderMode::MultiPass;
+          plan.mode_name = mode_name == "fused" ? "fused" : "multipass";
+          plan.culling = culling == "on";
+          plan.term_lod = term_lod == "on";
+          plan.backface = backface == "on";
+          for (uint32_t terms = 0; terms <= renderer.sceneTermCount(); ++terms) {
+            plan.terms = terms;
+            LFM_RETURN_IF_ERROR(injectedFailure(report->rows.size()));
+            Result<BenchmarkRow> row = measureRow(renderer, orbit, options, references, layers, plan);
+            if (!row.isOk() && terms == 0 && isSkippable(row.status())) {
+              report->notes.push_back(format.name + " " + mode_name + " skipped: " + row.status().toString());
+              progress->total -= renderer.sceneTermCount() + 1;
+              break;
+            }
+            if (!row.isOk()) return row.status();
+            progress->row(row.value());
+            report->rows.push_back(std::move(row).value());
           }
-          if (!row.isOk()) return row.status();
-          progress->row(row.value());
-          report->rows.push_back(std::move(row).value());
         }
-      }
   }
   return Status::ok();
 }
@@ -394,8 +402,8 @@ Result<double> measureBaseline(renderer::Renderer& renderer, const BenchOrbit& o
 Status measureAll(renderer::Renderer& renderer, const LfmFile& file, const BenchmarkOptions& options,
                   const References* references, BenchmarkReport* report) {
   const std::vector<FormatChoice> formats = formatChoices(file, options, &report->notes);
-  const size_t rows_per_format =
-      options.modes.size() * options.culling.size() * options.term_lod.size() * (file.terms.size() + 1);
+  const size_t rows_per_format = options.modes.size() * options.culling.size() * options.term_lod.size() *
+                                 options.backface.size() * (file.terms.size() + 1);
   Progress progress{options.common.quiet, 0, formats.size() * rows_per_format};
   const UpChoice up = chooseUpAxis(options.up, file);
   report->up_axis = upAxisName(up.axis);
@@ -512,6 +520,16 @@ void addBenchmarkOptions(CLI::App& app, BenchmarkOptions* o) {
          "frustum culling of segments: on, off, or on,off for a row of each\n(the images are identical) [on]")
       ->option_text("LIST")
       ->check(cli::nameList({"on", "off"}));
+  app.add_option_function<std::string>(
+         "--backface",
+         [o](const std::string& v) {
+           o->backface = cli::parseNameList("", v, {"on", "off"}).value();
+         },
+         "back-face culling where the file marks its mesh closed and outward-oriented\n"
+         "(and the eye is outside its box): on, off, or on,off for a row of each\n(the images are identical but for "
+         "rare silhouette pixels) [on]")
+      ->option_text("LIST")
+      ->check(cli::nameList({"on", "off"}));
   app.add_option("--orbit", o->orbit,
                  "framed: the object in the middle of the frame; half-out: its centre\n"
                  "on the frame's left edge, about half of it outside (to measure culling);\n"
@@ -560,6 +578,7 @@ std::string benchmarkUsage() {
          "        [--accept-distortion] [--width 1024 --height 768]\n"
          "        [--frames N] [--warmup W] [--modes multipass,fused] [--formats bc1,rgba8] [--up AXIS]\n"
          "        [--culling on|off|on,off] [--orbit framed|half-out|far] [--term-lod off|on|off,on]\n"
+         "        [--backface on|off|on,off]\n"
          "        [--json bench.json] [--csv bench.csv] [--plot bench.png] [common options]\n"
          "  Times offscreen frames for every term count 0...K, render mode and texture format on an\n"
          "  orbit of 24 cameras around the up axis (--up; world +Z unless the file records another; 30 deg\n"

@@ -26,6 +26,7 @@ struct BenchmarkOptions {
   std::vector<std::string> modes = {"multipass", "fused"};  // --modes
   std::vector<std::string> formats = {"bc1", "rgba8"};      // --formats (BC1 files only)
   std::vector<std::string> culling = {"on"};                // --culling: on, off or both (rows for each)
+  std::vector<std::string> backface = {"on"};               // --backface: on, off or both (rows for each)
   std::string orbit = "framed";                             // --orbit framed | half-out | far (bench_orbit.h)
   std::vector<std::string> term_lod = {"off"};              // --term-lod: off, on or both (rows for each)
   renderer::TermLodLimits term_lod_limits;                  // --term-lod-pixel-steps, --term-lod-max-steps

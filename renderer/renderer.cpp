@@ -174,6 +174,9 @@ Result<FramePlan> Renderer::plan(const ViewCamera& camera, const FrameSettings& 
       plan.visible_chunks[c] =
           !boxOutsideView(camera, tables.chunk_bounds_min[c], tables.chunk_bounds_max[c], near_z, far_z);
   }
+  plan.cull_back_faces = settings.back_face_culling == BackFaceCulling::Always ||
+                         (settings.back_face_culling == BackFaceCulling::WhereSafe && tables.closed_oriented &&
+                          !nearPlaneMayCutBox(camera, tables.bounds_min, tables.bounds_max, near_z));
   if (settings.term_lod) {
     plan.segment_terms.resize(tables.segments.size());
     for (size_t s = 0; s < tables.segments.size(); ++s)
@@ -283,6 +286,7 @@ Result<FrameImages> Renderer::renderToSwapchainImage(const ViewCamera& camera, c
   LFM_RETURN_IF_ERROR(ensureTargets(&slot.targets, camera.width, camera.height));
   LFM_RETURN_IF_ERROR(beginCommands(device_, slot.commands));
   countDrawn(frame, scene_->tables, &out);
+  out.back_faces_culled = frame.cull_back_faces;
   out.draws = recordFrame(slot.commands.commands, pipelines_, *scene_, *slot.targets, frame);
   LFM_RETURN_IF_ERROR(recordPresent(slot.commands.commands, device_, slot.present.get(), *slot.targets, image));
   slot.submitted_at = nowSeconds();
@@ -310,6 +314,7 @@ Result<FrameImages> Renderer::render(const ViewCamera& camera, const FrameSettin
   out.width = camera.width;
   out.height = camera.height;
   countDrawn(frame, scene_->tables, &out);
+  out.back_faces_culled = frame.cull_back_faces;
   if (time_passes) vkCmdResetQueryPool(commands_.commands, pass_timestamps_, 0, pass_timestamp_count_);
   // Timestamps only at the frame's ends unless asked: between passes they force lavapipe to flush.
   if (timestamps_ != VK_NULL_HANDLE) {

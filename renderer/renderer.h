@@ -40,6 +40,8 @@ struct SceneBounds {
   Vec3 min, max;
 };
 
+enum class BackFaceCulling { Off, WhereSafe, Always };
+
 struct FrameSettings {
   RenderMode mode = RenderMode::MultiPass;
   uint32_t term_count = UINT32_MAX;     // terms drawn: min(this, K), progressive 0 … K
@@ -52,6 +54,15 @@ struct FrameSettings {
   // them. The images are bit-identical either way (they add nothing to any pixel); off only to
   // measure what culling saves.
   bool cull_segments = true;
+  // Back faces culled in every pass (FramePlan::cull_back_faces). WhereSafe (the default): when
+  // the file says its mesh is closed and outward-oriented (Geometry::closed_oriented) and the
+  // near plane cannot cut into its box (nearPlaneMayCutBox); back faces are hidden behind front
+  // faces then, so the image is Off's, bit for bit but at the rare silhouette pixel where a back
+  // face's depth rounded to the front face's and won (culled, it shows the front face). Off
+  // exists to measure what culling saves.
+  // Always: whatever the file and eye, which shows an open or inward-wound mesh's back faces as
+  // holes (for inspecting winding, and for tests that need culling to show).
+  BackFaceCulling back_face_culling = BackFaceCulling::WhereSafe;
   // Terms by need (term_lod.h): each segment leaves out the trailing terms its projected size
   // makes invisible within term_lod_limits (FramePlan::segment_terms). Off: every segment draws
   // min(term_count, its stored count), bit-identical to a renderer without LOD.
@@ -77,6 +88,7 @@ struct FrameImages {
   double gpu_seconds = -1;          // GPU timestamps at the frame's start and end; −1: unsupported
   uint32_t segments_drawn = 0;      // segments left after culling (FrameSettings::cull_segments)
   uint32_t chunks_culled = 0;       // of SceneTables' culling chunks (≤ kCullChunkTriangles each)
+  bool back_faces_culled = false;   // this frame culled back faces (FrameSettings::back_face_culling)
   // Over the segments drawn, weighted by their triangles: the mean of the terms each draws
   // (min(term_count, its stored count), fewer with term LOD); and how many term LOD reduced.
   double mean_terms_drawn = 0;

@@ -48,6 +48,19 @@ void depthRange(const ViewCamera& c, const Vec3& lo, const Vec3& hi, double* nea
   *near_z = std::max(z_min * 0.99, far_plane * 1e-4);
 }
 
+bool nearPlaneMayCutBox(const ViewCamera& c, const Vec3& lo, const Vec3& hi, double near_z) {
+  // The box (and so the mesh) is wholly beyond the near plane when every corner is: nothing of it
+  // is clipped there, and the eye is outside it. depthRange puts the plane 1 % in front of the
+  // nearest corner when it can; 0.1 % of margin stays far above the vertex stage's rounding.
+  for (int i = 0; i < 8; ++i) {
+    const double w[3] = {(i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z};
+    double z = 0;
+    for (int k = 0; k < 3; ++k) z += c.rotation[size_t(k * 3 + 2)] * (w[k] - c.position[size_t(k)]);
+    if (!(z > near_z * (1 + 1e-3))) return true;
+  }
+  return false;
+}
+
 std::vector<uint32_t> frontToBack(const ViewCamera& c, const std::vector<Vec3>& lo, const std::vector<Vec3>& hi) {
   std::vector<double> distance(lo.size());
   for (size_t s = 0; s < lo.size(); ++s) {

@@ -197,14 +197,51 @@ TEST(BenchOutput, TermLodRowsInEveryOutput) {
   std::vector<std::string> lines;
   while (std::getline(csv, line)) lines.push_back(line);
   ASSERT_EQ(lines.size(), 4u);
-  EXPECT_TRUE(lines[1].ends_with(",off,1,0,")) << lines[1];
-  EXPECT_TRUE(lines[2].ends_with(",on,0,3,inf")) << lines[2];
-  EXPECT_TRUE(lines[3].ends_with(",on,0.25,3,47.5")) << lines[3];
+  // Then the back-face columns (backface on, back_faces_culled 0: these rows leave them default).
+  EXPECT_TRUE(lines[1].ends_with(",off,1,0,,on,0")) << lines[1];
+  EXPECT_TRUE(lines[2].ends_with(",on,0,3,inf,on,0")) << lines[2];
+  EXPECT_TRUE(lines[3].ends_with(",on,0.25,3,47.5,on,0")) << lines[3];
 
   const std::string table = formatTable(report);
   EXPECT_NE(table.find("per-fetch cost ratio multipass/bc1/lod"), std::string::npos) << table;
   EXPECT_NE(table.find("psnr_full"), std::string::npos) << table;
   EXPECT_NE(table.find("47.50"), std::string::npos) << table;
+}
+
+// --backface on,off rows: their own series (layer costs against their own 0-term row), and the
+// fields in every output.
+TEST(BenchOutput, BackfaceRowsInEveryOutput) {
+  BenchmarkReport report = sampleReport();
+  report.rows.resize(2);  // multipass 0 and 1 terms, back faces culled
+  for (BenchmarkRow& row : report.rows) row.back_faces_culled = 1;
+  for (int i = 0; i < 2; ++i) {
+    BenchmarkRow off = report.rows[size_t(i)];
+    off.backface = false;
+    off.back_faces_culled = 0;
+    off.frame_ms_median *= 2;
+    report.rows.push_back(off);
+  }
+  computeLayerCosts(&report);
+  EXPECT_NEAR(report.rows[3].layer_ms, 8.4 - 6.0, 1e-12) << "against the row without back-face culling";
+
+  const nlohmann::json json = nlohmann::json::parse(formatJson(report));
+  EXPECT_EQ(json["rows"][1]["backface"], true);
+  EXPECT_EQ(json["rows"][1]["back_faces_culled"], 1.0);
+  EXPECT_EQ(json["rows"][3]["backface"], false);
+  EXPECT_EQ(json["rows"][3]["back_faces_culled"], 0.0);
+
+  std::istringstream csv(formatCsv(report));
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_NE(header.find(",psnr_vs_full_db,backface,back_faces_culled"), std::string::npos) << header;
+  std::vector<std::string> lines;
+  while (std::getline(csv, line)) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 4u);
+  EXPECT_EQ(lines[1].substr(lines[1].size() - 5), ",on,1") << lines[1];
+  EXPECT_EQ(lines[3].substr(lines[3].size() - 6), ",off,0") << lines[3];
+
+  const std::string table = formatTable(report);
+  EXPECT_NE(table.find("multipass/bc1/nobf"), std::string::npos) << table;
 }
 
 TEST(BenchOutput, TableHasALinePerRow) {

@@ -12,6 +12,7 @@
 #include "offline/capture/image.h"
 #include "offline/decode/reference_decoder.h"
 #include "offline/decode/reference_render.h"
+#include "renderer/culling_compare.h"
 #include "renderer/render_compare.h"
 #include "renderer/render_test_scenes.h"
 #include "renderer/renderer.h"
@@ -59,27 +60,6 @@ TEST_F(VulkanTest, SegmentOrderDoesNotChangeTheImage) {
       EXPECT_EQ(maxDifference(front_to_back.accumulation, other.accumulation), 0.0);
       EXPECT_EQ(front_to_back.output, other.output);
     }
-  }
-}
-
-// The same view with culling on and off, in every mode the device has: bit-identical
-// accumulation and output (culling changes which draws run, never a pixel's additions or their
-// order); `check` adds each test's own expectations on the pair.
-void expectCullingChangesNoPixel(renderer::Renderer& renderer, const renderer::ViewCamera& camera,
-                                 const std::function<void(const FrameImages&, const FrameImages&)>& check) {
-  std::vector<RenderMode> modes{RenderMode::MultiPass};
-  if (renderer.device().capabilities.fused_mode) modes.push_back(RenderMode::Fused);
-  for (RenderMode mode : modes) {
-    SCOPED_TRACE(mode == RenderMode::Fused ? "fused" : "multipass");
-    FrameSettings culled, unculled;
-    culled.mode = unculled.mode = mode;
-    unculled.cull_segments = false;
-    auto a = renderer.render(camera, culled);
-    auto b = renderer.render(camera, unculled);
-    ASSERT_TRUE(a.isOk() && b.isOk()) << a.status().toString() << b.status().toString();
-    EXPECT_EQ(maxDifference(a.value().accumulation, b.value().accumulation), 0.0);
-    EXPECT_EQ(a.value().output, b.value().output);
-    check(a.value(), b.value());
   }
 }
 
