@@ -280,8 +280,9 @@ std::vector<std::string> Viewer::overlayLines() const {
   std::snprintf(line, sizeof(line), "terms %u of %u%s   %s", std::min(terms_, k), k,
                 terms_ == 0 ? " (diffuse only)" : "", mode_ == renderer::RenderMode::Fused ? "fused" : "multipass");
   lines.emplace_back(line);
-  std::snprintf(line, sizeof(line), "triangles %u   segments drawn %u   draws %u%s", renderer_->sceneTriangleCount(),
-                renderer_->sceneSegmentCount(), last_draws_, last_back_faces_culled_ ? "   back faces culled" : "");
+  std::snprintf(line, sizeof(line), "triangles %u   segments drawn %u of %u   draws %u%s",
+                renderer_->sceneTriangleCount(), last_segments_drawn_, renderer_->sceneSegmentCount(), last_draws_,
+                last_back_faces_culled_ ? "   back faces culled" : "");
   lines.emplace_back(line);
   lines.push_back("GPU textures " + mib(renderer_->sceneTextureBytes()) + " (" + uploadName(uploads_[upload_index_]) +
                   ")   buffers " + mib(renderer_->sceneBufferBytes()));
@@ -392,6 +393,7 @@ FrameOutcome Viewer::drawFrame(bool capture, bool overlay, std::vector<uint8_t>*
   }
   if (rendered.value().seconds > 0) render_seconds_ = rendered.value().seconds;  // an earlier frame's, two in flight
   last_draws_ = rendered.value().draws;
+  last_segments_drawn_ = rendered.value().segments_drawn;
   last_back_faces_culled_ = rendered.value().back_faces_culled;
   last_mean_terms_ = rendered.value().mean_terms_drawn;
   last_segments_reduced_ = rendered.value().segments_reduced;

@@ -138,6 +138,7 @@ class Viewer {
   std::vector<double> frame_ends_;
   double render_seconds_ = 0;
   uint32_t last_draws_ = 0;
+  uint32_t last_segments_drawn_ = 0;  // FrameImages::segments_drawn: left after frustum culling
   bool last_back_faces_culled_ = false;  // the overlay says so (closed mesh, eye outside its box)
   double last_mean_terms_ = 0;          // FrameImages::mean_terms_drawn of the last frame
   uint32_t last_segments_reduced_ = 0;  // FrameImages::segments_reduced likewise

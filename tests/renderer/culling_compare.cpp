@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "renderer/vulkan_test_env.h"
+
 namespace lfm::render_testing {
 
 using renderer::FrameImages;
@@ -36,8 +38,7 @@ void expectCullingChangesNoPixel(renderer::Renderer& renderer, const renderer::V
                                  const std::function<void(FrameSettings&, bool)>& set_culling,
                                  const std::function<void(const FrameImages&, const FrameImages&)>& check,
                                  double max_differing_fraction) {
-  std::vector<RenderMode> modes{RenderMode::MultiPass};
-  if (renderer.device().capabilities.fused_mode) modes.push_back(RenderMode::Fused);
+  const std::vector<RenderMode> modes = modesOf(renderer);
   for (RenderMode mode : modes) {
     SCOPED_TRACE(mode == RenderMode::Fused ? "fused" : "multipass");
     FrameSettings culled, unculled;

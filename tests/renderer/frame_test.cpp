@@ -146,8 +146,7 @@ TEST_F(VulkanTest, ClusteredTriangleOrderRendersTheConvertersImageBitIdentically
   options.segments = 1;
   options.max_atlas_size = 4096;  // few enough atlases for the fused mode
   const LfmFile file = makeWavyGrid(options);
-  std::vector<RenderMode> modes{RenderMode::MultiPass};
-  if (renderer_->device().capabilities.fused_mode) modes.push_back(RenderMode::Fused);
+  const std::vector<RenderMode> modes = modesOf(*renderer_);
   const std::vector<std::array<double, 3>> eyes{{2.5, 1.0, 3.0}, {0.0, -0.5, 2.5}, {-2.0, 0.3, 0.4}, {0.2, 2.6, 0.25}};
   std::vector<FrameImages> converter;
   for (renderer::TriangleOrder order : {renderer::TriangleOrder::Converter, renderer::TriangleOrder::Clustered}) {

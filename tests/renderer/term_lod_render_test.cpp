@@ -20,12 +20,6 @@ using renderer::RenderMode;
 
 constexpr uint32_t kSize = 128;
 
-std::vector<RenderMode> modesOf(const renderer::Renderer& r) {
-  std::vector<RenderMode> modes{RenderMode::MultiPass};
-  if (r.device().capabilities.fused_mode) modes.push_back(RenderMode::Fused);
-  return modes;
-}
-
 // The camera of cameraLookingAtOrigin(eye) moved `scale` times as far along its own view axis,
 // focal length kept: the grid shrinks by about 1 / scale on the image.
 renderer::ViewCamera cameraAt(const std::array<double, 3>& eye, double scale) {

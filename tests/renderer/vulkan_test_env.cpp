@@ -26,4 +26,10 @@ std::string joinMessages(const std::vector<std::string>& messages) {
   return out;
 }
 
+std::vector<renderer::RenderMode> modesOf(const renderer::Renderer& renderer) {
+  std::vector<renderer::RenderMode> modes{renderer::RenderMode::MultiPass};
+  if (renderer.device().capabilities.fused_mode) modes.push_back(renderer::RenderMode::Fused);
+  return modes;
+}
+
 }  // namespace lfm::render_testing

@@ -7,6 +7,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "renderer/renderer.h"
 
@@ -25,5 +26,8 @@ class VulkanTest : public ::testing::Test {
 
 // Messages joined one per line, for failure output.
 std::string joinMessages(const std::vector<std::string>& messages);
+
+// The render modes the renderer's device offers: multi-pass always, fused where it can.
+std::vector<renderer::RenderMode> modesOf(const renderer::Renderer& renderer);
 
 }  // namespace lfm::render_testing
