@@ -251,7 +251,6 @@ LightFieldMaps buildMaps(const ConversionMesh& mesh, std::vector<VertexFit> fits
 // table reference costing kReferenceBytes), and every codebook and texel format trades at the
 // same λ: one point of the capture's rate–distortion curve, where one more byte removes λ and
 // so one more dB costs D / (10·log10(e)·λ) bytes.
-constexpr double kAutoStartDb = 30;      // where the search starts: the price the terms pay at 30 dB
 
 struct PricedFile {
   std::vector<int> terms;
@@ -283,35 +282,23 @@ PricingInputs pricingInputs(const ConversionMesh& mesh, const std::vector<Vertex
   return in;
 }
 
-// The first price to try, from the fits alone. cost_per_db = D / (10·log10(e)·λ·R) at λ; before
-// any file is built, D is taken as the terms' own error at λ (compression adds to it) and R as
-// their maps unquantised in BC1 (half a byte a texel: VQ only shrinks it) plus their table
-// references. The price where that estimate meets kAutoCostPerDb is found by fixed-point
-// iteration from the terms' price at kAutoStartDb (D/R changes slowly with λ, so it settles in
-// a few rounds; a round is one cheap term allocation). Both simplifications put it on the dear
-// side, by a factor ~2–20 on the captures measured (docs/lfmconvert.md "Quality"), where the
-// old start was 10⁵ away; the search steps from there.
-double startPrice(const PricingInputs& in, int s, int view_resolution) {
-  const double budget = kTermShareOfBudget * in.entries * std::pow(10.0, -kAutoStartDb / 10);
-  const TermAllocation start = allocateTerms(in.fits, in.ring, budget);
-  double price = start.price > 0 ? start.price / kReferenceBytes : 1.0;
-  const double surface_texels = surfaceNodeCount(s), view_texels = double(view_resolution) * view_resolution;
-  const double diffuse_texels = surface_texels * double(in.mesh.triangleCount());
-  constexpr double kBc1BytesPerTexel = 0.5;
-  constexpr int kRounds = 8;
-  for (int round = 0; round < kRounds; ++round) {
-    const TermAllocation terms = allocateTermsAtPrice(in.fits, in.ring, price * kReferenceBytes);
-    double term_texels = 0;
-    for (size_t v = 0; v < terms.terms.size(); ++v)
-      term_texels += terms.terms[v] * (double(in.ring[v]) * surface_texels + view_texels);
-    const double bytes = kBc1BytesPerTexel * (diffuse_texels + term_texels) + kReferenceBytes * terms.references;
-    if (!(terms.energy > 0) || !(bytes > 0)) break;
-    const double next = terms.energy / (10 * std::log10(std::exp(1.0)) * kAutoCostPerDb * bytes);
-    const bool settled = std::fabs(std::log(next / price)) < std::log(1.1);
-    price = next;
-    if (settled) break;
-  }
-  return price;
+// The first price to try: the price of the first term bought (the most weighted error a table
+// reference removes, per byte). Above it the file keeps no term and its codebooks are at their
+// smallest: the small end of the curve, where allocations build fastest. cost_per_db can cross
+// the target more than once (a noisy capture's: cheap at the small end, dear in the middle,
+// cheap again once every group is unquantised and the file is 100× bigger, docs/lfmconvert.md
+// "Quality"); the search comes down from here and so stops at the first crossing, the smallest
+// file whose next dB is dear. 1 when no term removes anything.
+double startPrice(const PricingInputs& in) {
+  double none = 0, all = 0;  // weighted error with no terms and with every term the guard allows
+  for (const VertexFit& fit : in.fits)
+    if (fit.seen) {
+      none += fit.srgb_weight * fit.energy.at(0);
+      all += fit.srgb_weight * fit.energy.at(size_t(fit.terms));
+    }
+  if (!(none > all)) return 1.0;
+  const TermAllocation first = allocateTerms(in.fits, in.ring, none - 1e-9 * (none - all));
+  return first.price > 0 ? first.price / kReferenceBytes : 1.0;
 }
 
 Result<PricedFile> allocateAtPrice(const PricingInputs& in, const ConvertOptions& options, int s, double price,
@@ -356,7 +343,7 @@ Result<LfmFile> convertAuto(const ConversionMesh& mesh, std::vector<VertexFit>* 
   };
   if (options.progress) options.progress("quality auto: allocations", 0, kAutoEvaluations);  // starts its clock
   StageClock clock;
-  LFM_ASSIGN_OR_RETURN(AutoSearch search, searchCostPerDb(evaluate, startPrice(in, s, options.view_resolution), options.max_bytes));
+  LFM_ASSIGN_OR_RETURN(AutoSearch search, searchCostPerDb(evaluate, startPrice(in), options.max_bytes));
   if (options.progress) options.progress("quality auto: allocations", evaluations, evaluations);  // the search ended
   const AutoStep& chosen = search.steps[search.chosen];
   if (!chosen.within_bytes)

@@ -23,6 +23,8 @@ namespace lfm {
 inline constexpr double kAutoCostPerDb = 0.35;
 
 // Allocations the search builds (each VQ, BC1 and a measurement) unless max_bytes makes it go on.
+// Enough for a start 10⁶ off the target in cost on a power-law curve of slope −0.3 … −3
+// (tests/offline/quality_auto_test.cpp); measured captures stop after 2–4.
 inline constexpr int kAutoEvaluations = 7;
 
 // One allocation: RatePoint's price, file_bytes, psnr_db and cost_per_db; the search sets
@@ -36,9 +38,16 @@ struct AutoSearch {
   size_t chosen = 0;
 };
 
-// The price whose cost_per_db is kAutoCostPerDb (within a factor 1.25), by steps of ×8 and then
-// bisection; a point over max_bytes (0: none) counts as too dear. When none is within the
-// bytes after the usual evaluations the price keeps rising (12 more at most).
+// The price whose cost_per_db is kAutoCostPerDb (within a factor 1.25). cost_per_db falls as the
+// price rises, about as a power of it (log–log slope −1 where the allocation barely moves,
+// shallower where it moves), so the price steps in log space: from the latest point along the
+// secant through the latest two (slope −1 before there are two; clamped to −4 … −0.25, steps
+// to ×1.25 … ×10⁶); once one point is too dear and one cheap enough, false position in
+// log–log between them (Illinois: an end kept twice has its miss halved), which is exact on a
+// power law. A point over max_bytes (0: none) counts as too dear and gives no slope: the step
+// from it is ×8 and the bracket it closes is bisected. When none is within the bytes after the
+// usual evaluations the price keeps rising ×8 (12 more at most). Deterministic: the prices
+// tried depend only on the points evaluated. start_price ≤ 0 or not finite starts at 1.
 Result<AutoSearch> searchCostPerDb(const AutoEvaluator& evaluate, double start_price, uint64_t max_bytes);
 
 }  // namespace lfm

@@ -128,6 +128,39 @@ TEST(QualityAutoSearch, TheMeasuredSlopeOfMinusOneTakesTwoEvaluations) {
   EXPECT_TRUE(atTarget(search.steps[search.chosen]));
 }
 
+TEST(QualityAutoSearch, FromTheSmallEndItStopsAtTheFirstCrossing) {
+  // A noisy capture's curve (docs/lfmconvert.md "Quality"): cheap at the small end, dear in the
+  // middle, cheap again once every group is unquantised (a file ~100× bigger), dear below
+  // that. In ln price x: slope `small_end` above the high crossing x = 0, a dear hump over
+  // (−5, 0), a cheap dip over (−10, −5), slope −1 below −10. Started from the small end, as
+  // convert.cpp starts it, the search must end at the high crossing.
+  for (const double small_end : {-1.0, -0.5}) {
+    SCOPED_TRACE("small-end slope " + std::to_string(small_end));
+    std::vector<double> prices;
+    const AutoEvaluator humped = [&](double price) -> Result<AutoStep> {
+      prices.push_back(price);
+      const double x = std::log(price);
+      double miss = 0;  // ln(cost / target)
+      if (x >= 0) miss = small_end * x;
+      else if (x >= -5) miss = 2 * (2.5 - std::fabs(x + 2.5));
+      else if (x >= -10) miss = -2 * (2.5 - std::fabs(x + 7.5));
+      else miss = -(x + 10);
+      AutoStep s;
+      s.price = price;
+      s.cost_per_db = kAutoCostPerDb * std::exp(miss);
+      s.file_bytes = uint64_t(1e6 * std::exp(-0.5 * std::clamp(x, -60.0, 60.0)));
+      s.psnr_db = 40 - 2 * x;
+      return s;
+    };
+    const AutoSearch search = searchCostPerDb(humped, std::exp(13.8 / -small_end), 0).value();  // cost ÷ 10⁶
+    const AutoStep& chosen = search.steps[search.chosen];
+    EXPECT_TRUE(atTarget(chosen)) << "cost " << chosen.cost_per_db;
+    // Within the tolerance of the high crossing: 1.25 in cost is at most e^(ln 1.25 / 0.5) in price.
+    EXPECT_GT(chosen.price, std::exp(-std::log(1.25) / 0.5 - 1e-9)) << "price " << chosen.price;
+    EXPECT_LE(prices.size(), size_t(kAutoEvaluations));
+  }
+}
+
 TEST(QualityAutoSearch, IsDeterministic) {
   PowerLaw a, b;
   a.slope = b.slope = -0.7;
