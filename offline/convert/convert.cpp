@@ -283,10 +283,10 @@ PricingInputs pricingInputs(const ConversionMesh& mesh, const std::vector<Vertex
 }
 
 // The first price to try: the price of the first term bought (the most weighted error a table
-// reference removes, per byte). Above it the file keeps no term and its codebooks are at their
-// smallest: the small end of the curve, where allocations build fastest. cost_per_db can cross
-// the target more than once (a noisy capture's: cheap at the small end, dear in the middle,
-// cheap again once every group is unquantised and the file is 100× bigger, docs/lfmconvert.md
+// reference removes, per byte). Above it the file keeps no term and a code vector must earn as
+// much per byte: the small end of the curve, where allocations build in seconds. cost_per_db can
+// cross the target more than once (a noisy capture's: cheap at the small end, dear in the middle,
+// cheap again once every group is unquantised and the file is ~200× bigger, docs/lfmconvert.md
 // "Quality"); the search comes down from here and so stops at the first crossing, the smallest
 // file whose next dB is dear. 1 when no term removes anything.
 double startPrice(const PricingInputs& in) {

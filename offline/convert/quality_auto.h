@@ -24,7 +24,7 @@ inline constexpr double kAutoCostPerDb = 0.35;
 
 // Allocations the search builds (each VQ, BC1 and a measurement) unless max_bytes makes it go on.
 // Enough for a start 10⁶ off the target in cost on a power-law curve of slope −0.3 … −3
-// (tests/offline/quality_auto_test.cpp); measured captures stop after 2–4.
+// (tests/offline/quality_auto_test.cpp); the captures measured stopped after 3–5.
 inline constexpr int kAutoEvaluations = 7;
 
 // One allocation: RatePoint's price, file_bytes, psnr_db and cost_per_db; the search sets
