@@ -18,8 +18,8 @@ constexpr double kByteStep = 8;        // … by this factor a step (a file over
 // rather than overshoots.
 constexpr double kPriorSlope = -1;
 // Secant slopes are clamped to this range: a flat or rising secant (noise, a curve that stops
-// changing) would ask for an unbounded step, and one steeper than −4 for a step that barely
-// moves. Cost falls as the price rises on every curve the allocator makes.
+// changing, a noisy capture's hump where cost rises with the price) would ask for an unbounded
+// or backward step, and one steeper than −4 for a step that barely moves.
 constexpr double kSteepestSlope = -4, kFlattestSlope = -0.25;
 // One step moves the price by at least kMinStep (progress where the secant is steep) and at
 // most kMaxStep: 10⁶ corrects a start 10⁶ off the target in one step at slope −1.
