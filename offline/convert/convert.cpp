@@ -251,7 +251,6 @@ LightFieldMaps buildMaps(const ConversionMesh& mesh, std::vector<VertexFit> fits
 // table reference costing kReferenceBytes), and every codebook and texel format trades at the
 // same λ: one point of the capture's rate–distortion curve, where one more byte removes λ and
 // so one more dB costs D / (10·log10(e)·λ) bytes.
-constexpr double kAutoStartDb = 30;      // where the search starts: the price the terms pay at 30 dB
 
 struct PricedFile {
   std::vector<int> terms;
@@ -283,10 +282,23 @@ PricingInputs pricingInputs(const ConversionMesh& mesh, const std::vector<Vertex
   return in;
 }
 
+// The first price to try: the price of the first term bought (the most weighted error a table
+// reference removes, per byte). Above it the file keeps no term and a code vector must earn as
+// much per byte: the small end of the curve, where allocations build in seconds. cost_per_db can
+// cross the target more than once (a noisy capture's: cheap at the small end, dear in the middle,
+// cheap again once every group is unquantised and the file is ~200× bigger, docs/lfmconvert.md
+// "Quality"); the search comes down from here and so stops at the first crossing, the smallest
+// file whose next dB is dear. 1 when no term removes anything.
 double startPrice(const PricingInputs& in) {
-  const double budget = kTermShareOfBudget * in.entries * std::pow(10.0, -kAutoStartDb / 10);
-  const TermAllocation start = allocateTerms(in.fits, in.ring, budget);
-  return start.price > 0 ? start.price / kReferenceBytes : 1.0;
+  double none = 0, all = 0;  // weighted error with no terms and with every term the guard allows
+  for (const VertexFit& fit : in.fits)
+    if (fit.seen) {
+      none += fit.srgb_weight * fit.energy.at(0);
+      all += fit.srgb_weight * fit.energy.at(size_t(fit.terms));
+    }
+  if (!(none > all)) return 1.0;
+  const TermAllocation first = allocateTerms(in.fits, in.ring, none - 1e-9 * (none - all));
+  return first.price > 0 ? first.price / kReferenceBytes : 1.0;
 }
 
 Result<PricedFile> allocateAtPrice(const PricingInputs& in, const ConvertOptions& options, int s, double price,
