@@ -3,13 +3,15 @@
 // twice back to back, in alternating order, by the two sides being compared:
 //   --compare culling  culling on against off (one renderer);
 //   --compare order    the clustered triangle order against the converter's, culling on (two
-//                      renderers, renderer/scene_tables.h's TriangleOrder).
+//                      renderers, renderer/scene_tables.h's TriangleOrder);
+//   --compare backface back faces culled where the file allows it against never culled
+//                      (FrameSettings::back_face_culling WhereSafe against Off), frustum culling on.
 // Per term count it prints the median over the pairs of the ratio of the second side's wall time
-// to the first's (off / on, converter / clustered), and each side's median. A shared machine's
+// to the first's (off / on, converter / clustered, not culled / culled), and each side's median. A shared machine's
 // load drifts over seconds, which moves the benchmark's culled and unculled row series (timed one
 // after the other) by ±40 % against each other; within a pair the drift cancels.
 //
-// Usage: culling_bench FILE.lfm [--orbit half-out|framed] [--rounds N] [--compare culling|order]
+// Usage: culling_bench FILE.lfm [--orbit half-out|framed] [--rounds N] [--compare culling|order|backface]
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -52,7 +54,7 @@ std::unique_ptr<renderer::Renderer> loadedRenderer(const LfmFile& file, renderer
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: culling_bench FILE.lfm [--orbit half-out|framed] [--rounds N] [--compare culling|order]\n");
+    std::fprintf(stderr, "usage: culling_bench FILE.lfm [--orbit half-out|framed] [--rounds N] [--compare culling|order|backface]\n");
     return 2;
   }
   std::string orbit_name = "half-out", compare = "culling";
@@ -63,7 +65,7 @@ int main(int argc, char** argv) {
       orbit_name = value;
     } else if (option == "--rounds" && std::atoi(value.c_str()) > 0) {
       rounds = std::atoi(value.c_str());
-    } else if (option == "--compare" && (value == "culling" || value == "order")) {
+    } else if (option == "--compare" && (value == "culling" || value == "order" || value == "backface")) {
       compare = value;
     } else {
       std::fprintf(stderr, "culling_bench: bad option %s %s\n", option.c_str(), value.c_str());
@@ -76,7 +78,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   // Side 0 is the reference (culling on, clustered order); side 1 what it is compared with.
-  const bool by_order = compare == "order";
+  const bool by_order = compare == "order", by_backface = compare == "backface";
   std::unique_ptr<renderer::Renderer> sides[2];
   sides[0] = loadedRenderer(file.value(), renderer::TriangleOrder::Clustered);
   if (!sides[0]) return 1;
@@ -87,7 +89,7 @@ int main(int argc, char** argv) {
   app::BenchOrbit orbit = app::frameOrbit(file.value(), 1024, 768);
   orbit.half_outside = orbit_name == "half-out";
   std::printf("%s, %s orbit, %s: per term count, median of %d pairs\n", argv[1], orbit_name.c_str(),
-              by_order ? "converter / clustered order" : "culling off / on", rounds * int(app::kOrbitStops));
+              by_order ? "converter / clustered order" : by_backface ? "back faces drawn / culled" : "culling off / on", rounds * int(app::kOrbitStops));
   for (uint32_t terms = 0; terms <= sides[0]->sceneTermCount(); ++terms) {
     std::vector<double> ratios, ms[2], draws[2];
     for (int round = 0; round < rounds; ++round)
@@ -99,7 +101,8 @@ int main(int argc, char** argv) {
           renderer::FrameSettings settings;
           settings.term_count = terms;
           settings.readback = false;
-          settings.cull_segments = by_order || side == 0;
+          settings.cull_segments = by_order || by_backface || side == 0;
+          if (by_backface && side == 1) settings.back_face_culling = renderer::BackFaceCulling::Off;
           auto frame = (by_order ? sides[side] : sides[0])->render(camera, settings);
           if (!frame.isOk()) {
             std::fprintf(stderr, "culling_bench: %s\n", frame.status().toString().c_str());
