@@ -1,6 +1,7 @@
 # The .lfm container. Depends on Draco, zstd (1.1's compact tables) and the standard library only:
 # no Vulkan, no image I/O.
 add_library(lfmformat STATIC
+  atlas_texels.cpp
   atomic_file.cpp
   bc1_decode.cpp
   byte_cursor.cpp

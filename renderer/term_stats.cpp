@@ -3,8 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "lfmformat/bc1_decode.h"
-#include "lfmformat/half_float.h"
+#include "lfmformat/atlas_texels.h"
 
 namespace lfm::renderer {
 
@@ -16,32 +15,11 @@ struct TileMoments {
   double mean_square[3] = {0, 0, 0};
 };
 
-// The atlas's stored texels as float RGB in 0 … 1 (BC1 through the one reference decoder, UNORM
-// / 255, halves exactly), before scale/bias: what offline/decode/atlas_texels reads, which the
-// renderer may not include (architecture: renderer → lfmformat only).
-std::vector<float> storedRgb(const Atlas& atlas) {
-  const size_t texels = size_t(atlas.width) * atlas.height;
-  std::vector<float> rgb(texels * 3);
-  if (atlas.format == TexelFormat::Rgba16f) {
-    for (size_t i = 0; i < texels; ++i)
-      for (size_t c = 0; c < 3; ++c) {
-        const uint8_t* p = &atlas.texels[i * 8 + c * 2];
-        rgb[i * 3 + c] = halfToFloat(uint16_t(p[0] | (p[1] << 8)));
-      }
-    return rgb;
-  }
-  const std::vector<uint8_t> decoded =
-      atlas.format == TexelFormat::Bc1Rgb ? decodeBc1ToRgba8(atlas.texels, atlas.width, atlas.height) : atlas.texels;
-  for (size_t i = 0; i < texels; ++i)
-    for (size_t c = 0; c < 3; ++c) rgb[i * 3 + c] = float(decoded[i * 4 + c]) / 255.0f;
-  return rgb;
-}
-
 std::vector<TileMoments> tileMoments(const Atlas& atlas) {
   std::vector<TileMoments> out(atlas.tile_count);
   const uint32_t columns = atlas.tileColumns();
   if (columns == 0 || atlas.tile_width <= 2 * atlas.gutter || atlas.tile_height <= 2 * atlas.gutter) return out;
-  const std::vector<float> rgb = storedRgb(atlas);
+  const std::vector<float> rgb = decodeAtlasRgb(atlas);
   for (uint32_t tile = 0; tile < atlas.tile_count; ++tile) {
     const uint32_t x0 = (tile % columns) * atlas.tile_width + atlas.gutter;
     const uint32_t y0 = (tile / columns) * atlas.tile_height + atlas.gutter;

@@ -3,9 +3,9 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "lfmformat/atlas_texels.h"
 #include "lfmformat/validate.h"
 #include "offline/capture/parallel_for.h"
-#include "offline/decode/atlas_texels.h"
 
 namespace lfm {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "offline/decode/atlas_texels.h"
+#include "lfmformat/atlas_texels.h"
 
 namespace lfm {
 

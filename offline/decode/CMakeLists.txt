@@ -1,6 +1,5 @@
 # The CPU reference decoder and renderer of .lfm files: what every GPU reader is checked against.
 add_library(lfm_decode STATIC
-  atlas_texels.cpp
   reference_decoder.cpp
   reference_render.cpp
 )

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include "lfmformat/atlas_texels.h"
 #include "lfmformat/validate.h"
-#include "offline/decode/atlas_texels.h"
 
 namespace lfm {
 

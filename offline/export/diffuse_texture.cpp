@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "offline/decode/atlas_texels.h"
+#include "lfmformat/atlas_texels.h"
 
 namespace lfm {
 namespace {

@@ -7,9 +7,9 @@
 #include <functional>
 #include <thread>
 
+#include "lfmformat/atlas_texels.h"
 #include "lfmformat/sample_file.h"
 #include "offline/compress/map_atlas.h"
-#include "offline/decode/atlas_texels.h"
 
 namespace lfm {
 namespace {

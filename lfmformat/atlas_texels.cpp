@@ -1,4 +1,4 @@
-#include "offline/decode/atlas_texels.h"
+#include "lfmformat/atlas_texels.h"
 
 #include "lfmformat/bc1_decode.h"
 #include "lfmformat/half_float.h"

@@ -1,6 +1,6 @@
 #pragma once
 // An atlas's stored texels as float RGB, whatever its format: what every CPU consumer of an
-// .lfm (reference decoder, compression error measurements) reads. BC1 goes through the one
+// .lfm (reference decoder, compression error measurements, the renderer's term amplitudes) reads. BC1 goes through the one
 // reference decoder (lfmformat/bc1_decode.h), UNORM values are stored / 255.
 
 #include <cstdint>
