@@ -19,6 +19,7 @@ add_library(lfmformat STATIC
   status.cpp
   tile_ref_codec.cpp
   validate.cpp
+  view_mapping.cpp
   writer.cpp
   zstd_frame.cpp
 )

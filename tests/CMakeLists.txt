@@ -34,6 +34,7 @@ lfm_add_test_suite(lfmformat_tests
     lfmformat/round_trip_test.cpp
     lfmformat/validate_test.cpp
     lfmformat/versioning_test.cpp
+    lfmformat/view_mapping_test.cpp
     lfmformat/lfm_test_files.cpp
     fuzz/fuzz_lfm_reader.cpp
     fuzz/fuzz_regressions_test.cpp

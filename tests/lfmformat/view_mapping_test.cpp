@@ -1,0 +1,63 @@
+// checkRenderableViewMapping: every view mapping the format defines but this build does not
+// evaluate is refused with a message naming the term, the field and its value; such a file still
+// reads, validates and round-trips, since the format defines it.
+
+#include "lfmformat/view_mapping.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "lfmformat/reader.h"
+#include "lfmformat/sample_file.h"
+#include "lfmformat/validate.h"
+#include "lfmformat/writer.h"
+
+namespace lfm {
+namespace {
+
+void expectRefused(const LfmFile& file, const std::string& expected_field) {
+  const Status s = checkRenderableViewMapping(file);
+  ASSERT_FALSE(s.isOk()) << "expected a refusal naming " << expected_field;
+  EXPECT_EQ(s.code(), StatusCode::Unsupported);
+  EXPECT_NE(s.message().find("term 2 of 2 has " + expected_field), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find("evaluates only view_parameterisation 0"), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find("with view_projection 0 (orthographic XY map)"), std::string::npos) << s.message();
+}
+
+TEST(ViewMapping, VertexFrameXYMapIsRenderable) {
+  EXPECT_TRUE(checkRenderableViewMapping(makeSampleLfm()).isOk());
+  LfmFile no_terms;
+  EXPECT_TRUE(checkRenderableViewMapping(no_terms).isOk());
+}
+
+TEST(ViewMapping, EveryOtherDefinedValueIsRefusedNamingTermFieldAndValue) {
+  LfmFile file = makeSampleLfm();
+  ASSERT_EQ(file.terms.size(), 2u);
+  file.terms[1].view_parameterisation = ViewParameterisation::ReflectedAboutNormal;
+  expectRefused(file, "view_parameterisation 1 (view direction reflected about the normal)");
+
+  file = makeSampleLfm();
+  file.terms[1].view_projection = ViewProjection::HemiOctahedral;
+  expectRefused(file, "view_projection 1 (hemi-octahedral)");
+  file.terms[1].view_projection = ViewProjection::Concentric;
+  expectRefused(file, "view_projection 2 (concentric)");
+}
+
+TEST(ViewMapping, RefusedFilesAreStillValidAndRoundTrip) {
+  LfmFile file = makeSampleLfm();
+  file.terms[0].view_parameterisation = ViewParameterisation::ReflectedAboutNormal;
+  file.terms[1].view_projection = ViewProjection::Concentric;
+  EXPECT_TRUE(validateModel(file).isOk());
+  Result<std::vector<uint8_t>> bytes = serializeLfm(file);
+  ASSERT_TRUE(bytes.isOk()) << bytes.status().toString();
+  Result<LfmFile> read = readLfm(bytes.value());
+  ASSERT_TRUE(read.isOk()) << read.status().toString();
+  EXPECT_EQ(read.value().terms, file.terms);
+  // The first offending term is the one named.
+  const Status s = checkRenderableViewMapping(read.value());
+  EXPECT_NE(s.message().find("term 1 of 2 has view_parameterisation 1"), std::string::npos) << s.message();
+}
+
+}  // namespace
+}  // namespace lfm
