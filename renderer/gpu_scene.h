@@ -26,7 +26,7 @@ struct GpuScene {
 // The set binding `pair` (one of scene.pairs).
 VkDescriptorSet pairSet(const GpuScene& scene, const AtlasPair& pair);
 
-// Errors: buildSceneTables' (InvalidData), uploadAtlases', and Vulkan failures.
+// Errors: buildSceneTables' (InvalidData, Unsupported), uploadAtlases', and Vulkan failures.
 Result<GpuScene> uploadScene(const Device& device, const CommandContext& commands, const Pipelines& pipelines,
                              const LfmFile& file, Bc1Upload bc1, TriangleOrder order, uint64_t timeout_ns);
 void destroyScene(const Device& device, GpuScene* scene);

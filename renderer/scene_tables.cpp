@@ -6,6 +6,7 @@
 #include <string>
 
 #include "lfmformat/validate.h"
+#include "lfmformat/view_mapping.h"
 #include "renderer/cull_clusters.h"
 #include "renderer/term_stats.h"
 
@@ -270,6 +271,8 @@ std::vector<AtlasPair> boundAtlasPairs(const SceneTables& tables) {
 Result<SceneTables> buildSceneTables(const LfmFile& file, TriangleOrder order) {
   const Status valid = validateModel(file);
   if (!valid.isOk()) return valid;  // InvalidData, naming the field: the exit code of a bad file
+  // The shaders look view maps up in the XY map of the vertex frame (§5.1) only.
+  LFM_RETURN_IF_ERROR(checkRenderableViewMapping(file));
   if (file.frames.size() != file.geometry.vertexCount())
     return Status(StatusCode::InvalidData, "the file has no vertex frames (FRAM)");
   SceneTables out;

@@ -88,7 +88,8 @@ enum class TriangleOrder {
 std::vector<AtlasPair> boundAtlasPairs(const SceneTables& tables);
 
 // Errors (InvalidData): what validateModel rejects, a file without frames, a tile too small for
-// its term's map and gutter (lookups would read a neighbour). Both orders render the same image
+// its term's map and gutter (lookups would read a neighbour); Unsupported: a term whose view
+// mapping the shaders do not evaluate (checkRenderableViewMapping). Both orders render the same image
 // (docs/renderer.md, "Culling chunks").
 Result<SceneTables> buildSceneTables(const LfmFile& file, TriangleOrder order = TriangleOrder::Clustered);
 

@@ -6,6 +6,7 @@
 
 #include "lfmformat/atlas_texels.h"
 #include "lfmformat/validate.h"
+#include "lfmformat/view_mapping.h"
 
 namespace lfm {
 
@@ -110,6 +111,8 @@ struct ReferenceDecoder::Impl {
 
 Result<ReferenceDecoder> ReferenceDecoder::create(const LfmFile& file) {
   LFM_RETURN_IF_ERROR(validateModel(file));
+  // evaluateTerm looks view maps up in the XY map of the vertex frame (§5.1) only.
+  LFM_RETURN_IF_ERROR(checkRenderableViewMapping(file));
   auto impl = std::make_shared<Impl>();
   for (size_t i = 0; i < file.atlases.size(); ++i) {
     impl->atlases.push_back(decodeAtlas(file.atlases[i]));

@@ -27,7 +27,8 @@ using Rgb = std::array<float, 3>;
 // Copies share the decoded data; every method is const and safe to call from many threads.
 class ReferenceDecoder {
  public:
-  // Runs validateModel (returning its error), decodes every atlas to float RGB texels
+  // Runs validateModel (returning its error) and checkRenderableViewMapping (Unsupported for a
+  // term whose view mapping is not the vertex frame's XY map), decodes every atlas to float RGB texels
   // (decodeAtlasRgb: RGBA16F, RGBA8 and BC1) and checks that every
   // referenced tile holds its term's map and gutter (InvalidData otherwise). Keeps a copy of
   // what it needs; the file may be dropped afterwards.

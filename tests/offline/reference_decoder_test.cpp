@@ -510,6 +510,28 @@ TEST(ReferenceDecoder, RejectsInvalidFiles) {
       << decoder.status().message();
 }
 
+// Valid files whose view maps need a mapping evaluateTerm does not implement: refused, not
+// decoded as XY maps of the vertex frame.
+TEST(ReferenceDecoder, RefusesViewMappingsItDoesNotEvaluate) {
+  LfmFile reflected = makeSampleLfm();
+  reflected.terms[1].view_parameterisation = ViewParameterisation::ReflectedAboutNormal;
+  Result<ReferenceDecoder> decoder = ReferenceDecoder::create(reflected);
+  ASSERT_FALSE(decoder.isOk());
+  EXPECT_EQ(decoder.status().code(), StatusCode::Unsupported);
+  EXPECT_NE(decoder.status().message().find("term 2 of 2 has view_parameterisation 1"), std::string::npos)
+      << decoder.status().message();
+
+  LfmFile projected = makeSampleLfm();
+  projected.terms[0].view_projection = ViewProjection::HemiOctahedral;
+  decoder = ReferenceDecoder::create(projected);
+  ASSERT_FALSE(decoder.isOk());
+  EXPECT_EQ(decoder.status().code(), StatusCode::Unsupported);
+  EXPECT_NE(decoder.status().message().find("term 1 of 2 has view_projection 1"), std::string::npos)
+      << decoder.status().message();
+
+  EXPECT_TRUE(ReferenceDecoder::create(makeSampleLfm()).isOk());
+}
+
 TEST(ReferenceDecoder, ConcurrentCallsAgreeWithSequentialOnes) {
   const Geometry g = bentStrip();
   const std::vector<VertexFrame> frames = randomFrames(g, 61);

@@ -127,6 +127,35 @@ TEST_F(VulkanTest, RenderWithoutSceneIsInvalidArgument) {
   EXPECT_EQ(frame.status().code(), StatusCode::InvalidArgument);
 }
 
+// A valid file whose view mapping the shaders do not evaluate is refused at upload (Unsupported,
+// the exit code of a bad input), not drawn as if it were the vertex frame's XY map; a normal
+// file loads afterwards on the same renderer.
+TEST_F(VulkanTest, LoadSceneRefusesViewMappingsItDoesNotEvaluate) {
+  createRenderer();
+  ASSERT_TRUE(renderer_);
+  LfmFile reflected = makeWavyGrid();
+  reflected.terms[0].view_parameterisation = ViewParameterisation::ReflectedAboutNormal;
+  Status loaded = renderer_->loadScene(reflected);
+  ASSERT_FALSE(loaded.isOk());
+  EXPECT_EQ(loaded.code(), StatusCode::Unsupported);
+  EXPECT_EQ(exitCodeFor(loaded), kExitBadInput);
+  EXPECT_NE(loaded.message().find("term 1 of"), std::string::npos) << loaded.message();
+  EXPECT_NE(loaded.message().find("view_parameterisation 1"), std::string::npos) << loaded.message();
+
+  LfmFile projected = makeWavyGrid();
+  projected.terms.back().view_projection = ViewProjection::HemiOctahedral;
+  loaded = renderer_->loadScene(projected);
+  ASSERT_FALSE(loaded.isOk());
+  EXPECT_EQ(loaded.code(), StatusCode::Unsupported);
+  EXPECT_NE(loaded.message().find("view_projection 1 (hemi-octahedral)"), std::string::npos) << loaded.message();
+  EXPECT_EQ(renderer_->sceneTermCount(), 0u) << "no scene is left loaded";
+
+  ASSERT_TRUE(renderer_->loadScene(makeWavyGrid()).isOk());
+  EXPECT_EQ(renderer_->sceneTermCount(), makeWavyGrid().terms.size());
+  auto frame = renderer_->render(toViewCamera(cameraLookingAtOrigin(kEyes[0], kSize)), {});
+  EXPECT_TRUE(frame.isOk()) << frame.status().toString();
+}
+
 // The GPU frame against renderReferenceView of the same file (same texels, so only rasterisation
 // and filtering differ) at four cameras and every term count, in both modes.
 //

@@ -240,6 +240,27 @@ TEST(SceneTables, RejectsAFileTheValidatorRejects) {
   EXPECT_EQ(tables.status().code(), StatusCode::InvalidData);
 }
 
+// The shaders look view maps up as XY maps of the vertex frame; other mappings are refused.
+TEST(SceneTables, RefusesViewMappingsTheShadersDoNotEvaluate) {
+  LfmFile file = makeWavyGrid();
+  ASSERT_GE(file.terms.size(), 2u);
+  file.terms[1].view_parameterisation = ViewParameterisation::ReflectedAboutNormal;
+  auto tables = buildSceneTables(file);
+  ASSERT_FALSE(tables.isOk());
+  EXPECT_EQ(tables.status().code(), StatusCode::Unsupported);
+  const std::string of = " of " + std::to_string(file.terms.size()) + " has ";
+  EXPECT_NE(tables.status().message().find("term 2" + of + "view_parameterisation 1"), std::string::npos)
+      << tables.status().message();
+
+  file = makeWavyGrid();
+  file.terms[0].view_projection = ViewProjection::Concentric;
+  tables = buildSceneTables(file);
+  ASSERT_FALSE(tables.isOk());
+  EXPECT_EQ(tables.status().code(), StatusCode::Unsupported);
+  EXPECT_NE(tables.status().message().find("term 1" + of + "view_projection 2"), std::string::npos)
+      << tables.status().message();
+}
+
 TEST(SceneTables, RejectsTilesTooSmallForTheTermsMaps) {
   LfmFile file = makeWavyGrid();
   file.terms[0].surface_resolution += 4;  // the tiles were packed for the old S
