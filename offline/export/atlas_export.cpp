@@ -91,8 +91,12 @@ json atlasEntry(const Atlas& a, uint32_t id) {
   return entry;
 }
 
+// The view mapping as TERM stores it, so that a tool reading the maps from the export knows
+// how to look its view maps up (only 0/0 renders here, but the export holds any valid file).
 json termEntry(const TermRecord& t) {
   return {{"method", t.method == TermMethod::Pca ? "pca" : "nmf"},
+          {"view_parameterisation", uint32_t(t.view_parameterisation)},
+          {"view_projection", uint32_t(t.view_projection)},
           {"surface_resolution", t.surface_resolution},
           {"view_resolution", t.view_resolution},
           {"surface_scale_bias", scaleBias(t.surface)},

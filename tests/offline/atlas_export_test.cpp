@@ -155,6 +155,22 @@ TEST(AtlasExport, IndexListsAtlasesAndEveryReference) {
   }
 }
 
+// A view mapping the renderer does not evaluate is still a valid file: the index says which it is.
+TEST(AtlasExport, IndexCarriesEachTermsViewMapping) {
+  LfmFile file = export_testing::sampleWithBc1Diffuse();
+  ASSERT_EQ(file.terms.size(), 2u);
+  file.terms[1].view_parameterisation = ViewParameterisation::ReflectedAboutNormal;
+  file.terms[1].view_projection = ViewProjection::Concentric;
+  Result<std::vector<ExportedFile>> files = exportAtlases(file, "sample.lfm");
+  ASSERT_TRUE(files.isOk()) << files.status().toString();
+  const ExportedFile& last = files.value().back();
+  const json index = json::parse(last.bytes.begin(), last.bytes.end());
+  EXPECT_EQ(index["terms"][0]["view_parameterisation"], 0);
+  EXPECT_EQ(index["terms"][0]["view_projection"], 0);
+  EXPECT_EQ(index["terms"][1]["view_parameterisation"], 1);
+  EXPECT_EQ(index["terms"][1]["view_projection"], 2);
+}
+
 TEST(AtlasExport, FileWithoutAtlasesIsUnsupported) {
   LfmFile file;
   file.geometry = makeSampleLfm().geometry;

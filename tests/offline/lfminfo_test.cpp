@@ -138,6 +138,18 @@ TEST_F(LfmInfoTest, ClosedFlagIsShownAndALyingOneFailsValidation) {
   EXPECT_NE(bad.err.find("flags say closed_oriented, but the decoded mesh is not"), std::string::npos) << bad.err;
 }
 
+// The format defines view mappings lfmview does not render (docs/lfm-format.md, TERM): such a
+// file is valid, and --validate says so; only the evaluators refuse it.
+TEST_F(LfmInfoTest, ValidateAcceptsViewMappingsTheRendererRefuses) {
+  lfm::LfmFile file = lfm::makeSampleLfm();
+  file.terms[0].view_parameterisation = lfm::ViewParameterisation::ReflectedAboutNormal;
+  file.terms[1].view_projection = lfm::ViewProjection::Concentric;
+  ASSERT_TRUE(lfm::writeLfmFile(path_, file).isOk());
+  ProcessResult r = run(std::string(LFMINFO_PATH) + " --json --validate " + path_);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["valid"], true);
+}
+
 TEST_F(LfmInfoTest, BadArgumentsAndMissingFiles) {
   EXPECT_EQ(run(std::string(LFMINFO_PATH)).exit_code, 2);
   EXPECT_EQ(run(std::string(LFMINFO_PATH) + " --bogus " + path_).exit_code, 2);
