@@ -18,8 +18,9 @@ namespace lfm {
 // to the photographs' noise (incompressible, so dear) or to detail between the views that
 // held-out views do not see. Measured on held-out views of the built-in scenes
 // (docs/lfmconvert.md "Quality"): 0.25 stops textured surfaces short, 0.5 lets mirror-like ones
-// run away, 0.35 keeps every scene but the glossy torus within 1.5 dB of its uncompressed file
-// at 1/150 of its bytes or fewer.
+// run away, 0.35 keeps every scene but the 10-view photo-like capture within 1.5 dB of its
+// uncompressed file at 1/160 of its bytes or fewer (the photo-like one: −2.3 dB, its terms
+// fitting noise between few views).
 inline constexpr double kAutoCostPerDb = 0.35;
 
 // Allocations the search builds (each VQ, BC1 and a measurement) unless max_bytes makes it go on.
