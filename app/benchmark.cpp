@@ -465,6 +465,17 @@ Status writeOutputs(const BenchmarkOptions& options, const BenchmarkReport& repo
   return batch.commit();
 }
 
+// An option taking on, off, on,off or off,on: a benchmark row series for each value, in the order
+// given. One rule and one error message ("'x' is not one of on, off") for every such option.
+void addOnOffList(CLI::App& app, const std::string& name, const std::string& help, std::vector<std::string>* values) {
+  const std::vector<std::string> allowed = {"on", "off"};
+  // The check runs before the callback, so the parse cannot fail there.
+  app.add_option_function<std::string>(
+         name, [values, allowed](const std::string& v) { *values = cli::parseNameList("", v, allowed).value(); }, help)
+      ->option_text("LIST")
+      ->check(cli::nameList(allowed));
+}
+
 void addBenchmarkOptions(CLI::App& app, BenchmarkOptions* o) {
   app.add_option("--reference", o->reference,
                  "also render every view of this transforms.json (or COLMAP model\n"
@@ -512,24 +523,14 @@ void addBenchmarkOptions(CLI::App& app, BenchmarkOptions* o) {
          "other files are measured in their atlas format (e.g. rgba16f)")
       ->option_text("LIST")
       ->check(cli::nameList({"bc1", "rgba8"}));
-  app.add_option_function<std::string>(
-         "--culling",
-         [o](const std::string& v) {
-           o->culling = cli::parseNameList("", v, {"on", "off"}).value();
-         },
-         "frustum culling of segments: on, off, or on,off for a row of each\n(the images are identical) [on]")
-      ->option_text("LIST")
-      ->check(cli::nameList({"on", "off"}));
-  app.add_option_function<std::string>(
-         "--backface",
-         [o](const std::string& v) {
-           o->backface = cli::parseNameList("", v, {"on", "off"}).value();
-         },
-         "back-face culling where the file marks its mesh closed and outward-oriented\n"
-         "(and the eye is outside its box): on, off, or on,off for a row of each\n(the images are identical but for "
-         "rare silhouette pixels) [on]")
-      ->option_text("LIST")
-      ->check(cli::nameList({"on", "off"}));
+  addOnOffList(app, "--culling",
+               "frustum culling of segments: on, off, or on,off for a row of each\n(the images are identical) [on]",
+               &o->culling);
+  addOnOffList(app, "--backface",
+               "back-face culling where the file marks its mesh closed and outward-oriented\n"
+               "(and the eye is outside its box): on, off, or on,off for a row of each\n(the images are identical "
+               "but for rare silhouette pixels) [on]",
+               &o->backface);
   app.add_option("--orbit", o->orbit,
                  "framed: the object in the middle of the frame; half-out: its centre\n"
                  "on the frame's left edge, about half of it outside (to measure culling);\n"
@@ -537,16 +538,11 @@ void addBenchmarkOptions(CLI::App& app, BenchmarkOptions* o) {
                      std::to_string(int(kFarOrbitDistanceScale)) + "x the distance (a small, distant object) [framed]")
       ->option_text("NAME")
       ->check(cli::oneOf({"framed", "half-out", "far"}));
-  app.add_option_function<std::string>(
-         "--term-lod",
-         [o](const std::string& v) {
-           o->term_lod = cli::parseNameList("", v, {"off", "on"}).value();
-         },
-         "terms by need: each segment drops the trailing terms its projected size\n"
-         "makes invisible; off, on, or off,on for a row of each; LOD rows also\n"
-         "give psnr_vs_full_db against the same frames without LOD [off]")
-      ->option_text("LIST")
-      ->check(cli::nameList({"off", "on"}));
+  addOnOffList(app, "--term-lod",
+               "terms by need: each segment drops the trailing terms its projected size\n"
+               "makes invisible; off, on, or off,on for a row of each; LOD rows also\n"
+               "give psnr_vs_full_db against the same frames without LOD [off]",
+               &o->term_lod);
   app.add_option("--term-lod-pixel-steps", o->term_lod_limits.pixel_steps,
                  "term LOD: 8-bit sRGB levels a segment's dropped terms may add up to\n"
                  "over its projected box [" + std::to_string(int(o->term_lod_limits.pixel_steps)) + "]")

@@ -117,6 +117,25 @@ TEST(CliArgs, BenchmarkBackface) {
   }
 }
 
+// --term-lod shares --culling's and --backface's on/off list rule; rows follow the order given.
+TEST(CliArgs, BenchmarkTermLod) {
+  Result<BenchmarkOptions> defaults = parseBenchmark({"s.lfm"});
+  ASSERT_TRUE(defaults.isOk()) << defaults.status().toString();
+  EXPECT_EQ(defaults.value().term_lod, (std::vector<std::string>{"off"}));
+  for (const std::vector<std::string>& given :
+       {std::vector<std::string>{"off", "on"}, std::vector<std::string>{"on", "off"}, std::vector<std::string>{"on"}}) {
+    const std::string list = given.size() == 1 ? given[0] : given[0] + "," + given[1];
+    Result<BenchmarkOptions> parsed = parseBenchmark({"s.lfm", "--term-lod", list});
+    ASSERT_TRUE(parsed.isOk()) << parsed.status().toString();
+    EXPECT_EQ(parsed.value().term_lod, given) << list;
+  }
+  for (const char* bad : {"maybe", "off,off", "", "on,", "Off"}) {
+    Result<BenchmarkOptions> refused = parseBenchmark({"s.lfm", "--term-lod", bad});
+    ASSERT_FALSE(refused.isOk()) << bad;
+    expectError(refused.status(), "--term-lod");
+  }
+}
+
 TEST(CliArgs, BenchmarkParsesEveryOption) {
   Result<BenchmarkOptions> parsed = parseBenchmark(
       {"--reference", "t.json", "s.lfm",   "--width",      "128",       "--height", "96",     "--frames", "3",
