@@ -10,6 +10,11 @@ std::string describe(const char* field, uint32_t value, const char* name) {
   return std::string(field) + " " + std::to_string(value) + " (" + name + ")";
 }
 
+// The parameterisations every evaluator implements (with the orthographic XY projection only).
+bool evaluatedParameterisation(ViewParameterisation value) {
+  return value == ViewParameterisation::VertexFrame || value == ViewParameterisation::ReflectedAboutNormal;
+}
+
 }  // namespace
 
 const char* viewParameterisationName(ViewParameterisation value) {
@@ -33,18 +38,20 @@ Status checkRenderableViewMapping(const LfmFile& file) {
   for (size_t k = 0; k < file.terms.size(); ++k) {
     const TermRecord& t = file.terms[k];
     std::string field;
-    if (t.view_parameterisation != ViewParameterisation::VertexFrame)
+    if (!evaluatedParameterisation(t.view_parameterisation))
       field = describe("view_parameterisation", uint32_t(t.view_parameterisation),
                        viewParameterisationName(t.view_parameterisation));
     else if (t.view_projection != ViewProjection::OrthographicXY)
       field = describe("view_projection", uint32_t(t.view_projection), viewProjectionName(t.view_projection));
     else
       continue;
-    return {StatusCode::Unsupported,
-            "TERM: term " + std::to_string(k + 1) + " of " + std::to_string(file.terms.size()) + " has " + field +
-                "; the format defines it, but this build evaluates only " +
-                describe("view_parameterisation", 0, viewParameterisationName(ViewParameterisation::VertexFrame)) +
-                " with " + describe("view_projection", 0, viewProjectionName(ViewProjection::OrthographicXY))};
+    return {
+        StatusCode::Unsupported,
+        "TERM: term " + std::to_string(k + 1) + " of " + std::to_string(file.terms.size()) + " has " + field +
+            "; the format defines it, but this build evaluates only " +
+            describe("view_projection", 0, viewProjectionName(ViewProjection::OrthographicXY)) + " with " +
+            describe("view_parameterisation", 0, viewParameterisationName(ViewParameterisation::VertexFrame)) + " or " +
+            describe("view_parameterisation", 1, viewParameterisationName(ViewParameterisation::ReflectedAboutNormal))};
   }
   return Status::ok();
 }

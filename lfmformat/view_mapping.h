@@ -16,10 +16,12 @@ namespace lfm {
 const char* viewParameterisationName(ViewParameterisation value);
 const char* viewProjectionName(ViewProjection value);
 
-// Ok when every term of `file` uses view_parameterisation 0 (vertex frame) and view_projection 0
-// (orthographic XY map), the only mapping this build evaluates; a file without terms is Ok.
-// Otherwise Unsupported, naming the first such term (1-based, as the validator does), the field,
-// its value and what this build supports. Checks no other field: run validateModel for those.
+// Ok when every term of `file` uses view_projection 0 (orthographic XY map) with
+// view_parameterisation 0 (view direction in the vertex frame) or 1 (reflected about the
+// interpolated normal, docs/light-field-maps.md "Reflected view maps"), the mappings this build
+// evaluates; a file without terms is Ok. Otherwise Unsupported, naming the first such term
+// (1-based, as the validator does), the field, its value and what this build supports. Checks no
+// other field: run validateModel for those.
 Status checkRenderableViewMapping(const LfmFile& file);
 
 }  // namespace lfm

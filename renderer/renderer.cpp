@@ -189,6 +189,8 @@ Result<FramePlan> Renderer::plan(const ViewCamera& camera, const FrameSettings& 
   plan.push.triangle_count = uint32_t(tables.triangles.size());
   plan.push.vertex_count = uint32_t(tables.vertices.size());
   plan.push.exposure = settings.exposure;
+  plan.push.reflected_terms_low = uint32_t(tables.reflected_terms);
+  plan.push.reflected_terms_high = uint32_t(tables.reflected_terms >> 32);
   return plan;
 }
 

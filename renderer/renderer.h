@@ -107,10 +107,10 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   // Uploads `file` (replacing any scene loaded before). Errors: InvalidData for a file the
-  // renderer cannot draw, Unsupported for a term whose view mapping is not the vertex frame's XY
-  // map (checkRenderableViewMapping; both the exit code of a bad file), MissingFeature for BC1
-  // with Bc1Upload::Native on a device without BC1 sampling, Vulkan failures. The file may be
-  // dropped afterwards.
+  // renderer cannot draw, Unsupported for a term whose view mapping the shaders do not evaluate
+  // (checkRenderableViewMapping: a projection other than the XY map; both the exit code of a bad
+  // file), MissingFeature for BC1 with Bc1Upload::Native on a device without BC1 sampling, Vulkan
+  // failures. The file may be dropped afterwards.
   Status loadScene(const LfmFile& file);
 
   // Renders the loaded scene. Errors: InvalidArgument (no scene, a camera without positive

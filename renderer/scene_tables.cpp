@@ -53,7 +53,8 @@ void fillGeometry(const LfmFile& file, SceneTables* out) {
     const VertexFrame& f = file.frames[v];
     out->vertices[v] = {{p[0], p[1], p[2], 1.0f},
                         {f.tangent.x, f.tangent.y, f.tangent.z, 0.0f},
-                        {f.bitangent.x, f.bitangent.y, f.bitangent.z, 0.0f}};
+                        {f.bitangent.x, f.bitangent.y, f.bitangent.z, 0.0f},
+                        {f.normal.x, f.normal.y, f.normal.z, 0.0f}};
   }
   for (uint32_t v = 0; v < g.vertexCount(); ++v) {
     const float* p = &g.positions[size_t(v) * 3];
@@ -80,6 +81,7 @@ Status fillTerms(const LfmFile& file, SceneTables* out) {
   out->term_count = uint32_t(file.terms.size());
   for (uint32_t k = 0; k < out->term_count; ++k) {
     const TermRecord& term = file.terms[k];
+    if (term.view_parameterisation == ViewParameterisation::ReflectedAboutNormal) out->reflected_terms |= 1ull << k;
     const float surface_scale = float(term.surface_resolution) - 1.0f;
     const float view_scale = (float(term.view_resolution) - 1.0f) * 0.5f;
     for (uint32_t v = 0; v < vertices; ++v) {
@@ -271,7 +273,7 @@ std::vector<AtlasPair> boundAtlasPairs(const SceneTables& tables) {
 Result<SceneTables> buildSceneTables(const LfmFile& file, TriangleOrder order) {
   const Status valid = validateModel(file);
   if (!valid.isOk()) return valid;  // InvalidData, naming the field: the exit code of a bad file
-  // The shaders look view maps up in the XY map of the vertex frame (§5.1) only.
+  // The shaders look view maps up in XY maps (§5.1), by the view or the reflected direction.
   LFM_RETURN_IF_ERROR(checkRenderableViewMapping(file));
   if (file.frames.size() != file.geometry.vertexCount())
     return Status(StatusCode::InvalidData, "the file has no vertex frames (FRAM)");

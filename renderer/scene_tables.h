@@ -41,6 +41,9 @@ struct SceneTables {
   Vec3 bounds_min, bounds_max;               // of every vertex position (0 when there are none)
   bool closed_oriented = false;              // GEOM's flag: back faces may be culled from outside
   std::vector<DrawSegment> segments;         // SEGM, or one covering every triangle when absent
+  // Bit k: term k's view maps are addressed by the reflected direction (TERM view_parameterisation
+  // 1); the frame's GpuPush.reflected_terms_low/high. K ≤ layout::kMaxTerms = 64 bits.
+  uint64_t reflected_terms = 0;
   // [term][segment]: the atlas pairs whose corners the segment's triangles use in that term, in
   // order of first use (texture-centric traversal, Algorithm 5.3: one draw per pair).
   std::vector<std::vector<std::vector<AtlasPair>>> atlas_pairs;
@@ -89,7 +92,8 @@ std::vector<AtlasPair> boundAtlasPairs(const SceneTables& tables);
 
 // Errors (InvalidData): what validateModel rejects, a file without frames, a tile too small for
 // its term's map and gutter (lookups would read a neighbour); Unsupported: a term whose view
-// mapping the shaders do not evaluate (checkRenderableViewMapping). Both orders render the same image
+// mapping the shaders do not evaluate (checkRenderableViewMapping: a projection other than the XY
+// map). Both orders render the same image
 // (docs/renderer.md, "Culling chunks").
 Result<SceneTables> buildSceneTables(const LfmFile& file, TriangleOrder order = TriangleOrder::Clustered);
 

@@ -56,6 +56,7 @@ struct GpuVertex {
   vec4 position;   // xyz world space, w unused
   vec4 tangent;    // frame x
   vec4 bitangent;  // frame y
+  vec4 normal;     // frame z, as stored in FRAM: what the reflected view directions reflect about
 };
 
 struct GpuTriangle {
@@ -85,6 +86,11 @@ struct GpuPush {
   uint triangle_count;   // #T, to index the per-term tables
   uint vertex_count;     // #V
   float exposure;        // resolve: multiplies linear radiance before sRGB encoding
+  // Bit k of (high, low), k < 64 = the format's term limit: term k's view maps are addressed by
+  // the view direction reflected about the normal (TERM view_parameterisation 1), not by the
+  // view direction itself (0). docs/light-field-maps.md, "Reflected view maps".
+  uint reflected_terms_low;
+  uint reflected_terms_high;
 };
 
 #ifdef __cplusplus

@@ -25,7 +25,9 @@ layout(std430, push_constant) uniform Push { GpuPush push; };
 #define LFM_VARYING in
 #endif
 layout(location = 0) LFM_VARYING vec2 v_surface_uv[3];          // term pass, per corner
-layout(location = 3) LFM_VARYING vec2 v_view_xy[3];             // XY point in each corner's frame (term, fused)
+// XY point in each corner's frame of the direction the term's view maps are addressed by: in the
+// term pass the drawn term's (view or reflected direction), in the fused pass the view direction.
+layout(location = 3) LFM_VARYING vec2 v_view_xy[3];
 layout(location = 6) LFM_VARYING vec2 v_diffuse_uv;             // diffuse pass
 layout(location = 7) LFM_VARYING vec2 v_barycentric;            // (b1, b2), fused pass
 layout(location = 8) flat LFM_VARYING uint v_triangle;          // fused pass
@@ -38,9 +40,18 @@ layout(location = 18) flat LFM_VARYING vec3 v_view_scale[3];
 layout(location = 21) flat LFM_VARYING vec3 v_view_bias[3];
 layout(location = 24) flat LFM_VARYING vec3 v_diffuse_scale;    // 0 for a triangle without a diffuse map
 layout(location = 25) flat LFM_VARYING vec3 v_diffuse_bias;
+// Fused pass: the reflected direction's XY point in each corner's frame, for the reflected terms
+// (a term pass draws one term and puts its own parameterisation's points in v_view_xy).
+layout(location = 26) LFM_VARYING vec2 v_reflected_xy[3];
 
 // Bilinear lookup of docs/light-field-maps.md through the sampler (VK_FILTER_LINEAR, no mips,
 // clamp to edge) at map coordinates uv, decoded with the tile's scale/bias after filtering, as the
 // CPU decoder does.
 vec3 decodeMap(GpuMapRef ref, vec3 stored) { return stored * ref.scale.rgb + ref.bias.rgb; }
 vec2 texelOf(GpuMapRef ref, vec2 uv) { return ref.origin + uv * ref.node_scale; }
+
+// TERM view_parameterisation 1 for term `term` (GpuPush.reflected_terms_*).
+bool termReflects(uint term) {
+  const uint bits = term < 32u ? push.reflected_terms_low : push.reflected_terms_high;
+  return ((bits >> (term & 31u)) & 1u) != 0u;
+}

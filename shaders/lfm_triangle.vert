@@ -3,8 +3,9 @@
 // Every scene pass draws a list of triangle ids (SceneTables' draw lists, LFM_BINDING_DRAW_TRIANGLES)
 // without an index buffer: vertex 3i + c is corner c of the list's triangle i, so each vertex can
 // read its triangle's three corner frames and maps. It computes the interface of lfm_scene.glsl:
-// the XY-map point of this vertex's view direction in each corner's frame (Eq. 5.2;
-// docs/light-field-maps.md "Evaluating the approximation", step 1) and, per pass, the sampler
+// the XY-map point of this vertex's view direction (or of its reflection about the vertex normal,
+// for reflected terms) in each corner's frame (Eq. 5.2; docs/light-field-maps.md "Evaluating the
+// approximation", step 1, and "Reflected view maps") and, per pass, the sampler
 // coordinates and decoding the fragment stage needs. Every scene pass uses this shader, and the
 // position is `precise` (no FMA contraction that could differ between pipelines), so the depth
 // EQUAL of the term passes meets bit-identical positions. (`invariant gl_Position` says the same
@@ -57,7 +58,16 @@ void main() {
   const vec3 to_eye = push.eye.xyz - p;
   const float len = length(to_eye);
   const vec3 direction = len > 0.0 ? to_eye / len : vec3(0.0);  // eye on the vertex: XY 0
-  for (uint j = 0u; j < 3u; ++j) v_view_xy[j] = xyIn(corners[j], direction);
+  // Reflected about this vertex's normal, which is what the normal interpolated at the point
+  // equals at this corner (docs/light-field-maps.md, "Reflected view maps"); written as the CPU
+  // decoder writes it, 2 (n · d) n − d.
+  const vec3 n = vertices[corners[corner]].normal.xyz;
+  const vec3 reflected = 2.0 * dot(n, direction) * n - direction;
+  const bool term_reflects = push.pass == LFM_PASS_TERM && termReflects(push.term);
+  for (uint j = 0u; j < 3u; ++j) {
+    v_view_xy[j] = xyIn(corners[j], term_reflects ? reflected : direction);
+    v_reflected_xy[j] = push.pass == LFM_PASS_FUSED ? xyIn(corners[j], reflected) : vec2(0.0);
+  }
   const vec2 b = vec2(corner == 1u ? 1.0 : 0.0, corner == 2u ? 1.0 : 0.0);
   v_barycentric = b;
   v_triangle = triangle;

@@ -99,6 +99,17 @@ Vec3 vertexPosition(const Geometry& g, uint32_t vertex) {
 
 float dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 
+// The direction a term's view maps are addressed by at a triangle vertex, from the unit direction
+// to the eye there and the vertex's frame normal (docs/light-field-maps.md, "Reflected view
+// maps"): the direction itself, or its mirror image 2 (n · d) n − d about the normal the point's
+// interpolated normal equals at that vertex. Like the direction, it is projected into every corner's
+// frame and interpolated, whatever side of that frame's horizon it falls on.
+Vec3 viewMapDirection(ViewParameterisation parameterisation, const Vec3& to_eye, const Vec3& normal) {
+  if (parameterisation != ViewParameterisation::ReflectedAboutNormal) return to_eye;
+  const float twice = 2.0f * dot(normal, to_eye);
+  return {twice * normal.x - to_eye.x, twice * normal.y - to_eye.y, twice * normal.z - to_eye.z};
+}
+
 }  // namespace
 
 struct ReferenceDecoder::Impl {
@@ -111,7 +122,7 @@ struct ReferenceDecoder::Impl {
 
 Result<ReferenceDecoder> ReferenceDecoder::create(const LfmFile& file) {
   LFM_RETURN_IF_ERROR(validateModel(file));
-  // evaluateTerm looks view maps up in the XY map of the vertex frame (§5.1) only.
+  // evaluateTerm looks view maps up in XY maps (§5.1), by the view or the reflected direction.
   LFM_RETURN_IF_ERROR(checkRenderableViewMapping(file));
   auto impl = std::make_shared<Impl>();
   for (size_t i = 0; i < file.atlases.size(); ++i) {
@@ -158,14 +169,16 @@ Rgb ReferenceDecoder::evaluateTerm(uint32_t triangle, float b1, float b2, const 
   const uint32_t* corner_vertex = &d.geometry.indices[size_t(triangle) * 3];
   const float b[3] = {1.0f - b1 - b2, b1, b2};
 
-  // Step 1: the view direction at each vertex; the eye sitting on a vertex gives the frame's
-  // normal direction (XY = 0) instead of a NaN.
+  // Step 1: the direction at each vertex, as TERM's view_parameterisation says
+  // (viewMapDirection); the eye sitting on a vertex gives it the direction 0 (XY = 0) instead of
+  // a NaN.
   Vec3 direction[3];
   for (int i = 0; i < 3; ++i) {
     const Vec3 p = vertexPosition(d.geometry, corner_vertex[i]);
     Vec3 e{eye.x - p.x, eye.y - p.y, eye.z - p.z};
     const float length = std::sqrt(dot(e, e));
-    direction[i] = length > 0 ? Vec3{e.x / length, e.y / length, e.z / length} : Vec3{};
+    const Vec3 to_eye = length > 0 ? Vec3{e.x / length, e.y / length, e.z / length} : Vec3{};
+    direction[i] = viewMapDirection(record.view_parameterisation, to_eye, d.frames[corner_vertex[i]].normal);
   }
 
   const float surface_scale = float(record.surface_resolution) - 1.0f;

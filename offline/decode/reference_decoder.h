@@ -22,13 +22,17 @@ using Rgb = std::array<float, 3>;
 // - The diffuse layer's resolution is the diffuse tile's: S = tile_width − 2 · gutter, so that a
 //   file without TERM decodes too. Surface and view maps use the TERM's resolutions.
 // - An eye exactly at a vertex gives that vertex the direction 0 (its XY points are 0) instead
-//   of a NaN.
+//   of a NaN, for either view_parameterisation (the reflection of 0 is 0).
+// - view_parameterisation 1 reflects each triangle vertex's direction about that vertex's frame
+//   normal (FRAM's z), then projects and interpolates as for 0 (docs/light-field-maps.md,
+//   "Reflected view maps"); the choice is per term.
 //
 // Copies share the decoded data; every method is const and safe to call from many threads.
 class ReferenceDecoder {
  public:
   // Runs validateModel (returning its error) and checkRenderableViewMapping (Unsupported for a
-  // term whose view mapping is not the vertex frame's XY map), decodes every atlas to float RGB texels
+  // term whose view mapping is not an XY map, of the view direction or of the reflected one),
+  // decodes every atlas to float RGB texels
   // (decodeAtlasRgb: RGBA16F, RGBA8 and BC1) and checks that every
   // referenced tile holds its term's map and gutter (InvalidData otherwise). Keeps a copy of
   // what it needs; the file may be dropped afterwards.

@@ -102,25 +102,40 @@ LightFieldMaps sampleMaps(const Geometry& g, const MapFunctions& f) {
   return m;
 }
 
-ReferenceDecoder decoderFor(const Geometry& g, const std::vector<VertexFrame>& frames, const MapFunctions& f) {
+// `parameterisations`: TERM view_parameterisation of term k is entry k (missing entries: 0).
+ReferenceDecoder decoderFor(const Geometry& g, const std::vector<VertexFrame>& frames, const MapFunctions& f,
+                            const std::vector<ViewParameterisation>& parameterisations = {}) {
   Result<LfmFile> file = packLightFieldMaps(g, frames, sampleMaps(g, f));
   EXPECT_TRUE(file.isOk()) << file.status().toString();
+  for (size_t k = 0; k < parameterisations.size() && k < file.value().terms.size(); ++k)
+    file.value().terms[k].view_parameterisation = parameterisations[k];
   Result<ReferenceDecoder> decoder = ReferenceDecoder::create(file.value());
   EXPECT_TRUE(decoder.isOk()) << decoder.status().toString();
   return std::move(decoder).value();
 }
 
-// Steps 1–3 of docs/light-field-maps.md with the analytic maps instead of stored ones.
+// d reflected about the unit normal n: 2 (n · d) n − d (docs/light-field-maps.md, "Reflected
+// view maps").
+Vec3 reflectAbout(Vec3 d, Vec3 n) { return sub(scale(n, 2 * dot(n, d)), d); }
+
+// Steps 1–3 of docs/light-field-maps.md with the analytic maps instead of stored ones; term k's
+// directions reflected about the vertex normals where parameterisations[k] says so.
 Rgb analytic(const Geometry& g, const std::vector<VertexFrame>& frames, const MapFunctions& f, uint32_t t, float b1,
-             float b2, Vec3 eye, uint32_t terms) {
+             float b2, Vec3 eye, uint32_t terms, const std::vector<ViewParameterisation>& parameterisations = {}) {
   Rgb out;
   for (int c = 0; c < 3; ++c) out[c] = f.diffuse(t, b1, b2, c);
   const float b[3] = {1 - b1 - b2, b1, b2};
   const uint32_t* v = &g.indices[t * 3];
-  Vec3 d[3];
-  for (int i = 0; i < 3; ++i) d[i] = normalize(sub(eye, vertexOf(g, v[i])));
+  Vec3 view[3], reflected[3];
+  for (int i = 0; i < 3; ++i) {
+    view[i] = normalize(sub(eye, vertexOf(g, v[i])));
+    reflected[i] = reflectAbout(view[i], frames[v[i]].normal);
+  }
   for (uint32_t k = 0; k < terms; ++k)
     for (uint32_t j = 0; j < 3; ++j) {
+      const bool reflects =
+          k < parameterisations.size() && parameterisations[k] == ViewParameterisation::ReflectedAboutNormal;
+      const Vec3* d = reflects ? reflected : view;
       if (!f.has_surface(k, t, j) || !f.has_view(k, v[j])) continue;
       float x = 0, y = 0;
       for (int i = 0; i < 3; ++i) {
@@ -234,6 +249,91 @@ TEST(ReferenceDecoder, ReproducesGeneralLinearMapsWithinHalfRounding) {
   EXPECT_LT(worst, 4.1e-2);
   // The bound is loose: 7e-4 was measured, and a sampling slip gives ~1e-2 or more.
   EXPECT_LT(worst, 5e-3);
+}
+
+// Reflected view maps, against the analytic rule: linear maps are reproduced exactly by bilinear
+// lookups, so the decoder must equal the rule evaluated in float at any point of any triangle,
+// term 0 reflected and term 1 not in the same file.
+TEST(ReferenceDecoder, ReproducesLinearMapsWithReflectedDirections) {
+  const Geometry g = bentStrip();
+  const std::vector<VertexFrame> frames = randomFrames(g, 71);
+  const MapFunctions f = dyadicLinearMaps(72, 2);
+  const std::vector<ViewParameterisation> mixed = {ViewParameterisation::ReflectedAboutNormal,
+                                                   ViewParameterisation::VertexFrame};
+  const ReferenceDecoder decoder = decoderFor(g, frames, f, mixed);
+  const ReferenceDecoder view_only = decoderFor(g, frames, f);
+  SplitMix rng{73};
+  double largest_change = 0;
+  for (int n = 0; n < 2000; ++n) {
+    const uint32_t t = uint32_t(rng.next() * g.triangleCount());
+    float b1 = rng.uniform(0, 1), b2 = rng.uniform(0, 1);
+    if (b1 + b2 > 1) b1 = 1 - b1, b2 = 1 - b2;
+    const Vec3 eye{rng.uniform(-3, 5), rng.uniform(-3, 4), rng.uniform(1.5f, 4)};
+    const Rgb got = decoder.evaluate(t, b1, b2, eye, 2);
+    const Rgb want = analytic(g, frames, f, t, b1, b2, eye, 2, mixed);
+    // Same bound and reasons as ReproducesLinearMapsAtRandomPointsAndEyes.
+    for (int c = 0; c < 3; ++c) ASSERT_NEAR(got[c], want[c], 1e-5f) << "triangle " << t << " channel " << c;
+    // The term left in the vertex frame decodes exactly as in a file without reflected terms.
+    EXPECT_EQ(decoder.evaluateTerm(t, b1, b2, eye, 1), view_only.evaluateTerm(t, b1, b2, eye, 1));
+    const Rgb was = view_only.evaluateTerm(t, b1, b2, eye, 0), is = decoder.evaluateTerm(t, b1, b2, eye, 0);
+    for (int c = 0; c < 3; ++c) largest_change = std::max(largest_change, double(std::fabs(is[c] - was[c])));
+  }
+  // The reflected term reads other view-map points (values O(1), coefficients ≥ 1/64).
+  EXPECT_GT(largest_change, 0.1);
+}
+
+// The rule by hand at a corner, where interpolation is exact: at barycentric (1, 0, 0) corner j's
+// XY point is r · (x_j, y_j) with r = 2 (n_0 · d_0) n_0 − d_0, d_0 the unit direction from vertex
+// 0 to the eye and n_0 its frame normal. For corner 0 itself that is (−X, −Y) of the view
+// direction (x_0, y_0 ⟂ n_0): only its own map is read rotated by 180°; corners 1 and 2 read
+// points that are no rotation of their view-direction points, because their normals differ.
+TEST(ReferenceDecoder, ReflectedLookupAtACornerIsTheHandComputedRule) {
+  const Geometry g = bentStrip();
+  const std::vector<VertexFrame> frames = randomFrames(g, 81);
+  MapFunctions f = dyadicLinearMaps(82, 1);
+  const uint32_t t = 1;  // corners 3, 2, 1
+  const Vec3 eye{0.7f, -1.9f, 3.1f};
+  const uint32_t* v = &g.indices[t * 3];
+  const Vec3 d0 = normalize(sub(eye, vertexOf(g, v[0])));
+  const Vec3 r0 = reflectAbout(d0, frames[v[0]].normal);
+  for (uint32_t corner = 0; corner < 3; ++corner) {
+    // Only this corner of triangle t has maps, so the term is its product alone.
+    f.has_surface = [&](uint32_t, uint32_t tri, uint32_t j) { return tri != t || j == corner; };
+    const ReferenceDecoder reflected = decoderFor(g, frames, f, {ViewParameterisation::ReflectedAboutNormal});
+    const ReferenceDecoder view = decoderFor(g, frames, f);
+    const VertexFrame& frame = frames[v[corner]];
+    const Rgb got = reflected.evaluateTerm(t, 0, 0, eye, 0);
+    const Rgb got_view = view.evaluateTerm(t, 0, 0, eye, 0);
+    for (int c = 0; c < 3; ++c) {
+      const float s = f.surface(0, t, corner, 0, 0, c);
+      const float want = s * f.view(0, v[corner], dot(r0, frame.tangent), dot(r0, frame.bitangent), c);
+      EXPECT_NEAR(got[c], want, 1e-5f) << "corner " << corner << " channel " << c;
+      const float rotated = s * f.view(0, v[corner], -dot(d0, frame.tangent), -dot(d0, frame.bitangent), c);
+      const float unreflected = s * f.view(0, v[corner], dot(d0, frame.tangent), dot(d0, frame.bitangent), c);
+      EXPECT_NEAR(got_view[c], unreflected, 1e-5f) << "corner " << corner << " channel " << c;
+      if (corner == 0) {
+        EXPECT_NEAR(got[c], rotated, 1e-5f) << "channel " << c;
+      }
+    }
+    if (corner == 0) continue;
+    // The point read is not the rotated view point (the frames' normals are ~tens of degrees apart).
+    const float rx = dot(r0, frame.tangent), ry = dot(r0, frame.bitangent);
+    const float dx = dot(d0, frame.tangent), dy = dot(d0, frame.bitangent);
+    EXPECT_GT(std::hypot(rx + dx, ry + dy), 0.05f) << "corner " << corner;
+  }
+}
+
+// The eye on a vertex: its direction is 0 and so is its reflection (XY 0), not a NaN.
+TEST(ReferenceDecoder, ReflectedDirectionOfAnEyeOnAVertexIsZero) {
+  const Geometry g = bentStrip();
+  const std::vector<VertexFrame> frames = randomFrames(g, 91);
+  const MapFunctions f = dyadicLinearMaps(92, 1);
+  const ReferenceDecoder reflected = decoderFor(g, frames, f, {ViewParameterisation::ReflectedAboutNormal});
+  const ReferenceDecoder view = decoderFor(g, frames, f);
+  const Vec3 eye = vertexOf(g, g.indices[0]);
+  // At corner 0 every corner's XY point is vertex 0's, 0 for both parameterisations.
+  EXPECT_EQ(reflected.evaluate(0, 0, 0, eye, 1), view.evaluate(0, 0, 0, eye, 1));
+  for (float x : reflected.evaluate(0, 0.3f, 0.3f, eye, 1)) EXPECT_TRUE(std::isfinite(x));
 }
 
 TEST(ReferenceDecoder, NodesDecodeToTheirNodeValues) {
@@ -510,15 +610,17 @@ TEST(ReferenceDecoder, RejectsInvalidFiles) {
       << decoder.status().message();
 }
 
-// Valid files whose view maps need a mapping evaluateTerm does not implement: refused, not
-// decoded as XY maps of the vertex frame.
+// Valid files whose view maps need a projection evaluateTerm does not implement, whatever the
+// parameterisation: refused, not decoded as XY maps.
 TEST(ReferenceDecoder, RefusesViewMappingsItDoesNotEvaluate) {
   LfmFile reflected = makeSampleLfm();
   reflected.terms[1].view_parameterisation = ViewParameterisation::ReflectedAboutNormal;
+  EXPECT_TRUE(ReferenceDecoder::create(reflected).isOk());
+  reflected.terms[1].view_projection = ViewProjection::Concentric;
   Result<ReferenceDecoder> decoder = ReferenceDecoder::create(reflected);
   ASSERT_FALSE(decoder.isOk());
   EXPECT_EQ(decoder.status().code(), StatusCode::Unsupported);
-  EXPECT_NE(decoder.status().message().find("term 2 of 2 has view_parameterisation 1"), std::string::npos)
+  EXPECT_NE(decoder.status().message().find("term 2 of 2 has view_projection 2"), std::string::npos)
       << decoder.status().message();
 
   LfmFile projected = makeSampleLfm();

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "lfmformat/cli/exit_codes.h"
 #include "offline/decode/reference_decoder.h"
@@ -127,20 +128,21 @@ TEST_F(VulkanTest, RenderWithoutSceneIsInvalidArgument) {
   EXPECT_EQ(frame.status().code(), StatusCode::InvalidArgument);
 }
 
-// A valid file whose view mapping the shaders do not evaluate is refused at upload (Unsupported,
-// the exit code of a bad input), not drawn as if it were the vertex frame's XY map; a normal
-// file loads afterwards on the same renderer.
+// A valid file whose view mapping the shaders do not evaluate (a projection other than the XY
+// map, whatever the parameterisation) is refused at upload (Unsupported, the exit code of a bad
+// input), not drawn as if it were an XY map; a normal file loads afterwards on the same renderer.
 TEST_F(VulkanTest, LoadSceneRefusesViewMappingsItDoesNotEvaluate) {
   createRenderer();
   ASSERT_TRUE(renderer_);
   LfmFile reflected = makeWavyGrid();
   reflected.terms[0].view_parameterisation = ViewParameterisation::ReflectedAboutNormal;
+  reflected.terms[0].view_projection = ViewProjection::HemiOctahedral;
   Status loaded = renderer_->loadScene(reflected);
   ASSERT_FALSE(loaded.isOk());
   EXPECT_EQ(loaded.code(), StatusCode::Unsupported);
   EXPECT_EQ(exitCodeFor(loaded), kExitBadInput);
   EXPECT_NE(loaded.message().find("term 1 of"), std::string::npos) << loaded.message();
-  EXPECT_NE(loaded.message().find("view_parameterisation 1"), std::string::npos) << loaded.message();
+  EXPECT_NE(loaded.message().find("view_projection 1"), std::string::npos) << loaded.message();
 
   LfmFile projected = makeWavyGrid();
   projected.terms.back().view_projection = ViewProjection::HemiOctahedral;
@@ -249,6 +251,89 @@ TEST_F(VulkanTest, FusedDirectMatchesReferenceDecoderRgba8Atlases) {
   expectMatchesReference(*renderer_, toRgba8Atlases(oneAtlasPerTermAndKind()), RenderMode::Fused,
                          "fused_direct_rgba8", 8.0);
   EXPECT_TRUE(renderer_->sceneFusedDirect());
+}
+
+// Reflected view maps (TERM view_parameterisation 1, docs/light-field-maps.md "Reflected view
+// maps"): the same files and tolerances as above with the terms' view maps addressed by the
+// reflected direction, in every path that computes view coordinates: the multi-pass term passes,
+// the fused pass with every atlas bound, and the fused pass with direct bindings. The grid is
+// wavy, so vertex normals differ and the reflected lookups are not the view ones rotated.
+LfmFile withParameterisations(LfmFile file, const std::vector<ViewParameterisation>& per_term) {
+  for (size_t k = 0; k < file.terms.size(); ++k) file.terms[k].view_parameterisation = per_term[k % per_term.size()];
+  return file;
+}
+
+constexpr ViewParameterisation kView = ViewParameterisation::VertexFrame;
+constexpr ViewParameterisation kReflect = ViewParameterisation::ReflectedAboutNormal;
+
+// The reflected file renders differently from the view-direction one (else the comparisons below
+// would not tell the parameterisations apart): a sizeable share of the pixels moves.
+TEST_F(VulkanTest, ReflectedViewMapsChangeTheImage) {
+  createRenderer();
+  ASSERT_TRUE(renderer_);
+  const Camera camera = cameraLookingAtOrigin(kEyes[1], kSize);
+  FrameSettings settings;
+  ASSERT_TRUE(renderer_->loadScene(makeWavyGrid()).isOk());
+  const FrameImages view = renderOrFail(*renderer_, camera, settings);
+  ASSERT_TRUE(renderer_->loadScene(withParameterisations(makeWavyGrid(), {kReflect})).isOk());
+  const FrameImages reflected = renderOrFail(*renderer_, camera, settings);
+  ASSERT_EQ(view.accumulation.size(), reflected.accumulation.size());
+  size_t moved = 0, covered = 0;
+  for (size_t i = 0; i < view.accumulation.size(); i += 4) {
+    if (view.accumulation[i + 3] == 0) continue;
+    ++covered;
+    for (int c = 0; c < 3; ++c)
+      if (std::abs(view.accumulation[i + size_t(c)] - reflected.accumulation[i + size_t(c)]) > 1e-2f) {
+        ++moved;
+        break;
+      }
+  }
+  EXPECT_GT(covered, size_t(kSize * kSize / 8));
+  EXPECT_GT(moved, covered / 4) << moved << " of " << covered << " covered pixels changed";
+}
+
+TEST_F(VulkanTest, MultiPassMatchesReferenceDecoderReflected) {
+  createRenderer();
+  ASSERT_TRUE(renderer_);
+  expectMatchesReference(*renderer_, withParameterisations(makeWavyGrid(), {kReflect}), RenderMode::MultiPass,
+                         "multipass_reflected");
+}
+
+TEST_F(VulkanTest, FusedMatchesReferenceDecoderReflected) {
+  createRenderer();
+  ASSERT_TRUE(renderer_);
+  if (!renderer_->device().capabilities.fused_mode) GTEST_SKIP() << "device has no non-uniform sampler indexing";
+  expectMatchesReference(*renderer_, withParameterisations(makeWavyGrid(), {kReflect}), RenderMode::Fused,
+                         "fused_reflected");
+  EXPECT_FALSE(renderer_->sceneFusedDirect());
+}
+
+TEST_F(VulkanTest, FusedDirectMatchesReferenceDecoderReflected) {
+  createRenderer();
+  ASSERT_TRUE(renderer_);
+  if (!renderer_->device().capabilities.fused_mode) GTEST_SKIP() << "device has too few samplers per stage";
+  expectMatchesReference(*renderer_, withParameterisations(oneAtlasPerTermAndKind(), {kReflect}), RenderMode::Fused,
+                         "fused_direct_reflected");
+  EXPECT_TRUE(renderer_->sceneFusedDirect());
+}
+
+// Terms differ in their parameterisation within one file (the choice is per TERM record): view,
+// reflect, view for the grid's three terms, and the other way round, in every path.
+TEST_F(VulkanTest, MixedParameterisationsMatchReferenceDecoder) {
+  createRenderer();
+  ASSERT_TRUE(renderer_);
+  const std::vector<ViewParameterisation> mixes[] = {{kView, kReflect}, {kReflect, kView}};
+  for (const std::vector<ViewParameterisation>& mix : mixes) {
+    const char* first = mix[0] == kView ? "view_first" : "reflect_first";
+    expectMatchesReference(*renderer_, withParameterisations(makeWavyGrid(), mix), RenderMode::MultiPass,
+                           (std::string("multipass_mixed_") + first).c_str());
+    if (!renderer_->device().capabilities.fused_mode) continue;
+    expectMatchesReference(*renderer_, withParameterisations(makeWavyGrid(), mix), RenderMode::Fused,
+                           (std::string("fused_mixed_") + first).c_str());
+    expectMatchesReference(*renderer_, withParameterisations(oneAtlasPerTermAndKind(), mix), RenderMode::Fused,
+                           (std::string("fused_direct_mixed_") + first).c_str());
+    EXPECT_TRUE(renderer_->sceneFusedDirect());
+  }
 }
 
 }  // namespace

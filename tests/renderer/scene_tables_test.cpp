@@ -232,6 +232,28 @@ TEST_P(CullingChunksTest, TileTheListsAndBoundTheirTriangles) {
 INSTANTIATE_TEST_SUITE_P(SceneTables, CullingChunksTest,
                          ::testing::Values(TriangleOrder::Converter, TriangleOrder::Clustered));
 
+// Each term's view_parameterisation becomes its bit of reflected_terms, and every vertex carries
+// its stored frame normal, which the vertex stage reflects the view direction about.
+TEST(SceneTables, ReflectedTermsAndVertexNormals) {
+  LfmFile file = makeWavyGrid();
+  ASSERT_EQ(file.terms.size(), 3u);
+  auto tables = buildSceneTables(file);
+  ASSERT_TRUE(tables.isOk()) << tables.status().toString();
+  EXPECT_EQ(tables.value().reflected_terms, 0u);
+  file.terms[0].view_parameterisation = ViewParameterisation::ReflectedAboutNormal;
+  file.terms[2].view_parameterisation = ViewParameterisation::ReflectedAboutNormal;
+  tables = buildSceneTables(file);
+  ASSERT_TRUE(tables.isOk()) << tables.status().toString();
+  EXPECT_EQ(tables.value().reflected_terms, 0b101u);
+  ASSERT_EQ(tables.value().vertices.size(), file.frames.size());
+  for (size_t v = 0; v < file.frames.size(); ++v) {
+    const gpu::vec4& n = tables.value().vertices[v].normal;
+    EXPECT_EQ(n.x, file.frames[v].normal.x);
+    EXPECT_EQ(n.y, file.frames[v].normal.y);
+    EXPECT_EQ(n.z, file.frames[v].normal.z);
+  }
+}
+
 TEST(SceneTables, RejectsAFileTheValidatorRejects) {
   LfmFile file = makeWavyGrid();
   file.frames.pop_back();
@@ -240,16 +262,18 @@ TEST(SceneTables, RejectsAFileTheValidatorRejects) {
   EXPECT_EQ(tables.status().code(), StatusCode::InvalidData);
 }
 
-// The shaders look view maps up as XY maps of the vertex frame; other mappings are refused.
+// The shaders look view maps up as XY maps only; other projections are refused, whatever the
+// parameterisation.
 TEST(SceneTables, RefusesViewMappingsTheShadersDoNotEvaluate) {
   LfmFile file = makeWavyGrid();
   ASSERT_GE(file.terms.size(), 2u);
   file.terms[1].view_parameterisation = ViewParameterisation::ReflectedAboutNormal;
+  file.terms[1].view_projection = ViewProjection::HemiOctahedral;
   auto tables = buildSceneTables(file);
   ASSERT_FALSE(tables.isOk());
   EXPECT_EQ(tables.status().code(), StatusCode::Unsupported);
   const std::string of = " of " + std::to_string(file.terms.size()) + " has ";
-  EXPECT_NE(tables.status().message().find("term 2" + of + "view_parameterisation 1"), std::string::npos)
+  EXPECT_NE(tables.status().message().find("term 2" + of + "view_projection 1"), std::string::npos)
       << tables.status().message();
 
   file = makeWavyGrid();
