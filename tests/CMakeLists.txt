@@ -58,6 +58,8 @@ lfm_add_test_suite(offline_tests
     offline/mask_folder_test.cpp
     offline/image_error_test.cpp
     offline/image_test.cpp
+    offline/image_resize_test.cpp
+    offline/capture_views_test.cpp
     offline/json_limits_test.cpp
     offline/lfminfo_test.cpp
     offline/mesh_cleanup_test.cpp

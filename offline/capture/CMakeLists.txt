@@ -11,6 +11,7 @@ add_library(lfm_capture STATIC
   cameras_nerf.cpp
   capture_views.cpp
   image.cpp
+  image_resize.cpp
   image_error.cpp
   gltf_buffers.cpp
   json_limits.cpp

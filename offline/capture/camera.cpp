@@ -127,6 +127,18 @@ Status checkIntrinsics(const CameraIntrinsics& k, const std::string& where) {
   return Status::ok();
 }
 
+CameraIntrinsics resizedIntrinsics(const CameraIntrinsics& intrinsics, uint32_t width, uint32_t height) {
+  const double sx = double(width) / intrinsics.width, sy = double(height) / intrinsics.height;
+  CameraIntrinsics resized = intrinsics;  // k1, k2, p1, p2 act on normalised coordinates: unchanged
+  resized.width = width;
+  resized.height = height;
+  resized.fx = intrinsics.fx * sx;
+  resized.cx = intrinsics.cx * sx;  // corner convention: (0, 0) and (w, h) map onto the new corners
+  resized.fy = intrinsics.fy * sy;
+  resized.cy = intrinsics.cy * sy;
+  return resized;
+}
+
 std::array<double, 3> cameraFromWorld(const Camera& camera, const std::array<double, 3>& world) {
   const Mat3& r = camera.rotation;
   double dx = world[0] - camera.position[0];

@@ -59,6 +59,15 @@ std::array<double, 9> nearestRotation(const std::array<double, 9>& rotation);
 // distortion coefficients finite. The message starts with where.
 Status checkIntrinsics(const CameraIntrinsics& intrinsics, const std::string& where);
 
+// The intrinsics of the same camera for its image resampled to width × height (both > 0), the
+// full image window onto the full window (as OpenImageIO's resize maps it). In the corner
+// convention above a pixel position scales as u' = u · sx, v' = v · sy with sx = width / old
+// width, sy = height / old height (the image's corners (0, 0) and (w, h) map onto the new ones),
+// so u = fx · x'' + cx becomes u' = (sx · fx) · x'' + sx · cx: fx, cx scale by sx and fy, cy by
+// sy. The distortion coefficients act on normalised coordinates (x', y'), which do not change,
+// and are kept. (With the pixel-centre-at-0 convention cx would need (cx + 0.5) · sx − 0.5.)
+CameraIntrinsics resizedIntrinsics(const CameraIntrinsics& intrinsics, uint32_t width, uint32_t height);
+
 // Camera-space coordinates (OpenCV axes) of a world point: rotationᵀ · (world − position).
 std::array<double, 3> cameraFromWorld(const Camera& camera, const std::array<double, 3>& world);
 

@@ -5,9 +5,52 @@
 #include <mutex>
 #include <string>
 
+#include "offline/capture/image_resize.h"
 #include "offline/capture/parallel_for.h"
 
 namespace lfm {
+namespace {
+
+bool sameSize(ImageSize a, ImageSize b) { return a.width == b.width && a.height == b.height; }
+
+// One frame's image, masked, checked against its camera, non-finite pixels masked, and resized to
+// the limit with its camera; what it found goes into *stats (pixels, foreground, non-finite).
+Status loadView(const CaptureFrame& frame, uint32_t max_image_size, CaptureView* view, CaptureLoadStats* stats) {
+  LFM_ASSIGN_OR_RETURN(Image image, loadImage(frame.image_path));
+  if (!frame.mask_path.empty()) LFM_RETURN_IF_ERROR(applyMask(frame.mask_path, &image));
+  const CameraIntrinsics& k = frame.camera.intrinsics;
+  if (image.width != k.width || image.height != k.height) {
+    return {StatusCode::InvalidData, frame.image_path + ": image is " + std::to_string(image.width) + "x" +
+                                         std::to_string(image.height) + ", its camera says " +
+                                         std::to_string(k.width) + "x" + std::to_string(k.height)};
+  }
+  // Before resizing: a NaN would spread through the filter to its neighbours.
+  stats->non_finite_pixels = maskNonFinitePixels(&image);
+  stats->images_with_non_finite = stats->non_finite_pixels > 0;
+  view->camera = frame.camera;
+  const ImageSize loaded = limitedImageSize({image.width, image.height}, max_image_size);
+  if (!sameSize(loaded, {image.width, image.height})) {
+    LFM_RETURN_IF_ERROR(resizeImage(&image, loaded.width, loaded.height));
+    view->camera.intrinsics = resizedIntrinsics(k, loaded.width, loaded.height);
+  }
+  stats->pixels = uint64_t(image.width) * image.height;
+  for (size_t p = 3; p < image.rgba.size(); p += 4) stats->foreground_pixels += image.rgba[p] > 0.5f;
+  view->image = std::move(image);
+  return Status::ok();
+}
+
+void addSize(ImageSize original, ImageSize loaded, CaptureLoadStats* stats) {
+  stats->images_resized += !sameSize(original, loaded);
+  for (ImageSizeGroup& group : stats->sizes) {
+    if (sameSize(group.original, original) && sameSize(group.loaded, loaded)) {
+      ++group.images;
+      return;
+    }
+  }
+  stats->sizes.push_back({original, loaded, 1});
+}
+
+}  // namespace
 
 uint64_t maskNonFinitePixels(Image* image) {
   uint64_t masked = 0;
@@ -20,42 +63,17 @@ uint64_t maskNonFinitePixels(Image* image) {
   return masked;
 }
 
-Result<std::vector<CaptureView>> loadCaptureViews(const std::vector<CaptureFrame>& frames, unsigned threads,
-                                                  CaptureLoadStats* stats,
+Result<std::vector<CaptureView>> loadCaptureViews(const std::vector<CaptureFrame>& frames,
+                                                  const CaptureLoadOptions& options, CaptureLoadStats* stats,
                                                   const std::function<void(size_t, size_t)>& progress) {
   std::vector<CaptureView> views(frames.size());
   std::vector<Status> errors(frames.size());
   std::vector<CaptureLoadStats> per_view(frames.size());
   std::atomic<size_t> done{0};
   std::mutex progress_mutex;
-  parallelFor(frames.size(), threads, [&](size_t i) {
-    const CaptureFrame& frame = frames[i];
-    Result<Image> image = loadImage(frame.image_path);
-    if (!image.isOk()) {
-      errors[i] = image.status();
-      return;
-    }
-    if (!frame.mask_path.empty()) {
-      if (Status masked = applyMask(frame.mask_path, &image.value()); !masked.isOk()) {
-        errors[i] = masked;
-        return;
-      }
-    }
-    const CameraIntrinsics& k = frame.camera.intrinsics;
-    const Image& loaded = image.value();
-    if (loaded.width != k.width || loaded.height != k.height) {
-      errors[i] = {StatusCode::InvalidData, frame.image_path + ": image is " + std::to_string(loaded.width) + "x" +
-                                                std::to_string(loaded.height) + ", its camera says " +
-                                                std::to_string(k.width) + "x" + std::to_string(k.height)};
-      return;
-    }
-    CaptureLoadStats& s = per_view[i];
-    s.non_finite_pixels = maskNonFinitePixels(&image.value());
-    s.images_with_non_finite = s.non_finite_pixels > 0;
-    s.pixels = uint64_t(loaded.width) * loaded.height;
-    for (size_t p = 3; p < loaded.rgba.size(); p += 4) s.foreground_pixels += loaded.rgba[p] > 0.5f;
-    views[i].camera = frame.camera;
-    views[i].image = std::move(image).value();
+  parallelFor(frames.size(), options.threads, [&](size_t i) {
+    errors[i] = loadView(frames[i], options.max_image_size, &views[i], &per_view[i]);
+    if (!errors[i].isOk()) return;
     const size_t finished = ++done;
     if (progress) {
       std::lock_guard lock(progress_mutex);
@@ -66,11 +84,16 @@ Result<std::vector<CaptureView>> loadCaptureViews(const std::vector<CaptureFrame
     if (!error.isOk()) return error;
   }
   if (stats) {
-    for (const CaptureLoadStats& s : per_view) {
+    stats->max_image_size = options.max_image_size;
+    for (size_t i = 0; i < frames.size(); ++i) {
+      const CaptureLoadStats& s = per_view[i];
       stats->pixels += s.pixels;
       stats->foreground_pixels += s.foreground_pixels;
       stats->non_finite_pixels += s.non_finite_pixels;
       stats->images_with_non_finite += s.images_with_non_finite;
+      ++stats->images;
+      const CameraIntrinsics& original = frames[i].camera.intrinsics;
+      addSize({original.width, original.height}, {views[i].image.width, views[i].image.height}, stats);
     }
   }
   return views;

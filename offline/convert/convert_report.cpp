@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "offline/convert/quality_auto.h"
 
@@ -208,6 +209,41 @@ std::string rateTable(const ConvertReport& r) {
   return out;
 }
 
+// The training images as stored and as loaded (--max-image-size). The limit is written only when it
+// resized an image: one above every image changes nothing, so the .lfm (whose META holds this)
+// stays the same bytes as without it.
+nlohmann::json imagesJson(const CaptureLoadStats& load) {
+  nlohmann::json sizes = nlohmann::json::array();
+  for (const ImageSizeGroup& g : load.sizes) {
+    sizes.push_back({{"images", g.images},
+                     {"width", g.original.width},
+                     {"height", g.original.height},
+                     {"loaded_width", g.loaded.width},
+                     {"loaded_height", g.loaded.height}});
+  }
+  nlohmann::json j = {{"count", load.images}, {"resized", load.images_resized}, {"sizes", sizes}};
+  if (load.images_resized) j["max_image_size"] = load.max_image_size;
+  return j;
+}
+
+// "images: 10 at 2832x2128 loaded at 1024x769 (--max-image-size 1024)"; a capture of many sizes
+// lists the first few.
+std::string imagesLine(const CaptureLoadStats& load) {
+  constexpr size_t kListed = 3;
+  std::string line = "images: ";
+  for (size_t i = 0; i < load.sizes.size() && i < kListed; ++i) {
+    const ImageSizeGroup& g = load.sizes[i];
+    if (i) line += ", ";
+    line += std::to_string(g.images) + " at " + std::to_string(g.original.width) + "x" +
+            std::to_string(g.original.height);
+    if (g.loaded.width != g.original.width || g.loaded.height != g.original.height)
+      line += " loaded at " + std::to_string(g.loaded.width) + "x" + std::to_string(g.loaded.height);
+  }
+  if (load.sizes.size() > kListed) line += " and " + std::to_string(load.sizes.size() - kListed) + " more sizes";
+  if (load.images_resized) line += " (--max-image-size " + std::to_string(load.max_image_size) + ")";
+  return line + "\n";
+}
+
 }  // namespace
 
 nlohmann::json convertReportJson(const ConvertReport& r, const ConvertTotals& totals, bool timings) {
@@ -225,6 +261,7 @@ nlohmann::json convertReportJson(const ConvertReport& r, const ConvertTotals& to
                         {"factorise", r.factor_cpu_seconds},
                         {"baseline_randomized_svd", r.baseline_svd_cpu_seconds}};
   }
+  if (r.load.images) j["images"] = imagesJson(r.load);
   j["mesh"] = {{"vertices", r.vertices},
                {"triangles", r.triangles},
                {"vertices_welded", r.vertices_welded},
@@ -309,6 +346,7 @@ std::string convertReportTable(const ConvertReport& r, const ConvertTotals& tota
   add("views: %u; %.1f usable per vertex; %u vertices with none (%u given their neighbours' colour, the rest "
       "black), %u with fewer than 3\n",
       r.views, r.mean_views_per_vertex, r.vertices_without_views, r.vertices_filled, r.vertices_under_three_views);
+  if (r.load.images) out += imagesLine(r.load);
   for (const std::string& warning : r.sanity.warnings) out += warning + "\n";
   if (r.load.non_finite_pixels) {
     add("warning: %llu non-finite pixels in %u images were masked out\n", (unsigned long long)r.load.non_finite_pixels,

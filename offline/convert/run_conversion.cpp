@@ -11,6 +11,7 @@
 #include "offline/capture/cameras_nerf.h"
 #include "offline/capture/capture_views.h"
 #include "offline/capture/colmap_folder.h"
+#include "offline/capture/image_resize.h"
 #include "offline/capture/mask_folder.h"
 #include "offline/capture/mesh_loader.h"
 #include "offline/capture/up_axis.h"
@@ -75,10 +76,11 @@ Result<std::vector<CaptureFrame>> loadFrames(const ConvertInputs& in, const Conv
   return frames;
 }
 
-Result<std::vector<CaptureView>> loadViews(const std::vector<CaptureFrame>& frames, const ConvertOptions& options,
-                                           CaptureLoadStats* stats) {
+Result<std::vector<CaptureView>> loadViews(const std::vector<CaptureFrame>& frames, uint32_t max_image_size,
+                                           const ConvertOptions& options, CaptureLoadStats* stats) {
+  const CaptureLoadOptions load{.threads = options.threads, .max_image_size = max_image_size};
   LFM_ASSIGN_OR_RETURN(std::vector<CaptureView> views,
-                       loadCaptureViews(frames, options.threads, stats, [&](size_t done, size_t total) {
+                       loadCaptureViews(frames, load, stats, [&](size_t done, size_t total) {
                          if (options.progress) options.progress("load images", done, total);
                        }));
   if (stats->non_finite_pixels && options.warning) {
@@ -114,13 +116,17 @@ void appendImagesOf(const std::vector<CaptureFrame>& frames, const std::string& 
   }
 }
 
-// The images alone, before they are loaded (the whole run is estimated once S is known, in convertCapture).
+// The images alone, before they are loaded (the whole run is estimated once S is known, in convertCapture):
+// the training images at the size they will be loaded at, the test views at theirs.
 Status checkImageMemory(const std::vector<CaptureFrame>& frames, const std::vector<CaptureFrame>& test_frames,
-                        const ConvertOptions& options) {
+                        uint32_t max_image_size, const ConvertOptions& options) {
   uint64_t pixels = 0;
   for (const std::vector<CaptureFrame>* list : {&frames, &test_frames}) {
-    for (const CaptureFrame& frame : *list)
-      pixels += uint64_t(frame.camera.intrinsics.width) * frame.camera.intrinsics.height;
+    for (const CaptureFrame& frame : *list) {
+      const ImageSize stored{frame.camera.intrinsics.width, frame.camera.intrinsics.height};
+      const ImageSize loaded = list == &frames ? limitedImageSize(stored, max_image_size) : stored;
+      pixels += uint64_t(loaded.width) * loaded.height;
+    }
   }
   return checkMemory(estimateImages(pixels), memoryLimit(options), "before loading the images:");
 }
@@ -153,14 +159,15 @@ Result<ConvertRun> runConversion(const ConvertInputs& inputs, const ConvertOptio
   appendImagesOf(frames, "frame", &images);
   appendImagesOf(test_frames, "test frame", &images);
   LFM_RETURN_IF_ERROR(cli::checkOutputPaths(outputs, images));
-  LFM_RETURN_IF_ERROR(checkImageMemory(frames, test_frames, options));
+  LFM_RETURN_IF_ERROR(checkImageMemory(frames, test_frames, inputs.max_image_size, options));
 
   StageClock clock;  // The images, and the test views with them.
-  LFM_ASSIGN_OR_RETURN(std::vector<CaptureView> views, loadViews(frames, options, &run.report.load));
+  LFM_ASSIGN_OR_RETURN(std::vector<CaptureView> views, loadViews(frames, inputs.max_image_size, options, &run.report.load));
   std::vector<CaptureView> test_views;
   if (!test_frames.empty()) {
     CaptureLoadStats test_stats;
-    LFM_ASSIGN_OR_RETURN(test_views, loadCaptureViews(test_frames, options.threads, &test_stats));
+    // References for the rendered PSNR: at their own size, whatever max_image_size is.
+    LFM_ASSIGN_OR_RETURN(test_views, loadCaptureViews(test_frames, {.threads = options.threads}, &test_stats));
     options.compression.test_views = &test_views;
   }
   run.report.stages.push_back(clock.lap("load images"));

@@ -23,6 +23,9 @@ struct ConvertInputs {
   std::string images;        // the folder COLMAP's image names are relative to (with colmap)
   std::string masks;         // foreground masks by image name (mask_folder.h), with colmap; or empty
   PoseKeys pose_keys = PoseKeys::Reject;  // transforms.json's applied_transform, scale, offset (cameras_nerf.h)
+  // Longest side of the training images, pixels (CaptureLoadOptions::max_image_size); 0 = as
+  // stored. The test views are references and keep their size.
+  uint32_t max_image_size = 0;
   std::string test_cameras;  // held-out views' transforms.json (Table 6.2's rendered PSNR), or empty
   std::string out;           // the .lfm, replaced atomically
   std::string report;        // the JSON report (convertReportJson), or empty for none

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "lfmformat/layout.h"
+#include "offline/capture/capture_views.h"
 #include "offline/convert/quality_auto.h"
 
 namespace lfm::tools {
@@ -44,6 +45,15 @@ void addInputOptions(CLI::App& app, Arguments* args) {
          "transforms.json's applied_transform/scale/offset: reject, ignore\n(the mesh is in the poses' frame) or "
          "undo (the mesh is in the frame\nbefore applied_transform) [reject]")
       ->option_text("reject|ignore|undo");
+  app.add_option("--max-image-size", args->max_image_size,
+                 "longest side of every training image in pixels, " + std::to_string(kMinMaxImageSize) + "-" +
+                     std::to_string(kMaxMaxImageSize) +
+                     ", for quick\n"
+                     "previews: larger images (and masks) are downsized on load with\n"
+                     "filtering, their cameras scaled to match; --test-cameras views keep\n"
+                     "their size. 0 = no limit [0]")
+      ->option_text("N")
+      ->check(cli::wholeNumber(kMinMaxImageSize, kMaxMaxImageSize, {"0"}));
   app.add_option("--out", args->out, "the .lfm to write (replaced atomically) (required)")
       ->option_text("PATH")
       ->required();

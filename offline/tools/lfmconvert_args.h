@@ -1,6 +1,7 @@
 #pragma once
 // lfmconvert's command line: what it accepts (its --help) and the options it fills in.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,7 @@ struct Arguments {
   std::string images;        // --images DIR
   std::string masks;         // --masks DIR, with colmap
   PoseKeys pose_keys = PoseKeys::Reject;  // --pose-keys
+  uint32_t max_image_size = 0;            // --max-image-size; 0 = as stored
   std::string out;           // --out, required
   std::string report;        // --report; empty: none
   std::string test_cameras;  // --test-cameras; empty: none

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
                                   .images = args.images,
                                   .masks = args.masks,
                                   .pose_keys = args.pose_keys,
+                                  .max_image_size = args.max_image_size,
                                   .test_cameras = args.test_cameras,
                                   .out = args.out,
                                   .report = args.report,

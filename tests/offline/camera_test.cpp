@@ -139,5 +139,38 @@ TEST(CameraIntrinsicsCheck, RejectsZeroFocalAndEmptySize) {
   EXPECT_NE(checkIntrinsics(k, "c").message().find("image size"), std::string::npos);
 }
 
+// A resized image's camera (--max-image-size) must see every point where the original did: the
+// ray through a position in the resized image is the original's ray through the corresponding
+// position (u · sx, v · sy), distortion and an off-centre principal point included.
+TEST(ResizedIntrinsics, EveryRayStaysWhereItWas) {
+  Camera original = referenceCamera();
+  original.intrinsics = {120, 90, 100, 104, 61.3, 43.7, -0.12, 0.03, 0.001, -0.002};
+  Camera resized = original;
+  resized.intrinsics = resizedIntrinsics(original.intrinsics, 64, 48);
+  const double sx = 64.0 / 120.0, sy = 48.0 / 90.0;
+  EXPECT_EQ(resized.intrinsics.width, 64u);
+  EXPECT_EQ(resized.intrinsics.height, 48u);
+  EXPECT_DOUBLE_EQ(resized.intrinsics.cx, 61.3 * sx);  // corner convention: no half-pixel term
+  EXPECT_DOUBLE_EQ(resized.intrinsics.cy, 43.7 * sy);
+  EXPECT_EQ(resized.intrinsics.k1, -0.12);  // distortion acts on normalised coordinates
+  EXPECT_EQ(resized.intrinsics.p2, -0.002);
+  double worst = 0;
+  for (double u = 0; u <= 120; u += 7.5) {
+    for (double v = 0; v <= 90; v += 7.5) {
+      const std::array<double, 3> a = pixelRayDirection(original, u, v);
+      const std::array<double, 3> b = pixelRayDirection(resized, u * sx, v * sy);
+      for (int c = 0; c < 3; ++c) worst = std::fmax(worst, std::fabs(a[c] - b[c]));
+    }
+  }
+  EXPECT_LT(worst, 1e-12);
+  // And back: a world point projects to the corresponding position.
+  const std::array<double, 3> point = {3, 1.7, 2.2};
+  double u0 = 0, v0 = 0, u1 = 0, v1 = 0;
+  ASSERT_TRUE(projectToPixel(original, point, &u0, &v0));
+  ASSERT_TRUE(projectToPixel(resized, point, &u1, &v1));
+  EXPECT_NEAR(u1, u0 * sx, 1e-12);
+  EXPECT_NEAR(v1, v0 * sy, 1e-12);
+}
+
 }  // namespace
 }  // namespace lfm

@@ -59,7 +59,7 @@ const SmallCapture& smallCapture() {
       Result<std::vector<CaptureFrame>> frames =
           loadNerfTransforms((dir / (std::string("transforms_") + split + ".json")).string());
       EXPECT_TRUE(frames.isOk()) << frames.status().toString();
-      Result<std::vector<CaptureView>> views = loadCaptureViews(frames.value(), 0, nullptr);
+      Result<std::vector<CaptureView>> views = loadCaptureViews(frames.value(), {}, nullptr);
       EXPECT_TRUE(views.isOk()) << views.status().toString();
       (std::string(split) == "train" ? c.train : c.test) = views.value();
     }
@@ -426,7 +426,7 @@ TEST(Convert, NonFiniteExrPixelsAreMaskedWhenLoading) {
   frame.camera.intrinsics.height = 3;
   frame.image_path = (folder / "v.exr").string();
   CaptureLoadStats stats;
-  Result<std::vector<CaptureView>> views = loadCaptureViews({frame}, 1, &stats);
+  Result<std::vector<CaptureView>> views = loadCaptureViews({frame}, {.threads = 1}, &stats);
   ASSERT_TRUE(views.isOk()) << views.status().toString();
   EXPECT_EQ(stats.non_finite_pixels, 2u);
   EXPECT_EQ(stats.images_with_non_finite, 1u);

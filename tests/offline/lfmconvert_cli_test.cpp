@@ -53,6 +53,7 @@ TEST(LfmconvertCli, HelpListsEveryOptionWithItsDefault) {
                              "--images",
                              "--masks",
                              "--pose-keys",
+                             "--max-image-size",
                              "--out",
                              "--terms",
                              "--method",
@@ -92,6 +93,22 @@ TEST(LfmconvertCli, BadArgumentsExitTwo) {
   EXPECT_EQ(run("--mesh m.glb --cameras t.json --masks m --out x.lfm").exit_code, 2);  // masks: COLMAP only
   EXPECT_EQ(run("--mesh m.glb --cameras t.json --pose-keys apply --out x.lfm").exit_code, 2);
   EXPECT_EQ(run("--mesh m.glb --cameras t.json --out x.lfm --bogus 1").exit_code, 2);
+}
+
+// --max-image-size: 0 or 16 ... 65536, said in one line.
+TEST(LfmconvertCli, MaxImageSizeOutOfRangeExitsTwo) {
+  for (const char* size : {"8", "15", "65537", "-1", "half"}) {
+    const CliRun r = run(std::string("--mesh m.glb --cameras t.json --out x.lfm --max-image-size ") + size);
+    EXPECT_EQ(r.exit_code, 2) << size;
+    EXPECT_EQ(r.out, std::string("lfmconvert: --max-image-size: '") + size +
+                         "' is not 0 or a whole number in 16 ... 65536\nsee lfmconvert --help\n");
+  }
+  // In range, the run goes on to the (missing) mesh.
+  for (const char* size : {"0", "16", "65536"})
+    EXPECT_EQ(run(std::string("--mesh /nonexistent/m.glb --cameras t.json --out x.lfm --max-image-size ") + size)
+                  .exit_code,
+              4)
+        << size;
 }
 
 // An argument error is one line naming the option, the value and what was expected, and a pointer
@@ -351,6 +368,46 @@ TEST(LfmconvertCli, MaxBytesIsNeverExceeded) {
   without_meta.metadata_json.clear();
   EXPECT_LE(serializeLfm(without_meta).value().size(), limit);
   EXPECT_LE(j["rate_distortion"]["psnr_db"].get<double>(), full["rate_distortion"]["psnr_db"].get<double>());
+}
+
+// --max-image-size at half the images' size converts a quarter of the pixels and says so; at their
+// size it changes nothing, down to the bytes of the .lfm.
+TEST(LfmconvertCli, MaxImageSizeLoadsSmallerImagesAndReportsBothSizes) {
+  CliRun plain_run, same_run, half_run;
+  fs::path plain_lfm, same_lfm, half_lfm;
+  const nlohmann::json plain = convertReport("", &plain_run, &plain_lfm);
+  ASSERT_EQ(plain_run.exit_code, 0) << plain_run.out;
+  const nlohmann::json same = convertReport("--max-image-size 40", &same_run, &same_lfm);
+  ASSERT_EQ(same_run.exit_code, 0) << same_run.out;
+  const nlohmann::json half = convertReport("--max-image-size 20", &half_run, &half_lfm);
+  ASSERT_EQ(half_run.exit_code, 0) << half_run.out;
+
+  // tinyCapture: 16 views of 40 × 40.
+  EXPECT_EQ(plain["images"]["count"], 16);
+  EXPECT_EQ(plain["images"]["resized"], 0);
+  EXPECT_FALSE(plain["images"].contains("max_image_size"));
+  EXPECT_NE(plain_run.out.find("images: 16 at 40x40\n"), std::string::npos) << plain_run.out;
+  auto bytes = [](const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  EXPECT_EQ(bytes(same_lfm), bytes(plain_lfm));
+  EXPECT_EQ(same["images"], plain["images"]);
+
+  const nlohmann::json& images = half["images"];
+  EXPECT_EQ(images["count"], 16);
+  EXPECT_EQ(images["resized"], 16);
+  EXPECT_EQ(images["max_image_size"], 20);
+  ASSERT_EQ(images["sizes"].size(), 1u);
+  EXPECT_EQ(images["sizes"][0],
+            nlohmann::json({{"images", 16}, {"width", 40}, {"height", 40}, {"loaded_width", 20}, {"loaded_height", 20}}));
+  EXPECT_NE(half_run.out.find("images: 16 at 40x40 loaded at 20x20 (--max-image-size 20)\n"), std::string::npos)
+      << half_run.out;
+  EXPECT_EQ(half["sizes"]["input_image_bytes"].get<uint64_t>() * 4, plain["sizes"]["input_image_bytes"].get<uint64_t>());
+  Result<LfmFile> file = readLfmFile(half_lfm.string());
+  ASSERT_TRUE(file.isOk()) << file.status().toString();
+  EXPECT_TRUE(validateModel(file.value()).isOk());
+  EXPECT_EQ(nlohmann::json::parse(file.value().metadata_json)["stats"]["images"], images);
 }
 
 }  // namespace

@@ -57,7 +57,7 @@ const ConvertedCapture& convertedCapture() {
     for (const char* split : {"train", "test"}) {
       auto frames = loadNerfTransforms((dir / (std::string("transforms_") + split + ".json")).string());
       EXPECT_TRUE(frames.isOk()) << frames.status().toString();
-      auto views = loadCaptureViews(frames.value(), 0, nullptr);
+      auto views = loadCaptureViews(frames.value(), {}, nullptr);
       EXPECT_TRUE(views.isOk()) << views.status().toString();
       (std::string(split) == "train" ? train : c.test) = views.value();
     }
