@@ -21,8 +21,8 @@ Status loadView(const CaptureFrame& frame, uint32_t max_image_size, CaptureView*
   const CameraIntrinsics& k = frame.camera.intrinsics;
   if (image.width != k.width || image.height != k.height) {
     return {StatusCode::InvalidData, frame.image_path + ": image is " + std::to_string(image.width) + "x" +
-                                         std::to_string(image.height) + ", its camera says " +
-                                         std::to_string(k.width) + "x" + std::to_string(k.height)};
+                                         std::to_string(image.height) + ", its camera says " + std::to_string(k.width) +
+                                         "x" + std::to_string(k.height)};
   }
   // Before resizing: a NaN would spread through the filter to its neighbours.
   stats->non_finite_pixels = maskNonFinitePixels(&image);

@@ -42,8 +42,8 @@ struct CaptureLoadStats {
   uint64_t non_finite_pixels = 0;  // NaN or infinite colour: masked out (made background)
   uint32_t images_with_non_finite = 0;
   uint32_t images = 0;
-  uint32_t images_resized = 0;  // larger than max_image_size
-  uint32_t max_image_size = 0;  // the limit they were loaded under, 0 = none
+  uint32_t images_resized = 0;        // larger than max_image_size
+  uint32_t max_image_size = 0;        // the limit they were loaded under, 0 = none
   std::vector<ImageSizeGroup> sizes;  // one per distinct (original, loaded) pair, in frame order
 };
 

@@ -234,8 +234,8 @@ std::string imagesLine(const CaptureLoadStats& load) {
   for (size_t i = 0; i < load.sizes.size() && i < kListed; ++i) {
     const ImageSizeGroup& g = load.sizes[i];
     if (i) line += ", ";
-    line += std::to_string(g.images) + " at " + std::to_string(g.original.width) + "x" +
-            std::to_string(g.original.height);
+    line +=
+        std::to_string(g.images) + " at " + std::to_string(g.original.width) + "x" + std::to_string(g.original.height);
     if (g.loaded.width != g.original.width || g.loaded.height != g.original.height)
       line += " loaded at " + std::to_string(g.loaded.width) + "x" + std::to_string(g.loaded.height);
   }

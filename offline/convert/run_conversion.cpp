@@ -162,7 +162,8 @@ Result<ConvertRun> runConversion(const ConvertInputs& inputs, const ConvertOptio
   LFM_RETURN_IF_ERROR(checkImageMemory(frames, test_frames, inputs.max_image_size, options));
 
   StageClock clock;  // The images, and the test views with them.
-  LFM_ASSIGN_OR_RETURN(std::vector<CaptureView> views, loadViews(frames, inputs.max_image_size, options, &run.report.load));
+  LFM_ASSIGN_OR_RETURN(std::vector<CaptureView> views,
+                       loadViews(frames, inputs.max_image_size, options, &run.report.load));
   std::vector<CaptureView> test_views;
   if (!test_frames.empty()) {
     CaptureLoadStats test_stats;

@@ -52,8 +52,7 @@ TEST(CaptureViews, LargerImagesAreResizedWithTheirCameras) {
     EXPECT_EQ(view.camera.position, frames[i].camera.position);
     // The gradient is linear, so filtering keeps it: new pixel x's centre is old position
     // (x + 0.5) · 2, where the red channel is (2x + 1 − 0.5) / 96 (the old pixel centres' values).
-    for (uint32_t x = 2; x + 2 < 48; ++x)
-      EXPECT_NEAR(view.image.pixel(x, 16)[0], (2.0 * x + 0.5) / 96, 1e-5) << x;
+    for (uint32_t x = 2; x + 2 < 48; ++x) EXPECT_NEAR(view.image.pixel(x, 16)[0], (2.0 * x + 0.5) / 96, 1e-5) << x;
   }
   // Within the limit: as stored.
   EXPECT_EQ(views.value()[1].image.width, 40u);

@@ -47,12 +47,12 @@ TEST(LimitedImageSize, LongestSideBecomesTheLimitAndTheAspectRatioStays) {
   };
   EXPECT_EQ(limited(2832, 2128, 1024), "1024x769");  // 769.45 rounds down
   EXPECT_EQ(limited(2128, 2832, 1024), "769x1024");
-  EXPECT_EQ(limited(300, 200, 100), "100x67");       // 66.67 rounds up
+  EXPECT_EQ(limited(300, 200, 100), "100x67");  // 66.67 rounds up
   EXPECT_EQ(limited(128, 128, 64), "64x64");
-  EXPECT_EQ(limited(65536, 3, 16), "16x1");          // never 0
-  EXPECT_EQ(limited(1024, 769, 1024), "1024x769");   // within: untouched
+  EXPECT_EQ(limited(65536, 3, 16), "16x1");         // never 0
+  EXPECT_EQ(limited(1024, 769, 1024), "1024x769");  // within: untouched
   EXPECT_EQ(limited(500, 400, 2000), "500x400");
-  EXPECT_EQ(limited(2832, 2128, 0), "2832x2128");    // 0 = no limit
+  EXPECT_EQ(limited(2832, 2128, 0), "2832x2128");  // 0 = no limit
 }
 
 TEST(ResizeImage, UniformColourStaysThatColour) {

@@ -105,9 +105,9 @@ TEST(LfmconvertCli, MaxImageSizeOutOfRangeExitsTwo) {
   }
   // In range, the run goes on to the (missing) mesh.
   for (const char* size : {"0", "16", "65536"})
-    EXPECT_EQ(run(std::string("--mesh /nonexistent/m.glb --cameras t.json --out x.lfm --max-image-size ") + size)
-                  .exit_code,
-              4)
+    EXPECT_EQ(
+        run(std::string("--mesh /nonexistent/m.glb --cameras t.json --out x.lfm --max-image-size ") + size).exit_code,
+        4)
         << size;
 }
 
@@ -399,11 +399,13 @@ TEST(LfmconvertCli, MaxImageSizeLoadsSmallerImagesAndReportsBothSizes) {
   EXPECT_EQ(images["resized"], 16);
   EXPECT_EQ(images["max_image_size"], 20);
   ASSERT_EQ(images["sizes"].size(), 1u);
-  EXPECT_EQ(images["sizes"][0],
-            nlohmann::json({{"images", 16}, {"width", 40}, {"height", 40}, {"loaded_width", 20}, {"loaded_height", 20}}));
+  EXPECT_EQ(
+      images["sizes"][0],
+      nlohmann::json({{"images", 16}, {"width", 40}, {"height", 40}, {"loaded_width", 20}, {"loaded_height", 20}}));
   EXPECT_NE(half_run.out.find("images: 16 at 40x40 loaded at 20x20 (--max-image-size 20)\n"), std::string::npos)
       << half_run.out;
-  EXPECT_EQ(half["sizes"]["input_image_bytes"].get<uint64_t>() * 4, plain["sizes"]["input_image_bytes"].get<uint64_t>());
+  EXPECT_EQ(half["sizes"]["input_image_bytes"].get<uint64_t>() * 4,
+            plain["sizes"]["input_image_bytes"].get<uint64_t>());
   Result<LfmFile> file = readLfmFile(half_lfm.string());
   ASSERT_TRUE(file.isOk()) << file.status().toString();
   EXPECT_TRUE(validateModel(file.value()).isOk());
