@@ -48,6 +48,21 @@ find_package(embree 3 CONFIG REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CGAL CONFIG REQUIRED)  # header-only: 2D Delaunay triangulation for view interpolation
 find_package(Threads REQUIRED)
+# Distributed conversion (mpirun -np N lfmconvert, offline/distribute/): auto = when Open MPI (or
+# another MPI) is found, on = required, off = never; without it lfmconvert is one process.
+set(LFM_MPI "auto" CACHE STRING "Distributed conversion on MPI: auto, on or off")
+set_property(CACHE LFM_MPI PROPERTY STRINGS auto on off)
+set(LFM_HAVE_MPI OFF)
+if(LFM_MPI STREQUAL "on")
+  find_package(MPI REQUIRED COMPONENTS C)
+  set(LFM_HAVE_MPI ON)
+elseif(LFM_MPI STREQUAL "auto")
+  find_package(MPI COMPONENTS C)
+  set(LFM_HAVE_MPI ${MPI_C_FOUND})
+elseif(NOT LFM_MPI STREQUAL "off")
+  message(FATAL_ERROR "LFM_MPI is '${LFM_MPI}', expected auto, on or off")
+endif()
+message(STATUS "lfmconvert on MPI: ${LFM_HAVE_MPI}")
 
 add_subdirectory(lfmformat)
 add_subdirectory(shaders)

@@ -2,6 +2,8 @@
 # dependencies point one way, from the top of this list down:
 #   tools    → convert, synth, export  the command-line tools (mains only parse, call and print)
 #   convert  → compress, fit, capture  lfmconvert's pipeline: orchestration, stage timing, report
+#              and distribute          (and the split of its fitting between MPI ranks)
+#   distribute → lfmformat             the processes of an MPI job (one process without MPI)
 #   compress → fit, decode, capture    segmentation, atlases, VQ, BC1, map errors
 #   export   → decode, capture         lfminfo's exports: glTF of the diffuse layer, atlases as DDS/EXR
 #   synth    → capture                 the ray-traced ground-truth capture generator
@@ -15,5 +17,6 @@ add_subdirectory(decode)
 add_subdirectory(compress)
 add_subdirectory(synth)
 add_subdirectory(export)
+add_subdirectory(distribute)
 add_subdirectory(convert)
 add_subdirectory(tools)

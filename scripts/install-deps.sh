@@ -16,6 +16,8 @@ packages=(
   # tests and fuzzing; python3 formats scripts/table62.sh output
   python3
   libgtest-dev clang-14 libclang-rt-14-dev libfuzzer-14-dev
+  # distributed conversion (mpirun -np N lfmconvert; offline/distribute/, tests/offline/mpi_conversion_test.cpp)
+  libopenmpi-dev openmpi-bin
   # colmap: its model_converter makes the binary models the COLMAP tests read (ColmapModelConverter.*)
   colmap
 )

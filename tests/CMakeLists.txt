@@ -121,6 +121,7 @@ lfm_add_test_suite(convert_tests
     offline/run_conversion_test.cpp
     offline/term_allocation_test.cpp
     offline/vertex_fit_test.cpp
+    offline/vertex_fit_codec_test.cpp
     offline/visibility_test.cpp
   LIBS lfm_convert lfm_synth nlohmann_json::nlohmann_json
   LABELS cpu)
@@ -169,6 +170,19 @@ target_compile_definitions(hostile_cli_tests PRIVATE
   LFMCONVERT_PATH="$<TARGET_FILE:lfmconvert>" LFMSYNTH_PATH="$<TARGET_FILE:lfmsynth>"
   LFMINFO_PATH="$<TARGET_FILE:lfminfo>" LFMVIEW_PATH="$<TARGET_FILE:lfmview>" LFMSAMPLE_PATH="$<TARGET_FILE:lfmsample>")
 add_dependencies(hostile_cli_tests lfmconvert lfmsynth lfminfo lfmview lfmsample)
+
+# Distributed conversion: mpirun -np 2 lfmconvert against one process. Only with MPI in the build
+# and a launcher to run it (Debian: libopenmpi-dev and openmpi-bin, scripts/install-deps.sh).
+if(LFM_HAVE_MPI AND MPIEXEC_EXECUTABLE)
+  lfm_add_test_suite(mpi_tests
+    SOURCES offline/mpi_conversion_test.cpp hostile/tool_run.cpp
+    LIBS lfmformat
+    LABELS cpu)
+  target_compile_definitions(mpi_tests PRIVATE
+    LFMCONVERT_PATH="$<TARGET_FILE:lfmconvert>" LFMSYNTH_PATH="$<TARGET_FILE:lfmsynth>"
+    MPIRUN_PATH="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(mpi_tests lfmconvert lfmsynth)
+endif()
 
 # lfminfo's exports (glTF, DDS/EXR atlases): read back with tinygltf and OpenImageIO. TinyGLTF
 # comes first on the link line (offline/capture/CMakeLists.txt says why).

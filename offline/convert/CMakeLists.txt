@@ -10,5 +10,5 @@ add_library(lfm_convert STATIC
   stage_clock.cpp
 )
 target_include_directories(lfm_convert PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(lfm_convert PUBLIC lfm_compress lfm_fit lfm_capture lfmformat lfm_cli nlohmann_json::nlohmann_json lfm_warnings
+target_link_libraries(lfm_convert PUBLIC lfm_compress lfm_distribute lfm_fit lfm_capture lfmformat lfm_cli nlohmann_json::nlohmann_json lfm_warnings
                       PRIVATE lfm_raytrace Threads::Threads)

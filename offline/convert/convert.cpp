@@ -16,6 +16,7 @@
 #include "offline/fit/term_allocation.h"
 #include "offline/fit/unseen_vertices.h"
 #include "offline/fit/vertex_fit.h"
+#include "offline/fit/vertex_fit_codec.h"
 #include "offline/fit/visibility.h"
 
 namespace lfm {
@@ -370,6 +371,17 @@ Result<LfmFile> convertAuto(const ConversionMesh& mesh, std::vector<VertexFit>* 
   return std::move(last->file);
 }
 
+// Rank 0 receives every other rank's share of the fits into its own vector; the others send theirs.
+Status gatherFits(ProcessGroup* group, const VertexFitOptions& fit_options, std::vector<VertexFit>* fits) {
+  LFM_ASSIGN_OR_RETURN(std::vector<std::vector<uint8_t>> shares,
+                       group->gatherToRoot(encodeVertexFits(*fits, fit_options.share, fit_options.shares)));
+  for (size_t rank = 1; rank < shares.size(); ++rank) {
+    LFM_RETURN_IF_ERROR(decodeVertexFits(shares[rank], fits));
+    std::vector<uint8_t>().swap(shares[rank]);  // a share's bytes go as soon as its fits are in place
+  }
+  return Status::ok();
+}
+
 }  // namespace
 
 std::vector<std::string> progressStages(const ConvertOptions& options) {
@@ -426,8 +438,19 @@ Result<LfmFile> convertCapture(const TriangleMesh& input_mesh, const std::vector
   rep.stages.push_back(clock.lap("visibility"));
 
   VertexFitCpu cpu;  // 3–5. Resampling and factorisation, vertex by vertex.
+  VertexFitOptions fit_options = vertexFitOptions(options, s);
+  ProcessGroup* const group = options.processes;
+  if (group) {
+    fit_options.share = uint32_t(group->rank());
+    fit_options.shares = uint32_t(group->size());
+    rep.ranks = group->size();
+  }
   std::vector<VertexFit> fits =
-      fitVertices(mesh, views, visibility, vertexFitOptions(options, s), progressOf("resample and factorise"), &cpu);
+      fitVertices(mesh, views, visibility, fit_options, progressOf("resample and factorise"), &cpu);
+  if (group && group->size() > 1) {
+    LFM_RETURN_IF_ERROR(gatherFits(group, fit_options, &fits));
+    if (!group->root()) return LfmFile{};
+  }
   rep.resample_cpu_seconds = cpu.resample_seconds;
   rep.factor_cpu_seconds = cpu.factor_seconds;
   rep.baseline_svd_cpu_seconds = cpu.baseline_svd_seconds;

@@ -15,6 +15,7 @@
 #include "offline/compress/compress_maps.h"
 #include "offline/convert/capture_sanity.h"
 #include "offline/convert/stage_clock.h"
+#include "offline/distribute/process_group.h"
 #include "offline/fit/conversion_mesh.h"
 #include "offline/fit/light_field.h"
 #include "offline/fit/vertex_fit.h"
@@ -65,6 +66,9 @@ struct ConvertOptions {
   int view_resolution = VertexFitOptions{}.view_resolution;  // N
   MapPrecision precision = VertexFitOptions{}.precision;
   unsigned threads = 0;  // 0 = all cores
+  // An MPI job's ranks (offline/distribute/): each fits its share of the vertices, rank 0 gathers
+  // them and does the rest alone. Null or one rank: this process does everything.
+  ProcessGroup* processes = nullptr;
   uint64_t seed = VertexFitOptions{}.seed;
   bool baseline_svd = false;     // also time a randomised truncated SVD of every dense matrix
   bool compare_methods = false;  // also factorise with the other method, for its error curve only
@@ -132,8 +136,9 @@ struct ConvertReport {
   uint64_t max_bytes = 0;
   double weighted_budget = 0, weighted_factor_energy = 0;
   CompressionReport compression;
-  // CPU seconds summed over threads.
+  // CPU seconds summed over threads (of rank 0 alone in a distributed run).
   double resample_cpu_seconds = 0, factor_cpu_seconds = 0, baseline_svd_cpu_seconds = 0;
+  int ranks = 1;  // the processes that shared the fitting
 };
 
 // The stages options.progress will name, in order, for a progress printer's "[i/n]" (stages that
@@ -142,7 +147,9 @@ std::vector<std::string> progressStages(const ConvertOptions& options);
 
 // Builds the .lfm model (metadata_json left for the caller): mesh preparation, visibility,
 // resampling and factorisation, maps, compression, each timed into report->stages (report may be
-// null). Bad options are InvalidArgument; a mesh with no triangle left, InvalidData.
+// null). Bad options are InvalidArgument; a mesh with no triangle left, InvalidData. On a rank
+// other than 0 of options.processes the result is an empty model, returned once that rank's
+// share of the fits has been handed to rank 0.
 Result<LfmFile> convertCapture(const TriangleMesh& mesh, const std::vector<CaptureView>& views,
                                const ConvertOptions& options, ConvertReport* report);
 

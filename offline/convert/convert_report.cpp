@@ -257,6 +257,7 @@ nlohmann::json convertReportJson(const ConvertReport& r, const ConvertTotals& to
     j["total_seconds"] = totals.total_seconds;
     // With the timings: the limit depends on the machine, and META must not.
     j["memory"] = {{"estimated_peak_bytes", r.estimated_peak_bytes}, {"limit_bytes", r.memory_limit_bytes}};
+    j["processes"] = r.ranks;  // MPI ranks that shared the fitting; with the timings, as META must not vary with it
     j["cpu_seconds"] = {{"resample", r.resample_cpu_seconds},
                         {"factorise", r.factor_cpu_seconds},
                         {"baseline_randomized_svd", r.baseline_svd_cpu_seconds}};

@@ -146,8 +146,11 @@ Result<ConvertRun> runConversion(const ConvertInputs& inputs, const ConvertOptio
   const std::vector<cli::NamedPath> outputs = outputsOf(inputs);
   LFM_RETURN_IF_ERROR(cli::checkOutputPaths(outputs, commandLineInputsOf(inputs)));
   LFM_RETURN_IF_ERROR(checkTileSizes(options, options.surface_resolution));
-  for (const std::string& line : cli::removeOrphanTempsOf(outputs)) {
-    if (options.warning) options.warning(line);
+  const bool root = !options.processes || options.processes->root();  // only rank 0 writes
+  if (root) {
+    for (const std::string& line : cli::removeOrphanTempsOf(outputs)) {
+      if (options.warning) options.warning(line);
+    }
   }
   LFM_ASSIGN_OR_RETURN(const TriangleMesh mesh, loadMesh(inputs.mesh));
   LFM_ASSIGN_OR_RETURN(const std::vector<CaptureFrame> frames, loadFrames(inputs, options));
@@ -175,6 +178,7 @@ Result<ConvertRun> runConversion(const ConvertInputs& inputs, const ConvertOptio
 
   LFM_ASSIGN_OR_RETURN(LfmFile file, convertCapture(mesh, views, options, &run.report));
   std::vector<CaptureView>().swap(views);  // free the images before writing
+  if (!root) return run;
 
   // The .lfm and the report commit together: a failure on either leaves both old files as they were.
   clock.restart();

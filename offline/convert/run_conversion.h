@@ -46,6 +46,9 @@ struct ConvertRun {
 //   input (the mesh, a camera file, an image) or the other output is refused, as is one that cannot
 //   be written; temp files of killed earlier runs are removed, each with a warning.
 // - The .lfm and the report commit together (OutputBatch): a failed run leaves both as they were.
+// - With options.processes of several ranks, every rank loads and checks the same inputs and fits
+//   its share; only rank 0 removes temps, compresses and writes (the others return once their
+//   share is sent, with a report that ends there).
 Result<ConvertRun> runConversion(const ConvertInputs& inputs, const ConvertOptions& options);
 
 }  // namespace lfm

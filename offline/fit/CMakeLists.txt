@@ -14,6 +14,7 @@ add_library(lfm_fit STATIC
   term_allocation.cpp
   unseen_vertices.cpp
   vertex_fit.cpp
+  vertex_fit_codec.cpp
   view_interpolation.cpp
   visibility.cpp
 )

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <mutex>
 
+#include "lfmformat/check.h"
 #include "offline/capture/parallel_for.h"
 #include "offline/capture/splitmix64.h"
 #include "offline/fit/factor_nmf.h"
@@ -222,17 +223,20 @@ int chooseTermCount(const std::vector<double>& energy, double entries, double ma
 std::vector<VertexFit> fitVertices(const ConversionMesh& mesh, const std::vector<CaptureView>& views,
                                    const TriangleVisibility& visibility, const VertexFitOptions& options,
                                    const std::function<void(size_t, size_t)>& progress, VertexFitCpu* cpu) {
+  LFM_CHECK(options.shares > 0 && options.share < options.shares);
   const uint32_t vertex_count = mesh.vertexCount();
   std::vector<VertexFit> results(vertex_count);
+  const size_t count = vertex_count > options.share ? (vertex_count - options.share - 1) / options.shares + 1 : 0;
   CpuClocks clocks;
   std::atomic<size_t> done{0};
   std::mutex progress_mutex;
-  parallelFor(vertex_count, options.threads, [&](size_t v) {
-    results[v] = fitVertex(mesh, views, visibility, uint32_t(v), options, &clocks);
+  parallelFor(count, options.threads, [&](size_t i) {
+    const uint32_t v = options.share + uint32_t(i) * options.shares;
+    results[v] = fitVertex(mesh, views, visibility, v, options, &clocks);
     const size_t finished = ++done;
-    if (progress && (finished % 64 == 0 || finished == vertex_count)) {
+    if (progress && (finished % 64 == 0 || finished == count)) {
       std::lock_guard lock(progress_mutex);
-      progress(finished, vertex_count);
+      progress(finished, count);
     }
   });
   if (cpu) *cpu = {clocks.resample.seconds(), clocks.factor.seconds(), clocks.svd.seconds()};

@@ -33,6 +33,10 @@ struct VertexFitOptions {
   // Keep NMF's factors for every smaller term count too (VertexFit::alternatives), for a term
   // allocation that is made after every vertex is fitted (truncateFit).
   bool keep_alternatives = false;
+  // A distributed conversion's share (offline/distribute/): only vertices v with
+  // v % shares == share are fitted, the rest are left default-constructed for another process to
+  // fit. Interleaved rather than blocks, because neighbouring vertices cost alike.
+  uint32_t share = 0, shares = 1;
 };
 
 // One vertex's factors, colour channels interleaved (RGB). rows = ring triangles × S(S+1)/2.
@@ -79,8 +83,9 @@ double srgbSlopeSquared(double x);
 // (which needs keep_alternatives). The energies are kept (they describe every term count).
 void truncateFit(VertexFit* fit, int terms, int view_resolution);
 
-// Fits every vertex of mesh, in parallel; results are the same at any thread count. progress(done,
-// total) is called every 64 vertices and at the end, from one thread at a time; it may be empty.
+// Fits every vertex of mesh in options' share, in parallel; results are the same at any thread
+// count and share. progress(done, total) counts the share's vertices, every 64 and at the end,
+// from one thread at a time; it may be empty.
 std::vector<VertexFit> fitVertices(const ConversionMesh& mesh, const std::vector<CaptureView>& views,
                                    const TriangleVisibility& visibility, const VertexFitOptions& options,
                                    const std::function<void(size_t, size_t)>& progress, VertexFitCpu* cpu);

@@ -7,6 +7,7 @@
 #include "lfmformat/layout.h"
 #include "offline/capture/capture_views.h"
 #include "offline/convert/quality_auto.h"
+#include "offline/distribute/process_group.h"
 
 namespace lfm::tools {
 namespace {
@@ -22,7 +23,14 @@ const char* kDescription =
     "renderable .lfm. Prints a summary table on stdout; progress goes to stderr. Options take their\n"
     "value as --opt VALUE or --opt=VALUE; [defaults] in brackets.\n";
 
-const char* kFooter = "Exit codes: 0 ok, 1 internal error, 2 bad arguments, 3 invalid input data, 4 I/O error.\n";
+std::string footer() {
+  return std::string("Distributed: mpirun -np N lfmconvert ... splits the fitting between N processes and\n"
+                     "writes the same bytes as one process (as root add --allow-run-as-root; more ranks\n"
+                     "than cores need --oversubscribe); docs/lfmconvert.md \"Distributed conversion\".\n"
+                     "This build ") +
+         (processGroupHasMpi() ? "has MPI.\n" : "has no MPI (LFM_MPI off or no libopenmpi-dev when built).\n") +
+         "Exit codes: 0 ok, 1 internal error, 2 bad arguments, 3 invalid input data, 4 I/O error.\n";
+}
 
 void addInputOptions(CLI::App& app, Arguments* args) {
   app.add_option("--mesh", args->mesh, ".glb/.gltf/.obj/.ply, same world frame as the cameras (required)")
@@ -250,7 +258,7 @@ Status checkInputs(const Arguments& args) {
 
 Result<cli::Parsed> parseArguments(const std::vector<std::string>& argv, Arguments* args) {
   CLI::App app("", "lfmconvert");
-  cli::configureApp(&app, cli::versionText("lfmconvert", "writes"), kDescription, kFooter);
+  cli::configureApp(&app, cli::versionText("lfmconvert", "writes"), kDescription, footer());
   addInputOptions(app, args);
   addQualityOptions(app, &args->options);
   addFactorOptions(app, &args->options);

@@ -1,9 +1,11 @@
 // lfmconvert: mesh + calibrated photographs → .lfm light-field maps. main() parses, runs the
 // conversion (offline/convert/run_conversion.h) and prints its table.
 
+#include <algorithm>
 #include <iostream>
 #include <optional>
 #include <string>
+#include <thread>
 
 #include "lfmformat/cli/args.h"
 #include "lfmformat/cli/exit_codes.h"
@@ -18,6 +20,17 @@ int main(int argc, char** argv) {
   if (std::optional<int> exit =
           lfm::cli::answer("lfmconvert", lfm::tools::parseArguments(lfm::cli::arguments(argc, argv), &args)))
     return *exit;
+  // One process, or a rank of `mpirun -np N lfmconvert ...` (offline/distribute/process_group.h).
+  const lfm::Result<lfm::ProcessGroup*> group = lfm::ProcessGroup::world();
+  if (!group.isOk()) {
+    std::cerr << "lfmconvert: " << group.status().toString() << "\n";
+    return lfm::exitCodeFor(group.status());
+  }
+  lfm::ProcessGroup& processes = *group.value();
+  args.options.processes = &processes;
+  if (!processes.root()) args.quiet = true;  // rank 0 speaks for the job
+  if (args.options.threads == 0 && processes.localSize() > 1)  // ranks on one machine share its cores
+    args.options.threads = std::max(1u, std::thread::hardware_concurrency() / unsigned(processes.localSize()));
   lfm::ProgressPrinter printer("lfmconvert", args.quiet, lfm::progressStages(args.options));
   args.options.progress = [&](const std::string& stage, size_t done, size_t total) {
     printer.update(stage, done, total);
@@ -36,9 +49,13 @@ int main(int argc, char** argv) {
                                   .write_fault = lfm::cli::writeFaultFromEnvironment()};
   const lfm::Result<lfm::ConvertRun> run = lfm::runConversion(inputs, args.options);
   if (!run.isOk()) {
-    std::cerr << "lfmconvert: " << run.status().toString() << "\n";
+    const std::string rank = processes.size() > 1 ? " (rank " + std::to_string(processes.rank()) + ")" : "";
+    std::cerr << "lfmconvert" + rank + ": " + run.status().toString() + "\n";  // one write: ranks share stderr
+    // Every rank meets the same input errors; one that fails alone would leave the rest waiting.
+    processes.abortJob(lfm::exitCodeFor(run.status()));
     return lfm::exitCodeFor(run.status());
   }
+  if (!processes.root()) return lfm::kExitOk;
   std::cout << lfm::convertReportTable(run.value().report, run.value().totals) << "wrote " << args.out << "\n";
   return lfm::kExitOk;
 }

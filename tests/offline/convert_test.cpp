@@ -19,6 +19,8 @@
 #include "offline/decode/reference_decoder.h"
 #include "offline/decode/reference_render.h"
 #include "offline/fit/resample.h"
+#include "offline/fit/vertex_fit_codec.h"
+#include "offline/fit/visibility.h"
 #include "offline/synth/synth_dataset.h"
 #include "offline/synth/synth_scenes.h"
 
@@ -490,6 +492,47 @@ TEST(Convert, RejectsBadOptions) {
   EXPECT_EQ(convertCapture(planeGrid(1), views, options, nullptr).status().code(), StatusCode::InvalidArgument);
   options = {};
   EXPECT_EQ(convertCapture(planeGrid(1), {}, options, nullptr).status().code(), StatusCode::InvalidArgument);
+}
+
+// A distributed conversion's shares (VertexFitOptions::share), each fitted apart and gathered
+// through the codec, are the single fit bit for bit, NMF alternatives included; each share
+// reports progress over its own vertices only.
+TEST(Convert, FitSharesGatheredEqualTheWholeFit) {
+  const SmallCapture& capture = smallCapture();
+  const ConversionMesh mesh = prepareConversionMesh(capture.mesh);
+  VisibilityOptions visibility_options;
+  visibility_options.surface_resolution = 4;
+  Result<TriangleVisibility> visibility = computeTriangleVisibility(mesh, capture.train, visibility_options);
+  ASSERT_TRUE(visibility.isOk()) << visibility.status().toString();
+  VertexFitOptions options;
+  options.method = TermMethod::Nmf;
+  options.surface_resolution = 4;
+  options.view_resolution = 8;
+  options.keep_alternatives = true;
+  options.threads = 2;
+  const std::vector<VertexFit> whole = fitVertices(mesh, capture.train, visibility.value(), options, {}, nullptr);
+  std::vector<VertexFit> gathered(whole.size());
+  size_t progress_total = 0;
+  for (uint32_t share = 0; share < 3; ++share) {
+    options.share = share;
+    options.shares = 3;
+    const auto progress = [&](size_t, size_t total) { progress_total = std::max(progress_total, total); };
+    const std::vector<VertexFit> part = fitVertices(mesh, capture.train, visibility.value(), options, progress, nullptr);
+    const Status decoded = decodeVertexFits(encodeVertexFits(part, share, 3), &gathered);
+    ASSERT_TRUE(decoded.isOk()) << decoded.toString();
+  }
+  EXPECT_LE(progress_total, (whole.size() + 2) / 3);
+  size_t with_alternatives = 0;
+  for (size_t v = 0; v < whole.size(); ++v) {
+    EXPECT_EQ(whole[v].terms, gathered[v].terms) << v;
+    EXPECT_EQ(whole[v].base, gathered[v].base) << v;
+    EXPECT_EQ(whole[v].u, gathered[v].u) << v;
+    EXPECT_EQ(whole[v].v, gathered[v].v) << v;
+    EXPECT_EQ(whole[v].energy, gathered[v].energy) << v;
+    EXPECT_EQ(whole[v].alternatives.size(), gathered[v].alternatives.size()) << v;
+    with_alternatives += whole[v].alternatives.empty() ? 0 : 1;
+  }
+  EXPECT_GT(with_alternatives, 0u);  // the NMF path was exercised
 }
 
 }  // namespace
