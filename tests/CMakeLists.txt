@@ -177,7 +177,8 @@ if(LFM_HAVE_MPI AND MPIEXEC_EXECUTABLE)
   lfm_add_test_suite(mpi_tests
     SOURCES offline/mpi_conversion_test.cpp hostile/tool_run.cpp
     LIBS lfmformat
-    LABELS cpu)
+    LABELS mpi)  # not "cpu": under ASan its conversions take minutes; the gather's code runs under
+                 # ASan in convert_tests (VertexFitCodec.*, Convert.FitSharesGatheredEqualTheWholeFit)
   target_compile_definitions(mpi_tests PRIVATE
     LFMCONVERT_PATH="$<TARGET_FILE:lfmconvert>" LFMSYNTH_PATH="$<TARGET_FILE:lfmsynth>"
     MPIRUN_PATH="${MPIEXEC_EXECUTABLE}")

@@ -18,6 +18,7 @@ class Writer {
   template <typename T>
   void array(const std::vector<T>& a) {
     value(uint64_t(a.size()));
+    if (a.empty()) return;
     const auto* p = reinterpret_cast<const uint8_t*>(a.data());
     out_.insert(out_.end(), p, p + a.size() * sizeof(T));
   }
@@ -42,7 +43,7 @@ class Reader {
     uint64_t n = 0;
     if (!value(&n) || n > (in_.size() - at_) / sizeof(T)) return false;
     a->resize(size_t(n));
-    std::memcpy(a->data(), in_.data() + at_, size_t(n) * sizeof(T));
+    if (n > 0) std::memcpy(a->data(), in_.data() + at_, size_t(n) * sizeof(T));  // an empty vector's data() may be null
     at_ += size_t(n) * sizeof(T);
     return true;
   }
