@@ -7,6 +7,7 @@
 
 #include "lfmformat/layout.h"
 #include "lfmformat/mesh_closure.h"
+#include "offline/capture/parallel_for.h"
 #include "offline/compress/compress_steps.h"
 #include "offline/convert/capture_sanity.h"
 #include "offline/convert/quality_auto.h"
@@ -371,10 +372,19 @@ Result<LfmFile> convertAuto(const ConversionMesh& mesh, std::vector<VertexFit>* 
   return std::move(last->file);
 }
 
-// Rank 0 receives every other rank's share of the fits into its own vector; the others send theirs.
+// The stages every rank runs at once share the machine's cores between its ranks (--threads 0);
+// rank 0 runs the rest alone, on all of them.
+unsigned threadsWhileRanksShare(const ConvertOptions& options) {
+  if (options.threads != 0 || !options.processes || options.processes->localSize() < 2) return options.threads;
+  return std::max(1u, resolveThreadCount(0) / unsigned(options.processes->localSize()));
+}
+
+// Rank 0 receives every other rank's share of the fits into its own vector; the others send theirs
+// (rank 0's own share is already in place, so it sends nothing).
 Status gatherFits(ProcessGroup* group, const VertexFitOptions& fit_options, std::vector<VertexFit>* fits) {
-  LFM_ASSIGN_OR_RETURN(std::vector<std::vector<uint8_t>> shares,
-                       group->gatherToRoot(encodeVertexFits(*fits, fit_options.share, fit_options.shares)));
+  const std::vector<uint8_t> mine =
+      group->root() ? std::vector<uint8_t>{} : encodeVertexFits(*fits, fit_options.share, fit_options.shares);
+  LFM_ASSIGN_OR_RETURN(std::vector<std::vector<uint8_t>> shares, group->gatherToRoot(mine));
   for (size_t rank = 1; rank < shares.size(); ++rank) {
     LFM_RETURN_IF_ERROR(decodeVertexFits(shares[rank], fits));
     std::vector<uint8_t>().swap(shares[rank]);  // a share's bytes go as soon as its fits are in place
@@ -423,7 +433,7 @@ Result<LfmFile> convertCapture(const TriangleMesh& input_mesh, const std::vector
 
   VisibilityOptions visibility_options;  // 2. Visibility.
   visibility_options.surface_resolution = s;
-  visibility_options.threads = options.threads;
+  visibility_options.threads = threadsWhileRanksShare(options);
   LFM_ASSIGN_OR_RETURN(TriangleVisibility visibility,
                        computeTriangleVisibility(mesh, views, visibility_options, progressOf("visibility")));
   LFM_ASSIGN_OR_RETURN(rep.sanity, checkCaptureSanity({.mesh = &mesh,
@@ -443,6 +453,7 @@ Result<LfmFile> convertCapture(const TriangleMesh& input_mesh, const std::vector
   if (group) {
     fit_options.share = uint32_t(group->rank());
     fit_options.shares = uint32_t(group->size());
+    fit_options.threads = threadsWhileRanksShare(options);
     rep.ranks = group->size();
   }
   std::vector<VertexFit> fits =

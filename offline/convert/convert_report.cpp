@@ -359,6 +359,7 @@ std::string convertReportTable(const ConvertReport& r, const ConvertTotals& tota
   add("%-24s %8.2f\n", "total", totals.total_seconds);
   add("memory: estimated peak %s (worst case the options allow), limit %s\n", mib(r.estimated_peak_bytes).c_str(),
       mib(r.memory_limit_bytes).c_str());
+  if (r.ranks > 1) add("processes: %d MPI ranks shared the fitting; rank 0's figures\n", r.ranks);
   add("cpu s: resample %.2f, factorise %.2f", r.resample_cpu_seconds, r.factor_cpu_seconds);
   if (r.baseline_svd_cpu_seconds > 0) {
     add(", randomised SVD baseline %.2f (factorise / baseline = %.2f)", r.baseline_svd_cpu_seconds,

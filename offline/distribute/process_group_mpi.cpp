@@ -1,12 +1,14 @@
 // The build with MPI. Only the calls this project needs: init, rank and size, the ranks sharing
 // a node, a gather of byte blobs to rank 0, abort. MPI counts are int, so blobs travel as a
-// 64-bit size and then pieces of at most kPiece bytes.
+// 64-bit size and then pieces of at most kPiece bytes; every wait sleeps between polls.
 
 #include <mpi.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <string>
+#include <thread>
 
 #include "offline/distribute/launcher_environment.h"
 #include "offline/distribute/process_group.h"
@@ -22,6 +24,31 @@ Status mpiFailure(const char* call, int code) {
   int length = 0;
   MPI_Error_string(code, text, &length);
   return Status(StatusCode::Internal, std::string(call) + " failed: " + std::string(text, size_t(length)));
+}
+
+// Completes a request without spinning: Open MPI's blocking calls poll a core flat out, and a
+// rank waiting for another's share would take the core that rank is fitting on.
+Status waitIdle(MPI_Request* request, const char* call) {
+  for (;;) {
+    int done = 0;
+    if (int code = MPI_Test(request, &done, MPI_STATUS_IGNORE); code != MPI_SUCCESS) return mpiFailure(call, code);
+    if (done) return Status::ok();
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+}
+
+Status sendIdle(const void* data, int count, MPI_Datatype type, int tag) {
+  MPI_Request request;
+  if (int code = MPI_Isend(data, count, type, 0, tag, MPI_COMM_WORLD, &request); code != MPI_SUCCESS)
+    return mpiFailure("MPI_Isend", code);
+  return waitIdle(&request, "MPI_Isend");
+}
+
+Status receiveIdle(void* data, int count, MPI_Datatype type, int from, int tag) {
+  MPI_Request request;
+  if (int code = MPI_Irecv(data, count, type, from, tag, MPI_COMM_WORLD, &request); code != MPI_SUCCESS)
+    return mpiFailure("MPI_Irecv", code);
+  return waitIdle(&request, "MPI_Irecv");
 }
 
 void finalizeAtExit() {
@@ -61,29 +88,21 @@ Result<std::vector<std::vector<uint8_t>>> ProcessGroup::gatherToRoot(const std::
   }
   if (rank_ != 0) {
     const uint64_t size = mine.size();
-    if (int code = MPI_Send(&size, 1, MPI_UINT64_T, 0, kTagSize, MPI_COMM_WORLD); code != MPI_SUCCESS)
-      return mpiFailure("MPI_Send", code);
-    for (size_t at = 0; at < mine.size(); at += kPiece) {
-      const int count = int(std::min(kPiece, mine.size() - at));
-      if (int code = MPI_Send(mine.data() + at, count, MPI_BYTE, 0, kTagPiece, MPI_COMM_WORLD); code != MPI_SUCCESS)
-        return mpiFailure("MPI_Send", code);
-    }
+    LFM_RETURN_IF_ERROR(sendIdle(&size, 1, MPI_UINT64_T, kTagSize));
+    for (size_t at = 0; at < mine.size(); at += kPiece)
+      LFM_RETURN_IF_ERROR(sendIdle(mine.data() + at, int(std::min(kPiece, mine.size() - at)), MPI_BYTE, kTagPiece));
     return all;
   }
   all.resize(size_t(size_));
   all[0] = mine;
   for (int from = 1; from < size_; ++from) {  // rank order: the result never depends on arrival order
     uint64_t size = 0;
-    if (int code = MPI_Recv(&size, 1, MPI_UINT64_T, from, kTagSize, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-        code != MPI_SUCCESS)
-      return mpiFailure("MPI_Recv", code);
-    all[size_t(from)].resize(size);
+    LFM_RETURN_IF_ERROR(receiveIdle(&size, 1, MPI_UINT64_T, from, kTagSize));
+    std::vector<uint8_t>& bytes = all[size_t(from)];
+    bytes.resize(size);
     for (size_t at = 0; at < size; at += kPiece) {
       const int count = int(std::min<uint64_t>(kPiece, size - at));
-      if (int code = MPI_Recv(all[size_t(from)].data() + at, count, MPI_BYTE, from, kTagPiece, MPI_COMM_WORLD,
-                              MPI_STATUS_IGNORE);
-          code != MPI_SUCCESS)
-        return mpiFailure("MPI_Recv", code);
+      LFM_RETURN_IF_ERROR(receiveIdle(bytes.data() + at, count, MPI_BYTE, from, kTagPiece));
     }
   }
   return all;

@@ -4,11 +4,14 @@
 #include <string>
 #include <type_traits>
 
+#include "lfmformat/check.h"
+
 namespace lfm {
 namespace {
 
 class Writer {
  public:
+  explicit Writer(size_t capacity) { out_.reserve(capacity); }
   template <typename T>
   void value(T v) {
     static_assert(std::is_trivially_copyable_v<T>);
@@ -100,15 +103,33 @@ bool readFit(Reader* r, VertexFit* f) {
   return true;
 }
 
+template <typename T>
+size_t arrayBytes(const std::vector<T>& a) {
+  return sizeof(uint64_t) + a.size() * sizeof(T);
+}
+
+// writeFit's bytes for f, so that a share's buffer is allocated once (they run to gigabytes).
+size_t fitBytes(const VertexFit& f) {
+  size_t n = sizeof(uint32_t) + 2 * sizeof(int32_t) + arrayBytes(f.base) + arrayBytes(f.u) + arrayBytes(f.v) +
+             arrayBytes(f.energy) + arrayBytes(f.other_energy) + sizeof f.entries + sizeof(uint8_t) +
+             sizeof(int32_t) + sizeof(uint64_t) + sizeof f.srgb_weight + sizeof(uint64_t);
+  for (const VertexFit::Factors& a : f.alternatives) n += arrayBytes(a.base) + arrayBytes(a.u) + arrayBytes(a.v);
+  return n;
+}
+
 }  // namespace
 
 std::vector<uint8_t> encodeVertexFits(const std::vector<VertexFit>& fits, uint32_t share, uint32_t shares) {
-  Writer w;
+  size_t total = 0;
+  for (size_t v = share; v < fits.size(); v += shares) total += fitBytes(fits[v]);
+  Writer w(total);
   for (size_t v = share; v < fits.size(); v += shares) {
     w.value(uint32_t(v));
     writeFit(fits[v], &w);
   }
-  return w.take();
+  std::vector<uint8_t> bytes = w.take();
+  LFM_CHECK(bytes.size() == total);  // fitBytes and writeFit describe the same layout
+  return bytes;
 }
 
 Status decodeVertexFits(const std::vector<uint8_t>& bytes, std::vector<VertexFit>* fits) {

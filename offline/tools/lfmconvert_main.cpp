@@ -1,11 +1,9 @@
 // lfmconvert: mesh + calibrated photographs → .lfm light-field maps. main() parses, runs the
 // conversion (offline/convert/run_conversion.h) and prints its table.
 
-#include <algorithm>
 #include <iostream>
 #include <optional>
 #include <string>
-#include <thread>
 
 #include "lfmformat/cli/args.h"
 #include "lfmformat/cli/exit_codes.h"
@@ -29,8 +27,6 @@ int main(int argc, char** argv) {
   lfm::ProcessGroup& processes = *group.value();
   args.options.processes = &processes;
   if (!processes.root()) args.quiet = true;  // rank 0 speaks for the job
-  if (args.options.threads == 0 && processes.localSize() > 1)  // ranks on one machine share its cores
-    args.options.threads = std::max(1u, std::thread::hardware_concurrency() / unsigned(processes.localSize()));
   lfm::ProgressPrinter printer("lfmconvert", args.quiet, lfm::progressStages(args.options));
   args.options.progress = [&](const std::string& stage, size_t done, size_t total) {
     printer.update(stage, done, total);
