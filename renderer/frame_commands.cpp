@@ -70,6 +70,7 @@ uint32_t recordFusedPass(VkCommandBuffer commands, const Pipelines& pipelines, c
   values.pass = LFM_PASS_FUSED;
   values.term_count = plan.term_count;
   const bool direct = scene.direct_set != VK_NULL_HANDLE;
+  const ScenePipelines& variant = scenePipelines(pipelines, scene.variant);
   const VkPipelineLayout layout = direct ? pipelines.direct_layout : pipelines.fused_layout;
   const VkDescriptorSet sets[2] = {scene.scene_set, direct ? scene.direct_set : scene.all_atlases_set};
   vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 2, sets, 0, nullptr);
@@ -77,7 +78,7 @@ uint32_t recordFusedPass(VkCommandBuffer commands, const Pipelines& pipelines, c
   auto bindFor = [&](uint32_t terms) {
     vkCmdBindPipeline(
         commands, VK_PIPELINE_BIND_POINT_GRAPHICS,
-        direct ? pipelines.fused_direct[std::min(terms, uint32_t(LFM_DIRECT_MAX_TERMS))] : pipelines.fused);
+        direct ? variant.fused_direct[std::min(terms, uint32_t(LFM_DIRECT_MAX_TERMS))] : variant.fused);
     values.term_count = terms;
     push(commands, layout, values);
   };
@@ -99,7 +100,7 @@ uint32_t recordDiffusePass(VkCommandBuffer commands, const Pipelines& pipelines,
   uint32_t draws = 0;
   gpu::GpuPush values = plan.push;
   values.pass = LFM_PASS_DIFFUSE;
-  vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.diffuse);
+  vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, scenePipelines(pipelines, scene.variant).diffuse);
   push(commands, pipelines.pair_layout, values);
   for (uint32_t s : plan.segment_order) {
     const std::vector<uint32_t>& atlases = scene.tables.diffuse_atlases[s];
@@ -120,7 +121,7 @@ uint32_t recordTermPasses(VkCommandBuffer commands, const Pipelines& pipelines, 
   uint32_t draws = 0;
   gpu::GpuPush values = plan.push;
   values.pass = LFM_PASS_TERM;
-  vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.term);
+  vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, scenePipelines(pipelines, scene.variant).term);
   for (uint32_t k = 0; k < plan.term_count; ++k) {
     values.term = k;
     for (uint32_t s : plan.segment_order) {

@@ -12,9 +12,8 @@ static_assert(sizeof(vec2) == 8 && alignof(vec2) == 8);
 static_assert(sizeof(vec4) == 16 && alignof(vec4) == 16);
 static_assert(sizeof(mat4) == 64 && alignof(mat4) == 16);
 
-static_assert(sizeof(GpuVertex) == 64);
+static_assert(sizeof(GpuVertex) == 48);
 static_assert(offsetof(GpuVertex, tangent) == 16 && offsetof(GpuVertex, bitangent) == 32);
-static_assert(offsetof(GpuVertex, normal) == 48);
 
 static_assert(sizeof(GpuTriangle) == 16 && offsetof(GpuTriangle, term_count) == 12);
 

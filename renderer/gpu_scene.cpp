@@ -48,14 +48,17 @@ VkDescriptorImageInfo atlasImage(const AtlasTextures& textures, uint32_t atlas) 
 }
 
 Status writeSceneSet(const Device& device, GpuScene* scene) {
-  // In binding order, LFM_BINDING_VERTICES … LFM_BINDING_ATLAS_TEXEL_SIZE = 0 … 6 (static_assert in
+  // In binding order, LFM_BINDING_VERTICES … LFM_BINDING_NORMALS = 0 … 7 (static_assert in
   // pipelines.cpp).
   const Buffer* buffers[LFM_SCENE_BINDING_COUNT] = {&scene->vertices,        &scene->triangles, &scene->diffuse_refs,
                                                     &scene->surface_refs,    &scene->view_refs, &scene->draw_triangles,
-                                                    &scene->atlas_texel_size};
+                                                    &scene->atlas_texel_size, &scene->normals};
+  // Without a reflected term there are no normals: the View pipelines never use that binding, and
+  // a descriptor no bound pipeline statically uses need not be written.
+  const uint32_t count = scene->normals.buffer != VK_NULL_HANDLE ? LFM_SCENE_BINDING_COUNT : LFM_BINDING_NORMALS;
   VkDescriptorBufferInfo infos[LFM_SCENE_BINDING_COUNT];
   VkWriteDescriptorSet writes[LFM_SCENE_BINDING_COUNT];
-  for (uint32_t b = 0; b < LFM_SCENE_BINDING_COUNT; ++b) {
+  for (uint32_t b = 0; b < count; ++b) {
     infos[b] = {buffers[b]->buffer, 0, VK_WHOLE_SIZE};
     writes[b] = {};
     writes[b].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
@@ -65,13 +68,14 @@ Status writeSceneSet(const Device& device, GpuScene* scene) {
     writes[b].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     writes[b].pBufferInfo = &infos[b];
   }
-  vkUpdateDescriptorSets(device.device, LFM_SCENE_BINDING_COUNT, writes, 0, nullptr);
+  vkUpdateDescriptorSets(device.device, count, writes, 0, nullptr);
   return Status::ok();
 }
 
 Status createDescriptors(const Device& device, const Pipelines& pipelines, GpuScene* scene) {
   scene->pairs = boundAtlasPairs(scene->tables);
-  const bool fused = scene->textures.atlases.size() <= LFM_FUSED_MAX_ATLASES && pipelines.fused != VK_NULL_HANDLE;
+  // Both variants have fused pipelines exactly when View has (the device's fused_mode).
+  const bool fused = scene->textures.atlases.size() <= LFM_FUSED_MAX_ATLASES && pipelines.view.fused != VK_NULL_HANDLE;
   const VkDescriptorPoolSize sizes[] = {
       {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, LFM_SCENE_BINDING_COUNT},
       {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, uint32_t(2 * scene->pairs.size() + LFM_FUSED_MAX_ATLASES + LFM_DIRECT_SLOTS)}};
@@ -102,7 +106,7 @@ Status createDescriptors(const Device& device, const Pipelines& pipelines, GpuSc
     vkUpdateDescriptorSets(device.device, 1, &write, 0, nullptr);
   }
   const std::optional<std::vector<uint32_t>> slots = directAtlasSlots(scene->tables);
-  if (slots && pipelines.fused_direct[0] != VK_NULL_HANDLE) {
+  if (slots && pipelines.view.fused_direct[0] != VK_NULL_HANDLE) {
     LFM_ASSIGN_OR_RETURN(scene->direct_set, allocateSet(device, scene->pool, pipelines.direct_set_layout));
     // A slot no map reads (LFM_NO_ATLAS) gets the placeholder, as atlasImage gives for any id past the atlases.
     VkDescriptorImageInfo images[LFM_DIRECT_SLOTS];
@@ -133,6 +137,9 @@ Status uploadAll(const Device& device, const CommandContext& commands, const Pip
   LFM_ASSIGN_OR_RETURN(scene->view_refs, uploadTable(device, commands, t.view_refs, timeout_ns));
   LFM_ASSIGN_OR_RETURN(scene->draw_triangles, uploadTable(device, commands, t.draw_triangles, timeout_ns));
   LFM_ASSIGN_OR_RETURN(scene->atlas_texel_size, uploadTable(device, commands, t.atlas_texel_size, timeout_ns));
+  if (!t.normals.empty()) {
+    LFM_ASSIGN_OR_RETURN(scene->normals, uploadTable(device, commands, t.normals, timeout_ns));
+  }
   LFM_ASSIGN_OR_RETURN(scene->textures, uploadAtlases(device, commands, file.atlases, bc1, timeout_ns));
   return createDescriptors(device, pipelines, scene);
 }
@@ -143,6 +150,7 @@ Result<GpuScene> uploadScene(const Device& device, const CommandContext& command
                              const LfmFile& file, Bc1Upload bc1, TriangleOrder order, uint64_t timeout_ns) {
   GpuScene scene;
   LFM_ASSIGN_OR_RETURN(scene.tables, buildSceneTables(file, order));
+  scene.variant = scene.tables.reflected_terms != 0 ? SceneVariant::Reflect : SceneVariant::View;
   const Status status = uploadAll(device, commands, pipelines, file, bc1, timeout_ns, &scene);
   if (!status.isOk()) {
     destroyScene(device, &scene);
@@ -154,7 +162,7 @@ Result<GpuScene> uploadScene(const Device& device, const CommandContext& command
 void destroyScene(const Device& device, GpuScene* scene) {
   if (scene->pool != VK_NULL_HANDLE) vkDestroyDescriptorPool(device.device, scene->pool, nullptr);
   destroyAtlasTextures(device, &scene->textures);
-  for (Buffer* b : {&scene->atlas_texel_size, &scene->draw_triangles, &scene->view_refs, &scene->surface_refs,
+  for (Buffer* b : {&scene->normals, &scene->atlas_texel_size, &scene->draw_triangles, &scene->view_refs, &scene->surface_refs,
                     &scene->diffuse_refs, &scene->triangles, &scene->vertices})
     destroyBuffer(device, b);
   *scene = GpuScene{};

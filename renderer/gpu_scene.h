@@ -12,6 +12,10 @@ namespace lfm::renderer {
 struct GpuScene {
   SceneTables tables;  // kept for the draw lists and counts
   Buffer vertices, triangles, diffuse_refs, surface_refs, view_refs, draw_triangles, atlas_texel_size;
+  // tables.normals; no buffer (and LFM_BINDING_NORMALS left unwritten, which only the Reflect
+  // shaders read) when no term reflects.
+  Buffer normals;
+  SceneVariant variant = SceneVariant::View;  // Reflect when tables.reflected_terms != 0
   AtlasTextures textures;
   VkDescriptorPool pool = VK_NULL_HANDLE;  // the sets below are freed with it
   VkDescriptorSet scene_set = VK_NULL_HANDLE;

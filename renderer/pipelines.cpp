@@ -46,12 +46,12 @@ static_assert(LFM_SET_SCENE == 0 && LFM_SET_ATLASES == 1);
 // loop below (and writeSceneSet in gpu_scene.cpp) may number them by index.
 static_assert(LFM_BINDING_VERTICES == 0 && LFM_BINDING_TRIANGLES == 1 && LFM_BINDING_DIFFUSE_REFS == 2 &&
               LFM_BINDING_SURFACE_REFS == 3 && LFM_BINDING_VIEW_REFS == 4 && LFM_BINDING_DRAW_TRIANGLES == 5 &&
-              LFM_BINDING_ATLAS_TEXEL_SIZE == 6 && LFM_SCENE_BINDING_COUNT == 7);
+              LFM_BINDING_ATLAS_TEXEL_SIZE == 6 && LFM_BINDING_NORMALS == 7 && LFM_SCENE_BINDING_COUNT == 8);
 
 Status createLayouts(const Device& device, Pipelines* out) {
   VkDescriptorSetLayoutBinding scene[LFM_SCENE_BINDING_COUNT] = {};
   for (uint32_t b = 0; b < LFM_SCENE_BINDING_COUNT; ++b) {
-    scene[b].binding = b;  // LFM_BINDING_VERTICES … LFM_BINDING_ATLAS_TEXEL_SIZE (static_assert above)
+    scene[b].binding = b;  // LFM_BINDING_VERTICES … LFM_BINDING_NORMALS (static_assert above)
     scene[b].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     scene[b].descriptorCount = 1;
     scene[b].stageFlags = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
@@ -77,22 +77,35 @@ Status createLayouts(const Device& device, Pipelines* out) {
   return Status::ok();
 }
 
-Status createAll(const Device& device, Pipelines* out) {
-  LFM_RETURN_IF_ERROR(createLayouts(device, out));
+struct SceneShaders {
+  ShaderId vertex, diffuse, term, fused, fused_direct;
+};
+
+SceneShaders sceneShaders(SceneVariant variant) {
+  if (variant == SceneVariant::Reflect)
+    return {ShaderId::TriangleVertexReflect, ShaderId::DiffuseFragmentReflect, ShaderId::TermFragmentReflect,
+            ShaderId::FusedFragmentReflect, ShaderId::FusedDirectFragmentReflect};
+  return {ShaderId::TriangleVertex, ShaderId::DiffuseFragment, ShaderId::TermFragment, ShaderId::FusedFragment,
+          ShaderId::FusedDirectFragment};
+}
+
+Status createScenePipelines(const Device& device, const Pipelines& layouts, SceneVariant variant,
+                            ScenePipelines* out) {
+  const SceneShaders shaders = sceneShaders(variant);
   GraphicsPipelineDesc diffuse;
-  diffuse.vertex = ShaderId::TriangleVertex;
-  diffuse.fragment = ShaderId::DiffuseFragment;
+  diffuse.vertex = shaders.vertex;
+  diffuse.fragment = shaders.diffuse;
   diffuse.colour_format = kAccumulationFormat;
   diffuse.depth = true;
   diffuse.depth_format = kDepthFormat;
   diffuse.depth_compare = VK_COMPARE_OP_LESS_OR_EQUAL;
   diffuse.depth_write = true;
   diffuse.dynamic_cull_mode = true;  // inherited by term and fused: every scene pass culls alike
-  diffuse.layout = out->pair_layout;
+  diffuse.layout = layouts.pair_layout;
   LFM_ASSIGN_OR_RETURN(out->diffuse, createGraphicsPipeline(device, diffuse));
 
   GraphicsPipelineDesc term = diffuse;
-  term.fragment = ShaderId::TermFragment;
+  term.fragment = shaders.term;
   term.depth_compare = VK_COMPARE_OP_EQUAL;
   term.depth_write = false;
   term.blend = Blend::Additive;
@@ -100,12 +113,12 @@ Status createAll(const Device& device, Pipelines* out) {
 
   if (device.capabilities.fused_mode) {
     GraphicsPipelineDesc fused = diffuse;
-    fused.fragment = ShaderId::FusedFragment;
-    fused.layout = out->fused_layout;
+    fused.fragment = shaders.fused;
+    fused.layout = layouts.fused_layout;
     LFM_ASSIGN_OR_RETURN(out->fused, createGraphicsPipeline(device, fused));
     static_assert(LFM_DIRECT_SLOTS <= LFM_FUSED_MAX_ATLASES, "fused_mode must cover the direct pass's samplers");
-    fused.fragment = ShaderId::FusedDirectFragment;
-    fused.layout = out->direct_layout;
+    fused.fragment = shaders.fused_direct;
+    fused.layout = layouts.direct_layout;
     for (uint32_t terms = 0; terms <= LFM_DIRECT_MAX_TERMS; ++terms) {
       const VkSpecializationMapEntry entry{LFM_DIRECT_TERMS_CONSTANT_ID, 0, sizeof(uint32_t)};
       const VkSpecializationInfo specialization{1, &entry, sizeof(uint32_t), &terms};
@@ -113,6 +126,20 @@ Status createAll(const Device& device, Pipelines* out) {
       LFM_ASSIGN_OR_RETURN(out->fused_direct[terms], createGraphicsPipeline(device, fused));
     }
   }
+  return Status::ok();
+}
+
+void destroyScenePipelines(const Device& device, ScenePipelines* p) {
+  for (VkPipeline pipeline : p->fused_direct)
+    if (pipeline != VK_NULL_HANDLE) vkDestroyPipeline(device.device, pipeline, nullptr);
+  for (VkPipeline pipeline : {p->fused, p->term, p->diffuse})
+    if (pipeline != VK_NULL_HANDLE) vkDestroyPipeline(device.device, pipeline, nullptr);
+  *p = ScenePipelines{};
+}
+
+Status createAll(const Device& device, Pipelines* out) {
+  LFM_RETURN_IF_ERROR(createLayouts(device, out));
+  LFM_RETURN_IF_ERROR(createScenePipelines(device, *out, SceneVariant::View, &out->view));
 
   GraphicsPipelineDesc resolve;
   resolve.vertex = ShaderId::ResolveVertex;
@@ -135,11 +162,21 @@ Result<Pipelines> createPipelines(const Device& device) {
   return out;
 }
 
+Status createReflectPipelines(const Device& device, Pipelines* pipelines) {
+  if (pipelines->reflect.diffuse != VK_NULL_HANDLE) return Status::ok();
+  const Status status = createScenePipelines(device, *pipelines, SceneVariant::Reflect, &pipelines->reflect);
+  if (!status.isOk()) destroyScenePipelines(device, &pipelines->reflect);
+  return status;
+}
+
+const ScenePipelines& scenePipelines(const Pipelines& pipelines, SceneVariant variant) {
+  return variant == SceneVariant::Reflect ? pipelines.reflect : pipelines.view;
+}
+
 void destroyPipelines(const Device& device, Pipelines* p) {
-  for (VkPipeline pipeline : p->fused_direct)
-    if (pipeline != VK_NULL_HANDLE) vkDestroyPipeline(device.device, pipeline, nullptr);
-  for (VkPipeline pipeline : {p->resolve, p->fused, p->term, p->diffuse})
-    if (pipeline != VK_NULL_HANDLE) vkDestroyPipeline(device.device, pipeline, nullptr);
+  if (p->resolve != VK_NULL_HANDLE) vkDestroyPipeline(device.device, p->resolve, nullptr);
+  destroyScenePipelines(device, &p->reflect);
+  destroyScenePipelines(device, &p->view);
   for (VkPipelineLayout layout : {p->resolve_layout, p->direct_layout, p->fused_layout, p->pair_layout})
     if (layout != VK_NULL_HANDLE) vkDestroyPipelineLayout(device.device, layout, nullptr);
   for (VkDescriptorSetLayout layout :

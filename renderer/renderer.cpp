@@ -70,6 +70,13 @@ Status Renderer::loadScene(const LfmFile& file) {
   }
   LFM_ASSIGN_OR_RETURN(GpuScene scene, uploadScene(device_, commands_, pipelines_, file, options_.bc1_upload,
                                                    options_.triangle_order, options_.fence_timeout_ns));
+  if (scene.variant == SceneVariant::Reflect) {  // compiled once, for the first file that needs them
+    const Status made = createReflectPipelines(device_, &pipelines_);
+    if (!made.isOk()) {
+      destroyScene(device_, &scene);
+      return made;
+    }
+  }
   scene_ = std::make_unique<GpuScene>(std::move(scene));
   return Status::ok();
 }
@@ -77,6 +84,7 @@ Status Renderer::loadScene(const LfmFile& file) {
 uint32_t Renderer::sceneTermCount() const { return scene_ ? scene_->tables.term_count : 0; }
 uint32_t Renderer::sceneSegmentCount() const { return scene_ ? uint32_t(scene_->tables.segments.size()) : 0; }
 bool Renderer::sceneFusedDirect() const { return scene_ && scene_->direct_set != VK_NULL_HANDLE; }
+SceneVariant Renderer::sceneVariant() const { return scene_ ? scene_->variant : SceneVariant::View; }
 uint32_t Renderer::sceneTriangleCount() const { return scene_ ? uint32_t(scene_->tables.triangles.size()) : 0; }
 
 SceneBounds Renderer::sceneBounds() const {
@@ -101,7 +109,7 @@ uint64_t Renderer::sceneTextureBytes() const {
 uint64_t Renderer::sceneBufferBytes() const {
   if (!scene_) return 0;
   return scene_->vertices.size + scene_->triangles.size + scene_->diffuse_refs.size + scene_->surface_refs.size +
-         scene_->view_refs.size + scene_->draw_triangles.size + scene_->atlas_texel_size.size;
+         scene_->view_refs.size + scene_->draw_triangles.size + scene_->atlas_texel_size.size + scene_->normals.size;
 }
 
 namespace {

@@ -147,6 +147,9 @@ class Renderer {
   // Whether the fused mode draws the loaded scene with direct bindings (directAtlasSlots), one
   // slot per term's atlas pair, rather than selecting among every atlas per fetch.
   bool sceneFusedDirect() const;
+  // The shader build the loaded scene draws with: Reflect when one of its terms is addressed by the
+  // reflected direction, View otherwise (and with no scene).
+  SceneVariant sceneVariant() const;
   uint32_t sceneTriangleCount() const;
   // The union of the segments' bounds; all zero when no scene is loaded.
   SceneBounds sceneBounds() const;

@@ -53,8 +53,7 @@ void fillGeometry(const LfmFile& file, SceneTables* out) {
     const VertexFrame& f = file.frames[v];
     out->vertices[v] = {{p[0], p[1], p[2], 1.0f},
                         {f.tangent.x, f.tangent.y, f.tangent.z, 0.0f},
-                        {f.bitangent.x, f.bitangent.y, f.bitangent.z, 0.0f},
-                        {f.normal.x, f.normal.y, f.normal.z, 0.0f}};
+                        {f.bitangent.x, f.bitangent.y, f.bitangent.z, 0.0f}};
   }
   for (uint32_t v = 0; v < g.vertexCount(); ++v) {
     const float* p = &g.positions[size_t(v) * 3];
@@ -280,6 +279,8 @@ Result<SceneTables> buildSceneTables(const LfmFile& file, TriangleOrder order) {
   SceneTables out;
   fillGeometry(file, &out);
   LFM_RETURN_IF_ERROR(fillTerms(file, &out));
+  if (out.reflected_terms != 0)  // the other files' shaders never read normals (SceneVariant::View)
+    for (const VertexFrame& f : file.frames) out.normals.push_back({f.normal.x, f.normal.y, f.normal.z, 0.0f});
   fillSegments(file, &out);
   fillDrawLists(file, &out);
   fillChunks(file, order, &out);

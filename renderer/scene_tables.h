@@ -44,6 +44,9 @@ struct SceneTables {
   // Bit k: term k's view maps are addressed by the reflected direction (TERM view_parameterisation
   // 1); the frame's GpuPush.reflected_terms_low/high. K ≤ layout::kMaxTerms = 64 bits.
   uint64_t reflected_terms = 0;
+  // #V when reflected_terms != 0, else empty: each vertex's FRAM normal (LFM_BINDING_NORMALS),
+  // which the reflected terms reflect the view direction about.
+  std::vector<gpu::vec4> normals;
   // [term][segment]: the atlas pairs whose corners the segment's triangles use in that term, in
   // order of first use (texture-centric traversal, Algorithm 5.3: one draw per pair).
   std::vector<std::vector<std::vector<AtlasPair>>> atlas_pairs;

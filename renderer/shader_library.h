@@ -17,10 +17,20 @@ enum class ShaderId {
   ResolveFragment,  // lfm_resolve.frag
   OverlayVertex,    // lfm_overlay.vert: text rectangles over a presented frame
   OverlayFragment,  // lfm_overlay.frag
+  // The scene-pass shaders above built with LFM_REFLECT=1 (lfm_scene.glsl): for files with a
+  // reflected term (SceneVariant::Reflect in renderer/pipelines.h).
+  TriangleVertexReflect,
+  DiffuseFragmentReflect,
+  TermFragmentReflect,
+  FusedFragmentReflect,
+  FusedDirectFragmentReflect,
 };
 inline constexpr ShaderId kAllShaders[] = {
-    ShaderId::TriangleVertex, ShaderId::DiffuseFragment, ShaderId::TermFragment,  ShaderId::FusedFragment,
-    ShaderId::FusedDirectFragment, ShaderId::ResolveVertex,  ShaderId::ResolveFragment, ShaderId::OverlayVertex, ShaderId::OverlayFragment};
+    ShaderId::TriangleVertex,        ShaderId::DiffuseFragment,        ShaderId::TermFragment,
+    ShaderId::FusedFragment,         ShaderId::FusedDirectFragment,    ShaderId::ResolveVertex,
+    ShaderId::ResolveFragment,       ShaderId::OverlayVertex,          ShaderId::OverlayFragment,
+    ShaderId::TriangleVertexReflect, ShaderId::DiffuseFragmentReflect, ShaderId::TermFragmentReflect,
+    ShaderId::FusedFragmentReflect,  ShaderId::FusedDirectFragmentReflect};
 
 // The module's words (never empty).
 std::span<const uint32_t> shaderSpirv(ShaderId id);

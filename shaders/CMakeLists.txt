@@ -39,6 +39,29 @@ foreach(source IN LISTS LFM_SHADER_SOURCES)
   list(APPEND outputs ${output})
 endforeach()
 
+# The scene-pass shaders again with LFM_REFLECT=1, as `<name>_<stage>_reflect`: the build for
+# files with a reflected term (lfm_scene.glsl). The plain build above is the other files'.
+set(LFM_SCENE_SHADER_SOURCES
+  lfm_triangle.vert
+  lfm_diffuse.frag
+  lfm_term.frag
+  lfm_fused.frag
+  lfm_fused_direct.frag
+)
+foreach(source IN LISTS LFM_SCENE_SHADER_SOURCES)
+  string(REPLACE "." "_" symbol ${source})
+  set(symbol ${symbol}_reflect)
+  set(output ${generated_dir}/${symbol}.h)
+  add_custom_command(
+    OUTPUT ${output}
+    COMMAND glslang::glslangValidator -V --target-env vulkan1.3 -DLFM_REFLECT=1 -I${CMAKE_CURRENT_SOURCE_DIR}
+            --vn ${symbol} -o ${output} ${CMAKE_CURRENT_SOURCE_DIR}/${source}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${source} ${LFM_SHADER_INCLUDES}
+    COMMENT "glslang: ${source} (LFM_REFLECT=1) -> SPIR-V"
+    VERBATIM)
+  list(APPEND outputs ${output})
+endforeach()
+
 add_custom_target(lfm_shaders_spirv DEPENDS ${outputs})
 add_library(lfm_shaders INTERFACE)
 # The C++ side includes the shared layout header as "shaders/lfm_layout.h".

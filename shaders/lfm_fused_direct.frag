@@ -31,10 +31,16 @@ vec3 cornerTerm(uint term, uint corner, uint vertex, vec2 xy, sampler2D surface_
 // The term's XY points: of the view direction, or of the reflected one (TERM's
 // view_parameterisation, a push-constant bit: a select, not a branch).
 vec3 termSum(uint term, GpuTriangle t, sampler2D surface_atlas, sampler2D view_atlas) {
+#if LFM_REFLECT
   const bool reflects = termReflects(term);
   return cornerTerm(term, 0u, t.v0, reflects ? v_reflected_xy[0] : v_view_xy[0], surface_atlas, view_atlas) +
          cornerTerm(term, 1u, t.v1, reflects ? v_reflected_xy[1] : v_view_xy[1], surface_atlas, view_atlas) +
          cornerTerm(term, 2u, t.v2, reflects ? v_reflected_xy[2] : v_view_xy[2], surface_atlas, view_atlas);
+#else
+  return cornerTerm(term, 0u, t.v0, v_view_xy[0], surface_atlas, view_atlas) +
+         cornerTerm(term, 1u, t.v1, v_view_xy[1], surface_atlas, view_atlas) +
+         cornerTerm(term, 2u, t.v2, v_view_xy[2], surface_atlas, view_atlas);
+#endif
 }
 
 #if LFM_DIRECT_MAX_TERMS != 8

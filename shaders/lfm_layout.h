@@ -24,7 +24,11 @@ struct alignas(16) mat4 { float m[16] = {}; };  // column-major, as GLSL
 #define LFM_BINDING_VIEW_REFS 4     // GpuMapRef[K × #V], [term][vertex]
 #define LFM_BINDING_DRAW_TRIANGLES 5   // uint[]: every draw's triangle ids, concatenated (SceneTables)
 #define LFM_BINDING_ATLAS_TEXEL_SIZE 6  // vec2[#atlases]: 1 / (width, height), texels to sampler coordinates
-#define LFM_SCENE_BINDING_COUNT 7
+// vec4[#V]: each vertex's FRAM normal (xyz, w unused), what reflected view directions reflect
+// about. Read only by the LFM_REFLECT shader builds and written only for a file with a reflected
+// term, so that the other files fetch 48-byte vertices and upload no normals.
+#define LFM_BINDING_NORMALS 7
+#define LFM_SCENE_BINDING_COUNT 8
 // Set 1 of the diffuse and term passes: the draw's atlas pair. Two fixed bindings rather than an
 // indexed array, because lavapipe 22.3 has no shaderSampledImageArrayDynamicIndexing.
 #define LFM_SET_ATLASES 1
@@ -56,7 +60,7 @@ struct GpuVertex {
   vec4 position;   // xyz world space, w unused
   vec4 tangent;    // frame x
   vec4 bitangent;  // frame y
-  vec4 normal;     // frame z, as stored in FRAM: what the reflected view directions reflect about
+  // The frame's z (normal) is LFM_BINDING_NORMALS, apart: only reflected terms read it.
 };
 
 struct GpuTriangle {

@@ -3,6 +3,14 @@
 // defines LFM_VERTEX_STAGE first, so both sides declare the interface from this one list.
 #include "lfm_layout.h"
 
+// Every scene-pass shader is built twice (shaders/CMakeLists.txt): LFM_REFLECT 0 for files whose
+// terms all use the view direction, 1 for files with a reflected term (TERM view_parameterisation
+// 1). The 0 build has no normals, no reflected XY points and no per-term select, so such files
+// pay nothing for reflection (renderer/pipelines.h, SceneVariant).
+#ifndef LFM_REFLECT
+#define LFM_REFLECT 0
+#endif
+
 layout(std430, set = LFM_SET_SCENE, binding = LFM_BINDING_VERTICES) readonly buffer Vertices { GpuVertex vertices[]; };
 layout(std430, set = LFM_SET_SCENE, binding = LFM_BINDING_TRIANGLES) readonly buffer Triangles { GpuTriangle triangles[]; };
 layout(std430, set = LFM_SET_SCENE, binding = LFM_BINDING_DIFFUSE_REFS) readonly buffer DiffuseRefs { GpuMapRef diffuse_refs[]; };
@@ -10,6 +18,9 @@ layout(std430, set = LFM_SET_SCENE, binding = LFM_BINDING_SURFACE_REFS) readonly
 layout(std430, set = LFM_SET_SCENE, binding = LFM_BINDING_VIEW_REFS) readonly buffer ViewRefs { GpuMapRef view_refs[]; };
 layout(std430, set = LFM_SET_SCENE, binding = LFM_BINDING_DRAW_TRIANGLES) readonly buffer DrawTriangles { uint draw_triangles[]; };
 layout(std430, set = LFM_SET_SCENE, binding = LFM_BINDING_ATLAS_TEXEL_SIZE) readonly buffer AtlasTexelSize { vec2 atlas_texel_size[]; };
+#if LFM_REFLECT
+layout(std430, set = LFM_SET_SCENE, binding = LFM_BINDING_NORMALS) readonly buffer Normals { vec4 normals[]; };
+#endif
 layout(std430, push_constant) uniform Push { GpuPush push; };
 
 // The interface. On lavapipe a fragment's storage-buffer reads are per-lane gathers and cost
@@ -40,9 +51,11 @@ layout(location = 18) flat LFM_VARYING vec3 v_view_scale[3];
 layout(location = 21) flat LFM_VARYING vec3 v_view_bias[3];
 layout(location = 24) flat LFM_VARYING vec3 v_diffuse_scale;    // 0 for a triangle without a diffuse map
 layout(location = 25) flat LFM_VARYING vec3 v_diffuse_bias;
+#if LFM_REFLECT
 // Fused pass: the reflected direction's XY point in each corner's frame, for the reflected terms
 // (a term pass draws one term and puts its own parameterisation's points in v_view_xy).
 layout(location = 26) LFM_VARYING vec2 v_reflected_xy[3];
+#endif
 
 // Bilinear lookup of docs/light-field-maps.md through the sampler (VK_FILTER_LINEAR, no mips,
 // clamp to edge) at map coordinates uv, decoded with the tile's scale/bias after filtering, as the
@@ -50,8 +63,10 @@ layout(location = 26) LFM_VARYING vec2 v_reflected_xy[3];
 vec3 decodeMap(GpuMapRef ref, vec3 stored) { return stored * ref.scale.rgb + ref.bias.rgb; }
 vec2 texelOf(GpuMapRef ref, vec2 uv) { return ref.origin + uv * ref.node_scale; }
 
+#if LFM_REFLECT
 // TERM view_parameterisation 1 for term `term` (GpuPush.reflected_terms_*).
 bool termReflects(uint term) {
   const uint bits = term < 32u ? push.reflected_terms_low : push.reflected_terms_high;
   return ((bits >> (term & 31u)) & 1u) != 0u;
 }
+#endif

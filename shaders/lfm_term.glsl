@@ -14,8 +14,12 @@ vec3 cornerTerm(uint term, uint corner, vec2 xy) {
 
 // The term's XY points: of the view direction, or of the reflected one (a select, not a branch).
 vec3 termSum(uint term) {
+#if LFM_REFLECT
   const bool reflects = termReflects(term);
   return cornerTerm(term, 0u, reflects ? v_reflected_xy[0] : v_view_xy[0]) +
          cornerTerm(term, 1u, reflects ? v_reflected_xy[1] : v_view_xy[1]) +
          cornerTerm(term, 2u, reflects ? v_reflected_xy[2] : v_view_xy[2]);
+#else
+  return cornerTerm(term, 0u, v_view_xy[0]) + cornerTerm(term, 1u, v_view_xy[1]) + cornerTerm(term, 2u, v_view_xy[2]);
+#endif
 }

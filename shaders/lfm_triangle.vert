@@ -58,16 +58,20 @@ void main() {
   const vec3 to_eye = push.eye.xyz - p;
   const float len = length(to_eye);
   const vec3 direction = len > 0.0 ? to_eye / len : vec3(0.0);  // eye on the vertex: XY 0
+#if LFM_REFLECT
   // Reflected about this vertex's normal, which is what the normal interpolated at the point
   // equals at this corner (docs/light-field-maps.md, "Reflected view maps"); written as the CPU
   // decoder writes it, 2 (n · d) n − d.
-  const vec3 n = vertices[corners[corner]].normal.xyz;
+  const vec3 n = normals[corners[corner]].xyz;
   const vec3 reflected = 2.0 * dot(n, direction) * n - direction;
   const bool term_reflects = push.pass == LFM_PASS_TERM && termReflects(push.term);
   for (uint j = 0u; j < 3u; ++j) {
     v_view_xy[j] = xyIn(corners[j], term_reflects ? reflected : direction);
     v_reflected_xy[j] = push.pass == LFM_PASS_FUSED ? xyIn(corners[j], reflected) : vec2(0.0);
   }
+#else
+  for (uint j = 0u; j < 3u; ++j) v_view_xy[j] = xyIn(corners[j], direction);
+#endif
   const vec2 b = vec2(corner == 1u ? 1.0 : 0.0, corner == 2u ? 1.0 : 0.0);
   v_barycentric = b;
   v_triangle = triangle;

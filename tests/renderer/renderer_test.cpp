@@ -22,6 +22,7 @@ namespace {
 using renderer::FrameImages;
 using renderer::FrameSettings;
 using renderer::RenderMode;
+using renderer::SceneVariant;
 
 constexpr uint32_t kSize = 128;
 
@@ -290,6 +291,26 @@ TEST_F(VulkanTest, ReflectedViewMapsChangeTheImage) {
   }
   EXPECT_GT(covered, size_t(kSize * kSize / 8));
   EXPECT_GT(moved, covered / 4) << moved << " of " << covered << " covered pixels changed";
+}
+
+// A file without a reflected term draws with the View shaders (no normal fetch, no reflected XY
+// points), one with a reflected term with the Reflect ones; a View file loaded after a Reflect one
+// is back on View and renders bit for bit what it rendered first.
+TEST_F(VulkanTest, PipelineVariantFollowsTheFilesTerms) {
+  createRenderer();
+  ASSERT_TRUE(renderer_);
+  EXPECT_EQ(renderer_->sceneVariant(), SceneVariant::View);  // no scene
+  const Camera camera = cameraLookingAtOrigin(kEyes[1], kSize);
+  FrameSettings settings;
+  ASSERT_TRUE(renderer_->loadScene(makeWavyGrid()).isOk());
+  EXPECT_EQ(renderer_->sceneVariant(), SceneVariant::View);
+  const FrameImages before = renderOrFail(*renderer_, camera, settings);
+  ASSERT_TRUE(renderer_->loadScene(withParameterisations(makeWavyGrid(), {kView, kReflect})).isOk());
+  EXPECT_EQ(renderer_->sceneVariant(), SceneVariant::Reflect);
+  ASSERT_TRUE(renderer_->loadScene(makeWavyGrid()).isOk());
+  EXPECT_EQ(renderer_->sceneVariant(), SceneVariant::View);
+  const FrameImages after = renderOrFail(*renderer_, camera, settings);
+  EXPECT_TRUE(before.accumulation == after.accumulation);
 }
 
 TEST_F(VulkanTest, MultiPassMatchesReferenceDecoderReflected) {

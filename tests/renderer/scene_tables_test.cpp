@@ -232,22 +232,24 @@ TEST_P(CullingChunksTest, TileTheListsAndBoundTheirTriangles) {
 INSTANTIATE_TEST_SUITE_P(SceneTables, CullingChunksTest,
                          ::testing::Values(TriangleOrder::Converter, TriangleOrder::Clustered));
 
-// Each term's view_parameterisation becomes its bit of reflected_terms, and every vertex carries
-// its stored frame normal, which the vertex stage reflects the view direction about.
+// Each term's view_parameterisation becomes its bit of reflected_terms; the normals the vertex
+// stage reflects the view direction about are tabled only for a file with a reflected term (the
+// View shaders never read them).
 TEST(SceneTables, ReflectedTermsAndVertexNormals) {
   LfmFile file = makeWavyGrid();
   ASSERT_EQ(file.terms.size(), 3u);
   auto tables = buildSceneTables(file);
   ASSERT_TRUE(tables.isOk()) << tables.status().toString();
   EXPECT_EQ(tables.value().reflected_terms, 0u);
+  EXPECT_TRUE(tables.value().normals.empty());
   file.terms[0].view_parameterisation = ViewParameterisation::ReflectedAboutNormal;
   file.terms[2].view_parameterisation = ViewParameterisation::ReflectedAboutNormal;
   tables = buildSceneTables(file);
   ASSERT_TRUE(tables.isOk()) << tables.status().toString();
   EXPECT_EQ(tables.value().reflected_terms, 0b101u);
-  ASSERT_EQ(tables.value().vertices.size(), file.frames.size());
+  ASSERT_EQ(tables.value().normals.size(), file.frames.size());
   for (size_t v = 0; v < file.frames.size(); ++v) {
-    const gpu::vec4& n = tables.value().vertices[v].normal;
+    const gpu::vec4& n = tables.value().normals[v];
     EXPECT_EQ(n.x, file.frames[v].normal.x);
     EXPECT_EQ(n.y, file.frames[v].normal.y);
     EXPECT_EQ(n.z, file.frames[v].normal.z);
