@@ -76,9 +76,8 @@ uint32_t recordFusedPass(VkCommandBuffer commands, const Pipelines& pipelines, c
   vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 2, sets, 0, nullptr);
   // A direct scene has ≤ LFM_DIRECT_MAX_TERMS terms; its pipelines are one per term count.
   auto bindFor = [&](uint32_t terms) {
-    vkCmdBindPipeline(
-        commands, VK_PIPELINE_BIND_POINT_GRAPHICS,
-        direct ? variant.fused_direct[std::min(terms, uint32_t(LFM_DIRECT_MAX_TERMS))] : variant.fused);
+    vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                      direct ? variant.fused_direct[std::min(terms, uint32_t(LFM_DIRECT_MAX_TERMS))] : variant.fused);
     values.term_count = terms;
     push(commands, layout, values);
   };

@@ -50,8 +50,8 @@ VkDescriptorImageInfo atlasImage(const AtlasTextures& textures, uint32_t atlas) 
 Status writeSceneSet(const Device& device, GpuScene* scene) {
   // In binding order, LFM_BINDING_VERTICES … LFM_BINDING_NORMALS = 0 … 7 (static_assert in
   // pipelines.cpp).
-  const Buffer* buffers[LFM_SCENE_BINDING_COUNT] = {&scene->vertices,        &scene->triangles, &scene->diffuse_refs,
-                                                    &scene->surface_refs,    &scene->view_refs, &scene->draw_triangles,
+  const Buffer* buffers[LFM_SCENE_BINDING_COUNT] = {&scene->vertices,         &scene->triangles, &scene->diffuse_refs,
+                                                    &scene->surface_refs,     &scene->view_refs, &scene->draw_triangles,
                                                     &scene->atlas_texel_size, &scene->normals};
   // Without a reflected term there are no normals: the View pipelines never use that binding, and
   // a descriptor no bound pipeline statically uses need not be written.
@@ -162,8 +162,8 @@ Result<GpuScene> uploadScene(const Device& device, const CommandContext& command
 void destroyScene(const Device& device, GpuScene* scene) {
   if (scene->pool != VK_NULL_HANDLE) vkDestroyDescriptorPool(device.device, scene->pool, nullptr);
   destroyAtlasTextures(device, &scene->textures);
-  for (Buffer* b : {&scene->normals, &scene->atlas_texel_size, &scene->draw_triangles, &scene->view_refs, &scene->surface_refs,
-                    &scene->diffuse_refs, &scene->triangles, &scene->vertices})
+  for (Buffer* b : {&scene->normals, &scene->atlas_texel_size, &scene->draw_triangles, &scene->view_refs,
+                    &scene->surface_refs, &scene->diffuse_refs, &scene->triangles, &scene->vertices})
     destroyBuffer(device, b);
   *scene = GpuScene{};
 }

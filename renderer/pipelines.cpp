@@ -89,8 +89,7 @@ SceneShaders sceneShaders(SceneVariant variant) {
           ShaderId::FusedDirectFragment};
 }
 
-Status createScenePipelines(const Device& device, const Pipelines& layouts, SceneVariant variant,
-                            ScenePipelines* out) {
+Status createScenePipelines(const Device& device, const Pipelines& layouts, SceneVariant variant, ScenePipelines* out) {
   const SceneShaders shaders = sceneShaders(variant);
   GraphicsPipelineDesc diffuse;
   diffuse.vertex = shaders.vertex;

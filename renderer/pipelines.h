@@ -41,8 +41,8 @@ struct Pipelines {
   VkPipelineLayout fused_layout = VK_NULL_HANDLE;                 // fused pipeline
   VkPipelineLayout direct_layout = VK_NULL_HANDLE;                // fused_direct pipeline
   VkPipelineLayout resolve_layout = VK_NULL_HANDLE;
-  ScenePipelines view;     // SceneVariant::View, made by createPipelines
-  ScenePipelines reflect;  // SceneVariant::Reflect: empty until createReflectPipelines
+  ScenePipelines view;                  // SceneVariant::View, made by createPipelines
+  ScenePipelines reflect;               // SceneVariant::Reflect: empty until createReflectPipelines
   VkPipeline resolve = VK_NULL_HANDLE;  // full-screen, into kOutputFormat
 };
 
