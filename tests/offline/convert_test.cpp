@@ -312,6 +312,19 @@ TEST(Convert, SameBytesAtOneAndTwoThreads) {
   EXPECT_TRUE(a.value() == b.value());
 }
 
+// NMF's factorisation is per vertex and channel (HALS from a seeded start), so the thread count
+// must not reach it either; SameBytesAtOneAndTwoThreads covers PCA only.
+TEST(Convert, NmfSameBytesAtOneAndTwoThreads) {
+  const SmallCapture& capture = smallCapture();
+  ConvertOptions options = allTerms(2, TermMethod::Nmf);
+  options.threads = 1;
+  Result<LfmFile> one = convertCapture(capture.mesh, capture.train, options, nullptr);
+  options.threads = 2;
+  Result<LfmFile> two = convertCapture(capture.mesh, capture.train, options, nullptr);
+  ASSERT_TRUE(one.isOk() && two.isOk());
+  EXPECT_TRUE(serializeLfm(one.value()).value() == serializeLfm(two.value()).value());
+}
+
 // lfmconvert's default: every allocation of the price search (terms, VQ, BC1/RGBA8 choice) runs
 // threads, and the chosen file must not depend on their count.
 TEST(Convert, SameBytesAtOneAndTwoThreadsUnderQualityAuto) {
