@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "offline/capture/image.h"
+#include "offline/capture/splitmix64.h"
 #include "offline/synth/synth_materials.h"
 
 namespace lfm {
@@ -84,6 +85,106 @@ glm::vec3 anyPerpendicular(const glm::vec3& n) {
   return glm::normalize(glm::cross(helper, n));
 }
 
+// Fills env's table (and sampling tables) with radiance at each cell's centre direction.
+template <typename Radiance>
+void tabulate(Environment* env, uint32_t table_width, uint32_t table_height, const Radiance& radiance) {
+  env->width = table_width;
+  env->height = table_height;
+  env->table.resize(size_t(table_width) * table_height);
+  for (uint32_t r = 0; r < table_height; ++r) {
+    for (uint32_t c = 0; c < table_width; ++c) {
+      glm::vec3 d = directionOfUv((float(c) + 0.5f) / float(table_width), (float(r) + 0.5f) / float(table_height));
+      env->table[size_t(r) * table_width + c] = radiance(d);
+    }
+  }
+  buildSamplingTables(env);
+}
+
+// --- The skyline environment (SkylineDescriptor) ---
+
+float unitOfHash(uint64_t h) { return float(h >> 40) * 0x1.0p-24f; }  // [0, 1)
+
+uint64_t hashOf(uint64_t seed, uint64_t a, uint64_t b = 0, uint64_t c = 0) {
+  return splitMix64Hash(splitMix64Hash(splitMix64Hash(splitMix64Hash(seed) ^ a) ^ b) ^ c);
+}
+
+// A panel in the sky, in degrees of azimuth and elevation (centre and half sizes).
+struct SkyPanel {
+  float azimuth, elevation, half_width, half_height;
+  glm::vec3 radiance;
+  bool striped;  // diagonal stripes of pitch 2°: the radiance and near-black
+};
+
+// Placed clear of the default sun (azimuth 322°, elevation 55°) and above the tallest building.
+const SkyPanel kSkyPanels[] = {
+    {40.0f, 38.0f, 12.0f, 8.0f, {1.8f, 0.35f, 0.2f}, false},  // red, wide
+    {125.0f, 48.0f, 7.0f, 12.0f, {0.3f, 1.5f, 0.4f}, false},  // green, tall
+    {205.0f, 36.0f, 14.0f, 6.0f, {0.3f, 0.5f, 2.0f}, false},  // blue, wide and low
+    {265.0f, 46.0f, 10.0f, 10.0f, {1.6f, 1.6f, 1.6f}, true},  // stripes
+    {85.0f, 56.0f, 6.0f, 5.0f, {1.8f, 0.9f, 0.2f}, false},    // orange
+    {170.0f, 30.0f, 9.0f, 2.5f, {0.3f, 1.4f, 1.5f}, false},   // cyan bar
+    {300.0f, 32.0f, 8.0f, 4.0f, {1.6f, 1.5f, 0.3f}, false},   // yellow
+    {355.0f, 58.0f, 5.0f, 8.0f, {1.5f, 0.3f, 1.4f}, false},   // magenta
+};
+
+// Above this elevation the sky is seen through a skylight's dark frame: bars 1° wide along the
+// meridians every 30° of azimuth and along the parallels at 70° and 80°.
+constexpr float kFrameElevation = 62.0f;
+
+bool frameRadiance(float azimuth, float elevation, glm::vec3* radiance) {
+  if (elevation < kFrameElevation) return false;
+  float off_meridian = std::abs(std::remainder(azimuth, 30.0f)) * std::cos(glm::radians(elevation));
+  bool bar = off_meridian < 0.5f || std::abs(elevation - 70.0f) < 0.5f || std::abs(elevation - 80.0f) < 0.5f;
+  if (bar) *radiance = glm::vec3(0.03f, 0.03f, 0.035f);
+  return bar;
+}
+
+bool panelRadiance(float azimuth, float elevation, glm::vec3* radiance) {
+  for (const SkyPanel& panel : kSkyPanels) {
+    float da = std::remainder(azimuth - panel.azimuth, 360.0f), de = elevation - panel.elevation;
+    if (std::abs(da) > panel.half_width || std::abs(de) > panel.half_height) continue;
+    bool dark = panel.striped && std::fmod(azimuth + elevation, 2.0f) >= 1.0f;
+    *radiance = dark ? glm::vec3(0.02f) : panel.radiance;
+    return true;
+  }
+  return false;
+}
+
+bool buildingRadiance(const SkylineDescriptor& skyline, float azimuth, float elevation, glm::vec3* radiance) {
+  const uint32_t slots = std::max(skyline.buildings, 1u);
+  const float slot_deg = 360.0f / float(slots);
+  const uint32_t slot = std::min(uint32_t(azimuth / slot_deg), slots - 1);
+  const float within = azimuth / slot_deg - float(slot);
+  const uint64_t h = hashOf(skyline.seed, slot);
+  if (h % 6 == 0 || within < 0.075f || within > 0.925f) return false;  // an empty slot, or the gap
+  const float height = skyline.max_height_deg * (0.25f + 0.75f * unitOfHash(h));
+  if (elevation >= height) return false;
+  const float pitch = std::max(skyline.window_deg, 0.01f);
+  const float cu = azimuth / pitch, cv = elevation / pitch;
+  const float fu = cu - std::floor(cu), fv = cv - std::floor(cv);
+  if (fu > 0.2f && fu < 0.8f && fv > 0.2f && fv < 0.8f) {
+    bool lit = hashOf(skyline.seed, slot, uint64_t(cu) + 1, uint64_t(cv) + 1) % 3 == 0;
+    *radiance = lit ? glm::vec3(1.5f, 1.2f, 0.7f) : glm::vec3(0.02f, 0.03f, 0.05f);
+    return true;
+  }
+  static const glm::vec3 kTints[3] = {{1.0f, 1.0f, 1.0f}, {1.1f, 0.9f, 0.75f}, {0.8f, 0.9f, 1.1f}};
+  const uint64_t look = hashOf(skyline.seed ^ 0x66616361646573ull, slot);  // "facades"
+  *radiance = (0.05f + 0.12f * unitOfHash(look)) * kTints[(look >> 8) % 3];
+  return true;
+}
+
+glm::vec3 floorRadiance(const SkylineDescriptor& skyline, const glm::vec3& d) {
+  const float depression = -d.z;  // sin of the angle below the horizon, > 0
+  // Within ~3° of the horizon cells are narrower than a 0.7° table cell: fade to the plain ground
+  // (which also keeps the cell indices below finite and small).
+  const float t = std::clamp((depression - 0.05f) / 0.25f, 0.0f, 1.0f);
+  if (t == 0.0f) return skyline.sky.ground;
+  const float cell = std::max(skyline.floor_cell, 1e-3f) * depression;
+  const int64_t x = int64_t(std::floor(d.x / cell)), y = int64_t(std::floor(d.y / cell));  // floor point / cell
+  const glm::vec3 checker = (x + y) % 2 == 0 ? glm::vec3(0.50f, 0.48f, 0.45f) : glm::vec3(0.04f, 0.04f, 0.05f);
+  return glm::mix(skyline.sky.ground, checker, t * t * (3.0f - 2.0f * t));
+}
+
 }  // namespace
 
 glm::vec3 skyRadiance(const SkyDescriptor& sky, const glm::vec3& direction) {
@@ -100,18 +201,29 @@ glm::vec3 skyRadiance(const SkyDescriptor& sky, const glm::vec3& direction) {
 
 Environment makeSkyEnvironment(const SkyDescriptor& sky, uint32_t table_width, uint32_t table_height) {
   Environment env;
-  env.width = table_width;
-  env.height = table_height;
   env.sky = sky;
-  env.table.resize(size_t(table_width) * table_height);
-  for (uint32_t r = 0; r < table_height; ++r) {
-    for (uint32_t c = 0; c < table_width; ++c) {
-      glm::vec3 d = directionOfUv((float(c) + 0.5f) / float(table_width), (float(r) + 0.5f) / float(table_height));
-      env.table[size_t(r) * table_width + c] = skyRadiance(sky, d);
-    }
-  }
-  buildSamplingTables(&env);
+  tabulate(&env, table_width, table_height, [&](const glm::vec3& d) { return skyRadiance(sky, d); });
   return env;
+}
+
+Environment makeSkylineEnvironment(const SkylineDescriptor& skyline, uint32_t table_width, uint32_t table_height) {
+  Environment env;
+  env.skyline = skyline;
+  tabulate(&env, table_width, table_height, [&](const glm::vec3& d) { return skylineRadiance(skyline, d); });
+  return env;
+}
+
+glm::vec3 skylineRadiance(const SkylineDescriptor& skyline, const glm::vec3& d) {
+  const float z = std::clamp(d.z, -1.0f, 1.0f);
+  if (z < 0) return floorRadiance(skyline, d);
+  const float elevation = glm::degrees(std::asin(z));
+  float azimuth = glm::degrees(std::atan2(d.y, d.x));
+  if (azimuth < 0) azimuth += 360.0f;
+  glm::vec3 radiance;
+  if (panelRadiance(azimuth, elevation, &radiance)) return radiance;
+  if (frameRadiance(azimuth, elevation, &radiance)) return radiance;
+  if (buildingRadiance(skyline, azimuth, elevation, &radiance)) return radiance;
+  return skyRadiance(skyline.sky, d);
 }
 
 Result<Environment> loadEquirectEnvironment(const std::string& path, float scale) {
@@ -138,6 +250,7 @@ Result<Environment> loadEquirectEnvironment(const std::string& path, float scale
 glm::vec3 environmentRadiance(const Environment& env, const glm::vec3& direction) {
   if (env.empty()) return glm::vec3(0.0f);
   if (env.sky) return env.scale * skyRadiance(*env.sky, direction);
+  if (env.skyline) return env.scale * skylineRadiance(*env.skyline, direction);
   float u, v;
   uvOfDirection(direction, &u, &v);
   return env.scale * env.table[size_t(cellIndex(v, env.height)) * env.width + cellIndex(u, env.width)];

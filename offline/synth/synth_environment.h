@@ -28,6 +28,31 @@ struct SkyDescriptor {
   float sun_sharpness = 600.0f;                   // k; lobe solid angle ≈ 2π / k
 };
 
+// A detailed procedural environment for mirror-like scenes, whose reflections need structure
+// a smooth sky lacks: sharp edges at several scales and in several colours. Elevation e and
+// azimuth φ in degrees (φ = atan2(y, x) in [0, 360), e = asin(z)); from the horizon up:
+// - a skyline: `buildings` equal azimuth slots, each 85 % filled by a building (the rest is a
+//   gap) of a hashed height in [0.25, 1] · max_height_deg (one slot in 6 is empty), a hashed
+//   dark facade colour, and a grid of windows of pitch window_deg (the inner 60 % of each
+//   cell), one in 3 lit warm;
+// - eight coloured rectangular panels in the sky (one of black-and-white diagonal stripes of
+//   pitch 2°), 5°–28° wide, between 28° and 66° of elevation, clear of the sun;
+// - above 62°, a skylight's dark frame: 1° bars along the meridians every 30° and along the
+//   parallels at 70° and 80°;
+// - the SkyDescriptor's gradient and sun everywhere else above the horizon;
+// - below it a checkered floor plane one unit under the viewer (cells floor_cell units, so
+//   they shrink towards the horizon: every scale at once), fading to sky.ground near the
+//   horizon where the cells get smaller than a table or pixel could resolve.
+// Deterministic: a function of the descriptor alone (the hash is SplitMix64).
+struct SkylineDescriptor {
+  SkyDescriptor sky;
+  uint64_t seed = 7;             // building heights, colours, lit windows
+  uint32_t buildings = 40;       // azimuth slots (9° each)
+  float max_height_deg = 24.0f;  // tallest building's top
+  float window_deg = 1.5f;       // window pitch on the facades
+  float floor_cell = 0.35f;      // checker cell of the floor, units (the floor is 1 unit down)
+};
+
 // Equirectangular convention: u = 0.5 + atan2(y, x) / 2π (column), v = acos(z) / π (row, 0 = zenith).
 struct Environment {
   uint32_t width = 0, height = 0;    // table size; 0 = no environment (black)
@@ -35,6 +60,7 @@ struct Environment {
   std::vector<float> row_cdf;        // height + 1, marginal over rows
   std::vector<float> column_cdf;     // height × (width + 1), conditional per row
   std::optional<SkyDescriptor> sky;  // set: radiance evaluated analytically
+  std::optional<SkylineDescriptor> skyline;  // set (instead of sky): the same
   float scale = 1.0f;                // multiplies all radiance
 
   bool empty() const { return width == 0; }
@@ -47,10 +73,15 @@ struct EnvironmentSample {
 };
 
 Environment makeSkyEnvironment(const SkyDescriptor& sky, uint32_t table_width = 256, uint32_t table_height = 128);
+// The sampling table is finer than the sky's (0.7° cells) so the windows and stripes are
+// importance-sampled where they are, not smeared over their neighbours' cells.
+Environment makeSkylineEnvironment(const SkylineDescriptor& skyline, uint32_t table_width = 512,
+                                   uint32_t table_height = 256);
 // Loads an equirectangular image (EXR, HDR, PNG...) with lfm::loadImage; errors name the path.
 Result<Environment> loadEquirectEnvironment(const std::string& path, float scale = 1.0f);
 
 glm::vec3 skyRadiance(const SkyDescriptor& sky, const glm::vec3& direction);
+glm::vec3 skylineRadiance(const SkylineDescriptor& skyline, const glm::vec3& direction);  // direction unit
 glm::vec3 environmentRadiance(const Environment& environment, const glm::vec3& direction);
 EnvironmentSample sampleEnvironment(const Environment& environment, float u1, float u2);
 float environmentPdf(const Environment& environment, const glm::vec3& direction);

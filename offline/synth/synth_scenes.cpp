@@ -167,6 +167,56 @@ SurfaceMaterial multiscaleTexture(float frequency) {
   return m;
 }
 
+// Uniform Catmull-Rom through the control points, sampled by arc length into about `count`
+// points; the first and last points lie on the axis and are mirrored across it as the end
+// tangents' phantom points, so the ends meet the axis horizontally (smooth poles).
+std::vector<ProfilePoint> smoothProfile(const std::vector<ProfilePoint>& control, uint32_t count) {
+  std::vector<ProfilePoint> c;
+  c.push_back({-control[1].r, control[1].z});
+  c.insert(c.end(), control.begin(), control.end());
+  c.push_back({-control[control.size() - 2].r, control[control.size() - 2].z});
+  double total = 0;
+  std::vector<double> lengths;
+  for (size_t k = 1; k + 2 < c.size(); ++k) {
+    lengths.push_back(std::hypot(c[k + 1].r - c[k].r, c[k + 1].z - c[k].z));
+    total += lengths.back();
+  }
+  std::vector<ProfilePoint> profile{control.front()};
+  for (size_t k = 1; k + 2 < c.size(); ++k) {
+    const ProfilePoint &p0 = c[k - 1], &p1 = c[k], &p2 = c[k + 1], &p3 = c[k + 2];
+    int steps = std::max(1, int(std::lround(lengths[k - 1] / total * double(count))));
+    for (int i = 1; i <= steps; ++i) {
+      float t = float(i) / float(steps), t2 = t * t, t3 = t2 * t;
+      auto blend = [&](float a, float b, float cc, float d) {
+        return 0.5f * (2 * b + (cc - a) * t + (2 * a - 5 * b + 4 * cc - d) * t2 + (3 * b - a - 3 * cc + d) * t3);
+      };
+      profile.push_back({blend(p0.r, p1.r, p2.r, p3.r), blend(p0.z, p1.z, p2.z, p3.z)});
+    }
+  }
+  profile.back() = control.back();
+  return profile;
+}
+
+// Closed vase of revolution, height 2: a rounded foot, a belly (r 0.8), a concave neck (r 0.27),
+// a flared lip and a shallow domed lid; convex, concave and saddle regions, so the curvature
+// (and with it a mirror's magnification of its surroundings) varies over the surface.
+std::vector<ProfilePoint> vaseControlPoints() {
+  return {{0.0f, 0.0f},   {0.30f, 0.0f},  {0.46f, 0.03f}, {0.52f, 0.12f}, {0.62f, 0.35f},
+          {0.80f, 0.70f}, {0.74f, 1.02f}, {0.48f, 1.32f}, {0.27f, 1.56f}, {0.29f, 1.72f},
+          {0.42f, 1.87f}, {0.40f, 1.97f}, {0.22f, 2.0f},  {0.0f, 2.0f}};
+}
+
+// Scales each ring's radius by 1 + a(z) cos(lobes · θ − twist · z) with a = amplitude ·
+// sin²(π z / height): twisted flutes that vanish at the poles, so the vase has no symmetry a
+// mirror's reflections could hide behind.
+void fluteAroundAxis(TriangleMesh* mesh, int lobes, float amplitude, float twist, float height) {
+  for (uint32_t v = 0; v < mesh->vertexCount(); ++v) {
+    float* p = &mesh->positions[3 * v];
+    float s = std::sin(kPi * p[2] / height);
+    float scale = 1.0f + amplitude * s * s * std::cos(float(lobes) * std::atan2(p[1], p[0]) - twist * p[2]);
+    p[0] *= scale, p[1] *= scale;
+  }
+}
 }  // namespace
 
 void computeSmoothNormals(TriangleMesh* mesh) {
@@ -345,6 +395,23 @@ SynthScene makePhotoScene(const SceneDetail& detail) {
   return finishScene(std::move(scene));
 }
 
+SynthScene makeMirrorScene(const SceneDetail& detail) {
+  SynthScene scene;
+  scene.name = "mirror";
+  scene.mesh = revolveProfile(smoothProfile(vaseControlPoints(), detail.rings * 5 / 4), detail.segments * 3 / 2);
+  fluteAroundAxis(&scene.mesh, 6, 0.07f, 1.2f, 2.0f);
+  computeSmoothNormals(&scene.mesh);
+  SurfaceMaterial chrome;
+  chrome.a.base_color = {0.93f, 0.93f, 0.95f};
+  chrome.a.metallic = 1.0f;
+  chrome.a.roughness = kMinRoughness;
+  addMaterial(&scene, "mirror_polished_chrome", chrome);
+  scene = finishScene(std::move(scene));
+  scene.lights.environment = makeSkylineEnvironment(SkylineDescriptor{});
+  scene.lights.environment.scale = 0.5f;  // as defaultLights' sky
+  return scene;
+}
+
 Status scaleAlbedo(SynthScene* scene, float scale) {
   if (!(scale > 0) || !std::isfinite(scale)) {
     return invalidArgument("albedo scale " + std::to_string(scale) + ", expected a positive number");
@@ -398,6 +465,7 @@ Result<SynthScene> makeNamedScene(const std::string& name_or_path, const SceneDe
   if (name_or_path == "rough") return makeRoughScene(detail);
   if (name_or_path == "textured") return makeTexturedScene(detail);
   if (name_or_path == "photo") return makePhotoScene(detail);
+  if (name_or_path == "mirror") return makeMirrorScene(detail);
   return makeSceneFromMeshFile(name_or_path);
 }
 

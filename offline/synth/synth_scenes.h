@@ -39,10 +39,16 @@ SynthScene makeTexturedScene(const SceneDetail& detail = {});
 // The same textured blob at 2 · segments × (15/8 · rings) (15,104 triangles at default detail):
 // the mesh of the photo-like capture (sceneCaptureDefaults("photo") in synth_dataset.h).
 SynthScene makePhotoScene(const SceneDetail& detail = {});
+// Mirror-polished chrome (metal, base colour 0.93, roughness kMinRoughness) on a closed vase of
+// revolution (height 2, belly radius 0.8, concave neck, flared lip, domed lid) with six twisted
+// flutes, (3/2 · segments) × (5/4 · rings) bands (7,296 triangles at default detail), under the
+// skyline environment (makeSkylineEnvironment, half strength) instead of the smooth sky, so its
+// reflections show sharp edges at many scales; the key and fill lights are defaultLights'.
+SynthScene makeMirrorScene(const SceneDetail& detail = {});
 // Any mesh loadMesh reads (glTF, OBJ, PLY), with its metallic-roughness materials; errors
 // name the file.
 Result<SynthScene> makeSceneFromMeshFile(const std::string& path);
-// "chess", "sphere", "torus", "rough", "textured", "photo", or a mesh path; unknown names that
+// "chess", "sphere", "torus", "rough", "textured", "photo", "mirror", or a mesh path; unknown names that
 // are not files fail.
 Result<SynthScene> makeNamedScene(const std::string& name_or_path, const SceneDetail& detail = {});
 

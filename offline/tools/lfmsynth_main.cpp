@@ -18,7 +18,8 @@
 namespace {
 
 const char* kDescription =
-    "usage: lfmsynth --scene chess|sphere|torus|rough|textured|photo|PATH.glb --out DIR [options]\n"
+    "usage: lfmsynth --scene chess|sphere|torus|rough|textured|photo|mirror|PATH.glb --out DIR\n"
+    "       [options]\n"
     "\n"
     "Renders a synthetic ground-truth capture (direct lighting, Embree) into DIR:\n"
     "mesh.glb, train/r_<i>.png (.jpg with --format jpg), transforms_train.json,\n"
@@ -29,8 +30,9 @@ const char* kDescription =
     "blob with a checker + stripes + noise albedo texture, 3,968 tris), photo (the photo-like\n"
     "capture: the textured blob at 15,104 tris; its defaults are --views 10 --size 2832x2128\n"
     "--spp 4 --background --noise 2 --format jpg --test-views 4 --test-size 708x532\n"
-    "--test-spp 256, each "
-    "overridden by the option given).\n"
+    "--test-spp 256, each overridden by the option given), mirror (mirror-polished chrome\n"
+    "vase with twisted flutes, 7,296 tris, under a detailed skyline environment: buildings\n"
+    "with windows, coloured and striped panels, a skylight frame, a checkered floor).\n"
     "Training views are the capture (--spp, --background, --noise, --format); test views are\n"
     "the held-out references: PNG, alpha = coverage, no noise, --test-spp and --test-size.\n"
     "Options take their value as --opt VALUE or --opt=VALUE; [defaults] in brackets.\n";
@@ -69,7 +71,7 @@ struct Arguments {
 void addOptions(CLI::App& app, Arguments* args) {
   lfm::SynthDatasetOptions* o = &args->options;
   app.add_option("--scene", o->scene,
-                 "chess, sphere, torus, rough, textured, photo, or a mesh file\n(.glb/.gltf/.obj/.ply) [chess]")
+                 "chess, sphere, torus, rough, textured, photo, mirror, or a mesh\nfile (.glb/.gltf/.obj/.ply) [chess]")
       ->option_text("NAME|PATH");
   app.add_option("--out", args->out_dir, "output folder, created if missing (required)")
       ->option_text("DIR")

@@ -1,6 +1,6 @@
 // The capture options that make synthetic captures exercise rate–distortion: high-spp test
 // references, albedo scaling, opaque background, sensor noise, JPEG, test size, and the rough,
-// textured and photo scenes.
+// textured, photo and mirror scenes.
 
 #include <gtest/gtest.h>
 
@@ -9,6 +9,10 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
+#include <utility>
+
+#include <glm/gtc/type_ptr.hpp>
 
 #include "offline/capture/cameras_nerf.h"
 #include "offline/capture/image.h"
@@ -278,6 +282,183 @@ TEST(SynthCapture, NewScenesHaveTheAdvertisedMeshes) {
   EXPECT_LT(rough.materials[0].a.base_color.r * 16.0f, 1.0f);
   EXPECT_GT(rough.materials[0].a.base_color.r, 0.03f);
   EXPECT_LT(rough.materials[0].a.base_color.r, 0.06f);
+}
+
+// Each directed edge once and its reverse once: closed, manifold, consistently wound.
+bool isClosedManifold(const TriangleMesh& m) {
+  std::map<std::pair<uint32_t, uint32_t>, int> directed;
+  for (uint32_t t = 0; t < m.triangleCount(); ++t) {
+    for (int c = 0; c < 3; ++c) ++directed[{m.indices[3 * t + c], m.indices[3 * t + (c + 1) % 3]}];
+  }
+  for (const auto& [edge, count] : directed) {
+    auto reverse = directed.find({edge.second, edge.first});
+    if (count != 1 || reverse == directed.end() || reverse->second != 1) return false;
+  }
+  return !directed.empty();
+}
+
+TEST(SynthCapture, MirrorSceneIsAClosedDeterministicMirrorVase) {
+  SynthScene mirror = makeMirrorScene(), again = makeMirrorScene();
+  EXPECT_EQ(mirror.mesh.triangleCount(), 7296u);
+  EXPECT_TRUE(validateSynthScene(mirror).isOk());
+  EXPECT_TRUE(isClosedManifold(mirror.mesh));
+  EXPECT_TRUE(isClosedManifold(makeSphereScene().mesh));  // the check passes on a known closed mesh
+  TriangleMesh open = mirror.mesh;
+  open.indices.resize(open.indices.size() - 3);
+  EXPECT_FALSE(isClosedManifold(open));  // and can fail
+  // Deterministic to the bit, and what makeNamedScene("mirror") builds.
+  Result<SynthScene> named = makeNamedScene("mirror");
+  ASSERT_TRUE(named.isOk()) << named.status().toString();
+  for (const SynthScene* other : {&again, &named.value()}) {
+    EXPECT_EQ(mirror.mesh.positions, other->mesh.positions);
+    EXPECT_EQ(mirror.mesh.normals, other->mesh.normals);
+    EXPECT_EQ(mirror.mesh.indices, other->mesh.indices);
+    EXPECT_EQ(mirror.lights.environment.table, other->lights.environment.table);
+  }
+  // Outward, unit normals, about 2 units tall on z = 0, and not a sphere: the distance from the
+  // centre varies by more than a factor of 1.5 over the vertices (1.93; a sphere's is 1).
+  const TriangleMesh& m = mirror.mesh;
+  double volume6 = 0;
+  for (uint32_t t = 0; t < m.triangleCount(); ++t) {
+    glm::dvec3 p[3];
+    for (int c = 0; c < 3; ++c) p[c] = glm::dvec3(glm::make_vec3(&m.positions[3 * m.indices[3 * t + c]]));
+    volume6 += glm::dot(p[0], glm::cross(p[1], p[2]));
+  }
+  EXPECT_GT(volume6, 0.0);
+  float near = INFINITY, far = 0, lowest = INFINITY, highest = -INFINITY;
+  for (uint32_t v = 0; v < m.vertexCount(); ++v) {
+    glm::vec3 p = glm::make_vec3(&m.positions[3 * v]);
+    EXPECT_NEAR(glm::length(glm::make_vec3(&m.normals[3 * v])), 1.0f, 1e-5f);
+    float distance = glm::length(p - mirror.bounds_centre);
+    near = std::min(near, distance), far = std::max(far, distance);
+    lowest = std::min(lowest, p.z), highest = std::max(highest, p.z);
+  }
+  EXPECT_GT(far / near, 1.5f);
+  EXPECT_NEAR(lowest, 0.0f, 0.01f);   // and its foot by 0.002
+  EXPECT_NEAR(highest, 2.0f, 0.01f);  // the spline's lid overshoots its control points by 0.002
+  EXPECT_GT(mirror.bounds_radius, 0.8f);
+  EXPECT_LT(mirror.bounds_radius, 1.6f);
+  // A mirror: metal at the smallest roughness the BSDF allows, lit by the skyline.
+  ASSERT_EQ(mirror.materials.size(), 1u);
+  EXPECT_EQ(mirror.materials[0].a.metallic, 1.0f);
+  EXPECT_EQ(mirror.materials[0].a.roughness, kMinRoughness);
+  EXPECT_TRUE(mirror.lights.environment.skyline.has_value());
+  EXPECT_FALSE(mirror.lights.environment.sky.has_value());
+}
+
+glm::vec3 directionAt(float azimuth_deg, float elevation_deg) {
+  float a = glm::radians(azimuth_deg), e = glm::radians(elevation_deg);
+  return {std::cos(e) * std::cos(a), std::cos(e) * std::sin(a), std::sin(e)};
+}
+
+float luminanceOf(const glm::vec3& c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
+
+// Steps of more than 0.05 in luminance between neighbouring samples along a path of directions.
+int edgesAlong(const SkylineDescriptor& skyline, const std::vector<glm::vec3>& path) {
+  int edges = 0;
+  for (size_t i = 1; i < path.size(); ++i) {
+    edges += std::abs(luminanceOf(skylineRadiance(skyline, path[i])) -
+                      luminanceOf(skylineRadiance(skyline, path[i - 1]))) > 0.05f;
+  }
+  return edges;
+}
+
+TEST(SynthCapture, SkylineEnvironmentHasSharpEdgesAtSeveralScales) {
+  SkylineDescriptor skyline;
+  std::vector<glm::vec3> windows, panels, frame, floor, smooth_sky;
+  for (int i = 0; i < 7200; ++i) {  // around the horizon at 0.05° steps
+    windows.push_back(directionAt(0.05f * float(i), 4.0f));
+    panels.push_back(directionAt(0.05f * float(i), 40.0f));
+    frame.push_back(directionAt(0.05f * float(i), 75.0f));
+    floor.push_back(directionAt(0.05f * float(i), -40.0f));
+  }
+  for (int i = 0; i < 1000; ++i) smooth_sky.push_back(directionAt(15.0f, 63.0f + 0.006f * float(i)));  // 63° … 69°
+  // Windows of pitch 1.5° on ~33 of 40 buildings of 9°: two edges per window, ~5 windows per
+  // building: well over 100 edges; building sides add two each.
+  EXPECT_GT(edgesAlong(skyline, windows), 200);
+  // At 40° the red, green, blue and striped panels cross the sweep: two edges each, and ~20
+  // across the stripes (20° at a pitch of 2°).
+  int panel_edges = edgesAlong(skyline, panels);
+  EXPECT_GE(panel_edges, 20);
+  EXPECT_LT(panel_edges, 40);
+  // At 75° the sweep crosses the skylight frame's 12 meridian bars: 24 edges.
+  EXPECT_EQ(edgesAlong(skyline, frame), 24);
+  // The checkered floor 40° down is a circle of radius 1.19 units on it, crossing about
+  // 4 · 1.19 / 0.35 ≈ 14 cell lines in x and as many in y: ~27 edges.
+  EXPECT_GT(edgesAlong(skyline, floor), 20);
+  // Between the panels and the frame's bars the sky is the smooth gradient: no edges.
+  EXPECT_EQ(edgesAlong(skyline, smooth_sky), 0);
+  // The sun of the sky descriptor is still there.
+  EXPECT_GT(luminanceOf(skylineRadiance(skyline, glm::normalize(skyline.sky.sun_direction))), 10.0f);
+  // Deterministic, and the seed moves the buildings.
+  SkylineDescriptor reseeded = skyline;
+  reseeded.seed = 8;
+  int differ = 0;
+  for (const glm::vec3& d : windows) {
+    EXPECT_EQ(skylineRadiance(skyline, d), skylineRadiance(SkylineDescriptor{}, d));
+    differ += skylineRadiance(skyline, d) != skylineRadiance(reseeded, d);
+  }
+  EXPECT_GT(differ, 1000);
+}
+
+// Variance of the 4-neighbour Laplacian of the sRGB-encoded luminance over pixels whose
+// neighbourhood is fully covered (the silhouette's edge is no reflection).
+double laplacianVarianceOverObject(const Image& image) {
+  auto encoded = [&](uint32_t x, uint32_t y) {
+    const float* p = image.pixel(x, y);
+    return double(linearToSrgb(std::clamp(luminanceOf(glm::vec3(p[0], p[1], p[2])), 0.0f, 1.0f)));
+  };
+  double sum = 0, sum2 = 0;
+  uint64_t count = 0;
+  for (uint32_t y = 1; y + 1 < image.height; ++y) {
+    for (uint32_t x = 1; x + 1 < image.width; ++x) {
+      bool covered = true;
+      for (auto [dx, dy] : {std::pair{0, 0}, {1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+        covered = covered && image.pixel(x + dx, y + dy)[3] == 1.0f;
+      }
+      if (!covered) continue;
+      double l = encoded(x + 1, y) + encoded(x - 1, y) + encoded(x, y + 1) + encoded(x, y - 1) - 4 * encoded(x, y);
+      sum += l, sum2 += l * l, ++count;
+    }
+  }
+  EXPECT_GT(count, 500u);
+  return count ? sum2 / double(count) - (sum / double(count)) * (sum / double(count)) : 0.0;
+}
+
+TEST(SynthCapture, MirrorReflectionsHaveFineStructureTheSmoothSkyLacks) {
+  // A held-out view (as lfmsynth draws test views) at 96², 64 spp: sampling noise is small
+  // next to the reflections' edges.
+  RenderOptions render;
+  render.samples_per_pixel = 64;
+  render.view_index = 64;
+  auto heldOut = [&](const SynthScene& scene) {
+    SynthDatasetOptions o;
+    o.width = o.height = 96;
+    CameraRig rig = synthCameraRig(scene, o);
+    std::vector<Camera> train = layoutCameras(rig, CameraLayout::Hemisphere, 64);
+    NovelViewOptions novel;
+    novel.count = 1;
+    Camera camera = randomNovelCameras(rig, novel, train)[0];
+    Result<std::unique_ptr<RayTracer>> tracer = RayTracer::create(scene);
+    EXPECT_TRUE(tracer.isOk()) << tracer.status().toString();
+    Result<Image> image = tracer.value()->render(camera, render);
+    EXPECT_TRUE(image.isOk()) << image.status().toString();
+    return image.isOk() ? image.value() : Image{};
+  };
+  SynthScene mirror = makeMirrorScene();
+  SynthScene smooth_sky = mirror;  // the same vase and material under defaultLights' sky
+  smooth_sky.lights = defaultLights(mirror.bounds_centre, mirror.bounds_radius);
+  double detailed = laplacianVarianceOverObject(heldOut(mirror));
+  double plain = laplacianVarianceOverObject(heldOut(smooth_sky));
+  double sphere = laplacianVarianceOverObject(heldOut(makeSphereScene()));
+  // Measured (deterministic: fixed seed and view): skyline 0.072, the same vase under the smooth
+  // sky 0.031, the sphere 0.0066. The sphere is what the issue found too smooth: 5× its figure
+  // (11× measured) says the reflections carry far more fine structure. The same vase under the
+  // smooth sky already has edges of its own (the horizon line, the key light's highlight, the
+  // flutes' self-occlusion), so the environment's own share is the ratio to it: 2.3× measured,
+  // 1.5× required.
+  EXPECT_GT(detailed, 1.5 * plain) << detailed << " against " << plain << " under the smooth sky";
+  EXPECT_GT(detailed, 5.0 * sphere) << detailed << " against the sphere's " << sphere;
 }
 
 TEST(SynthCapture, MultiscalePatternVariesAtTheFinestScale) {

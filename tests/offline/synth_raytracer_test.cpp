@@ -183,7 +183,7 @@ TEST(SynthRayTracer, RejectsInconsistentScenes) {
 
 TEST(SynthRayTracer, BuiltInScenesRenderWithEnvironmentWithoutNaN) {
   for (SynthScene scene : {makeChessScene(SceneDetail{24, 12}), makeSphereScene(SceneDetail{24, 12}),
-                           makeTorusScene(SceneDetail{24, 12})}) {
+                           makeTorusScene(SceneDetail{24, 12}), makeMirrorScene(SceneDetail{24, 12})}) {
     CameraRig rig;
     rig.target = {scene.bounds_centre.x, scene.bounds_centre.y, scene.bounds_centre.z};
     rig.object_radius = scene.bounds_radius;
