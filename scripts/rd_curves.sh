@@ -11,7 +11,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build_tools.sh lfmsynth lfmconvert
 scenes=("$@")
-((${#scenes[@]})) || scenes=(photo chess textured sphere torus rough@1 rough@4 rough@16)
+((${#scenes[@]})) || scenes=(photo chess textured sphere mirror torus rough@1 rough@4 rough@16)
 runs=("unc:--compression none --max-error 0 --min-term-gain 0" "auto:--quality auto" "off:--quality off"
       "q30:--quality 30" "q35:--quality 35" "q40:--quality 40")
 out=out/rd
