@@ -33,8 +33,8 @@ enum class ImageFormat { Png, Jpeg };
 // Quality of JPEG training views (OpenImageIO's 1 … 100 scale): visible but mild artefacts.
 constexpr int kSynthJpegQuality = 90;
 // lfmsynth's test_samples_per_pixel (sceneCaptureDefaults): a 1024-spp test view is 47.5 dB
-// (chess), 47.1 (sphere), 44.8 (torus), 53.2 (rough), 49.2 (textured) from a 4096-spp render of
-// the same view, where 16 spp is 31 dB from it.
+// (chess), 47.1 (sphere), 44.8 (torus), 53.2 (rough), 49.2 (textured), 51.2 (mirror) from a
+// 4096-spp render of the same view, where 16 spp is 31 dB from it.
 constexpr uint32_t kDefaultTestSamplesPerPixel = 1024;
 
 struct SynthDatasetOptions {
