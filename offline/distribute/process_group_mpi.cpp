@@ -1,6 +1,6 @@
 // The build with MPI. Only the calls this project needs: init, rank and size, the ranks sharing
 // a node, a gather of byte blobs to rank 0, abort. MPI counts are int, so blobs travel as a
-// 64-bit size and then pieces of at most kPiece bytes; every wait sleeps between polls.
+// 64-bit size and then pieces of at most kPiece bytes; the wait for a size sleeps between polls.
 
 #include <mpi.h>
 
@@ -27,7 +27,9 @@ Status mpiFailure(const char* call, int code) {
 }
 
 // Completes a request without spinning: Open MPI's blocking calls poll a core flat out, and a
-// rank waiting for another's share would take the core that rank is fitting on.
+// rank waiting for another's share would take the core that rank is fitting on. Only for the
+// size messages, which wait for the other side to finish its fitting: a large payload moves in
+// fragments, one per progress call, so it is sent and received with blocking calls.
 Status waitIdle(MPI_Request* request, const char* call) {
   for (;;) {
     int done = 0;
@@ -88,9 +90,12 @@ Result<std::vector<std::vector<uint8_t>>> ProcessGroup::gatherToRoot(const std::
   }
   if (rank_ != 0) {
     const uint64_t size = mine.size();
-    LFM_RETURN_IF_ERROR(sendIdle(&size, 1, MPI_UINT64_T, kTagSize));
-    for (size_t at = 0; at < mine.size(); at += kPiece)
-      LFM_RETURN_IF_ERROR(sendIdle(mine.data() + at, int(std::min(kPiece, mine.size() - at)), MPI_BYTE, kTagPiece));
+    LFM_RETURN_IF_ERROR(sendIdle(&size, 1, MPI_UINT64_T, kTagSize));  // waits, asleep, until rank 0 is ready
+    for (size_t at = 0; at < mine.size(); at += kPiece) {  // then blocking: a transfer needs MPI's progress calls
+      const int count = int(std::min(kPiece, mine.size() - at));
+      if (int code = MPI_Send(mine.data() + at, count, MPI_BYTE, 0, kTagPiece, MPI_COMM_WORLD); code != MPI_SUCCESS)
+        return mpiFailure("MPI_Send", code);
+    }
     return all;
   }
   all.resize(size_t(size_));
@@ -102,7 +107,9 @@ Result<std::vector<std::vector<uint8_t>>> ProcessGroup::gatherToRoot(const std::
     bytes.resize(size);
     for (size_t at = 0; at < size; at += kPiece) {
       const int count = int(std::min<uint64_t>(kPiece, size - at));
-      LFM_RETURN_IF_ERROR(receiveIdle(bytes.data() + at, count, MPI_BYTE, from, kTagPiece));
+      if (int code = MPI_Recv(bytes.data() + at, count, MPI_BYTE, from, kTagPiece, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+          code != MPI_SUCCESS)
+        return mpiFailure("MPI_Recv", code);
     }
   }
   return all;

@@ -1,6 +1,5 @@
 // The build without MPI: one process. A launcher's environment is refused, not ignored.
 
-
 #include "offline/distribute/launcher_environment.h"
 #include "offline/distribute/process_group.h"
 
@@ -12,9 +11,9 @@ Result<ProcessGroup*> ProcessGroup::world() {
   static ProcessGroup group;
   if (launchedByMpi())
     return Status(StatusCode::Unsupported,
-        "started by an MPI launcher, but this lfmconvert was built without MPI (LFM_MPI off or "
-        "libopenmpi-dev missing at configure time): every rank would convert and write the same files. "
-        "Run it without mpirun, or rebuild with MPI");
+                  "started by an MPI launcher, but this lfmconvert was built without MPI (LFM_MPI off or "
+                  "libopenmpi-dev missing at configure time): every rank would convert and write the same files. "
+                  "Run it without mpirun, or rebuild with MPI");
   return &group;
 }
 

@@ -111,8 +111,8 @@ size_t arrayBytes(const std::vector<T>& a) {
 // writeFit's bytes for f, so that a share's buffer is allocated once (they run to gigabytes).
 size_t fitBytes(const VertexFit& f) {
   size_t n = sizeof(uint32_t) + 2 * sizeof(int32_t) + arrayBytes(f.base) + arrayBytes(f.u) + arrayBytes(f.v) +
-             arrayBytes(f.energy) + arrayBytes(f.other_energy) + sizeof f.entries + sizeof(uint8_t) +
-             sizeof(int32_t) + sizeof(uint64_t) + sizeof f.srgb_weight + sizeof(uint64_t);
+             arrayBytes(f.energy) + arrayBytes(f.other_energy) + sizeof f.entries + sizeof(uint8_t) + sizeof(int32_t) +
+             sizeof(uint64_t) + sizeof f.srgb_weight + sizeof(uint64_t);
   for (const VertexFit::Factors& a : f.alternatives) n += arrayBytes(a.base) + arrayBytes(a.u) + arrayBytes(a.v);
   return n;
 }

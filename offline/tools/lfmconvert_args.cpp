@@ -26,7 +26,8 @@ const char* kDescription =
 std::string footer() {
   return std::string("Distributed: mpirun -np N lfmconvert ... splits the fitting between N processes and\n"
                      "writes the same bytes as one process (as root add --allow-run-as-root; more ranks\n"
-                     "than cores need --oversubscribe); docs/lfmconvert.md \"Distributed conversion\".\n"
+                     "than cores need --oversubscribe; ranks sharing a machine want --bind-to none);\n"
+                     "docs/lfmconvert.md \"Distributed conversion\".\n"
                      "This build ") +
          (processGroupHasMpi() ? "has MPI.\n" : "has no MPI (LFM_MPI off or no libopenmpi-dev when built).\n") +
          "Exit codes: 0 ok, 1 internal error, 2 bad arguments, 3 invalid input data, 4 I/O error.\n";

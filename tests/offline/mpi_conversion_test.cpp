@@ -19,8 +19,8 @@ namespace lfm {
 namespace {
 
 namespace fs = std::filesystem;
-using hostile::runTool;
 using hostile::RunSettings;
+using hostile::runTool;
 using hostile::ToolRun;
 
 std::string readBytes(const fs::path& path) {
@@ -29,10 +29,11 @@ std::string readBytes(const fs::path& path) {
 }
 
 // Root may run mpirun only when told so; two ranks on a 2-core CI machine may need more slots
-// than it counts (docs/lfmconvert.md "Distributed conversion").
+// than it counts; unbound, rank 0 keeps every core for its own stages (docs/lfmconvert.md
+// "Distributed conversion").
 std::vector<std::string> mpirunArgs(int ranks, std::vector<std::string> tool_args) {
-  std::vector<std::string> args = {"--allow-run-as-root", "--oversubscribe", "-np", std::to_string(ranks),
-                                   LFMCONVERT_PATH};
+  std::vector<std::string> args = {"--allow-run-as-root", "--oversubscribe", "--bind-to", "none", "-np",
+                                   std::to_string(ranks), LFMCONVERT_PATH};
   args.insert(args.end(), tool_args.begin(), tool_args.end());
   return args;
 }

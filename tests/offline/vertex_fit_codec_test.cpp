@@ -102,7 +102,7 @@ TEST(VertexFitCodec, VertexOutsideTheMeshAndHugeCountsAreRefused) {
   std::vector<VertexFit> smaller(3);  // the message names vertices 3 … 6 too
   EXPECT_EQ(decodeVertexFits(bytes, &smaller).code(), StatusCode::InvalidData);
   std::vector<uint8_t> huge = encodeVertexFits(fits, 0, 7);  // vertex 0 alone
-  for (size_t i = 12; i < 20; ++i) huge[i] = 0xff;            // base's element count
+  for (size_t i = 12; i < 20; ++i) huge[i] = 0xff;           // base's element count
   std::vector<VertexFit> gathered(fits.size());
   EXPECT_EQ(decodeVertexFits(huge, &gathered).code(), StatusCode::InvalidData);
 }
